@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(spax VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user asks otherwise: spax is numerical code and is slow without optimisation.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SPAX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+add_compile_options(-Wall -Wextra)
+if(SPAX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(LibXml2 REQUIRED)
+find_package(Catch2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
+# The CIE tables in data/ are compiled into the library, so the binary needs no data path.
+include(cmake/EmbedData.cmake)
+spax_embed_data(${CMAKE_BINARY_DIR}/generated/embedded_data.cpp
+  ${CMAKE_SOURCE_DIR}/data/cie1931_2deg_xyz_cmf_1nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie1964_10deg_xyz_cmf_1nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_daylight_basis_S0_S1_S2_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminant_A_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminant_D50_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminant_D65_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminants_F1-F12_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminants_FL3.1-FL3.15_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminants_HP1-HP5_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminants_ID65_ID50_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_illuminants_LED_5nm.csv
+  ${CMAKE_SOURCE_DIR}/data/cie_tcs_5nm.csv)
+
+add_subdirectory(spectral)
+add_subdirectory(render)
+add_subdirectory(fit)
+add_subdirectory(formats)
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,3 @@
+add_executable(spax main.cpp args.cpp json.cpp spectrum_source.cpp color_command.cpp)
+target_compile_definitions(spax PRIVATE SPAX_VERSION="${PROJECT_VERSION}")
+target_link_libraries(spax PRIVATE spax_formats spax_fit spax_render spax_spectral)

@@ -1,0 +1,56 @@
+// The spax executable: dispatches to a subcommand and turns errors into one message and an
+// exit code (2 for bad input, 1 for anything unexpected).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "spectral/error.hpp"
+
+#ifndef SPAX_VERSION
+#define SPAX_VERSION "unknown"
+#endif
+
+namespace spax::cli {
+
+std::string overview_help() {
+  return "spax " SPAX_VERSION " — measured, multi-spectral material appearance\n\n"
+         "usage: spax COMMAND [options]   (spax COMMAND --help for each)\n\n"
+         "commands:\n"
+         "  color lab         reflectance spectra → XYZ and L*a*b* under an illuminant\n"
+         "  color delta-e     colour differences (CIE76, CIE94, CMC l:c, CIEDE2000) of L*a*b* pairs\n"
+         "  color illuminant  an illuminant's SPD, chromaticity and CCT\n"
+         "  help              this text\n"
+         "  --version         the version\n";
+}
+
+}  // namespace spax::cli
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv, argv + argc);
+  try {
+    if (args.size() < 2 || args[1] == "help" || args[1] == "--help" || args[1] == "-h") {
+      std::cout << spax::cli::overview_help();
+      return args.size() < 2 ? 2 : 0;
+    }
+    if (args[1] == "--version" || args[1] == "version") {
+      std::cout << "spax " SPAX_VERSION "\n";
+      return 0;
+    }
+    if (args[1] == "color") return spax::cli::run_color(args);
+    std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
+    return 2;
+  } catch (const spax::InputError& e) {
+    std::cerr << "spax: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "spax: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "spax: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
