@@ -1,1 +1,37 @@
-int main(){}
+// spax-bench: `spax-bench list`, `spax-bench NAME [options]`.
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+#include "bench/bench.hpp"
+
+namespace {
+struct Entry {
+  const char* name;
+  const char* what;
+  int (*run)(int, char**);
+};
+const Entry kBenches[] = {
+    {"colorimetry", "reflectance spectra → L*a*b*, 10^6 spectra at 10 nm, against a naive per-spectrum loop",
+     spax::bench::colorimetry},
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "list") == 0) {
+    for (const auto& b : kBenches) std::cout << b.name << "\t" << b.what << "\n";
+    return argc < 2 ? 2 : 0;
+  }
+  for (const auto& b : kBenches) {
+    if (std::strcmp(argv[1], b.name) == 0) {
+      try {
+        return b.run(argc - 1, argv + 1);
+      } catch (const std::exception& e) {
+        std::cerr << "spax-bench " << b.name << ": " << e.what() << "\n";
+        return 1;
+      }
+    }
+  }
+  std::cerr << "spax-bench: unknown benchmark '" << argv[1] << "' (spax-bench list)\n";
+  return 2;
+}

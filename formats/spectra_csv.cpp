@@ -15,11 +15,11 @@ SpectralTable parse_spectra_csv(std::string_view text, const std::string& source
   for (std::size_t r = 0; r < numeric.rows.size(); ++r) {
     const std::vector<double>& row = numeric.rows[r];
     if (!(row[0] > 0))
-      throw input_error_at(source, numeric.row_lines[r], "wavelength " + std::to_string(row[0]) + " nm is not positive");
+      throw input_error_at(source, numeric.row_lines[r], "wavelength " + format_number(row[0]) + " nm is not positive");
     if (!table.wavelengths.empty() && !(row[0] > table.wavelengths.back()))
-      throw input_error_at(source, numeric.row_lines[r], "wavelength " + std::to_string(row[0]) +
+      throw input_error_at(source, numeric.row_lines[r], "wavelength " + format_number(row[0]) +
                                                              " nm does not increase (previous row " +
-                                                             std::to_string(table.wavelengths.back()) + " nm)");
+                                                             format_number(table.wavelengths.back()) + " nm)");
     table.wavelengths.push_back(row[0]);
     for (std::size_t i = 1; i < row.size(); ++i) table.columns[i - 1].push_back(row[i]);
   }

@@ -26,8 +26,8 @@ SpectralTable read_spectra(const std::filesystem::path& path, SpectraKind kind) 
     for (std::size_t i = 0; i < table.size(); ++i)
       for (std::size_t k = 0; k < table.wavelengths.size(); ++k)
         if (table.columns[i][k] < 0)
-          throw InputError(source + ": spectrum '" + table.names[i] + "' is negative (" + std::to_string(table.columns[i][k]) +
-                           ") at " + std::to_string(table.wavelengths[k]) + " nm; an SPD cannot be negative");
+          throw InputError(source + ": spectrum '" + table.names[i] + "' is negative (" + format_number(table.columns[i][k]) +
+                           ") at " + format_number(table.wavelengths[k]) + " nm; an SPD cannot be negative");
   }
   return table;
 }

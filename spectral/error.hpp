@@ -2,6 +2,7 @@
 // Its message names what and where; the CLI prints it and exits with code 2.
 #pragma once
 #include <cstddef>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,13 @@ public:
 // "file:line: message", the form compilers use, so editors can jump to the place.
 inline InputError input_error_at(const std::string& file, std::size_t line, const std::string& message) {
   return InputError(file + ":" + std::to_string(line) + ": " + message);
+}
+
+// A number as people write it in messages: 400, 0.5, 1e-07 (not 400.000000).
+inline std::string format_number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", value);
+  return buffer;
 }
 
 }  // namespace spax

@@ -85,7 +85,7 @@ std::vector<std::string> illuminant_names() {
 
 Eigen::Vector2d daylight_chromaticity(double cct) {
   if (!(cct >= 4000 && cct <= 25000))
-    throw InputError("daylight CCT " + std::to_string(cct) + " K is out of the CIE D-series range 4000..25000 K");
+    throw InputError("daylight CCT " + format_number(cct) + " K is out of the CIE D-series range 4000..25000 K");
   const double t = cct, t2 = t * t, t3 = t2 * t;
   const double x = cct <= 7000 ? -4.6070e9 / t3 + 2.9678e6 / t2 + 0.09911e3 / t + 0.244063
                                : -2.0064e9 / t3 + 1.9018e6 / t2 + 0.24748e3 / t + 0.237040;
@@ -98,7 +98,7 @@ SampledSpectrum daylight_illuminant(double cct) {
   const double m1 = std::round(1000.0 * (-1.3515 - 1.7703 * xy.x() + 5.9114 * xy.y()) / m) / 1000.0;
   const double m2 = std::round(1000.0 * (0.0300 - 31.4424 * xy.x() + 30.0717 * xy.y()) / m) / 1000.0;
   const SpectralTable& basis = detail::embedded_table("cie_daylight_basis_S0_S1_S2_5nm.csv");
-  SampledSpectrum out{"D" + std::to_string(static_cast<long>(std::lround(cct))) + "K", basis.wavelengths, {}};
+  SampledSpectrum out{std::string("D").append(std::to_string(std::lround(cct))).append("K"), basis.wavelengths, {}};
   out.values.resize(basis.wavelengths.size());
   for (std::size_t k = 0; k < out.values.size(); ++k)
     out.values[k] = basis.columns[0][k] + m1 * basis.columns[1][k] + m2 * basis.columns[2][k];
@@ -115,8 +115,8 @@ double planck_radiance(double wavelength_nm, double temperature) {
 
 SampledSpectrum blackbody(double temperature) {
   if (!(temperature >= 100 && temperature <= 1e6))
-    throw InputError("blackbody temperature " + std::to_string(temperature) + " K is outside 100..1e6 K");
-  SampledSpectrum out{"BB" + std::to_string(static_cast<long>(std::lround(temperature))) + "K", {}, {}};
+    throw InputError("blackbody temperature " + format_number(temperature) + " K is outside 100..1e6 K");
+  SampledSpectrum out{std::string("BB").append(std::to_string(std::lround(temperature))).append("K"), {}, {}};
   const double at560 = planck_radiance(560.0, temperature);
   for (int nm = 300; nm <= 1000; ++nm) {
     out.wavelengths.push_back(nm);
@@ -134,7 +134,7 @@ SampledSpectrum illuminant_by_name(std::string_view requested) {
     const std::string canonical = upper(t.name);
     // F1..F12 are the older spellings of FL1..FL12.
     const bool alias = canonical.starts_with("FL") && canonical.find('.') == std::string::npos &&
-                       name == "F" + canonical.substr(2);
+                       name.size() > 1 && name[0] == 'F' && name.compare(1, std::string::npos, canonical, 2) == 0;
     if (name == canonical || alias)
       return named(detail::embedded_table(t.file).spectrum(t.column), t.name);
   }

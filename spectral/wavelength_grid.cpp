@@ -11,13 +11,13 @@ namespace spax {
 
 WavelengthGrid WavelengthGrid::range(double start, double end, double step) {
   if (!(step > 0) || !std::isfinite(start) || !std::isfinite(end) || !(end >= start))
-    throw InputError("wavelength grid " + std::to_string(start) + ":" + std::to_string(end) + ":" +
-                     std::to_string(step) + ": needs start <= end and step > 0");
+    throw InputError("wavelength grid " + format_number(start) + ":" + format_number(end) + ":" +
+                     format_number(step) + ": needs start <= end and step > 0");
   const double intervals = (end - start) / step;
   const double rounded = std::round(intervals);
   if (std::abs(intervals - rounded) > 1e-6)
-    throw InputError("wavelength grid: end " + std::to_string(end) + " nm is not on the grid from " +
-                     std::to_string(start) + " nm in steps of " + std::to_string(step) + " nm");
+    throw InputError("wavelength grid: end " + format_number(end) + " nm is not on the grid from " +
+                     format_number(start) + " nm in steps of " + format_number(step) + " nm");
   if (start <= 0) throw InputError("wavelength grid: start must be a positive wavelength in nm");
   return {start, step, static_cast<std::size_t>(rounded) + 1};
 }

@@ -1,0 +1,19 @@
+// The benchmarks of spax-bench: each prints readable lines, then one JSON line of its figures.
+#pragma once
+#include <chrono>
+#include <string>
+
+namespace spax::bench {
+
+int colorimetry(int argc, char** argv);
+
+// Seconds of wall time since construction.
+class Stopwatch {
+public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace spax::bench

@@ -1,0 +1,39 @@
+// parallel_for: runs body(begin, end) over [0, count) in contiguous chunks on worker threads.
+// Chunks are fixed by count and thread count only, so results written per index are the same
+// for any thread count.
+#pragma once
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace spax {
+
+inline unsigned default_thread_count() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+template <typename Body>
+void parallel_for(std::size_t count, Body&& body, unsigned threads = default_thread_count()) {
+  threads = static_cast<unsigned>(std::min<std::size_t>(std::max(1u, threads), std::max<std::size_t>(count, 1)));
+  if (threads == 1) {
+    body(std::size_t(0), count);
+    return;
+  }
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> errors(threads);
+  for (unsigned t = 0; t < threads; ++t) {
+    const std::size_t begin = count * t / threads, end = count * (t + 1) / threads;
+    workers.emplace_back([&, t, begin, end] {
+      try {
+        body(begin, end);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  }
+  for (auto& w : workers) w.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace spax
