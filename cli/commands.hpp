@@ -4,9 +4,19 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
+#include "render/renderer.hpp"
+
 namespace spax::cli {
 
 int run_color(const std::vector<std::string>& argv);
+int run_render(const std::vector<std::string>& argv);
+int run_audit(const std::vector<std::string>& argv);
+
+// Shared by render and audit.
+Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);
+RgbMethod parse_rgb_method(const std::string& text);
+Camera parse_camera(const Args& args, std::size_t default_size);
 
 // Shared text of `spax help`.
 std::string overview_help();

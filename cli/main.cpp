@@ -23,6 +23,8 @@ std::string overview_help() {
          "  color lab         reflectance spectra → XYZ and L*a*b* under an illuminant\n"
          "  color delta-e     colour differences (CIE76, CIE94, CMC l:c, CIEDE2000) of L*a*b* pairs\n"
          "  color illuminant  an illuminant's SPD, chromaticity and CCT\n"
+         "  render            relight a material under an illuminant (spectral or RGB) to PNG or EXR\n"
+         "  audit             spectral vs RGB relighting under several illuminants: ΔE00 maps, tables, report\n"
          "  help              this text\n"
          "  --version         the version\n";
 }
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (args[1] == "color") return spax::cli::run_color(args);
+    if (args[1] == "render") return spax::cli::run_render(args);
+    if (args[1] == "audit") return spax::cli::run_audit(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

@@ -1,4 +1,3 @@
-# The render module has no sources yet (see docs/architecture.md); an interface target keeps the
-# dependency graph of DESIGN.md in place so later code drops in without rewiring.
-add_library(spax_render INTERFACE)
-target_link_libraries(spax_render INTERFACE spax_spectral)
+add_library(spax_render ward.cpp blinn_phong.cpp representation.cpp svbrdf_ward.cpp heightfield.cpp scene.cpp
+  renderer.cpp builtin_materials.cpp false_colour.cpp audit.cpp)
+target_link_libraries(spax_render PUBLIC spax_spectral)

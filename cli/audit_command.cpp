@@ -1,0 +1,54 @@
+// `spax audit MATERIAL --illuminants A,D65,... -o DIR`: how far an RGB pipeline is off.
+#include <iostream>
+
+#include "cli/audit_report.hpp"
+#include "cli/commands.hpp"
+#include "cli/material_source.hpp"
+#include "cli/number_arguments.hpp"
+#include "cli/spectrum_source.hpp"
+#include "spectral/error.hpp"
+
+namespace spax::cli {
+namespace {
+const char* kAuditHelp =
+    "usage: spax audit MATERIAL [--illuminants A,D65,F4,HP1,LED-B3] [--rgb-space srgb|rec2020|acescg|sharp]\n"
+    "                  [--rgb-method naive|prefiltered] [--size WxH] [--light-theta DEG] -o DIR\n\n"
+    "MATERIAL: builtin:tile [--resolution N] [--seed S], builtin:chart --spectra FILE.\n"
+    "Renders the material spectrally (the reference) and as an RGB pipeline would under each\n"
+    "illuminant (light at 45°, view from above), and writes DIR/audit.json, DIR/index.html and PNGs\n"
+    "(renders, ΔE00 maps). Illuminants are names or spectra files (FILE or FILE#NAME).\n";
+}
+
+int run_audit(const std::vector<std::string>& argv) {
+  std::vector<OptionSpec> specs = {{"--illuminants", true}, {"--rgb-space", true}, {"--rgb-method", true},
+                                   {"--size", true},        {"--light-theta", true}, {"-o", true}};
+  for (const auto& s : material_options()) specs.push_back(s);
+  const Args args(argv, 2, specs, "spax audit");
+  if (args.help()) return std::cout << kAuditHelp, 0;
+  if (args.positional().size() != 1) throw InputError("spax audit: give one MATERIAL (see --help)");
+  const std::string out = args.required("-o");
+
+  std::vector<SampledSpectrum> illuminants;
+  for (const std::string& name : split_list(args.get_or("--illuminants", "A,D65,F4,HP1,LED-B3")))
+    illuminants.push_back(illuminant_from_argument(name));
+  AuditOptions options;
+  options.rgb_space = &RgbSpace::by_name(args.get_or("--rgb-space", "srgb"));
+  const std::string method = args.get_or("--rgb-method", "naive");
+  options.rgb_method = parse_rgb_method(method);
+  options.camera = parse_camera(args, 400);
+  if (auto t = args.get("--light-theta")) {
+    const double deg = parse_real(*t, "--light-theta");
+    if (!(deg >= 0 && deg < 90)) throw InputError("--light-theta " + *t + ": the light must be above the horizon, in [0, 90)");
+    options.light_theta = deg * M_PI / 180;
+  }
+
+  const Material material = load_material(args.positional()[0], args);
+  AuditReport report{args.positional()[0], options.rgb_space->name, method, args.positional()[0] == "builtin:chart",
+                     options.light_theta * 180 / M_PI, 0.0, audit_material(material, illuminants, options)};
+  write_audit_report(out, report);
+  for (const auto& a : report.illuminants)
+    std::cout << a.name << ": ΔE00 mean " << a.stats.mean << ", p95 " << a.stats.p95 << ", max " << a.stats.max << "\n";
+  return 0;
+}
+
+}  // namespace spax::cli

@@ -1,0 +1,21 @@
+#include "cli/display_output.hpp"
+
+#include "spectral/chromatic_adaptation.hpp"
+#include "spectral/color_spaces.hpp"
+
+namespace spax::cli {
+
+std::vector<std::uint8_t> display_pixels(const RenderResult& render, const DisplayTransform& display, bool adapt) {
+  const Eigen::Vector3d d65 = xy_to_xyz({0.3127, 0.3290});
+  const Eigen::Vector3d white = render.white / render.white.y();
+  const Eigen::Matrix3d m =
+      (adapt ? adaptation_matrix(AdaptationMethod::Bradford, white, d65) : Eigen::Matrix3d::Identity()) / render.white.y();
+  std::vector<Eigen::Vector3f> xyz(render.xyz.size());
+  for (std::size_t i = 0; i < xyz.size(); ++i) xyz[i] = (m * render.xyz[i].cast<double>()).cast<float>();
+  std::vector<std::uint8_t> rgb = display.to_display(xyz);
+  for (std::size_t i = 0; i < render.texel.size(); ++i)
+    if (render.texel[i] < 0) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = 32;
+  return rgb;
+}
+
+}  // namespace spax::cli

@@ -1,0 +1,15 @@
+// Turning a render into what a viewer sees: XYZ scaled so the scene's white diffuser is Y = 1,
+// adapted from the scene white to D65 (Bradford) as an eye or camera white balance would,
+// then through the OpenColorIO display transform to 8-bit sRGB.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "formats/display_transform.hpp"
+#include "render/renderer.hpp"
+
+namespace spax::cli {
+
+std::vector<std::uint8_t> display_pixels(const RenderResult& render, const DisplayTransform& display, bool adapt = true);
+
+}  // namespace spax::cli

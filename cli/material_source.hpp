@@ -1,0 +1,15 @@
+// Resolving a MATERIAL argument: builtin:tile (--resolution, --seed), builtin:chart
+// (--spectra FILE). The options each subcommand accepts for that are in material_options().
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "render/material.hpp"
+
+namespace spax::cli {
+
+std::vector<OptionSpec> material_options();
+Material load_material(const std::string& argument, const Args& args);
+
+}  // namespace spax::cli

@@ -1,0 +1,18 @@
+// Parsing numbers given on the command line ("45,30", "512x512", "7"), with messages that
+// name the option and the text.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace spax::cli {
+
+double parse_real(const std::string& text, const std::string& option);
+std::size_t parse_count(const std::string& text, const std::string& option);
+// "a,b,c" → {a, b, c}; exactly `count` finite numbers.
+std::vector<double> parse_reals(const std::string& text, std::size_t count, const std::string& option);
+// "WxH" → {W, H}.
+std::pair<std::size_t, std::size_t> parse_size(const std::string& text, const std::string& option);
+std::vector<std::string> split_list(const std::string& text, char separator = ',');
+
+}  // namespace spax::cli

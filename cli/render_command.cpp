@@ -1,0 +1,112 @@
+// `spax render MATERIAL ...`: one relit image, spectral or RGB, as PNG (display) or EXR (XYZ).
+#include <cmath>
+#include <iostream>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/display_output.hpp"
+#include "cli/material_source.hpp"
+#include "cli/number_arguments.hpp"
+#include "cli/spectrum_source.hpp"
+#include "formats/image_output.hpp"
+#include "render/renderer.hpp"
+#include "spectral/error.hpp"
+
+namespace spax::cli {
+namespace {
+
+const char* kRenderHelp =
+    "usage: spax render MATERIAL --illuminant NAME|FILE [--light dir:THETA,PHI | point:X,Y,Z] [--intensity I]\n"
+    "                   [--view THETA,PHI] [--camera ortho|pinhole] [--mode spectral|rgb]\n"
+    "                   [--rgb-space srgb|rec2020|acescg|sharp] [--rgb-method naive|prefiltered]\n"
+    "                   [--size WxH] [--no-shadows] [--no-adapt] -o OUT.png|OUT.exr\n\n"
+    "MATERIAL: builtin:tile [--resolution N] [--seed S], builtin:chart --spectra FILE.\n"
+    "Angles in degrees; X, Y, Z in mm in the heightfield frame (origin at a corner, z up).\n"
+    "Defaults: dir:45,0, view 0,0 (from above), orthographic, spectral, 512x512.\n"
+    "EXR holds XYZ (Y = 1: a white diffuser facing a light of intensity 1). PNG is for display:\n"
+    "the scene's white is mapped to display white (Bradford to D65, unless --no-adapt), then sRGB\n"
+    "through OpenColorIO ($OCIO is honoured).\n";
+
+const char* kDegree = "°";
+
+}  // namespace
+
+Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity) {
+  Light light;
+  light.spd = spd;
+  light.intensity = intensity;
+  if (text.starts_with("dir:")) {
+    const auto a = parse_reals(text.substr(4), 2, "--light dir:THETA,PHI");
+    if (!(a[0] >= 0 && a[0] < 90))
+      throw InputError("--light " + text + ": a directional light at " + format_number(a[0]) + kDegree +
+                       " is not above the horizon (inclination must be in [0, 90))");
+    light.direction = spherical_direction(a[0] * M_PI / 180, a[1] * M_PI / 180);
+  } else if (text.starts_with("point:")) {
+    const auto p = parse_reals(text.substr(6), 3, "--light point:X,Y,Z");
+    light.kind = Light::Kind::Point;
+    light.position = Vec3(p[0], p[1], p[2]);
+  } else {
+    throw InputError("--light '" + text + "': use dir:THETA,PHI or point:X,Y,Z");
+  }
+  return light;
+}
+
+RgbMethod parse_rgb_method(const std::string& text) {
+  if (text == "naive") return RgbMethod::Naive;
+  if (text == "prefiltered") return RgbMethod::Prefiltered;
+  throw InputError("--rgb-method '" + text + "': use naive or prefiltered");
+}
+
+Camera parse_camera(const Args& args, std::size_t default_size) {
+  Camera camera;
+  camera.width = camera.height = default_size;
+  if (auto s = args.get("--size")) std::tie(camera.width, camera.height) = parse_size(*s, "--size");
+  if (auto v = args.get("--view")) {
+    const auto a = parse_reals(*v, 2, "--view THETA,PHI");
+    camera.theta = a[0] * M_PI / 180, camera.phi = a[1] * M_PI / 180;
+  }
+  const std::string kind = args.get_or("--camera", "ortho");
+  if (kind == "pinhole") camera.kind = Camera::Kind::Pinhole;
+  else if (kind != "ortho") throw InputError("--camera '" + kind + "': use ortho or pinhole");
+  return camera;
+}
+
+int run_render(const std::vector<std::string>& argv) {
+  std::vector<OptionSpec> specs = {{"--illuminant", true}, {"--light", true},     {"--intensity", true}, {"--view", true},
+                                   {"--camera", true},     {"--mode", true},      {"--rgb-space", true}, {"--rgb-method", true},
+                                   {"--size", true},       {"--no-shadows", false}, {"--no-adapt", false}, {"-o", true}};
+  for (const auto& s : material_options()) specs.push_back(s);
+  const Args args(argv, 2, specs, "spax render");
+  if (args.help()) return std::cout << kRenderHelp, 0;
+  if (args.positional().size() != 1) throw InputError("spax render: give one MATERIAL (see --help)");
+  const std::string out = args.required("-o");
+  const std::string ext = std::filesystem::path(out).extension().string();
+  if (ext != ".png" && ext != ".exr") throw InputError("spax render: -o " + out + ": the output must end in .png or .exr");
+
+  const SampledSpectrum spd = illuminant_from_argument(args.required("--illuminant"));
+  const double intensity = args.get("--intensity") ? parse_real(*args.get("--intensity"), "--intensity") : 1.0;
+  const std::vector<Light> lights = {parse_light(args.get_or("--light", "dir:45,0"), spd, intensity)};
+  const Camera camera = parse_camera(args, 512);
+  RenderOptions options;
+  const std::string mode = args.get_or("--mode", "spectral");
+  if (mode == "rgb") options.mode = RenderMode::Rgb;
+  else if (mode != "spectral") throw InputError("--mode '" + mode + "': use spectral or rgb");
+  options.rgb_space = &RgbSpace::by_name(args.get_or("--rgb-space", "srgb"));
+  options.rgb_method = parse_rgb_method(args.get_or("--rgb-method", "naive"));
+  options.shadows = !args.flag("--no-shadows");
+
+  const Material material = load_material(args.positional()[0], args);
+  const RenderResult result = render(material, camera, lights, options);
+  if (ext == ".exr") {
+    std::vector<float> pixels;
+    pixels.reserve(result.xyz.size() * 3);
+    for (const auto& p : result.xyz) pixels.insert(pixels.end(), {p.x(), p.y(), p.z()});
+    write_exr(out, result.width, result.height, {"X", "Y", "Z"}, pixels);
+  } else {
+    const DisplayTransform display;
+    write_png(out, result.width, result.height, display_pixels(result, display, !args.flag("--no-adapt")));
+  }
+  return 0;
+}
+
+}  // namespace spax::cli

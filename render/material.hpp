@@ -1,0 +1,27 @@
+// Material: a heightfield, the representations evaluated on it (texel (x, y) sits on height
+// sample (x, y)), named regions for reports, and metadata (provenance, units, colour data).
+#pragma once
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/heightfield.hpp"
+#include "render/representation.hpp"
+
+namespace spax {
+
+struct Material {
+  std::string name;
+  Heightfield heightfield;
+  std::vector<std::shared_ptr<const Representation>> representations;
+  // Region of each texel (index into region_names); region 0 may be "none" (not in statistics).
+  std::vector<std::uint16_t> regions;
+  std::vector<std::string> region_names;
+  std::map<std::string, std::string> metadata;
+
+  const Representation& primary() const { return *representations.front(); }
+};
+
+}  // namespace spax

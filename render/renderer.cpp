@@ -1,0 +1,184 @@
+#include "render/renderer.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "spectral/colorimetry.hpp"
+#include "spectral/error.hpp"
+#include "spectral/illuminant.hpp"
+#include "spectral/parallel.hpp"
+#include "spectral/reflectance_rgb.hpp"
+
+namespace spax {
+namespace {
+
+// One distinct light SPD on the material grid: per band XYZ weights Ŝ x̄ Δλ with Σ Ŝ ȳ Δλ = 1.
+struct SpdWeights {
+  std::vector<double> spd;
+  std::vector<Eigen::Vector3d> band_xyz;
+  Eigen::Vector3d white = Eigen::Vector3d::Zero();
+};
+
+SpdWeights spd_weights(const SampledSpectrum& spd, const WavelengthGrid& grid, const Observer& observer) {
+  SpdWeights w;
+  double y = 0;
+  for (std::size_t k = 0; k < grid.count; ++k) {
+    const double s = spd.at(grid[k], Extrapolation::Zero);
+    w.spd.push_back(s);
+    y += s * observer.ybar.at(grid[k], Extrapolation::Zero) * grid.step;
+  }
+  if (!(y > 0)) throw InputError("light SPD '" + spd.name + "' has no luminance over " + grid.to_string() + " nm");
+  for (std::size_t k = 0; k < grid.count; ++k) {
+    w.spd[k] /= y;
+    const double l = grid[k];
+    const Eigen::Vector3d xyz = w.spd[k] * grid.step *
+                                Eigen::Vector3d(observer.xbar.at(l, Extrapolation::Zero), observer.ybar.at(l, Extrapolation::Zero),
+                                                observer.zbar.at(l, Extrapolation::Zero));
+    w.band_xyz.push_back(xyz);
+    w.white += xyz;
+  }
+  return w;
+}
+
+struct LightSample {
+  Vec3 direction;  // toward the light, unit
+  double irradiance;
+  double distance;
+};
+
+LightSample sample_light(const Light& light, const Vec3& p) {
+  if (light.kind == Light::Kind::Directional) return {light.direction.normalized(), light.intensity, INFINITY};
+  const Vec3 d = light.position - p;
+  const double r = d.norm();
+  return {d / r, light.intensity / (r * r), r};
+}
+
+}  // namespace
+
+RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights,
+                    const RenderOptions& options) {
+  const Heightfield& hf = material.heightfield;
+  validate_scene(camera, lights, hf);
+  const Representation& rep = material.primary();
+  if (rep.width() != hf.width() || rep.height() != hf.height())
+    throw InputError("material '" + material.name + "': maps are " + std::to_string(rep.width()) + "x" +
+                     std::to_string(rep.height()) + " but the heightfield is " + std::to_string(hf.width()) + "x" +
+                     std::to_string(hf.height()));
+  const Observer& observer = options.observer ? *options.observer : Observer::cie1931();
+  const RgbSpace& space = options.rgb_space ? *options.rgb_space : RgbSpace::by_name("srgb");
+  const WavelengthGrid& grid = rep.grid();
+  const std::size_t bands = grid.count, nb = rep.basis_count(), texels = rep.width() * rep.height();
+
+  // Distinct SPDs, and which one each light uses.
+  std::vector<SpdWeights> spds;
+  std::vector<std::size_t> light_spd;
+  for (const Light& l : lights) {
+    SpdWeights w = spd_weights(l.spd, grid, observer);
+    std::size_t s = 0;
+    while (s < spds.size() && spds[s].spd != w.spd) ++s;
+    if (s == spds.size()) spds.push_back(std::move(w));
+    light_spd.push_back(s);
+  }
+
+  // Per (SPD, texel, basis) XYZ triples. The pixel loop below is the same for every mode but
+  // brute force: RGB mode's per-texel triples are its RGB products taken back to XYZ, which is
+  // the same linear map an RGB pipeline applies at the end.
+  std::vector<Eigen::Vector3f> triples;
+  if (options.mode != RenderMode::SpectralBruteForce) {
+    triples.resize(spds.size() * texels * nb);
+    std::vector<Eigen::Vector3d> light_rgb;
+    for (const auto& s : spds) light_rgb.push_back(space.from_xyz * s.white);
+    std::optional<ReflectanceToRgb> to_rgb;
+    if (options.mode == RenderMode::Rgb && options.rgb_method == RgbMethod::Naive)
+      to_rgb = ReflectanceToRgb::make(space, TristimulusWeights::for_reflectance(observer, illuminant_by_name("D65"), grid));
+    parallel_for(
+        texels,
+        [&](std::size_t begin, std::size_t end) {
+          std::vector<double> b(bands);
+          for (std::size_t t = begin; t < end; ++t)
+            for (std::size_t j = 0; j < nb; ++j) {
+              const auto values = rep.basis(t % rep.width(), t / rep.width(), j);
+              for (std::size_t k = 0; k < bands; ++k) b[k] = values[k];
+              auto spectral_xyz = [&](const SpdWeights& s) {
+                Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+                for (std::size_t k = 0; k < bands; ++k) xyz += b[k] * s.band_xyz[k];
+                return xyz;
+              };
+              Eigen::Vector3d material_rgb = Eigen::Vector3d::Zero();
+              if (options.mode == RenderMode::Rgb)
+                material_rgb = to_rgb ? to_rgb->rgb(b) : Eigen::Vector3d((space.from_xyz * spectral_xyz(spds[0])).cwiseQuotient(light_rgb[0]));
+              for (std::size_t s = 0; s < spds.size(); ++s) {
+                const Eigen::Vector3d xyz = options.mode == RenderMode::Rgb ? Eigen::Vector3d(space.to_xyz * material_rgb.cwiseProduct(light_rgb[s]))
+                                                                            : spectral_xyz(spds[s]);
+                triples[(s * texels + t) * nb + j] = xyz.cast<float>();
+              }
+            }
+        },
+        options.threads ? options.threads : default_thread_count());
+  }
+
+  RenderResult result;
+  result.width = camera.width, result.height = camera.height;
+  result.xyz.assign(camera.width * camera.height, Eigen::Vector3f::Zero());
+  result.texel.assign(camera.width * camera.height, -1);
+  result.white.setZero();
+  const Vec3 centre(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), 0.0);
+  for (std::size_t l = 0; l < lights.size(); ++l) {
+    const LightSample ls = sample_light(lights[l], centre);
+    result.white += ls.irradiance * std::max(0.0, ls.direction.z()) * spds[light_spd[l]].white;
+  }
+
+  const CameraRays rays(camera, hf);
+  const double epsilon = 1e-4 * hf.pitch();
+  parallel_for(
+      camera.height,
+      [&](std::size_t row_begin, std::size_t row_end) {
+        std::vector<double> c(nb), spectrum(bands);
+        for (std::size_t py = row_begin; py < row_end; ++py)
+          for (std::size_t px = 0; px < camera.width; ++px) {
+            const Ray ray = rays.ray(px, py);
+            const auto hit = hf.intersect(ray, 0.0, INFINITY);
+            if (!hit) continue;
+            const std::size_t tx = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->u)), hf.width() - 1);
+            const std::size_t ty = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->v)), hf.height() - 1);
+            const std::size_t t = ty * hf.width() + tx;
+            const Vec3 n = hf.normal_at(hit->u, hit->v);
+            const LocalFrame frame = LocalFrame::from_normal(n);
+            const Vec3 wo = frame.to_local(-ray.direction.normalized());
+            Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+            if (options.mode == RenderMode::SpectralBruteForce) std::fill(spectrum.begin(), spectrum.end(), 0.0);
+            for (std::size_t l = 0; l < lights.size(); ++l) {
+              const LightSample ls = sample_light(lights[l], hit->position);
+              const double cos_i = ls.direction.dot(n);
+              if (cos_i <= 0) continue;
+              if (options.shadows && hf.occluded({hit->position + epsilon * n, ls.direction}, epsilon, ls.distance)) continue;
+              rep.weights(tx, ty, frame.to_local(ls.direction), wo, c);
+              const double g = M_PI * ls.irradiance * cos_i;  // π: a white diffuser at normal incidence has Y = intensity
+              if (options.mode == RenderMode::SpectralBruteForce) {
+                const std::vector<double>& s = spds[light_spd[l]].spd;
+                for (std::size_t j = 0; j < nb; ++j) {
+                  const auto b = rep.basis(tx, ty, j);
+                  for (std::size_t k = 0; k < bands; ++k) spectrum[k] += g * c[j] * b[k] * s[k];
+                }
+              } else {
+                const Eigen::Vector3f* tr = &triples[(light_spd[l] * texels + t) * nb];
+                for (std::size_t j = 0; j < nb; ++j) xyz += (g * c[j]) * tr[j].cast<double>();
+              }
+            }
+            if (options.mode == RenderMode::SpectralBruteForce) {
+              for (std::size_t k = 0; k < bands; ++k) {
+                const double l = grid[k];
+                xyz += spectrum[k] * grid.step *
+                       Eigen::Vector3d(observer.xbar.at(l, Extrapolation::Zero), observer.ybar.at(l, Extrapolation::Zero),
+                                       observer.zbar.at(l, Extrapolation::Zero));
+              }
+            }
+            result.xyz[py * camera.width + px] = xyz.cast<float>();
+            result.texel[py * camera.width + px] = static_cast<std::int32_t>(t);
+          }
+      },
+      options.threads ? options.threads : default_thread_count());
+  return result;
+}
+
+}  // namespace spax

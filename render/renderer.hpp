@@ -1,0 +1,49 @@
+// The relighting renderer: rays against the exact heightfield, shadows from it, direct light
+// from each light, integrated to XYZ. Spectral mode is exact; RGB mode reproduces an RGB
+// pipeline (naive or prefiltered) in the chosen RGB space.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "render/material.hpp"
+#include "render/scene.hpp"
+#include "spectral/observer.hpp"
+#include "spectral/rgb_space.hpp"
+
+namespace spax {
+
+enum class RenderMode {
+  Spectral,            // per texel tristimulus triples of each basis × light SPD (exact fast path)
+  SpectralBruteForce,  // every band of every pixel, then integrated (the reference for the fast path)
+  Rgb,                 // what an RGB renderer computes (see RgbMethod)
+};
+
+// Naive: material RGB = linear RGB of each basis spectrum under D65 with white (1, 1, 1); light
+// RGB = linear RGB of its XYZ at Y = 1; relit = their product. Prefiltered (Ward &
+// Eydelberg-Vileshin 2002): material RGB is taken under the first light's SPD and divided by
+// that light's RGB, which makes one bounce of that light exact.
+enum class RgbMethod { Naive, Prefiltered };
+
+struct RenderOptions {
+  RenderMode mode = RenderMode::Spectral;
+  const RgbSpace* rgb_space = nullptr;  // srgb when null
+  RgbMethod rgb_method = RgbMethod::Naive;
+  const Observer* observer = nullptr;   // CIE 1931 when null
+  bool shadows = true;
+  unsigned threads = 0;  // 0: all cores
+};
+
+struct RenderResult {
+  std::size_t width = 0, height = 0;
+  std::vector<Eigen::Vector3f> xyz;  // Y = 1 is a white diffuser facing a light of intensity 1
+  std::vector<std::int32_t> texel;   // texel index under each pixel, −1 for background
+  // XYZ of a flat, unshadowed perfect white diffuser under the same lights: the reference white.
+  Eigen::Vector3d white;
+};
+
+RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights,
+                    const RenderOptions& options = {});
+
+}  // namespace spax
