@@ -20,10 +20,8 @@ if(SPAX_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(LibXml2 REQUIRED)
 find_package(Catch2 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # The CIE tables in data/ are compiled into the library, so the binary needs no data path.
 include(cmake/EmbedData.cmake)

@@ -1,8 +1,9 @@
-# pkg-config, not find_package: Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4,
-# which only exists when OpenCV is installed.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Images go through OpenEXR and libpng directly: Debian 12's OpenImageIO pulls in some 250
+# libraries (ffmpeg, OpenCV, GStreamer, GDAL) whose start-up costs every spax command 0.35 s.
+find_package(OpenEXR REQUIRED)
+find_package(PNG REQUIRED)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 
 add_library(spax_formats atomic_file.cpp text_lines.cpp numeric_csv.cpp spectra_csv.cpp cgats.cpp spectra_file.cpp
   image_output.cpp display_transform.cpp)
-target_link_libraries(spax_formats PUBLIC spax_spectral spax_render PRIVATE PkgConfig::OIIO PkgConfig::OCIO)
+target_link_libraries(spax_formats PUBLIC spax_spectral spax_render PRIVATE OpenEXR::OpenEXR PNG::PNG PkgConfig::OCIO)

@@ -1,55 +1,74 @@
 #include "formats/image_output.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <png.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
+#include "formats/atomic_file.hpp"
 #include "spectral/error.hpp"
 
 namespace spax {
-namespace {
 
-// A temporary file beside `path` that keeps its extension, so OpenImageIO picks the format.
-std::filesystem::path temporary_beside(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  std::string name = (path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path()).string() + "/." +
-                     path.stem().string() + ".tmp-XXXXXX" + ext;
-  const int fd = mkstemps(name.data(), static_cast<int>(ext.size()));
-  if (fd < 0) throw InputError(path.string() + ": cannot create a file there");
-  ::close(fd);
-  return name;
-}
-
-void write_image(const std::filesystem::path& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type, const void* data) {
-  const std::filesystem::path tmp = temporary_beside(path);
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  bool ok = out && out->open(tmp.string(), spec) && out->write_image(type, data) && out->close();
-  const std::string why = out ? out->geterror() : OIIO::geterror();
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path.string() + ": cannot write image" + (why.empty() ? "" : ": " + why));
+// libpng reports errors by longjmp; nothing in this function lives across the setjmp.
+static bool encode_png(FILE* file, std::size_t width, std::size_t height, const std::uint8_t* rgb) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png)) != 0) {
+    png_destroy_write_struct(&png, &info);
+    return false;
   }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  png_write_info(png, info);
+  for (std::size_t y = 0; y < height; ++y) png_write_row(png, rgb + y * width * 3);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
 }
-
-}  // namespace
 
 void write_png(const std::filesystem::path& path, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb) {
   if (rgb.size() != width * height * 3) throw std::invalid_argument("write_png: buffer size");
-  OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  write_image(path, spec, OIIO::TypeDesc::UINT8, rgb.data());
+  AtomicOutput tmp(path);
+  FILE* file = std::fopen(tmp.temporary().c_str(), "wb");
+  if (!file) throw InputError(path.string() + ": cannot write");
+  bool ok = encode_png(file, width, height, rgb.data());
+  ok = (std::fflush(file) == 0) && ok;
+  ok = (std::fclose(file) == 0) && ok;
+  if (!ok) throw InputError(path.string() + ": writing the PNG failed");
+  tmp.commit();
 }
 
 void write_exr(const std::filesystem::path& path, std::size_t width, std::size_t height,
                const std::vector<std::string>& channels, const std::vector<float>& pixels) {
   if (pixels.size() != width * height * channels.size()) throw std::invalid_argument("write_exr: buffer size");
-  OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), static_cast<int>(channels.size()),
-                       OIIO::TypeDesc::FLOAT);
-  spec.channelnames = channels;
-  spec.attribute("compression", "zip");
-  write_image(path, spec, OIIO::TypeDesc::FLOAT, pixels.data());
+  AtomicOutput tmp(path);
+  try {
+    Imf::Header header(static_cast<int>(width), static_cast<int>(height));
+    header.compression() = Imf::ZIP_COMPRESSION;
+    Imf::FrameBuffer frame;
+    const std::size_t stride = channels.size() * sizeof(float);
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      header.channels().insert(channels[c], Imf::Channel(Imf::FLOAT));
+      frame.insert(channels[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(pixels.data() + c)),
+                                           stride, stride * width));
+    }
+    Imf::OutputFile file(tmp.temporary().c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(static_cast<int>(height));
+  } catch (const std::exception& e) {
+    throw InputError(path.string() + ": writing the EXR failed: " + e.what());
+  }
+  tmp.commit();
 }
 
 }  // namespace spax

@@ -23,7 +23,7 @@ json_check "$T/d.json" 'len(j["values"])==31 and abs(j["CCT"]-6500)<5'
 "$SPAX" color illuminant A -o "$T/a.sp" >/dev/null && [ -s "$T/a.sp" ] || fail "illuminant -o"
 "$SPAX" color lab --illuminant "$T/a.sp" --in "$T/s.csv" --json >"$T/fromfile.json" || fail "illuminant from a file"
 "$SPAX" color lab --illuminant A --in "$T/s.csv" --json >"$T/byname.json"
-python3 -c "
+"$PY" -c "
 import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2]))
 assert all(abs(x-y)<1e-6 for x,y in zip(a['samples'][1]['Lab'],b['samples'][1]['Lab']))" "$T/fromfile.json" "$T/byname.json" || fail "an SPD file gives what its name gives"
 

@@ -1,6 +1,9 @@
 # Sourced by the CLI tests: $SPAX is the binary under test, $T a fresh folder removed at exit.
 set -u
 SPAX=$1
+# Debian's own Python: scripts/setup installs numpy and OpenImageIO for it (a python3 earlier in
+# PATH, e.g. pyenv's, may lack them).
+PY=/usr/bin/python3
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 failures=0
@@ -13,6 +16,6 @@ expect_error() {
   grep -Eq -- "$pattern" "$T/err" || fail "$*: message '$(head -c 300 "$T/err")' does not match '$pattern'"
 }
 json_check() {  # json_check FILE PYTHON-EXPRESSION-USING-j
-  python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert $2, sys.argv[2]" "$1" "$2" || fail "json check: $2"
+  "$PY" -c "import json,sys; j=json.load(open(sys.argv[1])); assert $2, sys.argv[2]" "$1" "$2" || fail "json check: $2"
 }
 finish() { [ "$failures" = 0 ] && echo "ok" || { echo "$failures failure(s)"; exit 1; }; }
