@@ -1,6 +1,7 @@
 #include "render/heightfield.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -100,41 +101,45 @@ bool Heightfield::intersect_cell(const Ray& ray, std::size_t i, std::size_t j, d
 
 std::optional<SurfaceHit> Heightfield::intersect(const Ray& ray, double t_min, double t_max) const {
   struct Node {
-    std::size_t level, i, j;
+    std::uint32_t level, i, j;
     double t0, t1;
   };
-  // The t-range where the ray is over the xy box [x0, x1] × [y0, y1].
+  const double ox = ray.origin.x(), oy = ray.origin.y(), oz = ray.origin.z(), dz = ray.direction.z();
+  const double inv_x = 1.0 / ray.direction.x(), inv_y = 1.0 / ray.direction.y();  // ±inf for axis-parallel rays
+  // The t-range where the ray is over the xy box [x0, x1] × [y0, y1], clipped to [t_min, t_max].
   auto slab = [&](double x0, double x1, double y0, double y1, double& t0, double& t1) {
     t0 = t_min, t1 = t_max;
-    const double o[2] = {ray.origin.x(), ray.origin.y()}, d[2] = {ray.direction.x(), ray.direction.y()};
-    const double lo[2] = {x0, y0}, hi[2] = {x1, y1};
-    for (int k = 0; k < 2; ++k) {
-      if (d[k] == 0) {
-        if (o[k] < lo[k] || o[k] > hi[k]) return false;
-        continue;
-      }
-      double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
-      if (a > b) std::swap(a, b);
-      t0 = std::max(t0, a);
-      t1 = std::min(t1, b);
+    if (ray.direction.x() == 0) {
+      if (ox < x0 || ox > x1) return false;
+    } else {
+      const double a = (x0 - ox) * inv_x, b = (x1 - ox) * inv_x;
+      t0 = std::max(t0, std::min(a, b));
+      t1 = std::min(t1, std::max(a, b));
+    }
+    if (ray.direction.y() == 0) {
+      if (oy < y0 || oy > y1) return false;
+    } else {
+      const double a = (y0 - oy) * inv_y, b = (y1 - oy) * inv_y;
+      t0 = std::max(t0, std::min(a, b));
+      t1 = std::min(t1, std::max(a, b));
     }
     return t0 <= t1;
   };
-  std::vector<Node> stack;
-  stack.reserve(64);
+  // Whether the ray dips to the node's maximum height somewhere over [t0, t1] (z is linear in t).
+  auto may_hit = [&](std::size_t level, std::size_t i, std::size_t j, double t0, double t1) {
+    return std::min(oz + t0 * dz, oz + t1 * dz) <= levels_[level][j * level_width_[level] + i];
+  };
+  // Depth-first, nearest child first: at most 3 siblings wait per level, so this bound is safe.
+  Node stack[4 * 64];
+  std::size_t size = 0;
   const std::size_t top = levels_.size() - 1;
   {
     double t0, t1;
-    if (!slab(0, extent_x(), 0, extent_y(), t0, t1)) return std::nullopt;
-    stack.push_back({top, 0, 0, t0, t1});
+    if (!slab(0, extent_x(), 0, extent_y(), t0, t1) || !may_hit(top, 0, 0, t0, t1)) return std::nullopt;
+    stack[size++] = {static_cast<std::uint32_t>(top), 0, 0, t0, t1};
   }
-  while (!stack.empty()) {
-    const Node node = stack.back();
-    stack.pop_back();
-    const float node_max = levels_[node.level][node.j * level_width_[node.level] + node.i];
-    // The ray's height is linear in t: if it stays above the node's maximum, skip the node.
-    const double z0 = ray.origin.z() + node.t0 * ray.direction.z(), z1 = ray.origin.z() + node.t1 * ray.direction.z();
-    if (std::min(z0, z1) > node_max) continue;
+  while (size > 0) {
+    const Node node = stack[--size];
     if (node.level == 0) {
       double t;
       if (intersect_cell(ray, node.i, node.j, node.t0, node.t1, t)) {
@@ -143,22 +148,23 @@ std::optional<SurfaceHit> Heightfield::intersect(const Ray& ray, double t_min, d
       }
       continue;
     }
-    // Children (up to 4), pushed far-to-near so the nearest is examined first.
     const std::size_t child_level = node.level - 1, span = std::size_t(1) << child_level;
     Node children[4];
     int count = 0;
-    for (std::size_t cj = 2 * node.j; cj < std::min(2 * node.j + 2, level_height_[child_level]); ++cj)
-      for (std::size_t ci = 2 * node.i; ci < std::min(2 * node.i + 2, level_width_[child_level]); ++ci) {
+    for (std::size_t cj = 2 * node.j; cj < std::min<std::size_t>(2 * node.j + 2, level_height_[child_level]); ++cj)
+      for (std::size_t ci = 2 * node.i; ci < std::min<std::size_t>(2 * node.i + 2, level_width_[child_level]); ++ci) {
         const double x0 = static_cast<double>(ci * span) * pitch_;
         const double x1 = static_cast<double>(std::min((ci + 1) * span, width_ - 1)) * pitch_;
         const double y0 = static_cast<double>(cj * span) * pitch_;
         const double y1 = static_cast<double>(std::min((cj + 1) * span, height_ - 1)) * pitch_;
         double t0, t1;
-        if (slab(x0, x1, y0, y1, t0, t1)) children[count++] = {child_level, ci, cj, t0, t1};
+        if (slab(x0, x1, y0, y1, t0, t1) && may_hit(child_level, ci, cj, t0, t1))
+          children[count++] = {static_cast<std::uint32_t>(child_level), static_cast<std::uint32_t>(ci),
+                               static_cast<std::uint32_t>(cj), t0, t1};
       }
     for (int a = 1; a < count; ++a)  // insertion sort of at most four, farthest first
       for (int b = a; b > 0 && children[b - 1].t0 < children[b].t0; --b) std::swap(children[b - 1], children[b]);
-    for (int k = 0; k < count; ++k) stack.push_back(children[k]);
+    for (int k = 0; k < count; ++k) stack[size++] = children[k];
   }
   return std::nullopt;
 }

@@ -128,6 +128,11 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
     result.white += ls.irradiance * std::max(0.0, ls.direction.z()) * spds[light_spd[l]].white;
   }
 
+  std::vector<Eigen::Vector3d> cmf_step(bands);  // x̄, ȳ, z̄ × Δλ on the material grid
+  for (std::size_t k = 0; k < bands; ++k)
+    cmf_step[k] = grid.step * Eigen::Vector3d(observer.xbar.at(grid[k], Extrapolation::Zero),
+                                              observer.ybar.at(grid[k], Extrapolation::Zero),
+                                              observer.zbar.at(grid[k], Extrapolation::Zero));
   const CameraRays rays(camera, hf);
   const double epsilon = 1e-4 * hf.pitch();
   parallel_for(
@@ -165,14 +170,8 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
                 for (std::size_t j = 0; j < nb; ++j) xyz += (g * c[j]) * tr[j].cast<double>();
               }
             }
-            if (options.mode == RenderMode::SpectralBruteForce) {
-              for (std::size_t k = 0; k < bands; ++k) {
-                const double l = grid[k];
-                xyz += spectrum[k] * grid.step *
-                       Eigen::Vector3d(observer.xbar.at(l, Extrapolation::Zero), observer.ybar.at(l, Extrapolation::Zero),
-                                       observer.zbar.at(l, Extrapolation::Zero));
-              }
-            }
+            if (options.mode == RenderMode::SpectralBruteForce)
+              for (std::size_t k = 0; k < bands; ++k) xyz += spectrum[k] * cmf_step[k];
             result.xyz[py * camera.width + px] = xyz.cast<float>();
             result.texel[py * camera.width + px] = static_cast<std::int32_t>(t);
           }

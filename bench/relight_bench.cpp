@@ -1,0 +1,62 @@
+// Relighting throughput at 1024² for builtin:tile: spectral fast path, RGB mode (the baseline)
+// and brute-force band integration, in the same run; the spectral/RGB ratio is the figure.
+#include <cstdio>
+#include <string>
+
+#include "bench/bench.hpp"
+#include "render/builtin_materials.hpp"
+#include "render/renderer.hpp"
+#include "spectral/illuminant.hpp"
+#include "spectral/parallel.hpp"
+
+namespace spax::bench {
+
+int relight(int argc, char** argv) {
+  const std::size_t size = argc > 1 ? std::stoul(argv[1]) : 1024;
+  Stopwatch build;
+  const Material tile = builtin_material("tile", {size, 1, nullptr});
+  const double build_s = build.seconds();
+  Camera camera;
+  camera.width = camera.height = size;
+  camera.theta = 0.35;
+  Light light;
+  light.direction = spherical_direction(0.7, 0.4);
+  light.spd = illuminant_by_name("F4");
+
+  auto timed = [&](RenderMode mode) {
+    RenderOptions options;
+    options.mode = mode;
+    render(tile, camera, {light}, options);  // warm-up
+    double best = 1e30;
+    RenderResult result;
+    for (int k = 0; k < 3; ++k) {
+      Stopwatch watch;
+      result = render(tile, camera, {light}, options);
+      best = std::min(best, watch.seconds());
+    }
+    return std::make_pair(best, result);
+  };
+  const auto [t_spectral, spectral] = timed(RenderMode::Spectral);
+  const auto [t_rgb, rgb] = timed(RenderMode::Rgb);
+  const auto [t_brute, brute] = timed(RenderMode::SpectralBruteForce);
+  double worst = 0;
+  for (std::size_t p = 0; p < spectral.xyz.size(); ++p) {
+    const double scale = brute.xyz[p].cast<double>().norm();
+    if (scale > 1e-6) worst = std::max(worst, (spectral.xyz[p] - brute.xyz[p]).cast<double>().norm() / scale);
+  }
+  const double mpix = static_cast<double>(size * size) / 1e6;
+  std::printf("relight: builtin:tile %zu² texels (%zu bands), %zu² pixels, one directional F4 light, %u threads\n", size,
+              tile.primary().grid().count, size, default_thread_count());
+  std::printf("  material build   : %.3f s\n", build_s);
+  std::printf("  spectral (fast)  : %.3f s  %6.2f Mpixel/s\n", t_spectral, mpix / t_spectral);
+  std::printf("  rgb (baseline)   : %.3f s  %6.2f Mpixel/s\n", t_rgb, mpix / t_rgb);
+  std::printf("  spectral (brute) : %.3f s  %6.2f Mpixel/s\n", t_brute, mpix / t_brute);
+  std::printf("  spectral / rgb speed: %.2f (goal ≥ 0.8); fast vs brute max relative difference %.2e\n", t_rgb / t_spectral, worst);
+  std::printf("{\"bench\":\"relight\",\"pixels\":%zu,\"texels\":%zu,\"bands\":%zu,\"threads\":%u,\"spectral_mpixel_per_s\":%.3f,"
+              "\"rgb_mpixel_per_s\":%.3f,\"brute_force_mpixel_per_s\":%.3f,\"spectral_over_rgb\":%.3f,\"fast_vs_brute_max_rel\":%.3g}\n",
+              size * size, size * size, tile.primary().grid().count, default_thread_count(), mpix / t_spectral, mpix / t_rgb,
+              mpix / t_brute, t_rgb / t_spectral, worst);
+  return 0;
+}
+
+}  // namespace spax::bench
