@@ -135,8 +135,9 @@ SampledSpectrum illuminant_by_name(std::string_view requested) {
     // F1..F12 are the older spellings of FL1..FL12.
     const bool alias = canonical.starts_with("FL") && canonical.find('.') == std::string::npos &&
                        name.size() > 1 && name[0] == 'F' && name.compare(1, std::string::npos, canonical, 2) == 0;
+    // An alias keeps the spelling it was asked by (F4 stays F4 in reports).
     if (name == canonical || alias)
-      return named(detail::embedded_table(t.file).spectrum(t.column), t.name);
+      return named(detail::embedded_table(t.file).spectrum(t.column), alias ? name : std::string(t.name));
   }
   if (const double cct = kelvin_suffix(name, "D"); !std::isnan(cct)) return daylight_illuminant(cct);
   if (const double t = kelvin_suffix(name, "BB"); !std::isnan(t)) return blackbody(t);

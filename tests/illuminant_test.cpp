@@ -96,7 +96,8 @@ TEST_CASE("D-series at any CCT, its range, and the blackbody") {
 }
 
 TEST_CASE("aliases and case-insensitive names") {
-  CHECK(illuminant_by_name("F4").name == "FL4");
+  CHECK(illuminant_by_name("F4").name == "F4");  // the alias is kept as asked
+  CHECK(illuminant_by_name("FL4").name == "FL4");
   CHECK(illuminant_by_name("fl3.15").name == "FL3.15");
   CHECK(illuminant_by_name("led-b3").name == "LED-B3");
   CHECK(illuminant_by_name("E").at(555, Extrapolation::Zero) == 100.0);

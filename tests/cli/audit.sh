@@ -8,10 +8,10 @@ data="$here/../../data"
 "$SPAX" audit builtin:chart --spectra "$data/cie_tcs_5nm.csv" --illuminants A,D65,F4,HP1,LED-B3 --size 64x64 -o "$T/tcs" >"$T/log" 2>&1 \
   || fail "audit builtin:chart: $(tail -n 2 "$T/log")"
 for f in audit.json index.html A_spectral.png A_rgb.png A_de00.png HP1_de00.png; do [ -s "$T/tcs/$f" ] || fail "missing $f"; done
-json_check "$T/tcs/audit.json" '[i["name"] for i in j["illuminants"]]==["A","D65","FL4","HP1","LED-B3"] and j["rgb_space"]=="srgb" and j["rgb_method"]=="naive"'
+json_check "$T/tcs/audit.json" '[i["name"] for i in j["illuminants"]]==["A","D65","F4","HP1","LED-B3"] and j["rgb_space"]=="srgb" and j["rgb_method"]=="naive"'
 json_check "$T/tcs/audit.json" 'all(len(i["patches"])==15 and set(i["deltaE00"])>={"mean","median","p95","max"} for i in j["illuminants"])'
 json_check "$T/tcs/audit.json" 'j["illuminants"][1]["deltaE00"]["max"]<1e-3'
-"$PY" "$here/audit_independent.py" "$data" "$data/cie_tcs_5nm.csv" "$T/tcs/audit.json" A D65 FL4 HP1 LED-B3 >"$T/indep" \
+"$PY" "$here/audit_independent.py" "$data" "$data/cie_tcs_5nm.csv" "$T/tcs/audit.json" A D65 F4 HP1 LED-B3 >"$T/indep" \
   || fail "audit differs from the independent computation: $(cat "$T/indep")"
 grep -q 'TCS01' "$T/tcs/index.html" && grep -q '<svg' "$T/tcs/index.html" || fail "index.html lacks the patch table or the SPD plot"
 

@@ -19,6 +19,7 @@ def column(path, name):
 def illuminant(data, name):
     files = {'A': 'cie_illuminant_A_5nm.csv', 'D65': 'cie_illuminant_D65_5nm.csv'}
     if name in files: return column(f'{data}/{files[name]}', name)
+    if name[0] == 'F' and name[1].isdigit(): name = 'FL' + name[1:]  # F4 is FL4
     if name.startswith('FL3.'): return column(f'{data}/cie_illuminants_FL3.1-FL3.15_5nm.csv', name)
     if name.startswith('FL'): return column(f'{data}/cie_illuminants_F1-F12_5nm.csv', name)
     if name.startswith('HP'): return column(f'{data}/cie_illuminants_HP1-HP5_5nm.csv', name)
