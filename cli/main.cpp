@@ -25,6 +25,9 @@ std::string overview_help() {
          "  color illuminant  an illuminant's SPD, chromaticity and CCT\n"
          "  render            relight a material under an illuminant (spectral or RGB) to PNG or EXR\n"
          "  audit             spectral vs RGB relighting under several illuminants: ΔE00 maps, tables, report\n"
+         "  material          write a built-in material as a .spax file\n"
+         "  info              what a .spax file holds, and whether its checksums hold\n"
+         "  convert           re-encode a .spax file (f16, Zstandard level)\n"
          "  help              this text\n"
          "  --version         the version\n";
 }
@@ -45,6 +48,9 @@ int main(int argc, char** argv) {
     if (args[1] == "color") return spax::cli::run_color(args);
     if (args[1] == "render") return spax::cli::run_render(args);
     if (args[1] == "audit") return spax::cli::run_audit(args);
+    if (args[1] == "material") return spax::cli::run_material(args);
+    if (args[1] == "info") return spax::cli::run_info(args);
+    if (args[1] == "convert") return spax::cli::run_convert(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

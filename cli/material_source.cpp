@@ -1,6 +1,7 @@
 #include "cli/material_source.hpp"
 
 #include "cli/number_arguments.hpp"
+#include "formats/spax_material.hpp"
 #include "formats/spectra_file.hpp"
 #include "render/builtin_materials.hpp"
 #include "spectral/error.hpp"
@@ -10,8 +11,11 @@ namespace spax::cli {
 std::vector<OptionSpec> material_options() { return {{"--spectra", true}, {"--resolution", true}, {"--seed", true}}; }
 
 Material load_material(const std::string& argument, const Args& args) {
-  if (!argument.starts_with("builtin:"))
-    throw InputError("material '" + argument + "': only builtin:tile and builtin:chart exist so far (.spax files come with the format)");
+  if (!argument.starts_with("builtin:")) {
+    for (const char* option : {"--spectra", "--resolution", "--seed"})
+      if (args.get(option)) throw InputError(std::string(option) + " applies to built-in materials, not to " + argument);
+    return read_spax(argument);
+  }
   BuiltinOptions options;
   if (auto r = args.get("--resolution")) options.resolution = parse_count(*r, "--resolution");
   if (auto s = args.get("--seed")) options.seed = parse_count(*s, "--seed");

@@ -1,5 +1,5 @@
-// Resolving a MATERIAL argument: builtin:tile (--resolution, --seed), builtin:chart
-// (--spectra FILE). The options each subcommand accepts for that are in material_options().
+// Resolving a MATERIAL argument: a .spax file, builtin:tile (--resolution, --seed) or
+// builtin:chart (--spectra FILE). The options each subcommand accepts for that are in material_options().
 #pragma once
 #include <string>
 #include <vector>

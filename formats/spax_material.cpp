@@ -1,0 +1,245 @@
+#include "formats/spax_material.hpp"
+
+#include <Imath/half.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+#include "formats/spax_container.hpp"
+#include "render/svbrdf_ward.hpp"
+#include "spectral/error.hpp"
+
+#ifndef SPAX_VERSION
+#define SPAX_VERSION "unknown"
+#endif
+
+namespace spax {
+namespace {
+
+std::string number(double v) {
+  char buffer[32];
+  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  (void)ec;
+  return std::string(buffer, ptr);
+}
+
+// Texel-major float channels → tile bytes of the chosen dtype.
+std::vector<std::uint8_t> float_tile(const float* data, std::size_t width, std::size_t channels, const MapInfo& m,
+                                     std::uint32_t tx, std::uint32_t ty) {
+  const std::size_t tw = m.tile_width(tx), th = m.tile_height(ty);
+  std::vector<std::uint8_t> out(m.tile_bytes(tx, ty));
+  std::size_t k = 0;
+  for (std::size_t y = 0; y < th; ++y)
+    for (std::size_t x = 0; x < tw; ++x) {
+      const float* p = data + ((ty * std::size_t(m.tile) + y) * width + tx * std::size_t(m.tile) + x) * channels;
+      for (std::size_t c = 0; c < channels; ++c) {
+        if (m.dtype == Dtype::F16) {
+          const std::uint16_t bits = Imath::half(p[c]).bits();
+          std::memcpy(&out[k], &bits, 2), k += 2;
+        } else {
+          std::memcpy(&out[k], &p[c], 4), k += 4;
+        }
+      }
+    }
+  return out;
+}
+
+std::vector<float> to_floats(const std::vector<std::uint8_t>& bytes, Dtype dtype) {
+  std::vector<float> out(bytes.size() / dtype_size(dtype));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (dtype == Dtype::F16) {
+      Imath::half h;
+      std::uint16_t bits;
+      std::memcpy(&bits, &bytes[2 * i], 2);
+      h.setBits(bits);
+      out[i] = static_cast<float>(h);
+    } else if (dtype == Dtype::F32) {
+      std::memcpy(&out[i], &bytes[4 * i], 4);
+    } else {
+      throw std::logic_error("to_floats on an integer map");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string spax_version_string() { return "spax " SPAX_VERSION; }
+
+void write_spax(const std::filesystem::path& path, const Material& material, const SpaxWriteOptions& options) {
+  const auto* svbrdf = dynamic_cast<const SvbrdfWard*>(&material.primary());
+  if (!svbrdf) throw InputError(path.string() + ": only SVBRDF (Lambert + Ward) materials can be written so far");
+  const Heightfield& hf = material.heightfield;
+  const std::uint32_t w = static_cast<std::uint32_t>(hf.width()), h = static_cast<std::uint32_t>(hf.height());
+  const std::size_t bands = svbrdf->grid().count;
+  const Dtype appearance = options.half ? Dtype::F16 : Dtype::F32;
+
+  SpaxWriter writer(path, options.level);
+  auto add_floats = [&](const std::string& name, const float* data, std::uint32_t channels, Dtype dtype, const std::string& meaning) {
+    MapInfo m{name, meaning, dtype, w, h, channels, options.tile, {}};
+    writer.add_map(m, [&](std::uint32_t tx, std::uint32_t ty) { return float_tile(data, w, channels, m, tx, ty); });
+  };
+  add_floats("height", hf.heights().data(), 1, Dtype::F32, "height above the reference plane, mm");
+  if (!material.regions.empty()) {
+    MapInfo m{"regions", "region index (see <regions>)", Dtype::U16, w, h, 1, options.tile, {}};
+    writer.add_map(m, [&](std::uint32_t tx, std::uint32_t ty) {
+      std::vector<std::uint8_t> out(m.tile_bytes(tx, ty));
+      std::size_t k = 0;
+      for (std::size_t y = 0; y < m.tile_height(ty); ++y)
+        for (std::size_t x = 0; x < m.tile_width(tx); ++x) {
+          const std::uint16_t r = material.regions[(ty * std::size_t(m.tile) + y) * w + tx * std::size_t(m.tile) + x];
+          std::memcpy(&out[k], &r, 2), k += 2;
+        }
+      return out;
+    });
+  }
+  add_floats("kd", svbrdf->kd.data(), static_cast<std::uint32_t>(bands), appearance, "diffuse reflectance kd at the grid wavelengths");
+  add_floats("ks", svbrdf->ks.data(), static_cast<std::uint32_t>(bands), appearance, "specular colour ks (a tint) at the grid wavelengths");
+  std::vector<float> alpha(2 * std::size_t(w) * h);
+  for (std::size_t t = 0; t < std::size_t(w) * h; ++t) alpha[2 * t] = svbrdf->alpha_x[t], alpha[2 * t + 1] = svbrdf->alpha_y[t];
+  add_floats("alpha", alpha.data(), 2, appearance, "Ward roughness alpha_x, alpha_y");
+  add_floats("phi", svbrdf->phi.data(), 1, appearance, "anisotropy rotation about the normal, rad");
+  add_floats("f0", svbrdf->f0.data(), 1, appearance, "Schlick F0");
+  add_floats("normal", svbrdf->normal.front().data(), 3, appearance, "shading normal x, y, z in the surface frame");
+
+  bool anisotropic = false;
+  for (std::size_t t = 0; t < std::size_t(w) * h && !anisotropic; ++t) anisotropic = svbrdf->alpha_x[t] != svbrdf->alpha_y[t];
+  const WavelengthGrid& g = svbrdf->grid();
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<spax major=\"" + std::to_string(kSpaxMajor) + "\" minor=\"" +
+                  std::to_string(kSpaxMinor) + "\">\n";
+  x += "  <material name=\"" + xml_escape(material.name) + "\" width_mm=\"" + number(hf.extent_x()) + "\" height_mm=\"" +
+       number(hf.extent_y()) + "\">\n";
+  x += "    <units length=\"mm\" wavelength=\"nm\" reflectance=\"factor\" angle=\"rad\"/>\n";
+  x += "    <grid start_nm=\"" + number(g.start) + "\" step_nm=\"" + number(g.step) + "\" count=\"" + std::to_string(g.count) + "\"/>\n";
+  x += "    <heightfield map=\"height\" pitch_mm=\"" + number(hf.pitch()) + "\"/>\n";
+  x += "    <representation type=\"svbrdf\">\n      <diffuse model=\"lambert\" color=\"kd\"/>\n";
+  x += "      <specular model=\"ward\" variant=\"" + ward_variant_name(svbrdf->variant()) + "\" fresnel=\"" +
+       (svbrdf->fresnel() ? "schlick" : "none") + "\" anisotropic=\"" + (anisotropic ? "yes" : "no") +
+       "\" color=\"ks\" lobes=\"alpha\" rotation=\"phi\" f0=\"f0\" normal=\"normal\"/>\n    </representation>\n";
+  if (!material.regions.empty()) {
+    x += "    <regions map=\"regions\">\n";
+    for (std::size_t r = 0; r < material.region_names.size(); ++r)
+      x += "      <region index=\"" + std::to_string(r) + "\" name=\"" + xml_escape(material.region_names[r]) + "\"/>\n";
+    x += "    </regions>\n";
+  }
+  x += "    <colour space=\"spectral\" observer=\"1931\" note=\"linear reflectance factors on the grid\"/>\n";
+  x += "    <provenance>\n      <entry key=\"software\" value=\"" + xml_escape(spax_version_string()) + "\"/>\n";
+  for (const auto& [key, value] : material.metadata)
+    if (key != "software") x += "      <entry key=\"" + xml_escape(key) + "\" value=\"" + xml_escape(value) + "\"/>\n";
+  x += "    </provenance>\n";
+  x += map_elements_xml(writer.maps(), "    ");
+  x += "  </material>\n</spax>\n";
+  writer.finish(x);
+}
+
+Material read_spax(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  const SpaxReader reader(path);
+  const XmlNode& material_node = *reader.manifest().child("material");
+  auto fail = [&](const XmlNode& node, const std::string& problem) {
+    return InputError(source + ": manifest line " + std::to_string(node.line) + ": <" + node.name + ">: " + problem);
+  };
+  auto required = [&](const XmlNode& node, const char* key) -> const std::string& {
+    if (const std::string* v = node.attribute(key)) return *v;
+    throw fail(node, std::string("missing attribute '") + key + "'");
+  };
+  auto real = [&](const XmlNode& node, const char* key) {
+    const std::string& text = required(node, key);
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v))
+      throw fail(node, std::string("attribute '") + key + "' = '" + text + "' is not a finite number");
+    return v;
+  };
+  auto child = [&](const XmlNode& node, const char* name) -> const XmlNode& {
+    if (const XmlNode* c = node.child(name)) return *c;
+    throw fail(node, std::string("missing <") + name + ">");
+  };
+
+  const XmlNode& grid_node = child(material_node, "grid");
+  const double count = real(grid_node, "count");
+  if (!(count >= 1 && count <= 4096 && count == std::floor(count))) throw fail(grid_node, "count must be 1..4096");
+  const double start = real(grid_node, "start_nm"), step = real(grid_node, "step_nm");
+  if (!(start > 0) || !(step > 0)) throw fail(grid_node, "start_nm and step_nm must be positive");
+  const WavelengthGrid grid{start, step, static_cast<std::size_t>(count)};
+
+  const XmlNode& hf_node = child(material_node, "heightfield");
+  const double pitch = real(hf_node, "pitch_mm");
+  if (!(pitch > 0)) throw fail(hf_node, "pitch_mm must be positive");
+  const MapInfo& height = reader.map(required(hf_node, "map"));
+  if (height.channels != 1 || height.dtype != Dtype::F32 || height.width < 2 || height.height < 2)
+    throw InputError(source + ": the height map must be f32, one channel, at least 2 x 2");
+  const std::uint32_t w = height.width, h = height.height;
+  std::vector<float> heights = to_floats(reader.read_map(height), Dtype::F32);
+  for (std::size_t i = 0; i < heights.size(); ++i)
+    if (!std::isfinite(heights[i]))
+      throw InputError(source + ": height map: texel (" + std::to_string(i % w) + ", " + std::to_string(i / w) + ") is not finite");
+
+  const XmlNode& rep = child(material_node, "representation");
+  if (required(rep, "type") != "svbrdf") throw fail(rep, "representation type '" + required(rep, "type") + "' is not supported by this spax");
+  const XmlNode& diffuse = child(rep, "diffuse");
+  const XmlNode& specular = child(rep, "specular");
+  if (required(diffuse, "model") != "lambert") throw fail(diffuse, "diffuse model must be lambert");
+  if (required(specular, "model") != "ward") throw fail(specular, "specular model must be ward");
+  WardVariant variant;
+  try {
+    variant = ward_variant_by_name(required(specular, "variant"));
+  } catch (const InputError& e) {
+    throw fail(specular, e.what());
+  }
+  const std::string& fresnel = required(specular, "fresnel");
+  if (fresnel != "none" && fresnel != "schlick") throw fail(specular, "fresnel must be none or schlick");
+
+  auto svbrdf = std::make_shared<SvbrdfWard>(w, h, grid, variant, fresnel == "schlick");
+  auto load = [&](const std::string& name, std::uint32_t channels) {
+    const MapInfo& m = reader.map(name);
+    if (m.width != w || m.height != h || m.channels != channels || (m.dtype != Dtype::F32 && m.dtype != Dtype::F16))
+      throw InputError(source + ": map '" + name + "' is " + std::to_string(m.width) + "x" + std::to_string(m.height) + "x" +
+                       std::to_string(m.channels) + " " + dtype_name(m.dtype) + "; expected " + std::to_string(w) + "x" +
+                       std::to_string(h) + "x" + std::to_string(channels) + " f32 or f16");
+    return to_floats(reader.read_map(m), m.dtype);
+  };
+  svbrdf->kd = load(required(diffuse, "color"), static_cast<std::uint32_t>(grid.count));
+  svbrdf->ks = load(required(specular, "color"), static_cast<std::uint32_t>(grid.count));
+  const std::vector<float> alpha = load(required(specular, "lobes"), 2);
+  for (std::size_t t = 0; t < std::size_t(w) * h; ++t) svbrdf->alpha_x[t] = alpha[2 * t], svbrdf->alpha_y[t] = alpha[2 * t + 1];
+  svbrdf->phi = load(required(specular, "rotation"), 1);
+  svbrdf->f0 = load(required(specular, "f0"), 1);
+  const std::vector<float> normal = load(required(specular, "normal"), 3);
+  for (std::size_t t = 0; t < std::size_t(w) * h; ++t) svbrdf->normal[t] = Eigen::Vector3f(normal[3 * t], normal[3 * t + 1], normal[3 * t + 2]);
+  try {
+    svbrdf->validate();
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+
+  Material m;
+  m.name = required(material_node, "name");
+  m.heightfield = Heightfield(w, h, pitch, std::move(heights));
+  m.representations.push_back(svbrdf);
+  if (const XmlNode* regions = material_node.child("regions")) {
+    const MapInfo& rm = reader.map(required(*regions, "map"));
+    if (rm.width != w || rm.height != h || rm.channels != 1 || rm.dtype != Dtype::U16)
+      throw InputError(source + ": the regions map must be u16, one channel, " + std::to_string(w) + "x" + std::to_string(h));
+    for (const XmlNode* r : regions->children_named("region")) {
+      const double index = real(*r, "index");
+      if (index != static_cast<double>(m.region_names.size())) throw fail(*r, "region indices must run 0, 1, 2, ... in order");
+      m.region_names.push_back(required(*r, "name"));
+    }
+    const std::vector<std::uint8_t> bytes = reader.read_map(rm);
+    m.regions.resize(std::size_t(w) * h);
+    for (std::size_t t = 0; t < m.regions.size(); ++t) {
+      std::memcpy(&m.regions[t], &bytes[2 * t], 2);
+      if (m.regions[t] >= m.region_names.size())
+        throw InputError(source + ": regions map: texel (" + std::to_string(t % w) + ", " + std::to_string(t / w) + ") names region " +
+                         std::to_string(m.regions[t]) + ", but only " + std::to_string(m.region_names.size()) + " are listed");
+    }
+  }
+  if (const XmlNode* provenance = material_node.child("provenance"))
+    for (const XmlNode* e : provenance->children_named("entry"))
+      if (required(*e, "key") != "software") m.metadata[required(*e, "key")] = required(*e, "value");
+  return m;
+}
+
+}  // namespace spax

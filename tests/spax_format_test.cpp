@@ -1,0 +1,214 @@
+#include <catch2/catch.hpp>
+
+#include <Imath/half.h>
+
+#include <cstring>
+
+#include "formats/sha256.hpp"
+#include "formats/spax_container.hpp"
+#include "formats/spax_material.hpp"
+#include "render/builtin_materials.hpp"
+#include "render/svbrdf_ward.hpp"
+#include "spectral/error.hpp"
+#include "test_support.hpp"
+
+using namespace spax;
+using Catch::Matchers::Contains;
+
+namespace {
+const SvbrdfWard& svbrdf(const Material& m) { return dynamic_cast<const SvbrdfWard&>(m.primary()); }
+
+std::vector<std::uint8_t> bytes_of(const std::filesystem::path& p) {
+  const std::string s = test::read_text(p);
+  return {s.begin(), s.end()};
+}
+void write_bytes(const std::filesystem::path& p, const std::vector<std::uint8_t>& b) {
+  test::write_text(p, std::string(b.begin(), b.end()));
+}
+std::string read_error(const std::filesystem::path& p) {
+  try {
+    read_spax(p);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+// Rewrites the manifest of a file and fixes its checksums, as a newer or hostile writer would.
+std::vector<std::uint8_t> with_manifest(const std::vector<std::uint8_t>& file, const std::string& manifest, std::uint16_t major,
+                                        std::uint16_t minor) {
+  auto u64 = [&](std::size_t at) { std::uint64_t v = 0; std::memcpy(&v, &file[at], 8); return v; };
+  const std::uint64_t m_off = u64(16), m_size = u64(24), t_off = u64(32), count = u64(40);
+  std::vector<std::uint8_t> out(file.begin(), file.begin() + static_cast<long>(m_off));
+  out.insert(out.end(), manifest.begin(), manifest.end());
+  const std::uint64_t new_t_off = out.size(), new_size = manifest.size();
+  out.insert(out.end(), file.begin() + static_cast<long>(t_off), file.begin() + static_cast<long>(t_off + 64 * count));
+  (void)m_size;
+  std::memcpy(&out[8], &major, 2);
+  std::memcpy(&out[10], &minor, 2);
+  std::memcpy(&out[24], &new_size, 8);
+  std::memcpy(&out[32], &new_t_off, 8);
+  const Sha256Digest m = sha256({reinterpret_cast<const std::uint8_t*>(manifest.data()), manifest.size()});
+  std::memcpy(&out[48], m.data(), 8);
+  Sha256 h;
+  h.update({out.data(), 56});
+  h.update({out.data() + new_t_off, 64 * count});
+  const Sha256Digest t = h.finish();
+  std::memcpy(&out[56], t.data(), 8);
+  return out;
+}
+std::string manifest_of(const std::vector<std::uint8_t>& file) {
+  std::uint64_t off, size;
+  std::memcpy(&off, &file[16], 8);
+  std::memcpy(&size, &file[24], 8);
+  return std::string(file.begin() + static_cast<long>(off), file.begin() + static_cast<long>(off + size));
+}
+}  // namespace
+
+TEST_CASE("SHA-256 of the FIPS 180-4 examples") {
+  auto hex = [](const std::string& s) { return to_hex(sha256({reinterpret_cast<const std::uint8_t*>(s.data()), s.size()})); };
+  CHECK(hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  Sha256 h;  // streaming in odd pieces equals one shot
+  const std::string million(1000000, 'a');
+  for (std::size_t i = 0; i < million.size(); i += 777)
+    h.update({reinterpret_cast<const std::uint8_t*>(million.data()) + i, std::min<std::size_t>(777, million.size() - i)});
+  CHECK(to_hex(h.finish()) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST_CASE(".spax round trip: f32 bitwise, f16 within half precision, deterministic bytes") {
+  test::TempDir dir;
+  const Material tile = builtin_material("tile", {40, 7, nullptr});
+  SpaxWriteOptions small_tiles;
+  small_tiles.tile = 16;  // several tiles per map, ragged at the edges
+  write_spax(dir / "a.spax", tile, small_tiles);
+  write_spax(dir / "b.spax", tile, small_tiles);
+  CHECK(bytes_of(dir / "a.spax") == bytes_of(dir / "b.spax"));
+
+  const Material back = read_spax(dir / "a.spax");
+  CHECK(back.name == tile.name);
+  CHECK(back.heightfield.heights() == tile.heightfield.heights());
+  CHECK(back.heightfield.pitch() == tile.heightfield.pitch());
+  CHECK(back.regions == tile.regions);
+  CHECK(back.region_names == tile.region_names);
+  CHECK(back.metadata == tile.metadata);
+  const SvbrdfWard &a = svbrdf(tile), &b = svbrdf(back);
+  CHECK(std::memcmp(a.kd.data(), b.kd.data(), a.kd.size() * 4) == 0);
+  CHECK(std::memcmp(a.ks.data(), b.ks.data(), a.ks.size() * 4) == 0);
+  CHECK(a.alpha_x == b.alpha_x);
+  CHECK(a.alpha_y == b.alpha_y);
+  CHECK(a.phi == b.phi);
+  CHECK(a.f0 == b.f0);
+  CHECK(a.normal == b.normal);
+  CHECK(b.grid() == a.grid());
+  CHECK(b.variant() == a.variant());
+  CHECK(b.fresnel() == a.fresnel());
+
+  SpaxWriteOptions half;
+  half.half = true;
+  write_spax(dir / "h.spax", tile, half);
+  const SvbrdfWard& c = svbrdf(read_spax(dir / "h.spax"));
+  for (std::size_t i = 0; i < a.kd.size(); ++i) REQUIRE(c.kd[i] == static_cast<float>(Imath::half(a.kd[i])));
+  for (std::size_t i = 0; i < a.phi.size(); ++i) REQUIRE(std::abs(c.phi[i] - a.phi[i]) <= 1e-3f * (1 + std::abs(a.phi[i])));
+  CHECK(std::filesystem::file_size(dir / "h.spax") < std::filesystem::file_size(dir / "a.spax"));
+}
+
+TEST_CASE("one tile of one map reads without the others") {
+  test::TempDir dir;
+  const Material tile = builtin_material("tile", {64, 2, nullptr});
+  SpaxWriteOptions o;
+  o.tile = 32;
+  write_spax(dir / "t.spax", tile, o);
+  // Damage the ks map's chunks: kd tiles must still read.
+  auto file = bytes_of(dir / "t.spax");
+  const SpaxReader clean(dir / "t.spax");
+  for (std::uint32_t c : clean.map("ks").chunks) file[clean.chunks()[c].offset + 3] ^= 0x55;
+  write_bytes(dir / "damaged.spax", file);
+  const SpaxReader reader(dir / "damaged.spax");
+  const MapInfo& kd = reader.map("kd");
+  const auto t = reader.read_tile(kd, 1, 0);
+  REQUIRE(t.size() == 32u * 32 * 41 * 4);
+  float first;
+  std::memcpy(&first, t.data(), 4);
+  CHECK(first == svbrdf(tile).kd[(0 * 64 + 32) * 41]);
+  CHECK_THROWS_WITH(reader.read_tile(reader.map("ks"), 0, 0), Contains("checksum mismatch") && Contains("map ks"));
+}
+
+TEST_CASE("truncation at every 1/64 of the file gives a clear error") {
+  test::TempDir dir;
+  write_spax(dir / "t.spax", builtin_material("tile", {32, 1, nullptr}));
+  const auto file = bytes_of(dir / "t.spax");
+  for (int k = 0; k < 64; ++k) {
+    const std::size_t size = file.size() * k / 64;
+    write_bytes(dir / "cut.spax", std::vector<std::uint8_t>(file.begin(), file.begin() + static_cast<long>(size)));
+    const std::string e = read_error(dir / "cut.spax");
+    INFO("cut at " << size << " of " << file.size() << ": " << e);
+    CHECK(e != "no error");
+    CHECK_THAT(e, Contains("cut.spax"));
+  }
+}
+
+TEST_CASE("byte flips in header, chunks, manifest and table are caught") {
+  test::TempDir dir;
+  write_spax(dir / "t.spax", builtin_material("tile", {32, 1, nullptr}));
+  const auto file = bytes_of(dir / "t.spax");
+  std::uint64_t m_off, t_off;
+  std::memcpy(&m_off, &file[16], 8);
+  std::memcpy(&t_off, &file[32], 8);
+  const std::pair<const char*, std::vector<std::size_t>> places[] = {
+      {"header", {0, 5, 8, 9, 12, 17, 25, 33, 41, 50, 60}},
+      {"chunks", {64, 100, 1000, static_cast<std::size_t>(m_off - 1)}},
+      {"manifest", {static_cast<std::size_t>(m_off), static_cast<std::size_t>(m_off + 40), static_cast<std::size_t>(t_off - 2)}},
+      {"table", {static_cast<std::size_t>(t_off), static_cast<std::size_t>(t_off + 20), file.size() - 1}}};
+  for (const auto& [part, offsets] : places)
+    for (std::size_t at : offsets) {
+      for (std::uint8_t mask : {0x01, 0x80, 0xff}) {
+        auto damaged = file;
+        damaged[at] ^= mask;
+        write_bytes(dir / "flip.spax", damaged);
+        const std::string e = read_error(dir / "flip.spax");
+        INFO(part << " byte " << at << " ^ " << int(mask) << ": " << e);
+        CHECK(e != "no error");
+      }
+    }
+}
+
+TEST_CASE("versions: a newer major is refused, a newer minor with unknown elements is read") {
+  test::TempDir dir;
+  write_spax(dir / "t.spax", builtin_material("tile", {24, 1, nullptr}));
+  const auto file = bytes_of(dir / "t.spax");
+  std::string manifest = manifest_of(file);
+  write_bytes(dir / "major.spax", with_manifest(file, manifest, 2, 0));
+  CHECK_THAT(read_error(dir / "major.spax"), Contains("version 2.0") && Contains("reads 1.x"));
+
+  const std::string marker = "    <units ";
+  manifest.insert(manifest.find(marker), "    <future-thing colour=\"octarine\"><nested/></future-thing>\n");
+  write_bytes(dir / "minor.spax", with_manifest(file, manifest, 1, 7));
+  const Material m = read_spax(dir / "minor.spax");
+  CHECK(m.heightfield.width() == 24);
+
+  std::string hostile = manifest_of(file);
+  hostile.replace(0, hostile.find("<spax"), "<?xml version=\"1.0\"?>\n<!DOCTYPE spax [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;\">]>\n");
+  write_bytes(dir / "dtd.spax", with_manifest(file, hostile, 1, 0));
+  CHECK_THAT(read_error(dir / "dtd.spax"), Contains("DOCTYPE"));
+
+  std::string bad_grid = manifest_of(file);
+  bad_grid.replace(bad_grid.find("count=\"41\""), 10, "count=\"-3\"");
+  write_bytes(dir / "grid.spax", with_manifest(file, bad_grid, 1, 0));
+  CHECK_THAT(read_error(dir / "grid.spax"), Contains("<grid>") && Contains("manifest line"));
+
+  std::string broken = manifest_of(file);
+  broken.resize(broken.size() / 2);
+  write_bytes(dir / "xml.spax", with_manifest(file, broken, 1, 0));
+  CHECK_THAT(read_error(dir / "xml.spax"), Contains("XML line"));
+}
+
+TEST_CASE("not a .spax file, empty file, missing file") {
+  test::TempDir dir;
+  test::write_text(dir / "text.spax", std::string(200, 'x'));
+  CHECK_THAT(read_error(dir / "text.spax"), Contains("bad magic"));
+  test::write_text(dir / "empty.spax", "");
+  CHECK_THAT(read_error(dir / "empty.spax"), Contains("shorter than the 64-byte"));
+  CHECK_THAT(read_error(dir / "none.spax"), Contains("cannot open"));
+}
