@@ -7,6 +7,7 @@
 #include "cli/json.hpp"
 #include "cli/material_source.hpp"
 #include "cli/number_arguments.hpp"
+#include "formats/exr_maps.hpp"
 #include "formats/spax_container.hpp"
 #include "formats/spax_material.hpp"
 #include "spectral/error.hpp"
@@ -23,7 +24,10 @@ const char* kInfoHelp =
     "Representations, grid, maps (shape, dtype, compressed size), checksum status of every chunk, provenance.\n";
 const char* kConvertHelp =
     "usage: spax convert IN OUT [--half] [--level N]\n\n"
-    "Re-encodes a .spax file (e.g. to f16 or another level). IN may also be builtin:tile or builtin:chart.\n";
+    "IN: a .spax file, a folder of EXR maps, or builtin:tile / builtin:chart. OUT: a .spax file\n"
+    "(re-encoded: --half for f16 maps, --level for Zstandard), or a new folder of EXR maps (kd.exr and\n"
+    "ks.exr as spectral EXR with RGB previews, alpha, phi, f0, normal, height in mm, regions, and\n"
+    "material.xml describing them).\n";
 
 SpaxWriteOptions write_options(const Args& args) {
   SpaxWriteOptions o;
@@ -60,9 +64,10 @@ int run_convert(const std::vector<std::string>& argv) {
   if (args.help()) return std::cout << kConvertHelp, 0;
   if (args.positional().size() != 2) throw InputError("spax convert: give IN and OUT (see --help)");
   const std::string& out = args.positional()[1];
-  require_spax_extension(out, "spax convert");
   const SpaxWriteOptions options = write_options(args);
-  write_spax(out, load_material(args.positional()[0], args), options);
+  const Material material = load_material(args.positional()[0], args);
+  if (out.ends_with(".spax")) write_spax(out, material, options);
+  else export_exr_maps(out, material, options.half);
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "cli/material_source.hpp"
 
 #include "cli/number_arguments.hpp"
+#include "formats/exr_maps.hpp"
 #include "formats/spax_material.hpp"
 #include "formats/spectra_file.hpp"
 #include "render/builtin_materials.hpp"
@@ -14,6 +15,8 @@ Material load_material(const std::string& argument, const Args& args) {
   if (!argument.starts_with("builtin:")) {
     for (const char* option : {"--spectra", "--resolution", "--seed"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to built-in materials, not to " + argument);
+    std::error_code ec;
+    if (std::filesystem::is_directory(argument, ec)) return import_exr_maps(argument);
     return read_spax(argument);
   }
   BuiltinOptions options;

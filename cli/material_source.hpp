@@ -1,4 +1,4 @@
-// Resolving a MATERIAL argument: a .spax file, builtin:tile (--resolution, --seed) or
+// Resolving a MATERIAL argument: a .spax file, a folder of EXR maps, builtin:tile (--resolution, --seed) or
 // builtin:chart (--spectra FILE). The options each subcommand accepts for that are in material_options().
 #pragma once
 #include <string>
