@@ -26,8 +26,8 @@ std::string number(double v) {
   return std::string(buffer, ptr);
 }
 
-SpectralImage spectral_map(const SvbrdfWard& s, const std::vector<float>& values) {
-  SpectralImage image{s.width(), s.height(), {}, values, {}, false};
+SpectralImage spectral_map(const SvbrdfWard& s, const BigBuffer<float>& values) {
+  SpectralImage image{s.width(), s.height(), {}, std::vector<float>(values.begin(), values.end()), {}, false};
   for (std::size_t k = 0; k < s.grid().count; ++k) image.wavelengths.push_back(s.grid()[k]);
   // Previews: linear sRGB of the reflectance under D65, the perfect white at (1, 1, 1).
   const ReflectanceToRgb to_rgb = ReflectanceToRgb::make(
@@ -45,7 +45,7 @@ SpectralImage spectral_map(const SvbrdfWard& s, const std::vector<float>& values
 
 }  // namespace
 
-void export_exr_maps(const std::filesystem::path& dir, const Material& material, bool half) {
+void export_exr_maps(const std::filesystem::path& dir, const Material& material, bool half, ExrCompression compression) {
   const auto* s = dynamic_cast<const SvbrdfWard*>(&material.primary());
   if (!s) throw InputError(dir.string() + ": only SVBRDF materials can be exported as EXR maps so far");
   std::error_code ec;
@@ -58,22 +58,22 @@ void export_exr_maps(const std::filesystem::path& dir, const Material& material,
   std::filesystem::permissions(work, std::filesystem::perms(0755), ec);  // mkdtemp makes it 0700
   try {
     const std::size_t w = s->width(), h = s->height(), n = w * h;
-    write_spectral_exr(work / "kd.exr", spectral_map(*s, s->kd), half);
-    write_spectral_exr(work / "ks.exr", spectral_map(*s, s->ks), half);
+    write_spectral_exr(work / "kd.exr", spectral_map(*s, s->kd), half, compression);
+    write_spectral_exr(work / "ks.exr", spectral_map(*s, s->ks), half, compression);
     ChannelImage alpha{w, h, {"alpha_x", "alpha_y"}, std::vector<float>(2 * n)};
     for (std::size_t t = 0; t < n; ++t) alpha.values[2 * t] = s->alpha_x[t], alpha.values[2 * t + 1] = s->alpha_y[t];
-    write_channel_exr(work / "alpha.exr", alpha, half);
-    write_channel_exr(work / "phi.exr", {w, h, {"phi"}, s->phi}, half);
-    write_channel_exr(work / "f0.exr", {w, h, {"f0"}, s->f0}, half);
+    write_channel_exr(work / "alpha.exr", alpha, half, compression);
+    write_channel_exr(work / "phi.exr", {w, h, {"phi"}, {s->phi.begin(), s->phi.end()}}, half, compression);
+    write_channel_exr(work / "f0.exr", {w, h, {"f0"}, {s->f0.begin(), s->f0.end()}}, half, compression);
     ChannelImage normal{w, h, {"X", "Y", "Z"}, std::vector<float>(3 * n)};
     for (std::size_t t = 0; t < n; ++t)
       for (int c = 0; c < 3; ++c) normal.values[3 * t + c] = s->normal[t][c];
-    write_channel_exr(work / "normal.exr", normal, half);
-    write_channel_exr(work / "height.exr", {w, h, {"Z"}, material.heightfield.heights()}, false);  // mm, always f32
+    write_channel_exr(work / "normal.exr", normal, half, compression);
+    write_channel_exr(work / "height.exr", {w, h, {"Z"}, material.heightfield.heights()}, false, compression);  // mm, always f32
     if (!material.regions.empty()) {
       ChannelImage regions{w, h, {"region"}, std::vector<float>(n)};
       for (std::size_t t = 0; t < n; ++t) regions.values[t] = material.regions[t];  // exact in f32 below 2^24
-      write_channel_exr(work / "regions.exr", regions, false);
+      write_channel_exr(work / "regions.exr", regions, false, compression);
     }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<spax-exr-maps version=\"1\">\n";
     x += "  <material name=\"" + xml_escape(material.name) + "\" pitch_mm=\"" + number(material.heightfield.pitch()) + "\" width=\"" +
@@ -138,12 +138,13 @@ Material import_exr_maps(const std::filesystem::path& dir) {
     throw fail(e.what());
   }
   auto s = std::make_shared<SvbrdfWard>(w, h, WavelengthGrid{wl[0], step, wl.size()}, variant, fresnel == "schlick");
-  s->kd = kd.values;
-  s->ks = ks.values;
+  s->kd.assign(kd.values.begin(), kd.values.end());
+  s->ks.assign(ks.values.begin(), ks.values.end());
   const std::vector<float> alpha = channels("alpha.exr", {"alpha_x", "alpha_y"});
   for (std::size_t t = 0; t < n; ++t) s->alpha_x[t] = alpha[2 * t], s->alpha_y[t] = alpha[2 * t + 1];
-  s->phi = channels("phi.exr", {"phi"});
-  s->f0 = channels("f0.exr", {"f0"});
+  const std::vector<float> phi = channels("phi.exr", {"phi"}), f0 = channels("f0.exr", {"f0"});
+  s->phi.assign(phi.begin(), phi.end());
+  s->f0.assign(f0.begin(), f0.end());
   const std::vector<float> normal = channels("normal.exr", {"X", "Y", "Z"});
   for (std::size_t t = 0; t < n; ++t) s->normal[t] = Eigen::Vector3f(normal[3 * t], normal[3 * t + 1], normal[3 * t + 2]);
   try {

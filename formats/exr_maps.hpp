@@ -3,12 +3,14 @@
 #pragma once
 #include <filesystem>
 
+#include "formats/spectral_exr.hpp"
 #include "render/material.hpp"
 
 namespace spax {
 
 // Writes DIR (which must not exist yet) through a temporary folder renamed at the end.
-void export_exr_maps(const std::filesystem::path& dir, const Material& material, bool half = false);
+void export_exr_maps(const std::filesystem::path& dir, const Material& material, bool half = false,
+                     ExrCompression compression = ExrCompression::Zip);
 Material import_exr_maps(const std::filesystem::path& dir);
 
 }  // namespace spax

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
 
 namespace spax {
 namespace {
@@ -36,14 +37,6 @@ std::vector<std::uint8_t> shuffle(const std::vector<std::uint8_t>& in, std::size
     for (std::size_t b = 0; b < element; ++b) out[b * count + i] = in[i * element + b];
   return out;
 }
-std::vector<std::uint8_t> unshuffle(const std::vector<std::uint8_t>& in, std::size_t element) {
-  const std::size_t count = in.size() / element;
-  std::vector<std::uint8_t> out(in.size());
-  for (std::size_t i = 0; i < count; ++i)
-    for (std::size_t b = 0; b < element; ++b) out[i * element + b] = in[b * count + i];
-  return out;
-}
-
 std::array<std::uint8_t, kEntrySize> encode_entry(const ChunkEntry& c) {
   std::array<std::uint8_t, kEntrySize> e{};
   put_u64(&e[0], c.offset);
@@ -133,28 +126,48 @@ void SpaxWriter::add_map(MapInfo info, const std::function<std::vector<std::uint
       info.channels > kMaxChannels || info.tile == 0)
     throw std::invalid_argument("SpaxWriter: map '" + info.name + "' has an unsupported shape");
   info.chunks.clear();
-  const std::size_t element = dtype_size(info.dtype);
-  for (std::uint32_t ty = 0; ty < info.tiles_y(); ++ty)
-    for (std::uint32_t tx = 0; tx < info.tiles_x(); ++tx) {
-      const std::vector<std::uint8_t> raw = produce(tx, ty);
-      if (raw.size() != info.tile_bytes(tx, ty)) throw std::invalid_argument("SpaxWriter: tile of the wrong size for " + info.name);
-      ChunkEntry c;
-      c.raw = raw.size();
-      c.filter = element > 1 ? 1 : 0;
-      c.element = static_cast<std::uint8_t>(element);
-      const std::vector<std::uint8_t> filtered = element > 1 ? shuffle(raw, element) : raw;
-      std::vector<std::uint8_t> stored(ZSTD_compressBound(filtered.size()));
-      const std::size_t n = ZSTD_compress(stored.data(), stored.size(), filtered.data(), filtered.size(), level_);
-      if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
-      stored.resize(n);
+  const std::size_t element = dtype_size(info.dtype), tiles = std::size_t(info.tiles_x()) * info.tiles_y();
+  const unsigned threads = default_thread_count();
+  struct Compressed {
+    ChunkEntry entry;
+    std::vector<std::uint8_t> bytes;
+  };
+  std::vector<Compressed> batch(threads);
+  for (std::size_t first = 0; first < tiles; first += threads) {
+    const std::size_t count = std::min<std::size_t>(threads, tiles - first);
+    parallel_for(
+        count,
+        [&](std::size_t begin, std::size_t end) {
+          for (std::size_t b = begin; b < end; ++b) {
+            const std::uint32_t tx = static_cast<std::uint32_t>((first + b) % info.tiles_x());
+            const std::uint32_t ty = static_cast<std::uint32_t>((first + b) / info.tiles_x());
+            const std::vector<std::uint8_t> raw = produce(tx, ty);
+            if (raw.size() != info.tile_bytes(tx, ty)) throw std::invalid_argument("SpaxWriter: tile of the wrong size for " + info.name);
+            ChunkEntry& c = batch[b].entry;
+            c = ChunkEntry{};
+            c.raw = raw.size();
+            c.filter = element > 1 ? 1 : 0;
+            c.element = static_cast<std::uint8_t>(element);
+            const std::vector<std::uint8_t> filtered = element > 1 ? shuffle(raw, element) : raw;
+            std::vector<std::uint8_t>& stored = batch[b].bytes;
+            stored.resize(ZSTD_compressBound(filtered.size()));
+            const std::size_t n = ZSTD_compress(stored.data(), stored.size(), filtered.data(), filtered.size(), level_);
+            if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
+            stored.resize(n);
+            c.stored = n;
+            c.digest = sha256(stored);
+          }
+        },
+        threads);
+    for (std::size_t b = 0; b < count; ++b) {
+      ChunkEntry c = batch[b].entry;
       c.offset = position_;
-      c.stored = n;
-      c.digest = sha256(stored);
-      write_all(fd_, stored.data(), stored.size(), path_);
-      position_ += n;
+      write_all(fd_, batch[b].bytes.data(), batch[b].bytes.size(), path_);
+      position_ += c.stored;
       info.chunks.push_back(static_cast<std::uint32_t>(chunks_.size()));
       chunks_.push_back(c);
     }
+  }
   maps_.push_back(std::move(info));
 }
 
@@ -314,28 +327,56 @@ bool SpaxReader::chunk_intact(std::uint32_t chunk) const {
   return sha256(stored) == c.digest;
 }
 
-std::vector<std::uint8_t> SpaxReader::read_tile(const MapInfo& map, std::uint32_t tx, std::uint32_t ty) const {
+void SpaxReader::decode_tile(const MapInfo& map, std::uint32_t tx, std::uint32_t ty, Scratch& s) const {
   const ChunkEntry& c = chunks_[map.chunks[ty * map.tiles_x() + tx]];
-  std::vector<std::uint8_t> stored(c.stored);
-  read_at(c.offset, stored.data(), c.stored, "chunk");
-  if (sha256(stored) != c.digest) throw InputError(where(map, tx, ty) + "checksum mismatch: the file is damaged");
-  std::vector<std::uint8_t> raw(c.raw);
+  s.stored.resize(c.stored);
+  read_at(c.offset, s.stored.data(), c.stored, "chunk");
+  if (sha256(s.stored) != c.digest) throw InputError(where(map, tx, ty) + "checksum mismatch: the file is damaged");
+  std::vector<std::uint8_t>& decoded = c.filter == 1 ? s.decoded : s.raw;
+  decoded.resize(c.raw);
   if (c.codec == 0) {
     if (c.stored != c.raw) throw InputError(where(map, tx, ty) + "stored and raw sizes differ for an uncompressed chunk");
-    raw = std::move(stored);
+    std::memcpy(decoded.data(), s.stored.data(), c.raw);
   } else {
-    const unsigned long long declared = ZSTD_getFrameContentSize(stored.data(), stored.size());
+    const unsigned long long declared = ZSTD_getFrameContentSize(s.stored.data(), s.stored.size());
     if (declared == ZSTD_CONTENTSIZE_ERROR || (declared != ZSTD_CONTENTSIZE_UNKNOWN && declared != c.raw))
       throw InputError(where(map, tx, ty) + "not a Zstandard frame of the declared size");
-    const std::size_t n = ZSTD_decompress(raw.data(), raw.size(), stored.data(), stored.size());
+    // The output buffer is exactly the declared raw size: decompression cannot run past it.
+    const std::size_t n = ZSTD_decompress(decoded.data(), decoded.size(), s.stored.data(), s.stored.size());
     if (ZSTD_isError(n) || n != c.raw)
       throw InputError(where(map, tx, ty) + "decompression failed" + (ZSTD_isError(n) ? std::string(": ") + ZSTD_getErrorName(n) : ""));
   }
   if (c.filter == 1) {
     if (c.raw % c.element) throw InputError(where(map, tx, ty) + "size is not a multiple of the element size");
-    raw = unshuffle(raw, c.element);
+    s.raw.resize(c.raw);
+    const std::size_t count = c.raw / c.element;
+    for (std::size_t b = 0; b < c.element; ++b) {
+      const std::uint8_t* in = decoded.data() + b * count;
+      std::uint8_t* out = s.raw.data() + b;
+      for (std::size_t i = 0; i < count; ++i) out[i * c.element] = in[i];
+    }
   }
-  return raw;
+}
+
+std::vector<std::uint8_t> SpaxReader::read_tile(const MapInfo& map, std::uint32_t tx, std::uint32_t ty) const {
+  Scratch s;
+  decode_tile(map, tx, ty, s);
+  return std::move(s.raw);
+}
+
+void SpaxReader::read_tiles(const MapInfo& map, const TileVisitor& visit, unsigned threads) const {
+  const std::size_t tiles = std::size_t(map.tiles_x()) * map.tiles_y();
+  parallel_for(
+      tiles,
+      [&](std::size_t begin, std::size_t end) {
+        Scratch s;
+        for (std::size_t t = begin; t < end; ++t) {
+          const std::uint32_t tx = static_cast<std::uint32_t>(t % map.tiles_x()), ty = static_cast<std::uint32_t>(t / map.tiles_x());
+          decode_tile(map, tx, ty, s);
+          visit(tx, ty, s.raw);
+        }
+      },
+      threads ? threads : default_thread_count());
 }
 
 std::vector<std::uint8_t> SpaxReader::read_map(const MapInfo& map) const {
@@ -343,13 +384,11 @@ std::vector<std::uint8_t> SpaxReader::read_map(const MapInfo& map) const {
   if (std::uint64_t(map.width) * map.height * pixel > kMaxMapBytes)
     throw InputError(source_ + ": map '" + map.name + "' is larger than 16 GiB; read it tile by tile");
   std::vector<std::uint8_t> out(std::size_t(map.width) * map.height * pixel);
-  for (std::uint32_t ty = 0; ty < map.tiles_y(); ++ty)
-    for (std::uint32_t tx = 0; tx < map.tiles_x(); ++tx) {
-      const std::vector<std::uint8_t> tile = read_tile(map, tx, ty);
-      const std::size_t tw = map.tile_width(tx), th = map.tile_height(ty);
-      for (std::size_t y = 0; y < th; ++y)
-        std::memcpy(&out[((ty * std::size_t(map.tile) + y) * map.width + tx * std::size_t(map.tile)) * pixel], &tile[y * tw * pixel], tw * pixel);
-    }
+  read_tiles(map, [&](std::uint32_t tx, std::uint32_t ty, std::span<const std::uint8_t> tile) {
+    const std::size_t tw = map.tile_width(tx), th = map.tile_height(ty);
+    for (std::size_t y = 0; y < th; ++y)
+      std::memcpy(&out[((ty * std::size_t(map.tile) + y) * map.width + tx * std::size_t(map.tile)) * pixel], &tile[y * tw * pixel], tw * pixel);
+  });
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,9 @@ public:
   SpaxWriter(const std::filesystem::path& path, int level);
   ~SpaxWriter();
   // Adds a map; produce(tx, ty) gives the tile's raw bytes (row-major, channels interleaved).
-  // Tiles are compressed and written as they come, so memory stays bounded by a few tiles.
+  // Tiles are compressed a few at a time on all cores and written in order (the bytes do not
+  // depend on the thread count), so memory stays bounded by a few tiles. produce must be
+  // callable from several threads at once.
   void add_map(MapInfo info, const std::function<std::vector<std::uint8_t>(std::uint32_t, std::uint32_t)>& produce);
   const std::vector<MapInfo>& maps() const { return maps_; }
   // Writes the manifest (which must reference the maps' chunks), the table and the header,
@@ -84,12 +87,20 @@ public:
 
   // One tile's raw bytes, checked against its SHA-256 and bounded by its declared size.
   std::vector<std::uint8_t> read_tile(const MapInfo& map, std::uint32_t tx, std::uint32_t ty) const;
+  // Every tile of a map, decoded on `threads` threads with reused buffers; visit(tx, ty, bytes)
+  // must only write where that tile goes. The first error is rethrown after all stop.
+  using TileVisitor = std::function<void(std::uint32_t, std::uint32_t, std::span<const std::uint8_t>)>;
+  void read_tiles(const MapInfo& map, const TileVisitor& visit, unsigned threads = 0) const;
   // The whole map, row-major, channels interleaved.
   std::vector<std::uint8_t> read_map(const MapInfo& map) const;
   // SHA-256 of a chunk's stored bytes as read now (for `spax info`).
   bool chunk_intact(std::uint32_t chunk) const;
 
 private:
+  struct Scratch {
+    std::vector<std::uint8_t> stored, decoded, raw;
+  };
+  void decode_tile(const MapInfo& map, std::uint32_t tx, std::uint32_t ty, Scratch& scratch) const;
   void read_at(std::uint64_t offset, void* data, std::uint64_t size, const std::string& what) const;
   std::string where(const MapInfo& map, std::uint32_t tx, std::uint32_t ty) const;
   std::string source_;

@@ -45,21 +45,27 @@ std::vector<std::uint8_t> float_tile(const float* data, std::size_t width, std::
   return out;
 }
 
-std::vector<float> to_floats(const std::vector<std::uint8_t>& bytes, Dtype dtype) {
-  std::vector<float> out(bytes.size() / dtype_size(dtype));
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    if (dtype == Dtype::F16) {
-      Imath::half h;
-      std::uint16_t bits;
-      std::memcpy(&bits, &bytes[2 * i], 2);
-      h.setBits(bits);
-      out[i] = static_cast<float>(h);
-    } else if (dtype == Dtype::F32) {
-      std::memcpy(&out[i], &bytes[4 * i], 4);
-    } else {
-      throw std::logic_error("to_floats on an integer map");
+// A float map (f32 or f16), decoded tile by tile straight into its place.
+BigBuffer<float> read_floats(const SpaxReader& reader, const MapInfo& m) {
+  BigBuffer<float> out(std::size_t(m.width) * m.height * m.channels);
+  reader.read_tiles(m, [&](std::uint32_t tx, std::uint32_t ty, std::span<const std::uint8_t> tile) {
+    const std::size_t row = std::size_t(m.tile_width(tx)) * m.channels;
+    for (std::size_t y = 0; y < m.tile_height(ty); ++y) {
+      float* dst = &out[((ty * std::size_t(m.tile) + y) * m.width + tx * std::size_t(m.tile)) * m.channels];
+      const std::uint8_t* src = tile.data() + y * row * dtype_size(m.dtype);
+      if (m.dtype == Dtype::F32) {
+        std::memcpy(dst, src, row * 4);
+      } else {
+        for (std::size_t i = 0; i < row; ++i) {
+          std::uint16_t bits;
+          std::memcpy(&bits, src + 2 * i, 2);
+          Imath::half h;
+          h.setBits(bits);
+          dst[i] = static_cast<float>(h);
+        }
+      }
     }
-  }
+  });
   return out;
 }
 
@@ -171,7 +177,8 @@ Material read_spax(const std::filesystem::path& path) {
   if (height.channels != 1 || height.dtype != Dtype::F32 || height.width < 2 || height.height < 2)
     throw InputError(source + ": the height map must be f32, one channel, at least 2 x 2");
   const std::uint32_t w = height.width, h = height.height;
-  std::vector<float> heights = to_floats(reader.read_map(height), Dtype::F32);
+  const BigBuffer<float> height_values = read_floats(reader, height);
+  std::vector<float> heights(height_values.begin(), height_values.end());
   for (std::size_t i = 0; i < heights.size(); ++i)
     if (!std::isfinite(heights[i]))
       throw InputError(source + ": height map: texel (" + std::to_string(i % w) + ", " + std::to_string(i / w) + ") is not finite");
@@ -191,23 +198,27 @@ Material read_spax(const std::filesystem::path& path) {
   const std::string& fresnel = required(specular, "fresnel");
   if (fresnel != "none" && fresnel != "schlick") throw fail(specular, "fresnel must be none or schlick");
 
-  auto svbrdf = std::make_shared<SvbrdfWard>(w, h, grid, variant, fresnel == "schlick");
   auto load = [&](const std::string& name, std::uint32_t channels) {
     const MapInfo& m = reader.map(name);
     if (m.width != w || m.height != h || m.channels != channels || (m.dtype != Dtype::F32 && m.dtype != Dtype::F16))
       throw InputError(source + ": map '" + name + "' is " + std::to_string(m.width) + "x" + std::to_string(m.height) + "x" +
                        std::to_string(m.channels) + " " + dtype_name(m.dtype) + "; expected " + std::to_string(w) + "x" +
                        std::to_string(h) + "x" + std::to_string(channels) + " f32 or f16");
-    return to_floats(reader.read_map(m), m.dtype);
+    return read_floats(reader, m);
   };
-  svbrdf->kd = load(required(diffuse, "color"), static_cast<std::uint32_t>(grid.count));
-  svbrdf->ks = load(required(specular, "color"), static_cast<std::uint32_t>(grid.count));
-  const std::vector<float> alpha = load(required(specular, "lobes"), 2);
-  for (std::size_t t = 0; t < std::size_t(w) * h; ++t) svbrdf->alpha_x[t] = alpha[2 * t], svbrdf->alpha_y[t] = alpha[2 * t + 1];
-  svbrdf->phi = load(required(specular, "rotation"), 1);
-  svbrdf->f0 = load(required(specular, "f0"), 1);
-  const std::vector<float> normal = load(required(specular, "normal"), 3);
-  for (std::size_t t = 0; t < std::size_t(w) * h; ++t) svbrdf->normal[t] = Eigen::Vector3f(normal[3 * t], normal[3 * t + 1], normal[3 * t + 2]);
+  SvbrdfWard::Maps maps;
+  maps.kd = load(required(diffuse, "color"), static_cast<std::uint32_t>(grid.count));
+  maps.ks = load(required(specular, "color"), static_cast<std::uint32_t>(grid.count));
+  const BigBuffer<float> alpha = load(required(specular, "lobes"), 2);
+  const std::size_t texels = std::size_t(w) * h;
+  maps.alpha_x.resize(texels), maps.alpha_y.resize(texels);
+  for (std::size_t t = 0; t < texels; ++t) maps.alpha_x[t] = alpha[2 * t], maps.alpha_y[t] = alpha[2 * t + 1];
+  maps.phi = load(required(specular, "rotation"), 1);
+  maps.f0 = load(required(specular, "f0"), 1);
+  const BigBuffer<float> normal = load(required(specular, "normal"), 3);
+  maps.normal.resize(texels);
+  for (std::size_t t = 0; t < texels; ++t) maps.normal[t] = Eigen::Vector3f(normal[3 * t], normal[3 * t + 1], normal[3 * t + 2]);
+  auto svbrdf = std::make_shared<SvbrdfWard>(w, h, grid, variant, fresnel == "schlick", std::move(maps));
   try {
     svbrdf->validate();
   } catch (const InputError& e) {

@@ -29,11 +29,11 @@ std::string comma_number(double nm) {
 
 void write_channels(const std::filesystem::path& path, std::size_t width, std::size_t height,
                     const std::vector<std::pair<std::string, const float*>>& channels, std::size_t stride_floats, bool half,
-                    const std::vector<std::pair<std::string, std::string>>& attributes) {
+                    const std::vector<std::pair<std::string, std::string>>& attributes, ExrCompression compression) {
   AtomicOutput out(path);
   try {
     Imf::Header header(static_cast<int>(width), static_cast<int>(height));
-    header.compression() = Imf::ZIP_COMPRESSION;
+    header.compression() = compression == ExrCompression::Piz ? Imf::PIZ_COMPRESSION : Imf::ZIP_COMPRESSION;
     for (const auto& [k, v] : attributes) header.insert(k, Imf::StringAttribute(v));
     // OpenEXR converts float slices to half channels on write.
     Imf::FrameBuffer frame;
@@ -69,7 +69,7 @@ double spectral_channel_wavelength(const std::string& name, const std::string& p
   return frequency ? 299792458.0 / v * 1e9 : v * scale_to_nm;
 }
 
-void write_spectral_exr(const std::filesystem::path& path, const SpectralImage& image, bool half) {
+void write_spectral_exr(const std::filesystem::path& path, const SpectralImage& image, bool half, ExrCompression compression) {
   const std::size_t bands = image.wavelengths.size();
   if (image.values.size() != image.width * image.height * bands) throw std::invalid_argument("write_spectral_exr: buffer size");
   std::vector<std::pair<std::string, const float*>> channels;
@@ -93,7 +93,7 @@ void write_spectral_exr(const std::filesystem::path& path, const SpectralImage& 
     channels.emplace_back("G", all.data() + bands + 1);
     channels.emplace_back("B", all.data() + bands + 2);
   }
-  write_channels(path, image.width, image.height, channels, stride, half, attributes);
+  write_channels(path, image.width, image.height, channels, stride, half, attributes, compression);
 }
 
 static void read_into(const std::filesystem::path& path, Imf::InputFile& file, const std::vector<std::string>& names, std::vector<float>& out,
@@ -159,11 +159,11 @@ SpectralImage read_spectral_exr(const std::filesystem::path& path) {
   }
 }
 
-void write_channel_exr(const std::filesystem::path& path, const ChannelImage& image, bool half) {
+void write_channel_exr(const std::filesystem::path& path, const ChannelImage& image, bool half, ExrCompression compression) {
   if (image.values.size() != image.width * image.height * image.channels.size()) throw std::invalid_argument("write_channel_exr: buffer size");
   std::vector<std::pair<std::string, const float*>> channels;
   for (std::size_t c = 0; c < image.channels.size(); ++c) channels.emplace_back(image.channels[c], image.values.data() + c);
-  write_channels(path, image.width, image.height, channels, image.channels.size(), half, {});
+  write_channels(path, image.width, image.height, channels, image.channels.size(), half, {}, compression);
 }
 
 ChannelImage read_channel_exr(const std::filesystem::path& path, const std::vector<std::string>& channels) {

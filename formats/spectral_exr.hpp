@@ -17,8 +17,11 @@ struct SpectralImage {
   bool emissive = false;            // S0 (radiance) or T (reflectance)
 };
 
+enum class ExrCompression { Zip, Piz };
+
 // `half` stores the spectral and preview channels as 16-bit floats.
-void write_spectral_exr(const std::filesystem::path& path, const SpectralImage& image, bool half = false);
+void write_spectral_exr(const std::filesystem::path& path, const SpectralImage& image, bool half = false,
+                        ExrCompression compression = ExrCompression::Zip);
 
 // Reads T.* or S0.* channels whatever number format the writer used ("560,000000nm",
 // "560,0nm", "5,6e-07m", "5.35e14Hz"), sorted by wavelength; R, G, B when present.
@@ -34,7 +37,8 @@ struct ChannelImage {
   std::vector<std::string> channels;
   std::vector<float> values;
 };
-void write_channel_exr(const std::filesystem::path& path, const ChannelImage& image, bool half = false);
+void write_channel_exr(const std::filesystem::path& path, const ChannelImage& image, bool half = false,
+                       ExrCompression compression = ExrCompression::Zip);
 // Reads exactly the named channels (InputError if one is missing).
 ChannelImage read_channel_exr(const std::filesystem::path& path, const std::vector<std::string>& channels);
 

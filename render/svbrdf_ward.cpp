@@ -1,6 +1,7 @@
 #include "render/svbrdf_ward.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "spectral/error.hpp"
@@ -21,8 +22,27 @@ SvbrdfWard::SvbrdfWard(std::size_t width, std::size_t height, WavelengthGrid gri
       variant_(variant),
       fresnel_(fresnel) {}
 
+SvbrdfWard::SvbrdfWard(std::size_t width, std::size_t height, WavelengthGrid grid, WardVariant variant, bool fresnel, Maps maps)
+    : kd(std::move(maps.kd)),
+      ks(std::move(maps.ks)),
+      alpha_x(std::move(maps.alpha_x)),
+      alpha_y(std::move(maps.alpha_y)),
+      phi(std::move(maps.phi)),
+      f0(std::move(maps.f0)),
+      normal(std::move(maps.normal)),
+      width_(width),
+      height_(height),
+      grid_(grid),
+      variant_(variant),
+      fresnel_(fresnel) {
+  const std::size_t n = width * height;
+  if (kd.size() != n * grid.count || ks.size() != n * grid.count || alpha_x.size() != n || alpha_y.size() != n || phi.size() != n ||
+      f0.size() != n || normal.size() != n)
+    throw std::invalid_argument("SvbrdfWard: maps do not match " + std::to_string(width) + "x" + std::to_string(height));
+}
+
 std::span<const float> SvbrdfWard::basis(std::size_t x, std::size_t y, std::size_t j) const {
-  const std::vector<float>& map = j == 0 ? kd : ks;
+  const BigBuffer<float>& map = j == 0 ? kd : ks;
   return std::span<const float>(map).subspan(index(x, y) * grid_.count, grid_.count);
 }
 

@@ -7,12 +7,19 @@
 
 #include "render/representation.hpp"
 #include "render/ward.hpp"
+#include "spectral/big_buffer.hpp"
 
 namespace spax {
 
 class SvbrdfWard final : public Representation {
 public:
   SvbrdfWard(std::size_t width, std::size_t height, WavelengthGrid grid, WardVariant variant, bool fresnel);
+  // Takes maps already read (readers use this to avoid filling maps they then replace).
+  struct Maps {
+    BigBuffer<float> kd, ks, alpha_x, alpha_y, phi, f0;
+    BigBuffer<Eigen::Vector3f> normal;
+  };
+  SvbrdfWard(std::size_t width, std::size_t height, WavelengthGrid grid, WardVariant variant, bool fresnel, Maps maps);
 
   std::string type() const override { return "svbrdf-ward"; }
   const WavelengthGrid& grid() const override { return grid_; }
@@ -26,9 +33,9 @@ public:
   bool fresnel() const { return fresnel_; }
 
   // Texel-major maps; kd and ks hold grid().count floats per texel.
-  std::vector<float> kd, ks;
-  std::vector<float> alpha_x, alpha_y, phi, f0;
-  std::vector<Eigen::Vector3f> normal;  // in the heightfield's local frame; (0, 0, 1) = none
+  BigBuffer<float> kd, ks;
+  BigBuffer<float> alpha_x, alpha_y, phi, f0;
+  BigBuffer<Eigen::Vector3f> normal;  // in the heightfield's local frame; (0, 0, 1) = none
 
   std::size_t index(std::size_t x, std::size_t y) const { return y * width_ + x; }
   // Throws InputError naming the map and texel if any parameter is NaN or out of its range.

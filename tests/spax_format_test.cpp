@@ -108,7 +108,8 @@ TEST_CASE(".spax round trip: f32 bitwise, f16 within half precision, determinist
   SpaxWriteOptions half;
   half.half = true;
   write_spax(dir / "h.spax", tile, half);
-  const SvbrdfWard& c = svbrdf(read_spax(dir / "h.spax"));
+  const Material half_back = read_spax(dir / "h.spax");  // keep it alive: c refers into it
+  const SvbrdfWard& c = svbrdf(half_back);
   for (std::size_t i = 0; i < a.kd.size(); ++i) REQUIRE(c.kd[i] == static_cast<float>(Imath::half(a.kd[i])));
   for (std::size_t i = 0; i < a.phi.size(); ++i) REQUIRE(std::abs(c.phi[i] - a.phi[i]) <= 1e-3f * (1 + std::abs(a.phi[i])));
   CHECK(std::filesystem::file_size(dir / "h.spax") < std::filesystem::file_size(dir / "a.spax"));

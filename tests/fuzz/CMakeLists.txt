@@ -1,0 +1,4 @@
+# Built only with -DSPAX_FUZZ=ON and clang (scripts/fuzz does both).
+add_executable(spax_reader_fuzz spax_reader_fuzz.cpp)
+target_link_libraries(spax_reader_fuzz PRIVATE spax_formats spax_render spax_spectral)
+target_link_options(spax_reader_fuzz PRIVATE -fsanitize=fuzzer)
