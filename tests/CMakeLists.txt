@@ -2,7 +2,7 @@ include(Catch)
 find_package(OpenEXR REQUIRED)  # a test writes EXR files as other writers name their channels
 
 add_executable(spax_tests
-  main.cpp test_support.cpp
+  main.cpp test_support.cpp spax_test_files.cpp
   spectrum_test.cpp observer_test.cpp illuminant_test.cpp color_spaces_test.cpp rgb_space_test.cpp
   chromatic_adaptation_test.cpp delta_e_test.cpp cct_test.cpp upsampling_test.cpp
   spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp)

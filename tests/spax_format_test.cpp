@@ -10,10 +10,13 @@
 #include "render/builtin_materials.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
+#include "spax_test_files.hpp"
 #include "test_support.hpp"
 
 using namespace spax;
 using Catch::Matchers::Contains;
+using spax::test::manifest_of;
+using spax::test::with_manifest;
 
 namespace {
 const SvbrdfWard& svbrdf(const Material& m) { return dynamic_cast<const SvbrdfWard&>(m.primary()); }
@@ -32,35 +35,6 @@ std::string read_error(const std::filesystem::path& p) {
     return e.what();
   }
   return "no error";
-}
-// Rewrites the manifest of a file and fixes its checksums, as a newer or hostile writer would.
-std::vector<std::uint8_t> with_manifest(const std::vector<std::uint8_t>& file, const std::string& manifest, std::uint16_t major,
-                                        std::uint16_t minor) {
-  auto u64 = [&](std::size_t at) { std::uint64_t v = 0; std::memcpy(&v, &file[at], 8); return v; };
-  const std::uint64_t m_off = u64(16), m_size = u64(24), t_off = u64(32), count = u64(40);
-  std::vector<std::uint8_t> out(file.begin(), file.begin() + static_cast<long>(m_off));
-  out.insert(out.end(), manifest.begin(), manifest.end());
-  const std::uint64_t new_t_off = out.size(), new_size = manifest.size();
-  out.insert(out.end(), file.begin() + static_cast<long>(t_off), file.begin() + static_cast<long>(t_off + 64 * count));
-  (void)m_size;
-  std::memcpy(&out[8], &major, 2);
-  std::memcpy(&out[10], &minor, 2);
-  std::memcpy(&out[24], &new_size, 8);
-  std::memcpy(&out[32], &new_t_off, 8);
-  const Sha256Digest m = sha256({reinterpret_cast<const std::uint8_t*>(manifest.data()), manifest.size()});
-  std::memcpy(&out[48], m.data(), 8);
-  Sha256 h;
-  h.update({out.data(), 56});
-  h.update({out.data() + new_t_off, 64 * count});
-  const Sha256Digest t = h.finish();
-  std::memcpy(&out[56], t.data(), 8);
-  return out;
-}
-std::string manifest_of(const std::vector<std::uint8_t>& file) {
-  std::uint64_t off, size;
-  std::memcpy(&off, &file[16], 8);
-  std::memcpy(&size, &file[24], 8);
-  return std::string(file.begin() + static_cast<long>(off), file.begin() + static_cast<long>(off + size));
 }
 }  // namespace
 
@@ -212,4 +186,17 @@ TEST_CASE("not a .spax file, empty file, missing file") {
   test::write_text(dir / "empty.spax", "");
   CHECK_THAT(read_error(dir / "empty.spax"), Contains("shorter than the 64-byte"));
   CHECK_THAT(read_error(dir / "none.spax"), Contains("cannot open"));
+}
+
+TEST_CASE("SHA-256 with the CPU's extensions equals the portable rounds") {
+  INFO("SHA extensions in use: " << sha256_uses_cpu_extensions());
+  std::vector<std::uint8_t> data(100003);
+  std::uint32_t x = 12345;
+  for (auto& b : data) b = static_cast<std::uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+  for (std::size_t length : {0, 1, 55, 56, 63, 64, 65, 1000, 100003}) {
+    Sha256 fast, portable(true);
+    fast.update({data.data(), length});
+    portable.update({data.data(), length});
+    CHECK(fast.finish() == portable.finish());
+  }
 }
