@@ -2,6 +2,8 @@
 
 #include <Imath/half.h>
 
+#include <sys/resource.h>
+
 #include <cstring>
 
 #include "formats/sha256.hpp"
@@ -199,4 +201,46 @@ TEST_CASE("SHA-256 with the CPU's extensions equals the portable rounds") {
     portable.update({data.data(), length});
     CHECK(fast.finish() == portable.finish());
   }
+}
+
+TEST_CASE("a 2048² × 41-band f16 map streams through writer and reader in bounded memory") {
+  test::TempDir dir;
+  auto peak_mb = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;
+  };
+  const double before = peak_mb();
+  MapInfo info{"kd", "test pattern", Dtype::F16, 2048, 2048, 41, 256, {}};
+  auto value = [](std::size_t x, std::size_t y, std::size_t c) { return static_cast<float>((x * 7 + y * 3 + c) % 1000) / 1000.f; };
+  {
+    SpaxWriter writer(dir / "big.spax", 1);
+    writer.add_map(info, [&](std::uint32_t tx, std::uint32_t ty) {
+      std::vector<std::uint8_t> tile(info.tile_bytes(tx, ty));
+      std::size_t k = 0;
+      for (std::size_t y = 0; y < info.tile_height(ty); ++y)
+        for (std::size_t x = 0; x < info.tile_width(tx); ++x)
+          for (std::size_t c = 0; c < 41; ++c) {
+            const std::uint16_t bits = Imath::half(value(tx * 256 + x, ty * 256 + y, c)).bits();
+            std::memcpy(&tile[k], &bits, 2), k += 2;
+          }
+      return tile;
+    });
+    writer.finish("<spax major=\"1\" minor=\"0\"><material name=\"stream\">\n" + map_elements_xml(writer.maps(), "") + "</material></spax>\n");
+  }
+  const SpaxReader reader(dir / "big.spax");
+  const MapInfo& kd = reader.map("kd");
+  std::size_t checked = 0;
+  reader.read_tiles(kd, [&](std::uint32_t tx, std::uint32_t ty, std::span<const std::uint8_t> tile) {
+    std::uint16_t bits;
+    std::memcpy(&bits, &tile[(5 * 256 + 9) * 41 * 2 + 2 * 2], 2);
+    Imath::half h;
+    h.setBits(bits);
+    if (static_cast<float>(h) == static_cast<float>(Imath::half(value(tx * 256 + 9, ty * 256 + 5, 2)))) ++checked;
+  });
+  CHECK(checked == 64);
+  // The map is 344 MB raw; writing and reading it tile by tile must not hold it all. (CTest runs
+  // each test case in its own process, so the peak is this test's own.)
+  INFO("peak RSS grew by " << peak_mb() - before << " MB");
+  CHECK(peak_mb() - before < 150);
 }
