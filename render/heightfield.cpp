@@ -99,74 +99,89 @@ bool Heightfield::intersect_cell(const Ray& ray, std::size_t i, std::size_t j, d
   return false;
 }
 
+// Walks the ray through the max-mip hierarchy (after Tevs, Ihrke & Seidel, I3D 2008): at each
+// step the ray is in one node; if it stays above the node's maximum until it leaves the node,
+// it jumps to the node's exit and climbs a level, otherwise it descends, and at level 0 it
+// meets the cell's bilinear patch exactly.
 std::optional<SurfaceHit> Heightfield::intersect(const Ray& ray, double t_min, double t_max) const {
-  struct Node {
-    std::uint32_t level, i, j;
-    double t0, t1;
+  const double ox = ray.origin.x(), oy = ray.origin.y(), oz = ray.origin.z();
+  const double dx = ray.direction.x(), dy = ray.direction.y(), dz = ray.direction.z();
+  const double inv_x = 1.0 / dx, inv_y = 1.0 / dy;  // ±inf for axis-parallel rays
+  const int step_x = dx > 0 ? 1 : (dx < 0 ? -1 : 0), step_y = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+  const std::size_t cells_x = width_ - 1, cells_y = height_ - 1;
+
+  // Clip to the heightfield's box.
+  double t = t_min, t_end = t_max;
+  auto clip = [&](double o, double inv, double d, double hi) {
+    if (d == 0) return o >= 0 && o <= hi;
+    double a = (0 - o) * inv, b = (hi - o) * inv;
+    if (a > b) std::swap(a, b);
+    t = std::max(t, a), t_end = std::min(t_end, b);
+    return true;
   };
-  const double ox = ray.origin.x(), oy = ray.origin.y(), oz = ray.origin.z(), dz = ray.direction.z();
-  const double inv_x = 1.0 / ray.direction.x(), inv_y = 1.0 / ray.direction.y();  // ±inf for axis-parallel rays
-  // The t-range where the ray is over the xy box [x0, x1] × [y0, y1], clipped to [t_min, t_max].
-  auto slab = [&](double x0, double x1, double y0, double y1, double& t0, double& t1) {
-    t0 = t_min, t1 = t_max;
-    if (ray.direction.x() == 0) {
-      if (ox < x0 || ox > x1) return false;
-    } else {
-      const double a = (x0 - ox) * inv_x, b = (x1 - ox) * inv_x;
-      t0 = std::max(t0, std::min(a, b));
-      t1 = std::min(t1, std::max(a, b));
-    }
-    if (ray.direction.y() == 0) {
-      if (oy < y0 || oy > y1) return false;
-    } else {
-      const double a = (y0 - oy) * inv_y, b = (y1 - oy) * inv_y;
-      t0 = std::max(t0, std::min(a, b));
-      t1 = std::min(t1, std::max(a, b));
-    }
-    return t0 <= t1;
+  if (!clip(ox, inv_x, dx, extent_x()) || !clip(oy, inv_y, dy, extent_y()) || t > t_end) return std::nullopt;
+
+  // The cell under the ray at t, ties broken by the direction of travel.
+  auto cell_at = [&](double tt, double o, double d, double inv_pitch, std::size_t cells) -> long {
+    const double c = (o + tt * d) * inv_pitch;
+    long k = static_cast<long>(std::floor(c));
+    if (c == std::floor(c) && d < 0) --k;
+    return std::clamp<long>(k, 0, static_cast<long>(cells) - 1);
   };
-  // Whether the ray dips to the node's maximum height somewhere over [t0, t1] (z is linear in t).
-  auto may_hit = [&](std::size_t level, std::size_t i, std::size_t j, double t0, double t1) {
-    return std::min(oz + t0 * dz, oz + t1 * dz) <= levels_[level][j * level_width_[level] + i];
-  };
-  // Depth-first, nearest child first: at most 3 siblings wait per level, so this bound is safe.
-  Node stack[4 * 64];
-  std::size_t size = 0;
-  const std::size_t top = levels_.size() - 1;
-  {
-    double t0, t1;
-    if (!slab(0, extent_x(), 0, extent_y(), t0, t1) || !may_hit(top, 0, 0, t0, t1)) return std::nullopt;
-    stack[size++] = {static_cast<std::uint32_t>(top), 0, 0, t0, t1};
-  }
-  while (size > 0) {
-    const Node node = stack[--size];
-    if (node.level == 0) {
-      double t;
-      if (intersect_cell(ray, node.i, node.j, node.t0, node.t1, t)) {
-        const Vec3 p = ray.origin + t * ray.direction;
-        return SurfaceHit{t, p, p.x() / pitch_, p.y() / pitch_};
+  const double inv_pitch = 1.0 / pitch_;
+  std::size_t level = levels_.size() - 1;
+  long ci = cell_at(t, ox, dx, inv_pitch, cells_x), cj = cell_at(t, oy, dy, inv_pitch, cells_y);  // level-0 cell
+  for (int guard = 0; guard < (1 << 26); ++guard) {
+    const long span = 1L << level;
+    const long ni = ci >> level, nj = cj >> level;
+    // The node's extent in cells, and where the ray leaves it.
+    const double x0 = static_cast<double>(ni * span) * pitch_, x1 = static_cast<double>(std::min<long>((ni + 1) * span, static_cast<long>(cells_x))) * pitch_;
+    const double y0 = static_cast<double>(nj * span) * pitch_, y1 = static_cast<double>(std::min<long>((nj + 1) * span, static_cast<long>(cells_y))) * pitch_;
+    const double tx = step_x > 0 ? (x1 - ox) * inv_x : step_x < 0 ? (x0 - ox) * inv_x : INFINITY;
+    const double ty = step_y > 0 ? (y1 - oy) * inv_y : step_y < 0 ? (y0 - oy) * inv_y : INFINITY;
+    const double t_exit = std::min({tx, ty, t_end});
+    const float node_max = levels_[level][static_cast<std::size_t>(nj) * level_width_[level] + static_cast<std::size_t>(ni)];
+    if (std::min(oz + t * dz, oz + t_exit * dz) > node_max) {
+      // Above the whole node: jump to its exit, into the neighbouring node, and climb.
+      if (t_exit >= t_end) return std::nullopt;
+      if (tx <= ty) {
+        ci = step_x > 0 ? (ni + 1) * span : ni * span - 1;
+        if (ci < 0 || ci >= static_cast<long>(cells_x)) return std::nullopt;
+        cj = cell_at(t_exit, oy, dy, inv_pitch, cells_y);
+      } else {
+        cj = step_y > 0 ? (nj + 1) * span : nj * span - 1;
+        if (cj < 0 || cj >= static_cast<long>(cells_y)) return std::nullopt;
+        ci = cell_at(t_exit, ox, dx, inv_pitch, cells_x);
       }
+      t = t_exit;
+      if (level + 1 < levels_.size()) ++level;
       continue;
     }
-    const std::size_t child_level = node.level - 1, span = std::size_t(1) << child_level;
-    Node children[4];
-    int count = 0;
-    for (std::size_t cj = 2 * node.j; cj < std::min<std::size_t>(2 * node.j + 2, level_height_[child_level]); ++cj)
-      for (std::size_t ci = 2 * node.i; ci < std::min<std::size_t>(2 * node.i + 2, level_width_[child_level]); ++ci) {
-        const double x0 = static_cast<double>(ci * span) * pitch_;
-        const double x1 = static_cast<double>(std::min((ci + 1) * span, width_ - 1)) * pitch_;
-        const double y0 = static_cast<double>(cj * span) * pitch_;
-        const double y1 = static_cast<double>(std::min((cj + 1) * span, height_ - 1)) * pitch_;
-        double t0, t1;
-        if (slab(x0, x1, y0, y1, t0, t1) && may_hit(child_level, ci, cj, t0, t1))
-          children[count++] = {static_cast<std::uint32_t>(child_level), static_cast<std::uint32_t>(ci),
-                               static_cast<std::uint32_t>(cj), t0, t1};
+    if (level > 0) {
+      --level;  // the same level-0 cell picks the child that holds the ray at t
+      continue;
+    }
+    double hit_t;
+    if (intersect_cell(ray, static_cast<std::size_t>(ci), static_cast<std::size_t>(cj), t, t_exit, hit_t)) {
+      const Vec3 p = ray.origin + hit_t * ray.direction;
+      return SurfaceHit{hit_t, p, p.x() / pitch_, p.y() / pitch_};
+    }
+    // Missed this cell: step to the next one at level 0.
+    if (t_exit >= t_end) return std::nullopt;
+    if (tx <= ty) {
+      ci += step_x;
+      if (ci < 0 || ci >= static_cast<long>(cells_x)) return std::nullopt;
+      if (tx == ty) {
+        cj += step_y;
+        if (cj < 0 || cj >= static_cast<long>(cells_y)) return std::nullopt;
       }
-    for (int a = 1; a < count; ++a)  // insertion sort of at most four, farthest first
-      for (int b = a; b > 0 && children[b - 1].t0 < children[b].t0; --b) std::swap(children[b - 1], children[b]);
-    for (int k = 0; k < count; ++k) stack[size++] = children[k];
+    } else {
+      cj += step_y;
+      if (cj < 0 || cj >= static_cast<long>(cells_y)) return std::nullopt;
+    }
+    t = t_exit;
   }
-  return std::nullopt;
+  return std::nullopt;  // unreachable for finite rays: the guard only stops a runaway loop
 }
 
 }  // namespace spax
