@@ -86,31 +86,40 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
   std::vector<Eigen::Vector3f> triples;
   if (options.mode != RenderMode::SpectralBruteForce) {
     triples.resize(spds.size() * texels * nb);
+    // Each triple is a 3 × bands matrix times the basis spectrum: as float matrices, Eigen
+    // vectorises the products.
+    using Weights = Eigen::Matrix<float, 3, Eigen::Dynamic>;
+    std::vector<Weights> spectral(spds.size(), Weights(3, static_cast<Eigen::Index>(bands)));
+    for (std::size_t s = 0; s < spds.size(); ++s)
+      for (std::size_t k = 0; k < bands; ++k) spectral[s].col(static_cast<Eigen::Index>(k)) = spds[s].band_xyz[k].cast<float>();
     std::vector<Eigen::Vector3d> light_rgb;
-    for (const auto& s : spds) light_rgb.push_back(space.from_xyz * s.white);
-    std::optional<ReflectanceToRgb> to_rgb;
-    if (options.mode == RenderMode::Rgb && options.rgb_method == RgbMethod::Naive)
-      to_rgb = ReflectanceToRgb::make(space, TristimulusWeights::for_reflectance(observer, illuminant_by_name("D65"), grid));
+    for (const auto& sw : spds) light_rgb.push_back(space.from_xyz * sw.white);
+    // RGB mode: the material's RGB per basis spectrum, then (material ⊙ light) back to XYZ.
+    Weights material_rgb(3, static_cast<Eigen::Index>(bands));
+    if (options.mode == RenderMode::Rgb) {
+      if (options.rgb_method == RgbMethod::Naive) {
+        const ReflectanceToRgb to_rgb =
+            ReflectanceToRgb::make(space, TristimulusWeights::for_reflectance(observer, illuminant_by_name("D65"), grid));
+        for (std::size_t k = 0; k < bands; ++k)
+          material_rgb.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3f(float(to_rgb.r[k]), float(to_rgb.g[k]), float(to_rgb.b[k]));
+      } else {  // prefiltered by the first light: RGB(ρ E) / RGB(E)
+        material_rgb = (light_rgb[0].cwiseInverse().asDiagonal() * space.from_xyz).cast<float>() * spectral[0];
+      }
+    }
+    std::vector<Eigen::Matrix3f> rgb_to_xyz;  // to_xyz · diag(light RGB), per SPD
+    for (const auto& l : light_rgb) rgb_to_xyz.push_back((space.to_xyz * l.asDiagonal()).cast<float>());
     parallel_for(
         texels,
         [&](std::size_t begin, std::size_t end) {
-          std::vector<double> b(bands);
           for (std::size_t t = begin; t < end; ++t)
             for (std::size_t j = 0; j < nb; ++j) {
               const auto values = rep.basis(t % rep.width(), t / rep.width(), j);
-              for (std::size_t k = 0; k < bands; ++k) b[k] = values[k];
-              auto spectral_xyz = [&](const SpdWeights& s) {
-                Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
-                for (std::size_t k = 0; k < bands; ++k) xyz += b[k] * s.band_xyz[k];
-                return xyz;
-              };
-              Eigen::Vector3d material_rgb = Eigen::Vector3d::Zero();
-              if (options.mode == RenderMode::Rgb)
-                material_rgb = to_rgb ? to_rgb->rgb(b) : Eigen::Vector3d((space.from_xyz * spectral_xyz(spds[0])).cwiseQuotient(light_rgb[0]));
-              for (std::size_t s = 0; s < spds.size(); ++s) {
-                const Eigen::Vector3d xyz = options.mode == RenderMode::Rgb ? Eigen::Vector3d(space.to_xyz * material_rgb.cwiseProduct(light_rgb[s]))
-                                                                            : spectral_xyz(spds[s]);
-                triples[(s * texels + t) * nb + j] = xyz.cast<float>();
+              const Eigen::Map<const Eigen::VectorXf> b(values.data(), static_cast<Eigen::Index>(bands));
+              if (options.mode == RenderMode::Rgb) {
+                const Eigen::Vector3f rgb = material_rgb * b;
+                for (std::size_t sp = 0; sp < spds.size(); ++sp) triples[(sp * texels + t) * nb + j] = rgb_to_xyz[sp] * rgb;
+              } else {
+                for (std::size_t sp = 0; sp < spds.size(); ++sp) triples[(sp * texels + t) * nb + j] = spectral[sp] * b;
               }
             }
         },

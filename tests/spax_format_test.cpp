@@ -242,5 +242,9 @@ TEST_CASE("a 2048² × 41-band f16 map streams through writer and reader in boun
   // The map is 344 MB raw; writing and reading it tile by tile must not hold it all. (CTest runs
   // each test case in its own process, so the peak is this test's own.)
   INFO("peak RSS grew by " << peak_mb() - before << " MB");
+#if defined(__SANITIZE_ADDRESS__)
+  WARN("AddressSanitizer keeps freed blocks in quarantine (256 MB), so peak memory is not measured here");
+#else
   CHECK(peak_mb() - before < 150);
+#endif
 }
