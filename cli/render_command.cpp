@@ -9,6 +9,7 @@
 #include "cli/number_arguments.hpp"
 #include "cli/spectrum_source.hpp"
 #include "formats/image_output.hpp"
+#include "formats/spectral_exr.hpp"
 #include "render/renderer.hpp"
 #include "spectral/error.hpp"
 
@@ -98,10 +99,10 @@ int run_render(const std::vector<std::string>& argv) {
   const Material material = load_material(args.positional()[0], args);
   const RenderResult result = render(material, camera, lights, options);
   if (ext == ".exr") {
-    std::vector<float> pixels;
-    pixels.reserve(result.xyz.size() * 3);
-    for (const auto& p : result.xyz) pixels.insert(pixels.end(), {p.x(), p.y(), p.z()});
-    write_exr(out, result.width, result.height, {"X", "Y", "Z"}, pixels);
+    ChannelImage image{result.width, result.height, {"X", "Y", "Z"}, {}};
+    image.values.reserve(result.xyz.size() * 3);
+    for (const auto& p : result.xyz) image.values.insert(image.values.end(), {p.x(), p.y(), p.z()});
+    write_channel_exr(out, image);
   } else {
     const DisplayTransform display;
     write_png(out, result.width, result.height, display_pixels(result, display, !args.flag("--no-adapt")));

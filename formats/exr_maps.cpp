@@ -19,13 +19,6 @@
 namespace spax {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  (void)ec;
-  return std::string(buffer, ptr);
-}
-
 SpectralImage spectral_map(const SvbrdfWard& s, const BigBuffer<float>& values) {
   SpectralImage image{s.width(), s.height(), {}, std::vector<float>(values.begin(), values.end()), {}, false};
   for (std::size_t k = 0; k < s.grid().count; ++k) image.wavelengths.push_back(s.grid()[k]);
@@ -76,7 +69,7 @@ void export_exr_maps(const std::filesystem::path& dir, const Material& material,
       write_channel_exr(work / "regions.exr", regions, false, compression);
     }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<spax-exr-maps version=\"1\">\n";
-    x += "  <material name=\"" + xml_escape(material.name) + "\" pitch_mm=\"" + number(material.heightfield.pitch()) + "\" width=\"" +
+    x += "  <material name=\"" + xml_escape(material.name) + "\" pitch_mm=\"" + detail::shortest_number(material.heightfield.pitch()) + "\" width=\"" +
          std::to_string(w) + "\" height=\"" + std::to_string(h) + "\"/>\n";
     x += "  <svbrdf variant=\"" + ward_variant_name(s->variant()) + "\" fresnel=\"" + (s->fresnel() ? "schlick" : "none") + "\"/>\n";
     x += "  <map file=\"kd.exr\" meaning=\"diffuse reflectance kd, spectral (T.*nm) with sRGB/D65 preview\"/>\n";

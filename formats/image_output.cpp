@@ -1,9 +1,5 @@
 #include "formats/image_output.hpp"
 
-#include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfOutputFile.h>
 #include <png.h>
 #include <unistd.h>
 
@@ -45,29 +41,6 @@ void write_png(const std::filesystem::path& path, std::size_t width, std::size_t
   ok = (std::fflush(file) == 0) && ok;
   ok = (std::fclose(file) == 0) && ok;
   if (!ok) throw InputError(path.string() + ": writing the PNG failed");
-  tmp.commit();
-}
-
-void write_exr(const std::filesystem::path& path, std::size_t width, std::size_t height,
-               const std::vector<std::string>& channels, const std::vector<float>& pixels) {
-  if (pixels.size() != width * height * channels.size()) throw std::invalid_argument("write_exr: buffer size");
-  AtomicOutput tmp(path);
-  try {
-    Imf::Header header(static_cast<int>(width), static_cast<int>(height));
-    header.compression() = Imf::ZIP_COMPRESSION;
-    Imf::FrameBuffer frame;
-    const std::size_t stride = channels.size() * sizeof(float);
-    for (std::size_t c = 0; c < channels.size(); ++c) {
-      header.channels().insert(channels[c], Imf::Channel(Imf::FLOAT));
-      frame.insert(channels[c], Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(pixels.data() + c)),
-                                           stride, stride * width));
-    }
-    Imf::OutputFile file(tmp.temporary().c_str(), header);
-    file.setFrameBuffer(frame);
-    file.writePixels(static_cast<int>(height));
-  } catch (const std::exception& e) {
-    throw InputError(path.string() + ": writing the EXR failed: " + e.what());
-  }
   tmp.commit();
 }
 

@@ -1,5 +1,5 @@
-// Writing images: PNG (8-bit RGB) and OpenEXR (float channels) through OpenImageIO, each
-// atomically (temporary name with the same extension, then rename).
+// Writing display images: 8-bit RGB PNG through libpng, atomically. (Float images go through
+// formats/spectral_exr.hpp.)
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -10,9 +10,5 @@ namespace spax {
 
 // rgb: width × height × 3 bytes, row 0 at the top.
 void write_png(const std::filesystem::path& path, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb);
-
-// Float channels, interleaved (width × height × channels.size()), e.g. {"X", "Y", "Z"}.
-void write_exr(const std::filesystem::path& path, std::size_t width, std::size_t height,
-               const std::vector<std::string>& channels, const std::vector<float>& pixels);
 
 }  // namespace spax

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "formats/spax_container.hpp"
+#include "formats/text_lines.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
 
@@ -16,13 +17,6 @@
 
 namespace spax {
 namespace {
-
-std::string number(double v) {
-  char buffer[32];
-  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  (void)ec;
-  return std::string(buffer, ptr);
-}
 
 // Texel-major float channels → tile bytes of the chosen dtype.
 std::vector<std::uint8_t> float_tile(const float* data, std::size_t width, std::size_t channels, const MapInfo& m,
@@ -114,11 +108,11 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
   const WavelengthGrid& g = svbrdf->grid();
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<spax major=\"" + std::to_string(kSpaxMajor) + "\" minor=\"" +
                   std::to_string(kSpaxMinor) + "\">\n";
-  x += "  <material name=\"" + xml_escape(material.name) + "\" width_mm=\"" + number(hf.extent_x()) + "\" height_mm=\"" +
-       number(hf.extent_y()) + "\">\n";
+  x += "  <material name=\"" + xml_escape(material.name) + "\" width_mm=\"" + detail::shortest_number(hf.extent_x()) + "\" height_mm=\"" +
+       detail::shortest_number(hf.extent_y()) + "\">\n";
   x += "    <units length=\"mm\" wavelength=\"nm\" reflectance=\"factor\" angle=\"rad\"/>\n";
-  x += "    <grid start_nm=\"" + number(g.start) + "\" step_nm=\"" + number(g.step) + "\" count=\"" + std::to_string(g.count) + "\"/>\n";
-  x += "    <heightfield map=\"height\" pitch_mm=\"" + number(hf.pitch()) + "\"/>\n";
+  x += "    <grid start_nm=\"" + detail::shortest_number(g.start) + "\" step_nm=\"" + detail::shortest_number(g.step) + "\" count=\"" + std::to_string(g.count) + "\"/>\n";
+  x += "    <heightfield map=\"height\" pitch_mm=\"" + detail::shortest_number(hf.pitch()) + "\"/>\n";
   x += "    <representation type=\"svbrdf\">\n      <diffuse model=\"lambert\" color=\"kd\"/>\n";
   x += "      <specular model=\"ward\" variant=\"" + ward_variant_name(svbrdf->variant()) + "\" fresnel=\"" +
        (svbrdf->fresnel() ? "schlick" : "none") + "\" anisotropic=\"" + (anisotropic ? "yes" : "no") +

@@ -47,6 +47,13 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+std::string shortest_number(double value) {
+  char buffer[32];
+  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  (void)ec;
+  return std::string(buffer, ptr);
+}
+
 bool parse_finite(std::string_view field, double& value) {
   field = trim(field);
   if (!field.empty() && field.front() == '+') field.remove_prefix(1);

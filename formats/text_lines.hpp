@@ -19,6 +19,9 @@ std::string read_text_file(const std::filesystem::path& path, std::size_t max_by
 std::vector<NumberedLine> split_lines(std::string_view text);
 std::string_view trim(std::string_view s);
 
+// The shortest text that reads back to the same double (for files spax writes).
+std::string shortest_number(double value);
+
 // Strict decimal number: the whole field, finite. Returns false otherwise.
 bool parse_finite(std::string_view field, double& value);
 

@@ -69,17 +69,8 @@ TEST_CASE(".spax round trip: f32 bitwise, f16 within half precision, determinist
   CHECK(back.regions == tile.regions);
   CHECK(back.region_names == tile.region_names);
   CHECK(back.metadata == tile.metadata);
-  const SvbrdfWard &a = svbrdf(tile), &b = svbrdf(back);
-  CHECK(std::memcmp(a.kd.data(), b.kd.data(), a.kd.size() * 4) == 0);
-  CHECK(std::memcmp(a.ks.data(), b.ks.data(), a.ks.size() * 4) == 0);
-  CHECK(a.alpha_x == b.alpha_x);
-  CHECK(a.alpha_y == b.alpha_y);
-  CHECK(a.phi == b.phi);
-  CHECK(a.f0 == b.f0);
-  CHECK(a.normal == b.normal);
-  CHECK(b.grid() == a.grid());
-  CHECK(b.variant() == a.variant());
-  CHECK(b.fresnel() == a.fresnel());
+  const SvbrdfWard& a = svbrdf(tile);
+  test::check_same_svbrdf(a, svbrdf(back));
 
   SpaxWriteOptions half;
   half.half = true;

@@ -69,16 +69,7 @@ TEST_CASE("a material as EXR maps: lossless in f32, refused over an existing fol
   const Material tile = builtin_material("tile", {24, 3, nullptr});
   export_exr_maps(dir / "maps", tile);
   const Material back = import_exr_maps(dir / "maps");
-  const auto& a = dynamic_cast<const SvbrdfWard&>(tile.primary());
-  const auto& b = dynamic_cast<const SvbrdfWard&>(back.primary());
-  CHECK(a.kd == b.kd);
-  CHECK(a.ks == b.ks);
-  CHECK(a.alpha_x == b.alpha_x);
-  CHECK(a.alpha_y == b.alpha_y);
-  CHECK(a.phi == b.phi);
-  CHECK(a.f0 == b.f0);
-  CHECK(a.normal == b.normal);
-  CHECK(b.grid() == a.grid());
+  test::check_same_svbrdf(dynamic_cast<const SvbrdfWard&>(tile.primary()), dynamic_cast<const SvbrdfWard&>(back.primary()));
   CHECK(back.heightfield.heights() == tile.heightfield.heights());
   CHECK(back.regions == tile.regions);
   CHECK(back.region_names == tile.region_names);

@@ -1,5 +1,9 @@
 #include "test_support.hpp"
 
+#include <catch2/catch.hpp>
+
+#include "render/svbrdf_ward.hpp"
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -23,6 +27,19 @@ TempDir::~TempDir() {
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+void check_same_svbrdf(const SvbrdfWard& a, const SvbrdfWard& b) {
+  CHECK(a.kd == b.kd);
+  CHECK(a.ks == b.ks);
+  CHECK(a.alpha_x == b.alpha_x);
+  CHECK(a.alpha_y == b.alpha_y);
+  CHECK(a.phi == b.phi);
+  CHECK(a.f0 == b.f0);
+  CHECK(a.normal == b.normal);
+  CHECK(a.grid() == b.grid());
+  CHECK(a.variant() == b.variant());
+  CHECK(a.fresnel() == b.fresnel());
 }
 
 std::string read_text(const std::filesystem::path& path) {

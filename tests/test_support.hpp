@@ -3,6 +3,10 @@
 #include <filesystem>
 #include <string>
 
+namespace spax {
+class SvbrdfWard;
+}
+
 namespace spax::test {
 
 // A file of the project's own source tree (e.g. "data/cie_tcs_5nm.csv").
@@ -21,6 +25,9 @@ private:
 };
 
 void write_text(const std::filesystem::path& path, const std::string& text);
+
+// CHECKs that two SVBRDFs hold the same maps, grid and model, bit for bit.
+void check_same_svbrdf(const SvbrdfWard& a, const SvbrdfWard& b);
 std::string read_text(const std::filesystem::path& path);
 
 }  // namespace spax::test
