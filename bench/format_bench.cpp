@@ -14,6 +14,7 @@
 #include "render/builtin_materials.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/big_buffer.hpp"
+#include "spectral/parallel.hpp"
 
 namespace spax::bench {
 namespace {
@@ -102,8 +103,13 @@ int format(int argc, char** argv) {
   };
   SpaxWriteOptions options;
   options.level = level;
-  measure("spax (zstd " + std::to_string(level) + ", shuffle)", dir / "t.spax", [&](const auto& p) { write_spax(p, tile, options); },
+  const unsigned threads = default_thread_count();
+  measure("spax (zstd " + std::to_string(level) + ", " + std::to_string(threads) + " threads)", dir / "t.spax",
+          [&](const auto& p) { write_spax(p, tile, options); }, [&](const auto& p) { read_spax(p); });
+  ::setenv("SPAX_THREADS", "1", 1);
+  measure("spax (zstd " + std::to_string(level) + ", 1 thread)", dir / "t1.spax", [&](const auto& p) { write_spax(p, tile, options); },
           [&](const auto& p) { read_spax(p); });
+  ::unsetenv("SPAX_THREADS");
   measure("EXR maps, ZIP", dir / "zip", [&](const auto& p) { export_exr_maps(p, tile, false, ExrCompression::Zip); },
           [&](const auto& p) { import_exr_maps(p); });
   measure("EXR maps, PIZ", dir / "piz", [&](const auto& p) { export_exr_maps(p, tile, false, ExrCompression::Piz); },
@@ -114,22 +120,24 @@ int format(int argc, char** argv) {
           [&](const auto& p) { read_hdf5(p, arrays, size, size); });
   std::filesystem::remove_all(dir);
 
-  std::printf("format: builtin:tile %zu² texels × %zu bands, %.1f MB of raw maps, 1 thread\n", size, s.grid().count, raw_mb);
+  std::printf("format: builtin:tile %zu² texels × %zu bands, %.1f MB of raw maps; EXR and HDF5 run on one thread\n", size,
+              s.grid().count, raw_mb);
   std::printf("  %-26s %9s %9s %12s %7s\n", "container", "write MB/s", "read MB/s", "bytes", "ratio");
   for (const Row& r : rows)
     std::printf("  %-26s %9.1f %9.1f %12llu %7.3f\n", r.name.c_str(), raw_mb / r.write_s, raw_mb / r.read_s,
                 static_cast<unsigned long long>(r.bytes), static_cast<double>(r.bytes) / raw);
-  const Row &spax = rows[0], &zip = rows[1], &piz = rows[2], &h5 = rows[3];
-  std::printf("  spax is %.2f× the size of EXR ZIP, %.2f× of EXR PIZ, %.2f× of HDF5 gzip; reads %.1f× as fast as HDF5\n",
+  const Row &spax = rows[0], &spax1 = rows[1], &zip = rows[2], &piz = rows[3], &h5 = rows[4];
+  std::printf("  spax is %.2f× the size of EXR ZIP, %.2f× of EXR PIZ, %.2f× of HDF5 gzip; reads %.1f× as fast as HDF5 (%.1f× on one thread)\n",
               double(spax.bytes) / double(zip.bytes), double(spax.bytes) / double(piz.bytes), double(spax.bytes) / double(h5.bytes),
-              h5.read_s / spax.read_s);
+              h5.read_s / spax.read_s, h5.read_s / spax1.read_s);
   std::printf("{\"bench\":\"format\",\"raw_mb\":%.1f,\"spax_bytes\":%llu,\"exr_zip_bytes\":%llu,\"exr_piz_bytes\":%llu,\"hdf5_gzip_bytes\":%llu,"
               "\"hdf5_shuffle_gzip_bytes\":%llu,\"spax_write_mb_s\":%.1f,\"spax_read_mb_s\":%.1f,\"exr_zip_read_mb_s\":%.1f,"
-              "\"hdf5_read_mb_s\":%.1f,\"read_speedup_vs_hdf5\":%.2f,\"size_vs_exr_zip\":%.3f,\"size_vs_hdf5\":%.3f}\n",
+              "\"hdf5_read_mb_s\":%.1f,\"read_speedup_vs_hdf5\":%.2f,\"read_speedup_vs_hdf5_1thread\":%.2f,\"size_vs_exr_zip\":%.3f,\"size_vs_hdf5\":%.3f}\n",
               raw_mb, static_cast<unsigned long long>(spax.bytes), static_cast<unsigned long long>(zip.bytes),
               static_cast<unsigned long long>(piz.bytes), static_cast<unsigned long long>(h5.bytes),
-              static_cast<unsigned long long>(rows[4].bytes), raw_mb / spax.write_s, raw_mb / spax.read_s, raw_mb / zip.read_s,
-              raw_mb / h5.read_s, h5.read_s / spax.read_s, double(spax.bytes) / double(zip.bytes), double(spax.bytes) / double(h5.bytes));
+              static_cast<unsigned long long>(rows[5].bytes), raw_mb / spax.write_s, raw_mb / spax.read_s, raw_mb / zip.read_s,
+              raw_mb / h5.read_s, h5.read_s / spax.read_s, h5.read_s / spax1.read_s, double(spax.bytes) / double(zip.bytes),
+              double(spax.bytes) / double(h5.bytes));
   return 0;
 }
 

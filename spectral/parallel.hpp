@@ -4,13 +4,21 @@
 #pragma once
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <exception>
 #include <thread>
 #include <vector>
 
 namespace spax {
 
-inline unsigned default_thread_count() { return std::max(1u, std::thread::hardware_concurrency()); }
+// All cores, or $SPAX_THREADS when set to a positive number (for shared machines and benchmarks).
+inline unsigned default_thread_count() {
+  if (const char* env = std::getenv("SPAX_THREADS")) {
+    const long n = std::strtol(env, nullptr, 10);
+    if (n > 0 && n <= 4096) return static_cast<unsigned>(n);
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 template <typename Body>
 void parallel_for(std::size_t count, Body&& body, unsigned threads = default_thread_count()) {
