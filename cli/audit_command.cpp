@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
 #include "cli/number_arguments.hpp"
+#include "cli/progress.hpp"
 #include "cli/spectrum_source.hpp"
 #include "spectral/error.hpp"
 
@@ -12,7 +13,7 @@ namespace spax::cli {
 namespace {
 const char* kAuditHelp =
     "usage: spax audit MATERIAL [--illuminants A,D65,F4,HP1,LED-B3] [--rgb-space srgb|rec2020|acescg|sharp]\n"
-    "                  [--rgb-method naive|prefiltered] [--size WxH] [--light-theta DEG] -o DIR\n\n"
+    "                  [--rgb-method naive|prefiltered] [--size WxH] [--light-theta DEG] [--quiet] -o DIR\n\n"
     "MATERIAL: builtin:tile [--resolution N] [--seed S], builtin:chart --spectra FILE.\n"
     "Renders the material spectrally (the reference) and as an RGB pipeline would under each\n"
     "illuminant (light at 45°, view from above), and writes DIR/audit.json, DIR/index.html and PNGs\n"
@@ -21,7 +22,7 @@ const char* kAuditHelp =
 
 int run_audit(const std::vector<std::string>& argv) {
   std::vector<OptionSpec> specs = {{"--illuminants", true}, {"--rgb-space", true}, {"--rgb-method", true},
-                                   {"--size", true},        {"--light-theta", true}, {"-o", true}};
+                                   {"--size", true},        {"--light-theta", true}, {"--quiet", false}, {"-o", true}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax audit");
   if (args.help()) return std::cout << kAuditHelp, 0;
@@ -43,11 +44,14 @@ int run_audit(const std::vector<std::string>& argv) {
   }
 
   const Material material = load_material(args.positional()[0], args);
+  Progress progress("auditing", args.flag("--quiet"));
+  options.progress = [&](double f) { progress.update(f); };
   AuditReport report{args.positional()[0], options.rgb_space->name, method, args.positional()[0] == "builtin:chart",
                      options.light_theta * 180 / M_PI, 0.0, audit_material(material, illuminants, options)};
   write_audit_report(out, report);
-  for (const auto& a : report.illuminants)
-    std::cout << a.name << ": ΔE00 mean " << a.stats.mean << ", p95 " << a.stats.p95 << ", max " << a.stats.max << "\n";
+  if (!args.flag("--quiet"))
+    for (const auto& a : report.illuminants)
+      std::cout << a.name << ": ΔE00 mean " << a.stats.mean << ", p95 " << a.stats.p95 << ", max " << a.stats.max << "\n";
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include "cli/display_output.hpp"
 #include "cli/material_source.hpp"
 #include "cli/number_arguments.hpp"
+#include "cli/progress.hpp"
 #include "cli/spectrum_source.hpp"
 #include "formats/image_output.hpp"
 #include "formats/spectral_exr.hpp"
@@ -20,7 +21,7 @@ const char* kRenderHelp =
     "usage: spax render MATERIAL --illuminant NAME|FILE [--light dir:THETA,PHI | point:X,Y,Z] [--intensity I]\n"
     "                   [--view THETA,PHI] [--camera ortho|pinhole] [--mode spectral|rgb]\n"
     "                   [--rgb-space srgb|rec2020|acescg|sharp] [--rgb-method naive|prefiltered]\n"
-    "                   [--size WxH] [--no-shadows] [--no-adapt] -o OUT.png|OUT.exr\n\n"
+    "                   [--size WxH] [--no-shadows] [--no-adapt] [--quiet] -o OUT.png|OUT.exr\n\n"
     "MATERIAL: builtin:tile [--resolution N] [--seed S], builtin:chart --spectra FILE.\n"
     "Angles in degrees; X, Y, Z in mm in the heightfield frame (origin at a corner, z up).\n"
     "Defaults: dir:45,0, view 0,0 (from above), orthographic, spectral, 512x512.\n"
@@ -75,7 +76,8 @@ Camera parse_camera(const Args& args, std::size_t default_size) {
 int run_render(const std::vector<std::string>& argv) {
   std::vector<OptionSpec> specs = {{"--illuminant", true}, {"--light", true},     {"--intensity", true}, {"--view", true},
                                    {"--camera", true},     {"--mode", true},      {"--rgb-space", true}, {"--rgb-method", true},
-                                   {"--size", true},       {"--no-shadows", false}, {"--no-adapt", false}, {"-o", true}};
+                                   {"--size", true},       {"--no-shadows", false}, {"--no-adapt", false}, {"--quiet", false},
+                                   {"-o", true}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax render");
   if (args.help()) return std::cout << kRenderHelp, 0;
@@ -97,6 +99,8 @@ int run_render(const std::vector<std::string>& argv) {
   options.shadows = !args.flag("--no-shadows");
 
   const Material material = load_material(args.positional()[0], args);
+  Progress progress("rendering", args.flag("--quiet"));
+  options.progress = [&](double f) { progress.update(f); };
   const RenderResult result = render(material, camera, lights, options);
   if (ext == ".exr") {
     ChannelImage image{result.width, result.height, {"X", "Y", "Z"}, {}};

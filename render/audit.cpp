@@ -26,6 +26,7 @@ DeltaEStats delta_e_stats(std::vector<float> v) {
 std::vector<IlluminantAudit> audit_material(const Material& material, const std::vector<SampledSpectrum>& illuminants,
                                             const AuditOptions& options) {
   std::vector<IlluminantAudit> out;
+  const double renders = 2.0 * static_cast<double>(illuminants.size());
   for (const SampledSpectrum& spd : illuminants) {
     Light light;
     light.direction = spherical_direction(options.light_theta, options.light_phi);
@@ -33,8 +34,11 @@ std::vector<IlluminantAudit> audit_material(const Material& material, const std:
     RenderOptions spectral_options;
     spectral_options.rgb_space = options.rgb_space;
     spectral_options.rgb_method = options.rgb_method;
+    const double done = 2.0 * static_cast<double>(out.size());
+    if (options.progress) spectral_options.progress = [&](double f) { options.progress((done + f) / renders); };
     RenderOptions rgb_options = spectral_options;
     rgb_options.mode = RenderMode::Rgb;
+    if (options.progress) rgb_options.progress = [&](double f) { options.progress((done + 1 + f) / renders); };
 
     IlluminantAudit a;
     a.name = spd.name;

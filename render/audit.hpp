@@ -36,6 +36,7 @@ struct AuditOptions {
   RgbMethod rgb_method = RgbMethod::Naive;
   Camera camera;                          // default: orthographic from above
   double light_theta = M_PI / 4, light_phi = 0;  // the 45°/0° geometry of colour measurement
+  std::function<void(double)> progress;            // fraction of all renders done
 };
 
 // One audit per illuminant SPD, in the given order. Regions named "none" are left out.

@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <optional>
 
@@ -143,12 +144,13 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
                                               observer.ybar.at(grid[k], Extrapolation::Zero),
                                               observer.zbar.at(grid[k], Extrapolation::Zero));
   const CameraRays rays(camera, hf);
+  std::atomic<std::size_t> rows_done{0};
   const double epsilon = 1e-4 * hf.pitch();
   parallel_for(
       camera.height,
       [&](std::size_t row_begin, std::size_t row_end) {
         std::vector<double> c(nb), spectrum(bands);
-        for (std::size_t py = row_begin; py < row_end; ++py)
+        for (std::size_t py = row_begin; py < row_end; ++py) {
           for (std::size_t px = 0; px < camera.width; ++px) {
             const Ray ray = rays.ray(px, py);
             const auto hit = hf.intersect(ray, 0.0, INFINITY);
@@ -184,6 +186,11 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
             result.xyz[py * camera.width + px] = xyz.cast<float>();
             result.texel[py * camera.width + px] = static_cast<std::int32_t>(t);
           }
+          const std::size_t done = ++rows_done;
+          // The first worker reports for all, so the callback never runs twice at once.
+          if (options.progress && row_begin == 0 && (done % 16 == 0 || done == camera.height))
+            options.progress(static_cast<double>(done) / static_cast<double>(camera.height));
+        }
       },
       options.threads ? options.threads : default_thread_count());
   return result;

@@ -3,6 +3,7 @@
 // pipeline (naive or prefiltered) in the chosen RGB space.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,6 +34,8 @@ struct RenderOptions {
   const Observer* observer = nullptr;   // CIE 1931 when null
   bool shadows = true;
   unsigned threads = 0;  // 0: all cores
+  // Called now and then with the fraction of rows done (from one worker thread at a time).
+  std::function<void(double)> progress;
 };
 
 struct RenderResult {
