@@ -2,7 +2,6 @@
 
 #include <atomic>
 #include <cmath>
-#include <optional>
 
 #include "spectral/colorimetry.hpp"
 #include "spectral/error.hpp"
