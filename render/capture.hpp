@@ -1,0 +1,81 @@
+// Capture: what a scanner (real or virtual) recorded — the device (cameras with intrinsics,
+// pose and sensor; turntable; lights; filter wheel; projector; reflectance standards) and the
+// list of frames. formats/capture_manifest.hpp reads and writes it as manifest.xml.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "spectral/sensor.hpp"
+#include "spectral/spectral_table.hpp"
+
+namespace spax {
+
+// x_holder = rotation · x_device + translation (mm): the device's frame in the sample-holder frame.
+struct Pose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+};
+
+struct CaptureCamera {
+  std::string id;
+  std::uint32_t width = 0, height = 0;
+  double focal_px = 0, cx = 0, cy = 0, k1 = 0, k2 = 0;  // pinhole + radial distortion
+  double pixel_um = 0;
+  Pose pose;  // camera frame: x right, y down, z forward (OpenCV convention)
+  SensorModel sensor;
+  SampledSpectrum qe;  // quantum efficiency, 0..1
+};
+
+struct CaptureLight {
+  std::string id;
+  std::string kind;  // "white" or "colour" (behind the filter wheel)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mm, holder frame
+  SampledSpectrum spd;
+  double intensity = 1;  // relative
+};
+
+struct CaptureFilter {
+  std::string id;
+  double centre_nm = 0, fwhm_nm = 0;
+  SampledSpectrum transmission;
+};
+
+struct CaptureProjector {
+  std::uint32_t width = 0, height = 0;
+  double focal_px = 0, cx = 0, cy = 0;
+  Pose pose;
+  double black_level = 0;  // fraction of white the projector emits when "off"
+  std::string patterns = "gray-code";
+};
+
+struct CaptureStandard {
+  std::string id;
+  SampledSpectrum reflectance;
+  double x_mm = 0, y_mm = 0, size_mm = 0;  // square patch centred at (x, y) on the holder
+};
+
+struct CaptureFrame {
+  std::string file;
+  std::uint32_t subimage = 0;
+  std::string camera, light, filter;  // filter empty: no filter (white LEDs)
+  std::uint32_t step = 0;             // turntable step
+  double exposure_s = 0;
+  int pattern = -1;                   // projector pattern index, −1 when the projector is off
+};
+
+struct Capture {
+  std::string device;
+  std::vector<CaptureCamera> cameras;
+  std::vector<double> turntable_deg;
+  std::vector<CaptureLight> lights;
+  std::vector<CaptureFilter> filters;
+  std::optional<CaptureProjector> projector;
+  std::vector<CaptureStandard> standards;
+  std::vector<CaptureFrame> frames;
+  std::string truth;  // ground-truth material file of a simulated capture, relative to the folder
+};
+
+}  // namespace spax
