@@ -15,6 +15,7 @@ int run_audit(const std::vector<std::string>& argv);
 int run_material(const std::vector<std::string>& argv);
 int run_info(const std::vector<std::string>& argv);
 int run_convert(const std::vector<std::string>& argv);
+int run_patterns(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);

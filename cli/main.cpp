@@ -27,7 +27,8 @@ std::string overview_help() {
          "  audit             spectral vs RGB relighting under several illuminants: ΔE00 maps, tables, report\n"
          "  material          write a built-in material as a .spax file\n"
          "  info              what a .spax file holds, and whether its checksums hold\n"
-         "  convert           re-encode a .spax file (f16, Zstandard level)\n"
+         "  convert           re-encode a .spax file, or turn it into / from a folder of EXR maps\n"
+         "  patterns          the Gray-code structured-light patterns of a projector, as PNGs\n"
          "  help              this text\n"
          "  --version         the version\n";
 }
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     if (args[1] == "material") return spax::cli::run_material(args);
     if (args[1] == "info") return spax::cli::run_info(args);
     if (args[1] == "convert") return spax::cli::run_convert(args);
+    if (args[1] == "patterns") return spax::cli::run_patterns(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

@@ -10,5 +10,7 @@ namespace spax {
 
 // rgb: width × height × 3 bytes, row 0 at the top.
 void write_png(const std::filesystem::path& path, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb);
+// grey: width × height bytes.
+void write_png_grey(const std::filesystem::path& path, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey);
 
 }  // namespace spax
