@@ -73,8 +73,8 @@ TEST_CASE("D65 from S0, S1, S2 at 6504 K matches the CIE table") {
   for (double nm = 300; nm <= 830; nm += 5) {
     worst = std::max(worst, std::abs(table.at(nm, Extrapolation::Zero) - computed.at(nm, Extrapolation::Zero)));
   }
-  // The CIE table was computed the same way and rounded; the basis carries 1-2 decimals.
-  CHECK(worst < 0.02);
+  // The CIE table was computed the same way and rounded (measured worst difference 8.5e-4).
+  CHECK(worst < 2e-3);
   // The daylight locus at 6504 K (CIE 015 formulas, evaluated by hand): x_D = 0.312713,
   // y_D = -3 x_D² + 2.870 x_D - 0.275 = 0.329119 (the tabulated SPD's own y is 0.32903).
   const Eigen::Vector2d xy = daylight_chromaticity(6504.0);

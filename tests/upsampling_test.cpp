@@ -32,7 +32,8 @@ TEST_CASE("RGB → sigmoid-polynomial spectrum → RGB under D65 within 1e-4 for
     for (double v : s.values()) REQUIRE((v > 0.0 && v < 1.0));  // bounded reflectance
   }
   INFO("worst round-trip error " << worst);
-  CHECK(worst < 1e-4);
+  CHECK(worst < 1e-4);  // the requirement
+  CHECK(worst < 1e-8);  // what the fit reaches (1e-12 measured): a regression shows here first
 }
 
 TEST_CASE("upsampling grey gives a flat spectrum; white gives reflectance near 1") {
@@ -41,5 +42,9 @@ TEST_CASE("upsampling grey gives a flat spectrum; white gives reflectance near 1
   CHECK(grey.spectrum.c.norm() < 1e-9);
   const UpsamplingFit white = up.fit(Eigen::Vector3d::Constant(1.0));
   CHECK(white.residual < 1e-4);
+  // Even the corners of the cube (sRGB primaries, black, white) come within 1e-6.
+  for (double r : {0.0, 1.0})
+    for (double g : {0.0, 1.0})
+      for (double b : {0.0, 1.0}) CHECK(up.fit({r, g, b}).residual < 1e-6);
   CHECK(white.spectrum(550.0) > 0.9999);
 }
