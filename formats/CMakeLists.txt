@@ -2,12 +2,13 @@
 # libraries (ffmpeg, OpenCV, GStreamer, GDAL) whose start-up costs every spax command 0.35 s.
 find_package(OpenEXR REQUIRED)
 find_package(PNG REQUIRED)
+find_package(TIFF REQUIRED)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 find_package(LibXml2 REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_library(spax_formats atomic_file.cpp text_lines.cpp numeric_csv.cpp spectra_csv.cpp cgats.cpp spectra_file.cpp
   image_output.cpp display_transform.cpp sha256.cpp xml_tree.cpp spax_container.cpp spax_material.cpp
-  spectral_exr.cpp exr_maps.cpp capture_manifest.cpp)
+  spectral_exr.cpp exr_maps.cpp capture_manifest.cpp frame_tiff.cpp)
 target_compile_definitions(spax_formats PRIVATE SPAX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(spax_formats PUBLIC spax_spectral spax_render PRIVATE OpenEXR::OpenEXR PNG::PNG PkgConfig::OCIO LibXml2::LibXml2 PkgConfig::ZSTD)
+target_link_libraries(spax_formats PUBLIC spax_spectral spax_render PRIVATE OpenEXR::OpenEXR PNG::PNG TIFF::TIFF PkgConfig::OCIO LibXml2::LibXml2 PkgConfig::ZSTD)
