@@ -8,6 +8,7 @@ namespace spax::bench {
 int colorimetry(int argc, char** argv);
 int relight(int argc, char** argv);
 int format(int argc, char** argv);
+int simulate(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

@@ -15,6 +15,7 @@ const Entry kBenches[] = {
     {"colorimetry", "reflectance spectra → L*a*b*, 10^6 spectra at 10 nm, against a naive per-spectrum loop",
      spax::bench::colorimetry},
     {"format", ".spax write/read MB/s and size at 1024² × 41 bands, against OpenEXR ZIP/PIZ and HDF5 + gzip", spax::bench::format},
+    {"simulate", "virtual-scanner frames per second, builtin:tac7 at 64² (or the given size) on builtin:tile", spax::bench::simulate},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace

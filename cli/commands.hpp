@@ -16,6 +16,8 @@ int run_material(const std::vector<std::string>& argv);
 int run_info(const std::vector<std::string>& argv);
 int run_convert(const std::vector<std::string>& argv);
 int run_patterns(const std::vector<std::string>& argv);
+int run_simulate(const std::vector<std::string>& argv);
+int run_capture(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);

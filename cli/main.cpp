@@ -29,6 +29,8 @@ std::string overview_help() {
          "  info              what a .spax file holds, and whether its checksums hold\n"
          "  convert           re-encode a .spax file, or turn it into / from a folder of EXR maps\n"
          "  patterns          the Gray-code structured-light patterns of a projector, as PNGs\n"
+         "  simulate          the virtual scanner: a capture of a material by builtin:tac7\n"
+         "  capture check     validate a capture folder and say what it holds\n"
          "  help              this text\n"
          "  --version         the version\n";
 }
@@ -53,6 +55,8 @@ int main(int argc, char** argv) {
     if (args[1] == "info") return spax::cli::run_info(args);
     if (args[1] == "convert") return spax::cli::run_convert(args);
     if (args[1] == "patterns") return spax::cli::run_patterns(args);
+    if (args[1] == "simulate") return spax::cli::run_simulate(args);
+    if (args[1] == "capture") return spax::cli::run_capture(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

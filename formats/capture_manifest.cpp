@@ -156,7 +156,7 @@ private:
 
 std::string capture_manifest_xml(const Capture& c) {
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<capture major=\"" + std::to_string(kCaptureMajor) + "\" minor=\"" +
-                  std::to_string(kCaptureMinor) + "\" device=\"" + xml_escape(c.device) + "\"" +
+                  std::to_string(kCaptureMinor) + "\" device=\"" + xml_escape(c.device) + "\" holder_mm=\"" + shortest_number(c.holder_mm) + "\"" +
                   (c.truth.empty() ? "" : " truth=\"" + xml_escape(c.truth) + "\"") + ">\n";
   for (const CaptureCamera& k : c.cameras) {
     x += "  <camera id=\"" + xml_escape(k.id) + "\" width=\"" + std::to_string(k.width) + "\" height=\"" + std::to_string(k.height) +
@@ -198,6 +198,7 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
   if (const std::string* major = root.attribute("major"); !major || *major != std::to_string(kCaptureMajor))
     throw InputError(source + ": capture manifest version " + (major ? *major : std::string("(none)")) + " is not one this spax reads (1.x)");
   if (const std::string* d = root.attribute("device")) c.device = *d;
+  if (root.attribute("holder_mm")) c.holder_mm = check.real(root, "holder_mm", "capture", 0, 1e4, true);
   if (const std::string* t = root.attribute("truth")) c.truth = *t;
 
   std::set<std::string> camera_ids, light_ids, filter_ids, standard_ids;

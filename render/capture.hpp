@@ -68,6 +68,7 @@ struct CaptureFrame {
 
 struct Capture {
   std::string device;
+  double holder_mm = 140;  // the square sample holder on the turntable, centred on its axis
   std::vector<CaptureCamera> cameras;
   std::vector<double> turntable_deg;
   std::vector<CaptureLight> lights;

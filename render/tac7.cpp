@@ -46,6 +46,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
 
   Capture c;
   c.device = "builtin:tac7";
+  c.holder_mm = o.holder_mm;
   const double camera_distance = 500, light_radius = 400;
   const double half_field = 0.55 * o.holder_mm;  // a little more than the holder, in mm at the centre
   const double focal = 0.5 * o.resolution * camera_distance / half_field;
@@ -58,7 +59,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
     cam.cx = cam.cy = 0.5 * o.resolution;
     cam.pixel_um = 3.45;
     cam.pose = look_at_origin(on_sphere(camera_distance, inclinations[k] * kDeg, 0.0));
-    cam.sensor = SensorModel{0.5, 2.5, 1.0, 64, 10000, 12};
+    cam.sensor = SensorModel{2.5, 2.5, 1.0, 64, 10000, 12};  // 2.5 e⁻/DN: full well ≈ 4000 DN of 4095
     // A monochrome CMOS sensor: broad QE peaking near 530 nm.
     cam.qe = sampled("qe", 380, 780, 10, [](double nm, double peak, double width) { return 0.72 * std::exp(-std::pow((nm - peak) / width, 2)); }, 530, 170);
     c.cameras.push_back(cam);
@@ -94,12 +95,13 @@ Capture tac7_capture_plan(const Tac7Options& o) {
     c.projector = p;
     patterns = GrayCodePatterns(p.width, p.height).count();
   }
-  const double corner = 0.4 * o.holder_mm;
+  // Standards in the holder's corners, clear of a sample of up to holder − 2 × 9 mm across.
+  const double corner = 0.5 * o.holder_mm - 5;
   const double reflectances[4] = {0.03, 0.10, 0.30, 0.97};
   const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   for (int k = 0; k < 4; ++k) {
     const std::string id = "s" + std::to_string(static_cast<int>(std::lround(100 * reflectances[k])));
-    c.standards.push_back({id, {id, {380, 780}, {reflectances[k], reflectances[k]}}, corners[k][0] * corner, corners[k][1] * corner, 12});
+    c.standards.push_back({id, {id, {380, 780}, {reflectances[k], reflectances[k]}}, corners[k][0] * corner, corners[k][1] * corner, 8});
   }
 
   // The frame plan: per camera and turntable step, one file with every frame of that view.

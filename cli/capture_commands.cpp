@@ -1,0 +1,158 @@
+// `spax simulate` (the virtual scanner) and `spax capture check` (validate a capture folder).
+#include <unistd.h>
+
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/number_arguments.hpp"
+#include "cli/progress.hpp"
+#include "formats/capture_manifest.hpp"
+#include "formats/frame_tiff.hpp"
+#include "formats/spax_material.hpp"
+#include "render/builtin_materials.hpp"
+#include "render/tac7.hpp"
+#include "render/virtual_scanner.hpp"
+#include "spectral/error.hpp"
+
+namespace spax::cli {
+namespace {
+
+const char* kSimulateHelp =
+    "usage: spax simulate --material builtin:tile|FILE.spax --device builtin:tac7|MANIFEST.xml -o DIR\n"
+    "                     [--resolution N] [--turntable-steps K] [--exposures N] [--seed S] [--noise on|off]\n"
+    "                     [--material-resolution N] [--quiet]\n\n"
+    "Renders every frame of the device's plan from the material with the device's geometry, light\n"
+    "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
+    "turntable step, and DIR/truth.spax (the material that was simulated). --resolution is the\n"
+    "cameras' (builtin:tac7, default 64); DIR must not exist yet.\n";
+const char* kCheckHelp =
+    "usage: spax capture check DIR\n\n"
+    "Reads DIR/manifest.xml and every frame it lists; reports every problem in one message (exit 2)\n"
+    "or prints what the capture holds.\n";
+
+}  // namespace
+
+int run_simulate(const std::vector<std::string>& argv) {
+  const Args args(argv, 2,
+                  {{"--material", true}, {"--device", true}, {"-o", true}, {"--resolution", true}, {"--turntable-steps", true},
+                   {"--exposures", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false}},
+                  "spax simulate");
+  if (args.help()) return std::cout << kSimulateHelp, 0;
+  const std::filesystem::path out = args.required("-o");
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec)) throw InputError(out.string() + ": already exists; choose a new folder");
+  const std::string noise = args.get_or("--noise", "on");
+  if (noise != "on" && noise != "off") throw InputError("--noise '" + noise + "': use on or off");
+
+  const std::string device = args.get_or("--device", "builtin:tac7");
+  Capture capture;
+  if (device == "builtin:tac7") {
+    Tac7Options o;
+    if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
+    if (auto v = args.get("--turntable-steps")) o.turntable_steps = static_cast<std::uint32_t>(parse_count(*v, "--turntable-steps"));
+    if (auto v = args.get("--exposures")) o.exposures = static_cast<std::uint32_t>(parse_count(*v, "--exposures"));
+    capture = tac7_capture_plan(o);
+  } else {
+    for (const char* option : {"--resolution", "--turntable-steps", "--exposures"})
+      if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7; a device file fixes it");
+    capture = read_capture_manifest(device);
+  }
+  const std::string material_name = args.required("--material");
+  Material material;
+  if (material_name.starts_with("builtin:")) {
+    BuiltinOptions b;
+    if (auto v = args.get("--material-resolution")) b.resolution = parse_count(*v, "--material-resolution");
+    material = builtin_material(material_name.substr(8), b);
+  } else {
+    material = read_spax(material_name);
+  }
+  SimulationOptions options;
+  options.noise = noise == "on";
+  if (auto s = args.get("--seed")) options.seed = parse_count(*s, "--seed");
+  Progress progress("simulating " + std::to_string(capture.frames.size()) + " frames", args.flag("--quiet"));
+  options.progress = [&](double f) { progress.update(f); };
+  const auto frames = simulate_frames(material, capture, options);
+
+  // Build the folder beside its destination and rename it at the end: no partial capture.
+  std::string tmp = (out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path()).string() + "/." + out.filename().string() + ".tmp-XXXXXX";
+  if (!mkdtemp(tmp.data())) throw InputError(out.string() + ": cannot create a folder there");
+  const std::filesystem::path work = tmp;
+  try {
+    std::filesystem::permissions(work, std::filesystem::perms(0755), ec);
+    std::map<std::string, std::vector<Frame16>> stacks;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const CaptureFrame& fr = capture.frames[f];
+      std::vector<Frame16>& stack = stacks[fr.file];
+      if (fr.subimage != stack.size()) throw InputError("capture plan: frames of " + fr.file + " are not numbered 0, 1, 2, ... in order");
+      std::uint32_t w = 0, h = 0;
+      for (const auto& cam : capture.cameras)
+        if (cam.id == fr.camera) w = cam.width, h = cam.height;
+      stack.push_back({w, h, frames[f]});
+    }
+    for (const auto& [file, stack] : stacks) write_frame_stack(work / file, stack);
+    write_spax(work / "truth.spax", material);
+    capture.truth = "truth.spax";
+    write_capture_manifest(work / "manifest.xml", capture);
+    if (std::rename(work.c_str(), out.c_str()) != 0) throw InputError(out.string() + ": cannot rename the folder into place");
+  } catch (...) {
+    std::filesystem::remove_all(work, ec);
+    throw;
+  }
+  if (!args.flag("--quiet"))
+    std::cout << out.string() << ": " << capture.frames.size() << " frames from " << capture.cameras.size() << " cameras × "
+              << capture.turntable_deg.size() << " turntable steps\n";
+  return 0;
+}
+
+int run_capture(const std::vector<std::string>& argv) {
+  if (argv.size() < 3 || argv[2] != "check") throw InputError("spax capture: the subcommand is check (spax capture check DIR)");
+  const Args args(argv, 3, {}, "spax capture check");
+  if (args.help()) return std::cout << kCheckHelp, 0;
+  if (args.positional().size() != 1) throw InputError("spax capture check: give one capture folder");
+  const std::filesystem::path dir = args.positional()[0];
+  const Capture capture = read_capture_manifest(dir / "manifest.xml");
+  std::vector<std::string> problems;
+  std::map<std::string, std::size_t> pages;
+  std::set<std::string> mis_sized;  // one report per file, not per page
+  std::uintmax_t bytes = 0;
+  for (const CaptureFrame& f : capture.frames) {
+    const std::filesystem::path file = dir / f.file;
+    if (!pages.count(f.file)) {
+      try {
+        pages[f.file] = frame_stack_pages(file);
+        bytes += std::filesystem::file_size(file);
+      } catch (const InputError& e) {
+        problems.push_back(e.what());
+        pages[f.file] = 0;
+      }
+    }
+    if (pages[f.file] == 0) continue;
+    if (f.subimage >= pages[f.file]) {
+      problems.push_back(file.string() + ": frame page " + std::to_string(f.subimage) + " missing (the file has " + std::to_string(pages[f.file]) + ")");
+      continue;
+    }
+    const Frame16 frame = read_frame(file, f.subimage);
+    for (const auto& cam : capture.cameras)
+      if (cam.id == f.camera && (frame.width != cam.width || frame.height != cam.height) && mis_sized.insert(f.file).second)
+        problems.push_back(file.string() + " page " + std::to_string(f.subimage) + " (and any later ones): " + std::to_string(frame.width) +
+                           "x" + std::to_string(frame.height) + ", but camera " + cam.id + " is " + std::to_string(cam.width) + "x" +
+                           std::to_string(cam.height));
+  }
+  if (!capture.truth.empty() && !std::filesystem::exists(dir / capture.truth)) problems.push_back((dir / capture.truth).string() + ": missing");
+  if (!problems.empty()) {
+    std::string message = dir.string() + ": " + std::to_string(problems.size()) + (problems.size() == 1 ? " problem:" : " problems:");
+    for (std::size_t i = 0; i < problems.size() && i < 50; ++i) message += "\n  " + problems[i];
+    if (problems.size() > 50) message += "\n  ... and " + std::to_string(problems.size() - 50) + " more";
+    throw InputError(message);
+  }
+  std::cout << dir.string() << ": " << capture.device << ", " << capture.cameras.size() << " cameras, " << capture.turntable_deg.size()
+            << " turntable steps, " << capture.lights.size() << " lights, " << capture.filters.size() << " filters, "
+            << (capture.projector ? "a projector, " : "") << capture.standards.size() << " standards; " << capture.frames.size()
+            << " frames in " << pages.size() << " files (" << bytes << " bytes); all present and sized as their cameras\n";
+  return 0;
+}
+
+}  // namespace spax::cli

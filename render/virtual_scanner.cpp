@@ -1,0 +1,186 @@
+#include "render/virtual_scanner.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <optional>
+
+#include "render/gray_code.hpp"
+#include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
+
+namespace spax {
+namespace {
+
+constexpr double kLedRadius = 400;         // mm: intensity 1 gives the reference irradiance here
+constexpr double kReferenceExposure = 0.004;  // s
+constexpr double kHolderReflectance = 0.05;   // black anodised aluminium
+
+template <typename T>
+const T& by_id(const std::vector<T>& items, const std::string& id, const char* kind) {
+  for (const T& item : items)
+    if (item.id == id) return item;
+  throw InputError(std::string("capture: unknown ") + kind + " '" + id + "'");
+}
+
+// SPD × filter × QE on the material grid, per band (Δλ included).
+std::vector<double> band_response(const SampledSpectrum& spd, const CaptureFilter* filter, const SampledSpectrum& qe,
+                                  const WavelengthGrid& grid) {
+  std::vector<double> r(grid.count);
+  for (std::size_t k = 0; k < grid.count; ++k) {
+    const double l = grid[k];
+    r[k] = spd.at(l, Extrapolation::Zero) * qe.at(l, Extrapolation::Zero) * grid.step *
+           (filter ? filter->transmission.at(l, Extrapolation::Zero) : 1.0);
+  }
+  return r;
+}
+
+Vec3 rotate_z(const Vec3& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
+}
+
+// Normalised image coordinates with radial distortion removed (fixed-point iteration).
+Eigen::Vector2d undistort(double xd, double yd, double k1, double k2) {
+  double x = xd, y = yd;
+  for (int i = 0; i < 20; ++i) {
+    const double r2 = x * x + y * y, factor = 1 + k1 * r2 + k2 * r2 * r2;
+    x = xd / factor, y = yd / factor;
+  }
+  return {x, y};
+}
+
+}  // namespace
+
+std::vector<double> frame_electrons(const Material& material, const Capture& capture, const CaptureFrame& frame,
+                                    const SimulationOptions& options) {
+  const Heightfield& hf = material.heightfield;
+  const Representation& rep = material.primary();
+  const WavelengthGrid& grid = rep.grid();
+  const CaptureCamera& cam = by_id(capture.cameras, frame.camera, "camera");
+  const CaptureLight* light = frame.light.empty() ? nullptr : &by_id(capture.lights, frame.light, "light");
+  const CaptureFilter* filter = frame.filter.empty() ? nullptr : &by_id(capture.filters, frame.filter, "filter");
+  if (!light && (!capture.projector || frame.pattern < 0)) throw InputError("capture: a frame without light or projector pattern");
+  if (frame.step >= capture.turntable_deg.size()) throw InputError("capture: turntable step beyond the angles");
+  const CaptureLight* reference = nullptr;
+  for (const CaptureLight& l : capture.lights)
+    if (l.kind == "white") reference = reference ? reference : &l;
+  if (!reference) throw InputError("capture: no white LED to calibrate the exposure scale against");
+
+  // Electrons = scale · π f · E/E_ref: a white diffuser facing a white LED at 400 mm for 4 ms gets
+  // options.white_electrons. The projector's lamp is taken to be the white LED's spectrum.
+  const std::vector<double> response = band_response(light ? light->spd : reference->spd, filter, cam.qe, grid);
+  double reference_sum = 0;
+  for (double v : band_response(reference->spd, nullptr, cam.qe, grid)) reference_sum += v;
+  const double scale = options.white_electrons * frame.exposure_s / kReferenceExposure / reference_sum;
+  std::vector<double> standard_response(capture.standards.size(), 0.0);
+  for (std::size_t s = 0; s < capture.standards.size(); ++s)
+    for (std::size_t k = 0; k < grid.count; ++k) standard_response[s] += response[k] * capture.standards[s].reflectance.at(grid[k], Extrapolation::Clamp);
+  double flat_response = 0;
+  for (double v : response) flat_response += v;
+
+  // Everything in the heightfield's frame: the turntable turned the sample by θ, so the device
+  // turns by −θ; the sample is centred on the turntable axis.
+  const double theta = capture.turntable_deg[frame.step] * M_PI / 180.0;
+  const Vec3 offset(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), 0.0);
+  auto to_sample = [&](const Vec3& holder_point) -> Vec3 { return rotate_z(holder_point, -theta) + offset; };
+  const Vec3 eye = to_sample(cam.pose.translation);
+  const bool projected = !light;
+  const Vec3 source = projected ? to_sample(capture.projector->pose.translation) : to_sample(light->position);
+  const double intensity = projected ? 1.0 : light->intensity;
+  std::optional<GrayCodePatterns> patterns;
+  if (projected) patterns.emplace(capture.projector->width, capture.projector->height);
+
+  const double epsilon = 1e-4 * hf.pitch();
+  std::vector<double> out(std::size_t(cam.width) * cam.height, 0.0);
+  std::vector<double> c(rep.basis_count());
+  for (std::uint32_t py = 0; py < cam.height; ++py)
+    for (std::uint32_t px = 0; px < cam.width; ++px) {
+      const Eigen::Vector2d xy = undistort((px + 0.5 - cam.cx) / cam.focal_px, (py + 0.5 - cam.cy) / cam.focal_px, cam.k1, cam.k2);
+      const Vec3 direction = rotate_z(cam.pose.rotation * Vec3(xy.x(), xy.y(), 1.0), -theta).normalized();
+      const Ray ray{eye, direction};
+      Vec3 point, normal(0, 0, 1);
+      double f_response = 0;  // Σ_k f(λ_k) · response_k, with f the BRDF times π
+      std::optional<SurfaceHit> hit = hf.intersect(ray, 0.0, INFINITY);
+      std::size_t texel = 0;
+      double plane_response = -1;
+      if (hit) {
+        point = hit->position;
+        normal = hf.normal_at(hit->u, hit->v);
+        texel = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->v)), hf.height() - 1) * hf.width() +
+                std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->u)), hf.width() - 1);
+      } else {
+        if (direction.z() >= 0) continue;
+        point = eye - eye.z() / direction.z() * direction;  // the holder plane z = 0
+        const Vec3 q = point - offset;
+        if (std::abs(q.x()) > 0.5 * capture.holder_mm || std::abs(q.y()) > 0.5 * capture.holder_mm) continue;
+        plane_response = kHolderReflectance * flat_response;
+        for (std::size_t s = 0; s < capture.standards.size(); ++s) {
+          const CaptureStandard& st = capture.standards[s];
+          if (std::abs(q.x() - st.x_mm) <= 0.5 * st.size_mm && std::abs(q.y() - st.y_mm) <= 0.5 * st.size_mm) plane_response = standard_response[s];
+        }
+      }
+      const Vec3 to_source = source - point;
+      const double distance = to_source.norm();
+      const Vec3 wi = to_source / distance;
+      const double cos_i = wi.dot(normal);
+      if (cos_i <= 0) continue;
+      if (hf.occluded({point + epsilon * normal, wi}, epsilon, distance)) continue;
+      double lit = 1.0;
+      if (projected) {
+        // Which projector pixel lights this point, and is it on in this pattern?
+        const CaptureProjector& p = *capture.projector;
+        const Vec3 local = p.pose.rotation.transpose() * (rotate_z(point - offset, theta) - p.pose.translation);
+        if (local.z() <= 0) continue;
+        const double u = p.focal_px * local.x() / local.z() + p.cx, v = p.focal_px * local.y() / local.z() + p.cy;
+        if (u < 0 || v < 0 || u >= p.width || v >= p.height) continue;
+        lit = patterns->lit(static_cast<std::size_t>(frame.pattern), static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v))
+                  ? 1.0 : p.black_level;
+      }
+      if (plane_response >= 0) {
+        f_response = plane_response;  // Lambertian: π f = ρ
+      } else {
+        const LocalFrame shading = LocalFrame::from_normal(normal);
+        const std::size_t tx = texel % hf.width(), ty = texel / hf.width();
+        rep.weights(tx, ty, shading.to_local(wi), shading.to_local(-direction), c);
+        for (std::size_t j = 0; j < c.size(); ++j) {
+          const auto b = rep.basis(tx, ty, j);
+          double sum = 0;
+          for (std::size_t k = 0; k < grid.count; ++k) sum += b[k] * response[k];
+          f_response += M_PI * c[j] * sum;
+        }
+      }
+      const double irradiance = intensity * cos_i * (kLedRadius / distance) * (kLedRadius / distance);
+      out[std::size_t(py) * cam.width + px] = scale * lit * irradiance * f_response;
+    }
+  return out;
+}
+
+std::vector<std::vector<std::uint16_t>> simulate_frames(const Material& material, const Capture& capture,
+                                                        const SimulationOptions& options) {
+  std::vector<std::vector<std::uint16_t>> frames(capture.frames.size());
+  std::atomic<std::size_t> done{0};
+  parallel_for(capture.frames.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const CaptureFrame& frame = capture.frames[f];
+      const CaptureCamera& cam = by_id(capture.cameras, frame.camera, "camera");
+      const std::vector<double> electrons = frame_electrons(material, capture, frame, options);
+      std::vector<std::uint16_t>& dn = frames[f];
+      dn.resize(electrons.size());
+      // One generator per frame, seeded from (seed, frame): the same numbers for any thread count.
+      std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + f);
+      for (std::size_t i = 0; i < electrons.size(); ++i) {
+        if (options.noise) {
+          dn[i] = cam.sensor.sample(electrons[i], frame.exposure_s, rng);
+        } else {
+          const double mean = std::min(cam.sensor.mean_dn(std::min(electrons[i], cam.sensor.full_well), frame.exposure_s), cam.sensor.max_dn());
+          dn[i] = static_cast<std::uint16_t>(std::lround(mean));
+        }
+      }
+      const std::size_t n = ++done;
+      if (options.progress && begin == 0) options.progress(static_cast<double>(n) / static_cast<double>(capture.frames.size()));
+    }
+  });
+  return frames;
+}
+
+}  // namespace spax
