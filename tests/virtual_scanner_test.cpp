@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "render/builtin_materials.hpp"
+#include "render/gray_code.hpp"
 #include "render/tac7.hpp"
 #include "render/virtual_scanner.hpp"
 #include "spectral/illuminant.hpp"
@@ -69,4 +70,44 @@ TEST_CASE("simulated frames: deterministic, noise on and off, saturation") {
       REQUIRE(v >= 64);    // never below the black level without noise
       REQUIRE(v <= 4095);  // nor beyond the ADC
     }
+}
+
+TEST_CASE("projector patterns on a plane decode to the columns the projector geometry predicts") {
+  const SpectralTable grey{{380, 780}, {"grey"}, {{0.6, 0.6}}};
+  const Material chart = builtin_material("chart", {0, 1, &grey});  // flat, 15 mm across
+  Capture rig = overhead_rig();
+  CaptureProjector p;
+  p.width = 64, p.height = 32, p.focal_px = 400, p.cx = 32, p.cy = 16, p.black_level = 0.02;
+  // The projector 300 mm up and 200 mm to the side, aimed at the centre.
+  const Eigen::Vector3d eye(200, 0, 300), forward = (-eye).normalized();
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  p.pose.rotation.col(0) = right, p.pose.rotation.col(1) = forward.cross(right), p.pose.rotation.col(2) = forward;
+  p.pose.translation = eye;
+  rig.projector = p;
+  const GrayCodePatterns patterns(p.width, p.height);
+  std::vector<std::vector<double>> frames;
+  for (std::size_t i = 0; i < patterns.count(); ++i) {
+    const CaptureFrame f{"f.tif", static_cast<std::uint32_t>(i), "cam", "", "", 0, 0.02, static_cast<int>(i)};
+    frames.push_back(frame_electrons(chart, rig, f, SimulationOptions{}));
+  }
+  const CaptureCamera& cam = rig.cameras[0];
+  std::size_t decoded = 0, agree = 0;
+  for (std::uint32_t py = 0; py < cam.height; ++py)
+    for (std::uint32_t px = 0; px < cam.width; ++px) {
+      const std::size_t i = py * cam.width + px;
+      if (frames[0][i] <= 0) continue;  // not lit by the projector's white frame
+      std::uint32_t gray = 0;
+      for (int b = 0; b < patterns.column_bits(); ++b) gray = (gray << 1) | (frames[2 + 2 * b][i] > frames[3 + 2 * b][i] ? 1 : 0);
+      const std::uint32_t column = gray_decode(gray);
+      // Where this pixel's ray meets the plane, and which projector column lights that point.
+      const double x = (px + 0.5 - cam.cx) / cam.focal_px * 500, y = -(py + 0.5 - cam.cy) / cam.focal_px * 500;
+      const Eigen::Vector3d local = p.pose.rotation.transpose() * (Eigen::Vector3d(x, y, 0) - p.pose.translation);
+      const double u = p.focal_px * local.x() / local.z() + p.cx;
+      ++decoded;
+      if (static_cast<double>(column) == std::floor(u)) ++agree;
+    }
+  INFO(agree << " of " << decoded << " pixels decode to the predicted column");
+  CHECK(decoded > 200);
+  // Each pixel samples one point (its centre ray), so every decoded column is exact.
+  CHECK(agree == decoded);
 }
