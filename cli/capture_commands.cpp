@@ -23,6 +23,7 @@ namespace {
 const char* kSimulateHelp =
     "usage: spax simulate --material builtin:tile|FILE.spax --device builtin:tac7|MANIFEST.xml -o DIR\n"
     "                     [--resolution N] [--turntable-steps K] [--exposures N] [--seed S] [--noise on|off]\n"
+    "                     [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off]\n"
     "                     [--material-resolution N] [--quiet]\n\n"
     "Renders every frame of the device's plan from the material with the device's geometry, light\n"
     "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
@@ -38,7 +39,8 @@ const char* kCheckHelp =
 int run_simulate(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {{"--material", true}, {"--device", true}, {"-o", true}, {"--resolution", true}, {"--turntable-steps", true},
-                   {"--exposures", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false}},
+                   {"--exposures", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
+                   {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}},
                   "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
   const std::filesystem::path out = args.required("-o");
@@ -54,9 +56,20 @@ int run_simulate(const std::vector<std::string>& argv) {
     if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
     if (auto v = args.get("--turntable-steps")) o.turntable_steps = static_cast<std::uint32_t>(parse_count(*v, "--turntable-steps"));
     if (auto v = args.get("--exposures")) o.exposures = static_cast<std::uint32_t>(parse_count(*v, "--exposures"));
+    if (auto v = args.get("--white-leds")) o.white_leds = static_cast<std::uint32_t>(parse_count(*v, "--white-leds"));
+    if (auto v = args.get("--filtered-leds")) o.filtered_leds = static_cast<std::uint32_t>(parse_count(*v, "--filtered-leds"));
+    if (auto v = args.get("--filters")) o.filters = static_cast<std::uint32_t>(parse_count(*v, "--filters"));
+    if (auto v = args.get("--projector")) {
+      if (*v == "off") {
+        o.projector = false;
+      } else {
+        const auto [w, h] = parse_size(*v, "--projector");
+        o.projector_width = static_cast<std::uint32_t>(w), o.projector_height = static_cast<std::uint32_t>(h);
+      }
+    }
     capture = tac7_capture_plan(o);
   } else {
-    for (const char* option : {"--resolution", "--turntable-steps", "--exposures"})
+    for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--white-leds", "--filtered-leds", "--filters", "--projector"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7; a device file fixes it");
     capture = read_capture_manifest(device);
   }

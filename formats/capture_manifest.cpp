@@ -179,7 +179,7 @@ std::string capture_manifest_xml(const Capture& c) {
   if (const auto& p = c.projector)
     x += "  <projector width=\"" + std::to_string(p->width) + "\" height=\"" + std::to_string(p->height) + "\" focal_px=\"" +
          shortest_number(p->focal_px) + "\" cx=\"" + shortest_number(p->cx) + "\" cy=\"" + shortest_number(p->cy) + "\" black_level=\"" +
-         shortest_number(p->black_level) + "\" patterns=\"" + xml_escape(p->patterns) + "\">" + pose_xml(p->pose) + "</projector>\n";
+         shortest_number(p->black_level) + "\" ambient=\"" + shortest_number(p->ambient) + "\" patterns=\"" + xml_escape(p->patterns) + "\">" + pose_xml(p->pose) + "</projector>\n";
   for (const CaptureStandard& s : c.standards)
     x += "  <standard id=\"" + xml_escape(s.id) + "\" x_mm=\"" + shortest_number(s.x_mm) + "\" y_mm=\"" + shortest_number(s.y_mm) +
          "\" size_mm=\"" + shortest_number(s.size_mm) + "\">" + spectrum_xml("reflectance", s.reflectance) + "</standard>\n";
@@ -273,6 +273,7 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     p.cx = check.real(*n, "cx", "projector", -1e6, 1e6);
     p.cy = check.real(*n, "cy", "projector", -1e6, 1e6);
     p.black_level = check.real(*n, "black_level", "projector", 0, 1);
+    if (n->attribute("ambient")) p.ambient = check.real(*n, "ambient", "projector", 0, 1);
     p.patterns = check.text(*n, "patterns", "projector");
     if (p.patterns != "gray-code") check.problem(*n, "projector: patterns '" + p.patterns + "' unknown (gray-code)");
     p.pose = check.pose(*n, "projector");

@@ -48,6 +48,7 @@ struct CaptureProjector {
   double focal_px = 0, cx = 0, cy = 0;
   Pose pose;
   double black_level = 0;  // fraction of white the projector emits when "off"
+  double ambient = 0;      // room light during pattern frames, as a fraction of a white LED at 400 mm
   std::string patterns = "gray-code";
 };
 

@@ -92,6 +92,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
     p.cx = 0.5 * p.width, p.cy = 0.5 * p.height;
     p.pose = look_at_origin(on_sphere(camera_distance, 30 * kDeg, 90 * kDeg));
     p.black_level = 0.02;
+    p.ambient = 0.005;
     c.projector = p;
     patterns = GrayCodePatterns(p.width, p.height).count();
   }

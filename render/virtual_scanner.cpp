@@ -119,6 +119,24 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
           if (std::abs(q.x() - st.x_mm) <= 0.5 * st.size_mm && std::abs(q.y() - st.y_mm) <= 0.5 * st.size_mm) plane_response = standard_response[s];
         }
       }
+      // π f · response for light arriving along wi (Lambertian plane points: ρ · response).
+      auto reflected = [&](const Vec3& wi) {
+        if (plane_response >= 0) return plane_response;
+        const LocalFrame shading = LocalFrame::from_normal(normal);
+        const std::size_t tx = texel % hf.width(), ty = texel / hf.width();
+        rep.weights(tx, ty, shading.to_local(wi), shading.to_local(-direction), c);
+        double total = 0;
+        for (std::size_t j = 0; j < c.size(); ++j) {
+          const auto b = rep.basis(tx, ty, j);
+          double sum = 0;
+          for (std::size_t k = 0; k < grid.count; ++k) sum += b[k] * response[k];
+          total += M_PI * c[j] * sum;
+        }
+        return total;
+      };
+      double& value = out[std::size_t(py) * cam.width + px];
+      // Room light in pattern frames: a dim, unshadowed light along each point's normal.
+      if (projected && capture.projector->ambient > 0) value += scale * capture.projector->ambient * reflected(normal);
       const Vec3 to_source = source - point;
       const double distance = to_source.norm();
       const Vec3 wi = to_source / distance;
@@ -136,21 +154,9 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
         lit = patterns->lit(static_cast<std::size_t>(frame.pattern), static_cast<std::uint32_t>(u), static_cast<std::uint32_t>(v))
                   ? 1.0 : p.black_level;
       }
-      if (plane_response >= 0) {
-        f_response = plane_response;  // Lambertian: π f = ρ
-      } else {
-        const LocalFrame shading = LocalFrame::from_normal(normal);
-        const std::size_t tx = texel % hf.width(), ty = texel / hf.width();
-        rep.weights(tx, ty, shading.to_local(wi), shading.to_local(-direction), c);
-        for (std::size_t j = 0; j < c.size(); ++j) {
-          const auto b = rep.basis(tx, ty, j);
-          double sum = 0;
-          for (std::size_t k = 0; k < grid.count; ++k) sum += b[k] * response[k];
-          f_response += M_PI * c[j] * sum;
-        }
-      }
+      f_response = reflected(wi);
       const double irradiance = intensity * cos_i * (kLedRadius / distance) * (kLedRadius / distance);
-      out[std::size_t(py) * cam.width + px] = scale * lit * irradiance * f_response;
+      value += scale * lit * irradiance * f_response;
     }
   return out;
 }

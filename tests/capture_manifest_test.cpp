@@ -20,7 +20,7 @@ Capture small_capture() {
   c.turntable_deg = {0, 180};
   c.lights.push_back({"w0", "white", Eigen::Vector3d(100, 0, 200), {"spd", {400, 700}, {1, 2}}, 1.5});
   c.filters.push_back({"f550", 550, 30, {"t", {500, 550, 600}, {0, 0.9, 0}}});
-  c.projector = CaptureProjector{64, 32, 80, 32, 16, {}, 0.02, "gray-code"};
+  c.projector = CaptureProjector{64, 32, 80, 32, 16, {}, 0.02, 0.01, "gray-code"};
   c.standards.push_back({"s97", {"r", {400, 700}, {0.97, 0.97}}, 60, 60, 10});
   c.frames.push_back({"cam0_step0.tif", 0, "cam0", "w0", "", 0, 0.01, -1});
   c.frames.push_back({"cam0_step0.tif", 1, "cam0", "w0", "f550", 1, 0.02, -1});
@@ -53,6 +53,7 @@ TEST_CASE("capture manifests round-trip") {
   CHECK(back.cameras[0].pose.translation.z() == 300);
   CHECK(back.frames[2].pattern == 5);
   CHECK(back.projector->black_level == 0.02);
+  CHECK(back.projector->ambient == 0.01);
   CHECK(back.truth == "truth.spax");
 }
 

@@ -18,6 +18,9 @@ PY
 "$SPAX" simulate --material builtin:tile --material-resolution 48 --resolution 24 --turntable-steps 2 --seed 3 -o "$T/again" --quiet
 for f in "$T"/cap/*.tif; do cmp -s "$f" "$T/again/$(basename "$f")" || fail "the same seed must give the same frames ($f)"; done
 
+"$SPAX" simulate --material builtin:tile --material-resolution 32 --resolution 16 --turntable-steps 1 --white-leds 5 --filtered-leds 1 \
+  --filters 3 --projector off -o "$T/small" --quiet || fail "simulate with counts"
+grep -q "35 frames\|frames in 4 files" <("$SPAX" capture check "$T/small") || fail "counts: $("$SPAX" capture check "$T/small")"
 expect_error 2 "already exists" -- "$SPAX" simulate --material builtin:tile --resolution 24 -o "$T/cap"
 expect_error 2 "use on or off" -- "$SPAX" simulate --material builtin:tile --noise maybe -o "$T/x1"
 expect_error 2 "--resolution 2 must be 8..8192" -- "$SPAX" simulate --material builtin:tile --resolution 2 -o "$T/x2"
