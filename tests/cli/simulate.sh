@@ -20,7 +20,8 @@ for f in "$T"/cap/*.tif; do cmp -s "$f" "$T/again/$(basename "$f")" || fail "the
 
 "$SPAX" simulate --material builtin:tile --material-resolution 32 --resolution 16 --turntable-steps 1 --white-leds 5 --filtered-leds 1 \
   --filters 3 --projector off -o "$T/small" --quiet || fail "simulate with counts"
-grep -q "35 frames\|frames in 4 files" <("$SPAX" capture check "$T/small") || fail "counts: $("$SPAX" capture check "$T/small")"
+"$SPAX" capture check "$T/small" >"$T/small.txt"
+grep -q "32 frames in 4 files" "$T/small.txt" || fail "4 cameras × (5 LEDs + 1 × 3 filters) = 32 frames: $(cat "$T/small.txt")"
 expect_error 2 "already exists" -- "$SPAX" simulate --material builtin:tile --resolution 24 -o "$T/cap"
 expect_error 2 "use on or off" -- "$SPAX" simulate --material builtin:tile --noise maybe -o "$T/x1"
 expect_error 2 "--resolution 2 must be 8..8192" -- "$SPAX" simulate --material builtin:tile --resolution 2 -o "$T/x2"
