@@ -23,7 +23,7 @@ namespace {
 const char* kSimulateHelp =
     "usage: spax simulate --material builtin:tile|FILE.spax --device builtin:tac7|MANIFEST.xml -o DIR\n"
     "                     [--resolution N] [--turntable-steps K] [--exposures N] [--seed S] [--noise on|off]\n"
-    "                     [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off]\n"
+    "                     [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off] [--vignetting on|off]\n"
     "                     [--material-resolution N] [--quiet]\n\n"
     "Renders every frame of the device's plan from the material with the device's geometry, light\n"
     "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
@@ -40,7 +40,7 @@ int run_simulate(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {{"--material", true}, {"--device", true}, {"-o", true}, {"--resolution", true}, {"--turntable-steps", true},
                    {"--exposures", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
-                   {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}},
+                   {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}, {"--vignetting", true}},
                   "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
   const std::filesystem::path out = args.required("-o");
@@ -67,9 +67,13 @@ int run_simulate(const std::vector<std::string>& argv) {
         o.projector_width = static_cast<std::uint32_t>(w), o.projector_height = static_cast<std::uint32_t>(h);
       }
     }
+    const std::string vignetting = args.get_or("--vignetting", "off");
+    if (vignetting != "on" && vignetting != "off") throw InputError("--vignetting '" + vignetting + "': use on or off");
+    o.vignetting = vignetting == "on";
     capture = tac7_capture_plan(o);
   } else {
-    for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--white-leds", "--filtered-leds", "--filters", "--projector"})
+    for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--white-leds", "--filtered-leds", "--filters", "--projector",
+                               "--vignetting"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7; a device file fixes it");
     capture = read_capture_manifest(device);
   }

@@ -161,7 +161,8 @@ std::string capture_manifest_xml(const Capture& c) {
   for (const CaptureCamera& k : c.cameras) {
     x += "  <camera id=\"" + xml_escape(k.id) + "\" width=\"" + std::to_string(k.width) + "\" height=\"" + std::to_string(k.height) +
          "\" focal_px=\"" + shortest_number(k.focal_px) + "\" cx=\"" + shortest_number(k.cx) + "\" cy=\"" + shortest_number(k.cy) +
-         "\" k1=\"" + shortest_number(k.k1) + "\" k2=\"" + shortest_number(k.k2) + "\" pixel_um=\"" + shortest_number(k.pixel_um) + "\">\n";
+         "\" k1=\"" + shortest_number(k.k1) + "\" k2=\"" + shortest_number(k.k2) + "\" pixel_um=\"" + shortest_number(k.pixel_um) + "\" vignetting=\"" +
+         shortest_number(k.vignetting) + "\">\n";
     x += "    " + pose_xml(k.pose) + "\n";
     const SensorModel& s = k.sensor;
     x += "    <sensor gain_e_per_dn=\"" + shortest_number(s.gain) + "\" read_noise_e=\"" + shortest_number(s.read_noise) +
@@ -215,6 +216,7 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     k.k1 = check.real(*n, "k1", who, -10, 10);
     k.k2 = check.real(*n, "k2", who, -10, 10);
     k.pixel_um = check.real(*n, "pixel_um", who, 0, 1000, true);
+    if (n->attribute("vignetting")) k.vignetting = check.real(*n, "vignetting", who, 0, 1);
     k.pose = check.pose(*n, who);
     if (const XmlNode* s = n->child("sensor")) {
       k.sensor.gain = check.real(*s, "gain_e_per_dn", who, 0, 1e6, true);

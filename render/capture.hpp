@@ -24,6 +24,7 @@ struct CaptureCamera {
   std::uint32_t width = 0, height = 0;
   double focal_px = 0, cx = 0, cy = 0, k1 = 0, k2 = 0;  // pinhole + radial distortion
   double pixel_um = 0;
+  double vignetting = 0;  // 0: none; 1: the natural cos⁴ fall-off away from the optical axis
   Pose pose;  // camera frame: x right, y down, z forward (OpenCV convention)
   SensorModel sensor;
   SampledSpectrum qe;  // quantum efficiency, 0..1

@@ -58,6 +58,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
     cam.focal_px = focal;
     cam.cx = cam.cy = 0.5 * o.resolution;
     cam.pixel_um = 3.45;
+    cam.vignetting = o.vignetting ? 1.0 : 0.0;
     cam.pose = look_at_origin(on_sphere(camera_distance, inclinations[k] * kDeg, 0.0));
     cam.sensor = SensorModel{2.5, 2.5, 1.0, 64, 10000, 12};  // 2.5 e⁻/DN: full well ≈ 4000 DN of 4095
     // A monochrome CMOS sensor: broad QE peaking near 530 nm.

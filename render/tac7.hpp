@@ -16,6 +16,7 @@ struct Tac7Options {
   std::uint32_t filters = 10;
   std::uint32_t projector_width = 848, projector_height = 480;
   bool projector = true;
+  bool vignetting = false;             // the cameras' natural cos⁴ fall-off
   double holder_mm = 140;
 };
 

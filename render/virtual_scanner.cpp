@@ -135,8 +135,9 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
         return total;
       };
       double& value = out[std::size_t(py) * cam.width + px];
+      const double falloff = 1.0 - cam.vignetting * (1.0 - std::pow(1.0 / (1.0 + xy.squaredNorm()), 2));  // cos⁴ off axis
       // Room light in pattern frames: a dim, unshadowed light along each point's normal.
-      if (projected && capture.projector->ambient > 0) value += scale * capture.projector->ambient * reflected(normal);
+      if (projected && capture.projector->ambient > 0) value += falloff * scale * capture.projector->ambient * reflected(normal);
       const Vec3 to_source = source - point;
       const double distance = to_source.norm();
       const Vec3 wi = to_source / distance;
@@ -156,7 +157,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
       }
       f_response = reflected(wi);
       const double irradiance = intensity * cos_i * (kLedRadius / distance) * (kLedRadius / distance);
-      value += scale * lit * irradiance * f_response;
+      value += falloff * scale * lit * irradiance * f_response;
     }
   return out;
 }

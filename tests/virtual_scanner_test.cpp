@@ -48,6 +48,17 @@ TEST_CASE("a frame of a flat Lambertian sample matches closed-form radiometry") 
       ++checked;
     }
   CHECK(checked > 100);
+
+  // With vignetting every pixel loses exactly cos⁴ of its angle off the optical axis.
+  Capture vignetted = rig;
+  vignetted.cameras[0].vignetting = 1.0;
+  const std::vector<double> v = frame_electrons(chart, vignetted, vignetted.frames[0], options);
+  for (std::uint32_t py = 0; py < cam.height; ++py)
+    for (std::uint32_t px = 0; px < cam.width; ++px) {
+      const double x = (px + 0.5 - cam.cx) / cam.focal_px, y = (py + 0.5 - cam.cy) / cam.focal_px;
+      const double cos4 = std::pow(1.0 / (1.0 + x * x + y * y), 2);
+      CHECK(v[py * cam.width + px] == Approx(cos4 * e[py * cam.width + px]).epsilon(1e-12));
+    }
 }
 
 TEST_CASE("simulated frames: deterministic, noise on and off, saturation") {
