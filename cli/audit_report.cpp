@@ -5,6 +5,7 @@
 
 #include "cli/display_output.hpp"
 #include "cli/json.hpp"
+#include "cli/number_arguments.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/image_output.hpp"
 #include "render/false_colour.hpp"
@@ -20,12 +21,6 @@ std::string file_stem(const std::string& name) {
   for (char& c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
   return s;
-}
-
-std::string fixed(double v, int decimals = 2) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
 }
 
 std::string html_escape(const std::string& s) {
@@ -48,17 +43,17 @@ std::string spd_svg(const SampledSpectrum& spd) {
   std::string points;
   for (int nm = 380; nm <= 780; ++nm) {
     const double x = x0 + (nm - 380) / 400.0 * pw, y = y0 + ph * (1 - (peak > 0 ? spd.at(nm, Extrapolation::Zero) / peak : 0));
-    points += fixed(x, 1) + "," + fixed(y, 1) + " ";
+    points += format_fixed(x, 1) + "," + format_fixed(y, 1) + " ";
   }
-  std::string svg = "<svg width=\"" + fixed(w, 0) + "\" height=\"" + fixed(h, 0) + "\" viewBox=\"0 0 " + fixed(w, 0) + " " + fixed(h, 0) +
-                    "\"><rect x=\"" + fixed(x0, 0) + "\" y=\"" + fixed(y0, 0) + "\" width=\"" + fixed(pw, 0) + "\" height=\"" +
-                    fixed(ph, 0) + "\" fill=\"none\" stroke=\"#999\"/>";
+  std::string svg = "<svg width=\"" + format_fixed(w, 0) + "\" height=\"" + format_fixed(h, 0) + "\" viewBox=\"0 0 " + format_fixed(w, 0) + " " + format_fixed(h, 0) +
+                    "\"><rect x=\"" + format_fixed(x0, 0) + "\" y=\"" + format_fixed(y0, 0) + "\" width=\"" + format_fixed(pw, 0) + "\" height=\"" +
+                    format_fixed(ph, 0) + "\" fill=\"none\" stroke=\"#999\"/>";
   for (int nm = 400; nm <= 750; nm += 50) {
     const double x = x0 + (nm - 380) / 400.0 * pw;
-    svg += "<text x=\"" + fixed(x, 1) + "\" y=\"" + fixed(y0 + ph + 14, 0) + "\" font-size=\"10\" text-anchor=\"middle\">" +
+    svg += "<text x=\"" + format_fixed(x, 1) + "\" y=\"" + format_fixed(y0 + ph + 14, 0) + "\" font-size=\"10\" text-anchor=\"middle\">" +
            std::to_string(nm) + "</text>";
   }
-  svg += "<text x=\"" + fixed(x0 + pw / 2, 0) + "\" y=\"" + fixed(h - 2, 0) + "\" font-size=\"10\" text-anchor=\"middle\">wavelength (nm), relative power</text>";
+  svg += "<text x=\"" + format_fixed(x0 + pw / 2, 0) + "\" y=\"" + format_fixed(h - 2, 0) + "\" font-size=\"10\" text-anchor=\"middle\">wavelength (nm), relative power</text>";
   svg += "<polyline fill=\"none\" stroke=\"#c33\" stroke-width=\"1.5\" points=\"" + points + "\"/></svg>";
   return svg;
 }
@@ -102,12 +97,12 @@ void write_audit_report(const std::filesystem::path& dir, const AuditReport& r) 
       "figure{display:inline-block;margin:0 1em 1em 0;vertical-align:top}figcaption{font-size:90%}img{max-width:420px;image-rendering:pixelated}"
       "</style></head><body><h1>Colour audit: " + html_escape(r.material) + "</h1><p>Reference: the spectral render (CIE 1931 observer). "
       "Compared: an RGB pipeline in <b>" + html_escape(r.rgb_space) + "</b>, method <b>" + html_escape(r.rgb_method) +
-      "</b>. Light at " + fixed(r.light_theta_deg, 0) + "°, view at " + fixed(r.view_theta_deg, 0) +
+      "</b>. Light at " + format_fixed(r.light_theta_deg, 0) + "°, view at " + format_fixed(r.view_theta_deg, 0) +
       "°. ΔE00 per pixel, with L*a*b* relative to a white diffuser in the same scene. Display images are white-balanced to D65 (Bradford).</p>"
       "<table><tr><th>illuminant</th><th>mean ΔE00</th><th>median</th><th>p95</th><th>max</th></tr>";
   for (const auto& a : r.illuminants)
-    html += "<tr><td><a href=\"#" + file_stem(a.name) + "\">" + html_escape(a.name) + "</a></td><td>" + fixed(a.stats.mean) + "</td><td>" +
-            fixed(a.stats.median) + "</td><td>" + fixed(a.stats.p95) + "</td><td>" + fixed(a.stats.max) + "</td></tr>";
+    html += "<tr><td><a href=\"#" + file_stem(a.name) + "\">" + html_escape(a.name) + "</a></td><td>" + format_fixed(a.stats.mean) + "</td><td>" +
+            format_fixed(a.stats.median) + "</td><td>" + format_fixed(a.stats.p95) + "</td><td>" + format_fixed(a.stats.max) + "</td></tr>";
   html += "</table>";
   for (const auto& a : r.illuminants) {
     const std::string stem = file_stem(a.name);
@@ -118,12 +113,12 @@ void write_audit_report(const std::filesystem::path& dir, const AuditReport& r) 
     html += "<h2 id=\"" + stem + "\">" + html_escape(a.name) + "</h2>";
     html += "<figure><img src=\"" + stem + "_spectral.png\"><figcaption>spectral (reference)</figcaption></figure>";
     html += "<figure><img src=\"" + stem + "_rgb.png\"><figcaption>RGB pipeline</figcaption></figure>";
-    html += "<figure><img src=\"" + stem + "_de00.png\"><figcaption>ΔE00, 0–" + fixed(kMapMax, 0) + "</figcaption></figure>";
+    html += "<figure><img src=\"" + stem + "_de00.png\"><figcaption>ΔE00, 0–" + format_fixed(kMapMax, 0) + "</figcaption></figure>";
     html += "<figure>" + spd_svg(a.spd) + "<figcaption>SPD of " + html_escape(a.name) + "</figcaption></figure>";
     html += std::string("<table><tr><th>") + (r.patches ? "patch" : "region") + "</th><th>mean ΔE00</th><th>median</th><th>p95</th><th>max</th><th>pixels</th></tr>";
     for (const auto& region : a.regions)
-      html += "<tr><td>" + html_escape(region.name) + "</td><td>" + fixed(region.delta_e.mean) + "</td><td>" + fixed(region.delta_e.median) +
-              "</td><td>" + fixed(region.delta_e.p95) + "</td><td>" + fixed(region.delta_e.max) + "</td><td>" +
+      html += "<tr><td>" + html_escape(region.name) + "</td><td>" + format_fixed(region.delta_e.mean) + "</td><td>" + format_fixed(region.delta_e.median) +
+              "</td><td>" + format_fixed(region.delta_e.p95) + "</td><td>" + format_fixed(region.delta_e.max) + "</td><td>" +
               std::to_string(region.delta_e.pixels) + "</td></tr>";
     html += "</table>";
   }

@@ -1,6 +1,4 @@
 // `spax simulate` (the virtual scanner) and `spax capture check` (validate a capture folder).
-#include <unistd.h>
-
 #include <iostream>
 #include <map>
 #include <set>
@@ -9,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
+#include "formats/atomic_file.hpp"
 #include "formats/capture_manifest.hpp"
 #include "formats/frame_tiff.hpp"
 #include "formats/spax_material.hpp"
@@ -44,8 +43,7 @@ int run_simulate(const std::vector<std::string>& argv) {
                   "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
   const std::filesystem::path out = args.required("-o");
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec)) throw InputError(out.string() + ": already exists; choose a new folder");
+  if (std::error_code ec; std::filesystem::exists(out, ec)) throw InputError(out.string() + ": already exists; choose a new folder");
   const std::string noise = args.get_or("--noise", "on");
   if (noise != "on" && noise != "off") throw InputError("--noise '" + noise + "': use on or off");
 
@@ -93,31 +91,24 @@ int run_simulate(const std::vector<std::string>& argv) {
   options.progress = [&](double f) { progress.update(f); };
   const auto frames = simulate_frames(material, capture, options);
 
-  // Build the folder beside its destination and rename it at the end: no partial capture.
-  std::string tmp = (out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path()).string() + "/." + out.filename().string() + ".tmp-XXXXXX";
-  if (!mkdtemp(tmp.data())) throw InputError(out.string() + ": cannot create a folder there");
-  const std::filesystem::path work = tmp;
-  try {
-    std::filesystem::permissions(work, std::filesystem::perms(0755), ec);
-    std::map<std::string, std::vector<Frame16>> stacks;
-    for (std::size_t f = 0; f < frames.size(); ++f) {
-      const CaptureFrame& fr = capture.frames[f];
-      std::vector<Frame16>& stack = stacks[fr.file];
-      if (fr.subimage != stack.size()) throw InputError("capture plan: frames of " + fr.file + " are not numbered 0, 1, 2, ... in order");
-      std::uint32_t w = 0, h = 0;
-      for (const auto& cam : capture.cameras)
-        if (cam.id == fr.camera) w = cam.width, h = cam.height;
-      stack.push_back({w, h, frames[f]});
-    }
-    for (const auto& [file, stack] : stacks) write_frame_stack(work / file, stack);
-    write_spax(work / "truth.spax", material);
-    capture.truth = "truth.spax";
-    write_capture_manifest(work / "manifest.xml", capture);
-    if (std::rename(work.c_str(), out.c_str()) != 0) throw InputError(out.string() + ": cannot rename the folder into place");
-  } catch (...) {
-    std::filesystem::remove_all(work, ec);
-    throw;
+  // Built beside its destination and renamed at the end: no partial capture.
+  AtomicFolder folder(out);
+  const std::filesystem::path& work = folder.path();
+  std::map<std::string, std::vector<Frame16>> stacks;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const CaptureFrame& fr = capture.frames[f];
+    std::vector<Frame16>& stack = stacks[fr.file];
+    if (fr.subimage != stack.size()) throw InputError("capture plan: frames of " + fr.file + " are not numbered 0, 1, 2, ... in order");
+    std::uint32_t w = 0, h = 0;
+    for (const auto& cam : capture.cameras)
+      if (cam.id == fr.camera) w = cam.width, h = cam.height;
+    stack.push_back({w, h, frames[f]});
   }
+  for (const auto& [file, stack] : stacks) write_frame_stack(work / file, stack);
+  write_spax(work / "truth.spax", material);
+  capture.truth = "truth.spax";
+  write_capture_manifest(work / "manifest.xml", capture);
+  folder.commit();
   if (!args.flag("--quiet"))
     std::cout << out.string() << ": " << capture.frames.size() << " frames from " << capture.cameras.size() << " cameras × "
               << capture.turntable_deg.size() << " turntable steps\n";

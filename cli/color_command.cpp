@@ -5,6 +5,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/json.hpp"
+#include "cli/number_arguments.hpp"
 #include "cli/spectrum_source.hpp"
 #include "formats/numeric_csv.hpp"
 #include "formats/spectra_file.hpp"
@@ -37,11 +38,6 @@ const char* kIlluminantHelp =
     "Names: A, E, D50, D55, D65, D75, D<T>K (daylight, 4000..25000 K), BB<T>K (blackbody),\n"
     "FL1..FL12 (F1..F12), FL3.1..FL3.15, HP1..HP5, LED-B1..B5, LED-BH1, LED-RGB1, LED-V1, LED-V2, ID50, ID65.\n";
 
-std::string fixed(double v, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
 
 int color_lab(const std::vector<std::string>& argv) {
   const Args args(argv, 3, {{"--in", true}, {"--illuminant", true}, {"--observer", true}, {"--grid", true}, {"--json", false}},
@@ -64,7 +60,7 @@ int color_lab(const std::vector<std::string>& argv) {
     json.begin_object().key("name").value(spectra.names[i]).key("XYZ").numbers(xyz.data(), 3);
     json.key("Lab").numbers(lab.data(), 3).end_object();
     text += spectra.names[i];
-    for (double v : {xyz.x(), xyz.y(), xyz.z(), lab.x(), lab.y(), lab.z()}) text.append(",").append(fixed(v, 4));
+    for (double v : {xyz.x(), xyz.y(), xyz.z(), lab.x(), lab.y(), lab.z()}) text.append(",").append(format_fixed(v, 4));
     text += "\n";
   }
   json.end_array().end_object();
@@ -91,7 +87,7 @@ int color_delta_e(const std::vector<std::string>& argv) {
     std::cout << json.str() << "\n";
   } else {
     std::cout << "deltaE" << formula << "\n";
-    for (double d : result) std::cout << fixed(d, 4) << "\n";
+    for (double d : result) std::cout << format_fixed(d, 4) << "\n";
   }
   return 0;
 }
@@ -121,9 +117,9 @@ int color_illuminant(const std::vector<std::string>& argv) {
     json.key("values").numbers(table.columns[0].data(), grid.count).end_object();
     std::cout << json.str() << "\n";
   } else {
-    std::cout << "# " << spd.name << ": x " << fixed(xyY.x(), 5) << ", y " << fixed(xyY.y(), 5) << " (observer "
-              << observer.name << ", grid " << grid.to_string() << "), CCT " << fixed(t.cct, 0) << " K, Duv "
-              << fixed(t.duv, 5) << "\n";
+    std::cout << "# " << spd.name << ": x " << format_fixed(xyY.x(), 5) << ", y " << format_fixed(xyY.y(), 5) << " (observer "
+              << observer.name << ", grid " << grid.to_string() << "), CCT " << format_fixed(t.cct, 0) << " K, Duv "
+              << format_fixed(t.duv, 5) << "\n";
     if (!args.get("-o")) {
       std::cout << "wavelength_nm," << spd.name << "\n";
       for (std::size_t k = 0; k < grid.count; ++k) std::cout << grid[k] << "," << table.columns[0][k] << "\n";

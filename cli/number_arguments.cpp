@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "spectral/error.hpp"
 
@@ -17,6 +18,12 @@ std::vector<std::string> split_list(const std::string& text, char separator) {
     start = end + 1;
   }
   return out;
+}
+
+std::string format_fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
 }
 
 double parse_real(const std::string& text, const std::string& option) {

@@ -14,5 +14,7 @@ std::vector<double> parse_reals(const std::string& text, std::size_t count, cons
 // "WxH" → {W, H}.
 std::pair<std::size_t, std::size_t> parse_size(const std::string& text, const std::string& option);
 std::vector<std::string> split_list(const std::string& text, char separator = ',');
+// A number with a fixed count of decimals, for tables people read ("5.67").
+std::string format_fixed(double value, int decimals = 2);
 
 }  // namespace spax::cli

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "spectral/error.hpp"
 
@@ -32,6 +33,27 @@ void AtomicOutput::commit() {
   if (!synced) throw InputError(target_.string() + ": fsync failed: " + std::strerror(errno));
   if (std::rename(temporary_.c_str(), target_.c_str()) != 0)
     throw InputError(target_.string() + ": cannot rename into place: " + std::strerror(errno));
+  committed_ = true;
+}
+
+AtomicFolder::AtomicFolder(const std::filesystem::path& target) : target_(target) {
+  std::error_code ec;
+  if (std::filesystem::exists(target, ec)) throw InputError(target.string() + ": already exists; choose a new folder");
+  const std::filesystem::path dir = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  std::string name = (dir / std::string(".").append(target.filename().string()).append(".tmp-XXXXXX")).string();
+  if (!mkdtemp(name.data())) throw InputError(target.string() + ": cannot create a folder there: " + std::strerror(errno));
+  temporary_ = name;
+  std::filesystem::permissions(temporary_, std::filesystem::perms(0755), ec);  // mkdtemp makes it 0700
+}
+
+AtomicFolder::~AtomicFolder() {
+  std::error_code ec;
+  if (!committed_) std::filesystem::remove_all(temporary_, ec);
+}
+
+void AtomicFolder::commit() {
+  if (std::rename(temporary_.c_str(), target_.c_str()) != 0)
+    throw InputError(target_.string() + ": cannot rename the folder into place: " + std::strerror(errno));
   committed_ = true;
 }
 

@@ -25,6 +25,23 @@ private:
   bool committed_ = false;
 };
 
+// The same for a folder of outputs: ".NAME.tmp-XXXXXX" beside a target that must not exist yet,
+// renamed into place by commit(), removed with everything in it otherwise.
+class AtomicFolder {
+public:
+  explicit AtomicFolder(const std::filesystem::path& target);  // InputError if target exists
+  ~AtomicFolder();
+  AtomicFolder(const AtomicFolder&) = delete;
+  AtomicFolder& operator=(const AtomicFolder&) = delete;
+
+  const std::filesystem::path& path() const { return temporary_; }
+  void commit();
+
+private:
+  std::filesystem::path target_, temporary_;
+  bool committed_ = false;
+};
+
 // Replaces `path` with `content` atomically; throws InputError naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 

@@ -1,7 +1,5 @@
 #include "formats/exr_maps.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
 
@@ -41,15 +39,10 @@ SpectralImage spectral_map(const SvbrdfWard& s, const BigBuffer<float>& values) 
 void export_exr_maps(const std::filesystem::path& dir, const Material& material, bool half, ExrCompression compression) {
   const auto* s = dynamic_cast<const SvbrdfWard*>(&material.primary());
   if (!s) throw InputError(dir.string() + ": only SVBRDF materials can be exported as EXR maps so far");
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec)) throw InputError(dir.string() + ": already exists; choose a new folder");
-  // Build beside the target, rename at the end: a failure leaves no half-written folder.
-  std::string tmp = (dir.parent_path().empty() ? std::filesystem::path(".") : dir.parent_path()).string() + "/." +
-                    dir.filename().string() + ".tmp-XXXXXX";
-  if (!mkdtemp(tmp.data())) throw InputError(dir.string() + ": cannot create a folder there");
-  const std::filesystem::path work = tmp;
-  std::filesystem::permissions(work, std::filesystem::perms(0755), ec);  // mkdtemp makes it 0700
-  try {
+  // Built beside the target and renamed at the end: a failure leaves no half-written folder.
+  AtomicFolder folder(dir);
+  const std::filesystem::path& work = folder.path();
+  {
     const std::size_t w = s->width(), h = s->height(), n = w * h;
     write_spectral_exr(work / "kd.exr", spectral_map(*s, s->kd), half, compression);
     write_spectral_exr(work / "ks.exr", spectral_map(*s, s->ks), half, compression);
@@ -85,11 +78,8 @@ void export_exr_maps(const std::filesystem::path& dir, const Material& material,
     for (const auto& [k, v] : material.metadata) x += "  <provenance key=\"" + xml_escape(k) + "\" value=\"" + xml_escape(v) + "\"/>\n";
     x += "</spax-exr-maps>\n";
     write_file_atomically(work / "material.xml", x);
-    if (std::rename(work.c_str(), dir.c_str()) != 0) throw InputError(dir.string() + ": cannot rename the folder into place");
-  } catch (...) {
-    std::filesystem::remove_all(work, ec);
-    throw;
   }
+  folder.commit();
 }
 
 Material import_exr_maps(const std::filesystem::path& dir) {
