@@ -9,6 +9,7 @@ int colorimetry(int argc, char** argv);
 int relight(int argc, char** argv);
 int format(int argc, char** argv);
 int simulate(int argc, char** argv);
+int hdr(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

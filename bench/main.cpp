@@ -16,6 +16,8 @@ const Entry kBenches[] = {
      spax::bench::colorimetry},
     {"format", ".spax write/read MB/s and size at 1024² × 41 bands, against OpenEXR ZIP/PIZ and HDF5 + gzip", spax::bench::format},
     {"simulate", "virtual-scanner frames per second, builtin:tac7 at 64² (or the given size) on builtin:tile", spax::bench::simulate},
+    {"hdr", "linear HDR merge, 4096² mono 16-bit × 3 exposures, against a per-pixel reference and the measured bandwidth limit",
+     spax::bench::hdr},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace

@@ -4,3 +4,6 @@ add_library(spax_spectral
   chromatic_adaptation.cpp delta_e.cpp cct.cpp upsampling.cpp sensor.cpp hdr_merge.cpp)
 target_include_directories(spax_spectral PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(spax_spectral PUBLIC Eigen3::Eigen)
+# The merge kernel's branch-free loops need the compiler to evaluate both sides of a select
+# (no floating-point traps or errno are used anywhere in spax).
+set_source_files_properties(hdr_merge.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")

@@ -10,7 +10,7 @@
 namespace spax {
 namespace {
 
-constexpr std::size_t kBlock = 512;  // pixels per block: the per-bracket state stays in L1
+constexpr std::size_t kBlock = 256;  // pixels per block: the per-bracket state stays in L1
 
 struct MergeConstants {
   float gain, saturated, read_var, dark_rate;
@@ -35,7 +35,7 @@ void refine_censored(const LinearBracket* brackets, std::size_t count, const Mer
     censored[i] = z >= c.saturated;
     used[i] = censored[i] || (z > 0 && !seen_clip);
     e[i] = censored[i] ? (c.saturated - offset) * c.gain : (z - offset) * c.gain;  // clip level, or the reading
-    if (censored[i] && (e[i] - x0 * t[i]) / std::sqrt(v[i]) > -6) informative = true;
+    if (censored[i] && (e[i] - x0 * t[i]) / std::sqrt(v[i]) > -4) informative = true;
     seen_clip = seen_clip || censored[i];
   }
   if (!informative) return;
@@ -58,75 +58,81 @@ void refine_censored(const LinearBracket* brackets, std::size_t count, const Mer
     if (!(curvature > 0)) return;
     const double step = slope / curvature;
     x += step;
-    if (std::abs(step) <= 1e-7 * std::max(std::abs(x), 1.0)) break;
+    if (std::abs(step) <= 1e-6 * std::max(std::abs(x), 1.0)) break;  // far below the noise
   }
   if (std::isfinite(x) && curvature > 0) value = static_cast<float>(x), variance = static_cast<float>(1.0 / curvature);
 }
 
-// Merges pixels [begin, begin + n) (n ≤ kBlock). Written as flat loops over the block so the
-// compiler vectorises them; cloned for AVX2 where the CPU has it.
+// Merges pixels [begin, begin + n) (n ≤ kBlock). Flat, branch-free loops over the block so the
+// compiler vectorises them (masks as 0/1 floats); cloned for AVX2 where the CPU has it.
 __attribute__((target_clones("avx2", "default")))
 void merge_block(const LinearBracket* brackets, std::size_t count, const MergeConstants& c, std::size_t begin, std::size_t n,
                  float* value, float* variance, std::uint8_t* flags) {
-  float sum_e[kBlock], sum_t[kBlock], num[kBlock], den[kBlock];
-  std::uint16_t keep[kBlock], clipped[kBlock];
-  for (std::size_t p = 0; p < n; ++p) sum_e[p] = 0, sum_t[p] = 0, keep[p] = 0, clipped[p] = 0, num[p] = 0, den[p] = 0;
+  alignas(64) float e[kMaxBrackets][kBlock], ok[kMaxBrackets][kBlock];
+  alignas(64) float sum_e[kBlock], sum_t[kBlock], clipped[kBlock], kept[kBlock], num[kBlock], den[kBlock], x0[kBlock];
+  alignas(64) float val[kBlock], var[kBlock], clip_e[kBlock], clip_t[kBlock];
+  for (std::size_t p = 0; p < n; ++p) sum_e[p] = 0, sum_t[p] = 0, clipped[p] = 0, kept[p] = 0, num[p] = 0, den[p] = 0, clip_e[p] = 0, clip_t[p] = 0;
 
-  // Pass 1: which readings to keep (not clipped, not at the ADC floor, and no shorter exposure
-  // clipped), and the Poisson ML estimate Σe/Σt from them.
+  // Pass 1: which readings to keep (not clipped, not at the ADC floor, no shorter exposure
+  // clipped), their electrons, and the Poisson ML estimate Σe/Σt.
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint16_t* dn = brackets[i].dn.data() + begin;
-    const float* dark = brackets[i].dark_dn.empty() ? nullptr : brackets[i].dark_dn.data() + begin;
     const float t = c.time[i];
-    const std::uint16_t bit = static_cast<std::uint16_t>(1u << i), shorter = static_cast<std::uint16_t>(bit - 1);
+    if (brackets[i].dark_dn.empty()) {
+      for (std::size_t p = 0; p < n; ++p) e[i][p] = (static_cast<float>(dn[p]) - c.offset[i]) * c.gain;
+    } else {
+      const float* dark = brackets[i].dark_dn.data() + begin;
+      for (std::size_t p = 0; p < n; ++p) e[i][p] = (static_cast<float>(dn[p]) - dark[p]) * c.gain;
+    }
     for (std::size_t p = 0; p < n; ++p) {
       const float z = dn[p];
-      const float e = (z - (dark ? dark[p] : c.offset[i])) * c.gain;
-      clipped[p] = static_cast<std::uint16_t>(clipped[p] | (z >= c.saturated ? bit : 0));
-      const bool ok = z < c.saturated && z > 0.0f && (clipped[p] & shorter) == 0;
-      keep[p] = static_cast<std::uint16_t>(keep[p] | (ok ? bit : 0));
-      sum_e[p] += ok ? e : 0.0f;
-      sum_t[p] += ok ? t : 0.0f;
+      const float is_clipped = static_cast<float>(z >= c.saturated);
+      const float good = static_cast<float>(z > 0.0f) * (1.0f - is_clipped) * (1.0f - clipped[p]);
+      const float first_clip = is_clipped * (1.0f - clipped[p]);  // where the censoring starts
+      clip_e[p] += first_clip * (e[i][p] + (c.saturated - z) * c.gain);
+      clip_t[p] += first_clip * t;
+      clipped[p] = std::max(clipped[p], is_clipped);
+      ok[i][p] = good;
+      kept[p] += good;
+      sum_e[p] += good * e[i][p];
+      sum_t[p] += good * t;
     }
   }
   // Pass 2: inverse-variance weights from the first estimate (clamped at 0 for the variance).
-  float x0[kBlock];
-  for (std::size_t p = 0; p < n; ++p) x0[p] = sum_t[p] > 0.0f ? std::max(sum_e[p] / sum_t[p], 0.0f) : 0.0f;
+  for (std::size_t p = 0; p < n; ++p) x0[p] = std::max(sum_e[p] / std::max(sum_t[p], 1e-30f), 0.0f);
   for (std::size_t i = 0; i < count; ++i) {
-    const std::uint16_t* dn = brackets[i].dn.data() + begin;
-    const float* dark = brackets[i].dark_dn.empty() ? nullptr : brackets[i].dark_dn.data() + begin;
-    const float t = c.time[i];
-    const float fixed = c.dark_rate * t + c.read_var;
-    const std::uint16_t bit = static_cast<std::uint16_t>(1u << i);
+    const float t = c.time[i], fixed = c.dark_rate * t + c.read_var;
     for (std::size_t p = 0; p < n; ++p) {
-      const float e = (static_cast<float>(dn[p]) - (dark ? dark[p] : c.offset[i])) * c.gain;
-      const float inv_v = t / (x0[p] * t + fixed);  // t / v_i
-      const bool ok = (keep[p] & bit) != 0;
-      num[p] += ok ? inv_v * e : 0.0f;
-      den[p] += ok ? inv_v * t : 0.0f;
+      const float w = ok[i][p] * t / (x0[p] * t + fixed);  // t / v_i for kept readings
+      num[p] += w * e[i][p];
+      den[p] += w * t;
     }
   }
-  const float infinity = std::numeric_limits<float>::infinity();
-  const std::uint16_t all = static_cast<std::uint16_t>((1u << count) - 1);
+  const float all = static_cast<float>(count);
   const std::uint16_t* first = brackets[0].dn.data() + begin;
-  const float* first_dark = brackets[0].dark_dn.empty() ? nullptr : brackets[0].dark_dn.data() + begin;
   for (std::size_t p = 0; p < n; ++p) {
-    if (keep[p] != 0) {
-      value[begin + p] = num[p] / den[p];
-      variance[begin + p] = 1.0f / den[p];
-      flags[begin + p] = keep[p] == all ? 0 : kHdrDropped;
-    } else if (first[p] > 0) {  // even the shortest exposure clipped: report what it shows, as a bound
-      value[begin + p] = (c.saturated - (first_dark ? first_dark[p] : c.offset[0])) * c.gain / c.time[0];
-      variance[begin + p] = infinity;
-      flags[begin + p] = kHdrSaturated;
-    } else {
-      value[begin + p] = 0.0f;
-      variance[begin + p] = infinity;
-      flags[begin + p] = kHdrDark;
-    }
+    // With nothing kept: the shortest exposure clipped, so report what it shows as a bound (or 0
+    // at the ADC floor), with variance 1/0 = ∞.
+    const float none = static_cast<float>(kept[p] == 0.0f);
+    const float bound = clipped[p] * (e[0][p] + (c.saturated - static_cast<float>(first[p])) * c.gain) / c.time[0];
+    val[p] = num[p] / std::max(den[p], 1e-30f) + none * bound;
+    var[p] = 1.0f / den[p];
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::uint8_t when_none = clipped[p] > 0.0f ? kHdrSaturated : kHdrDark, when_some = kept[p] == all ? 0 : kHdrDropped;
+    flags[begin + p] = kept[p] > 0.0f ? when_some : when_none;
+  }
+  // The censored likelihood only matters where the first clipped exposure's expected electrons
+  // lie within 4σ of its clip level (beyond, the tail term carries < 1e-4 of a reading's weight);
+  // refine just those pixels.
+  for (std::size_t p = 0; p < n; ++p) {
+    const float d = clip_e[p] - val[p] * clip_t[p], v = (x0[p] + c.dark_rate) * clip_t[p] + c.read_var;
+    clip_e[p] = kept[p] * clipped[p] * std::max(static_cast<float>(d > 0.0f), static_cast<float>(d * d < 16.0f * v));
   }
   for (std::size_t p = 0; p < n; ++p)
-    if (keep[p] != 0 && clipped[p] != 0) refine_censored(brackets, count, c, begin + p, value[begin + p], variance[begin + p]);
+    if (clip_e[p] > 0.0f) refine_censored(brackets, count, c, begin + p, val[p], var[p]);
+  std::copy(val, val + n, value + begin);
+  std::copy(var, var + n, variance + begin);
 }
 
 MergeConstants constants_for(std::span<const LinearBracket> brackets, const SensorModel& s) {
