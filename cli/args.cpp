@@ -54,6 +54,11 @@ std::optional<std::string> Args::get(const std::string& name) const {
   return it->second.back();
 }
 
+std::vector<std::string> Args::values(const std::string& name) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
 std::string Args::get_or(const std::string& name, const std::string& fallback) const {
   return get(name).value_or(fallback);
 }

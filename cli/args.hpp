@@ -22,6 +22,8 @@ public:
 
   bool flag(const std::string& name) const { return values_.count(name) > 0; }
   std::optional<std::string> get(const std::string& name) const;
+  // Every value given to an option that takes several (empty when absent).
+  std::vector<std::string> values(const std::string& name) const;
   std::string get_or(const std::string& name, const std::string& fallback) const;
   std::string required(const std::string& name) const;
   const std::vector<std::string>& positional() const { return positional_; }

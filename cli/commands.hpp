@@ -18,6 +18,7 @@ int run_convert(const std::vector<std::string>& argv);
 int run_patterns(const std::vector<std::string>& argv);
 int run_simulate(const std::vector<std::string>& argv);
 int run_capture(const std::vector<std::string>& argv);
+int run_hdr(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);

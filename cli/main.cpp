@@ -31,6 +31,7 @@ std::string overview_help() {
          "  patterns          the Gray-code structured-light patterns of a projector, as PNGs\n"
          "  simulate          the virtual scanner: a capture of a material by builtin:tac7\n"
          "  capture check     validate a capture folder and say what it holds\n"
+         "  hdr merge         merge exposure brackets of a photograph into a linear HDR EXR\n"
          "  help              this text\n"
          "  --version         the version\n";
 }
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
     if (args[1] == "patterns") return spax::cli::run_patterns(args);
     if (args[1] == "simulate") return spax::cli::run_simulate(args);
     if (args[1] == "capture") return spax::cli::run_capture(args);
+    if (args[1] == "hdr") return spax::cli::run_hdr(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

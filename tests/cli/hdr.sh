@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# spax hdr merge: synthetic RGB brackets from a known gamma camera, read back and compared with
+# the true irradiance (independently of spax, by numpy + OpenImageIO); every refused input.
+. "$(dirname "$0")/lib.bash" "$1"
+
+"$PY" - "$T" <<'PY' || fail "could not write the brackets"
+import sys, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]; rng = np.random.default_rng(3)
+E = np.exp(rng.uniform(-4, 2, (48, 64, 3))); np.save(f"{d}/truth.npy", E)
+def save(name, a, channels=3, fmt=oiio.UINT8):
+    b = oiio.ImageBuf(oiio.ImageSpec(a.shape[1], a.shape[0], channels, fmt)); b.set_pixels(oiio.ROI(), a); assert b.write(f"{d}/{name}")
+for k, t in enumerate([1/64, 1/16, 1/4, 1, 4]):
+    save(f"e{k}.png", np.clip(255 * np.clip(E * t, 0, 1) ** (1 / 2.2) + rng.normal(0, 0.5, E.shape), 0, 255).astype(np.uint8))
+save("small.png", np.zeros((10, 10, 3), np.uint8))
+save("rgba.png", np.zeros((48, 64, 4), np.uint8), 4)
+save("white.png", np.full((48, 64, 3), 255, np.uint8))
+PY
+
+# Debevec response: irradiance within 3 % rms of the truth once the free scale is removed.
+"$SPAX" hdr merge "$T"/e{0,1,2,3,4}.png --exposure-times 0.015625 0.0625 0.25 1 4 --response debevec \
+  --response-out "$T/curve.csv" -o "$T/m.exr" >"$T/log" 2>&1 || fail "debevec merge: $(cat "$T/log")"
+[ "$(head -n1 "$T/curve.csv")" = "value,g_r,g_g,g_b" ] || fail "curve header: $(head -n1 "$T/curve.csv")"
+[ "$(grep -c '^[0-9]' "$T/curve.csv")" = 256 ] || fail "curve.csv needs 256 rows"
+"$PY" - "$T" <<'PY' || fail "merged irradiance is off"
+import sys, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]; E = np.load(f"{d}/truth.npy")
+m = oiio.ImageBuf(f"{d}/m.exr").get_pixels(oiio.FLOAT)
+assert m.shape == E.shape, m.shape
+r = m / E; r /= np.median(r)
+rms = np.sqrt(np.mean((r - 1) ** 2)); print("relative rms", rms); assert rms < 0.03, rms
+g = np.loadtxt(f"{d}/curve.csv", delimiter=",", skiprows=1)
+z = np.arange(24, 241); err = g[z, 1:] - 2.2 * np.log(z / 255.0)[:, None]; err -= np.median(err, axis=0)
+e = np.abs(np.expm1(err)); print("curve error median", np.median(e), "max", e.max()); assert np.median(e) < 0.01 and e.max() < 0.05, e.max()
+PY
+# The linear response runs too and writes Y for grey... here RGB.
+"$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 -o "$T/lin.exr" >/dev/null || fail "linear merge"
+
+expect_error 2 "e1.png: exposure 0.01 s is not longer than .*e0.png" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 0.02 0.01 -o "$T/x.exr"
+expect_error 2 "small.png: 10x10, 3 channel\(s\), 8-bit, but .*e0.png is 64x48" -- "$SPAX" hdr merge "$T"/e0.png "$T"/small.png --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "3 times for 2 images" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 3 -o "$T/x.exr"
+expect_error 2 "rgba.png: has an alpha channel" -- "$SPAX" hdr merge "$T"/e0.png "$T"/rgba.png --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "every pixel of channel R is clipped" -- "$SPAX" hdr merge "$T"/white.png "$T"/white.png --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "no pixel has two usable" -- "$SPAX" hdr merge "$T"/white.png "$T"/white.png --exposure-times 1 2 --response debevec -o "$T/x.exr"
+expect_error 2 "truth.npy: not a PNG" -- "$SPAX" hdr merge "$T"/e0.png "$T"/truth.npy --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "--response 'gamma'" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response gamma -o "$T/x.exr"
+[ ! -e "$T/x.exr" ] || fail "a refused merge left x.exr behind"
+ls "$T" | grep -q tmp- && fail "temporary files left behind"
+finish
