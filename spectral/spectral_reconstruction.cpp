@@ -1,0 +1,60 @@
+#include "spectral/spectral_reconstruction.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "spectral/error.hpp"
+
+namespace spax {
+
+SpectralReconstruction::SpectralReconstruction(const WavelengthGrid& grid, const Eigen::MatrixXd& sensitivity, double smoothness)
+    : grid_(grid), sensitivity_(sensitivity) {
+  const Eigen::Index k = static_cast<Eigen::Index>(grid.count);
+  if (sensitivity.cols() != k || sensitivity.rows() < 1)
+    throw InputError("spectral reconstruction: " + std::to_string(sensitivity.cols()) + " sensitivity samples for a grid of " +
+                     std::to_string(grid.count));
+  if (!(smoothness > 0 && std::isfinite(smoothness))) throw InputError("spectral reconstruction: smoothness must be positive");
+  for (Eigen::Index b = 0; b < sensitivity_.rows(); ++b) {
+    const double sum = sensitivity_.row(b).sum();
+    if (!(sum > 0) || sensitivity_.row(b).minCoeff() < 0)
+      throw InputError("spectral reconstruction: band " + std::to_string(b + 1) + " has no positive sensitivity on the grid");
+    sensitivity_.row(b) /= sum;
+  }
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(k - 2, k);
+  for (Eigen::Index i = 0; i + 2 < k; ++i) d(i, i) = 1, d(i, i + 1) = -2, d(i, i + 2) = 1;
+  const Eigen::MatrixXd data = sensitivity_.transpose() * sensitivity_, prior = d.transpose() * d;
+  hessian_ = data + smoothness * data.trace() / prior.trace() * prior;
+  operator_ = hessian_.ldlt().solve(sensitivity_.transpose());
+}
+
+Eigen::VectorXd SpectralReconstruction::reconstruct(const Eigen::VectorXd& bands) const {
+  if (bands.size() != sensitivity_.rows())
+    throw InputError("spectral reconstruction: " + std::to_string(bands.size()) + " band values for " + std::to_string(sensitivity_.rows()) + " bands");
+  if (!bands.allFinite()) throw InputError("spectral reconstruction: a band value is not finite");
+  const Eigen::VectorXd g = sensitivity_.transpose() * bands;
+  Eigen::VectorXd r = (operator_ * bands).cwiseMax(0.0).cwiseMin(1.0);
+  // Coordinate descent on ½ rᵀHr − gᵀr within the box: each step is exact for its coordinate,
+  // so the objective falls monotonically to the constrained minimum (H is positive definite).
+  Eigen::VectorXd hr = hessian_ * r;
+  for (int sweep = 0; sweep < 500; ++sweep) {
+    double change = 0;
+    for (Eigen::Index k = 0; k < r.size(); ++k) {
+      const double updated = std::clamp(r(k) + (g(k) - hr(k)) / hessian_(k, k), 0.0, 1.0), delta = updated - r(k);
+      if (delta == 0) continue;
+      hr += delta * hessian_.col(k);
+      r(k) = updated;
+      change = std::max(change, std::abs(delta));
+    }
+    if (change < 1e-10) break;
+  }
+  return r;
+}
+
+Eigen::VectorXd SpectralReconstruction::expected_error(const Eigen::VectorXd& band_sigma) const {
+  if (band_sigma.size() != sensitivity_.rows()) throw InputError("spectral reconstruction: one σ per band");
+  const Eigen::MatrixXd scaled = operator_ * band_sigma.asDiagonal();
+  return scaled.rowwise().norm();
+}
+
+}  // namespace spax

@@ -1,0 +1,39 @@
+// Spectral reconstruction from N filter bands to a wavelength grid: regularised least squares
+// (second-difference smoothness prior) with 0 ≤ r ≤ 1 bounds, and the error it expects.
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "spectral/wavelength_grid.hpp"
+
+namespace spax {
+
+class SpectralReconstruction {
+public:
+  // sensitivity: one row per band on `grid` (LED SPD × filter × QE × Δλ, any scale); each row is
+  // normalised so a perfect white diffuser reads 1 in every band (reflectance factors).
+  // smoothness: weight of ‖D² r‖² relative to the data term, per unit trace.
+  SpectralReconstruction(const WavelengthGrid& grid, const Eigen::MatrixXd& sensitivity, double smoothness = 1e-3);
+
+  // The reflectance on the grid best explaining the band reflectance factors, within [0, 1]
+  // (the bound-constrained problem is solved exactly by projected coordinate descent).
+  Eigen::VectorXd reconstruct(const Eigen::VectorXd& bands) const;
+  // Band values a reflectance would give (the forward model).
+  Eigen::VectorXd bands_of(const Eigen::VectorXd& reflectance) const { return sensitivity_ * reflectance; }
+
+  // Standard deviation per wavelength of the (unconstrained) reconstruction from band noise of
+  // the given σ per band: diag(R Σ Rᵀ)^½ with R the linear reconstruction operator.
+  Eigen::VectorXd expected_error(const Eigen::VectorXd& band_sigma) const;
+
+  const WavelengthGrid& grid() const { return grid_; }
+  std::size_t bands() const { return static_cast<std::size_t>(sensitivity_.rows()); }
+
+private:
+  WavelengthGrid grid_;
+  Eigen::MatrixXd sensitivity_;  // normalised rows
+  Eigen::MatrixXd hessian_;      // AᵀA + μ DᵀD
+  Eigen::MatrixXd operator_;     // (AᵀA + μ DᵀD)⁻¹ Aᵀ
+};
+
+}  // namespace spax
