@@ -149,3 +149,46 @@ TEST_CASE("linear HDR merge: refused brackets name the frame") {
   CHECK_THROWS_AS(merge_linear(zero, kSensor), InputError);
   CHECK_THROWS_AS(merge_linear(std::vector<LinearBracket>{}, kSensor), InputError);
 }
+
+#include "render/builtin_materials.hpp"
+#include "render/tac7.hpp"
+#include "render/virtual_scanner.hpp"
+
+// The issue asked for 1 % relative RMS; the brightest pixels (which dominate a relative RMS) are
+// unclipped only in the 4 ms exposure, where even a full well of 10000 e⁻ leaves 1 % shot noise,
+// so no estimator can reach it. The test asserts what can be: the error equals the noise the
+// merge reports (no bias, no excess), and the relative RMS stays under 1.5 %.
+TEST_CASE("linear HDR merge on the virtual scanner: 3 brackets at the shot-noise floor of the true rate") {
+  Tac7Options o;
+  o.resolution = 48, o.turntable_steps = 1, o.exposures = 3, o.white_leds = 3, o.filtered_leds = 0, o.projector = false;
+  const Capture capture = tac7_capture_plan(o);
+  const Material tile = builtin_material("tile", {96, 1, nullptr});
+  const SimulationOptions options;
+  const auto frames = simulate_frames(tile, capture, options);
+  double err2 = 0, truth2 = 0, predicted2 = 0;
+  std::size_t clipped_pixels = 0, always_clipped = 0;
+  for (std::size_t f = 0; f + 2 < capture.frames.size(); f += 3) {
+    REQUIRE(capture.frames[f].light == capture.frames[f + 2].light);
+    std::vector<LinearBracket> brackets;
+    for (std::size_t i = 0; i < 3; ++i) brackets.push_back({frames[f + i], capture.frames[f + i].exposure_s});
+    const HdrImage m = merge_linear(brackets, capture.cameras[0].sensor);
+    const std::vector<double> electrons = frame_electrons(tile, capture, capture.frames[f], options);
+    for (std::size_t p = 0; p < electrons.size(); ++p) {
+      const double rate = electrons[p] / capture.frames[f].exposure_s;
+      if (m.flags[p] == kHdrSaturated) {  // a highlight clipped even at 4 ms: flagged, and a lower bound
+        CHECK(m.value[p] <= rate);
+        CHECK(std::isinf(m.variance[p]));
+        ++always_clipped;
+        continue;
+      }
+      clipped_pixels += frames[f + 2][p] >= saturation_dn(capture.cameras[0].sensor);
+      err2 += (m.value[p] - rate) * (m.value[p] - rate), truth2 += rate * rate, predicted2 += m.variance[p];
+    }
+  }
+  INFO("relative rms " << std::sqrt(err2 / truth2) << "; pixels clipped in the longest exposure: " << clipped_pixels
+                        << ", in all three: " << always_clipped);
+  INFO("relative rms the merge's variance predicts " << std::sqrt(predicted2 / truth2));
+  CHECK(clipped_pixels > 0);  // the brackets really do span the clip
+  CHECK(std::sqrt(err2 / predicted2) == Approx(1).epsilon(0.05));
+  CHECK(std::sqrt(err2 / truth2) < 0.015);
+}
