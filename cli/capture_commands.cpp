@@ -23,11 +23,12 @@ const char* kSimulateHelp =
     "usage: spax simulate --material builtin:tile|FILE.spax --device builtin:tac7|MANIFEST.xml -o DIR\n"
     "                     [--resolution N] [--turntable-steps K] [--exposures N] [--seed S] [--noise on|off]\n"
     "                     [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off] [--vignetting on|off]\n"
-    "                     [--material-resolution N] [--quiet]\n\n"
+    "                     [--dark-frames on|off] [--material-resolution N] [--quiet]\n\n"
     "Renders every frame of the device's plan from the material with the device's geometry, light\n"
     "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
     "turntable step, and DIR/truth.spax (the material that was simulated). --resolution is the\n"
-    "cameras' (builtin:tac7, default 64); DIR must not exist yet.\n";
+    "cameras' (builtin:tac7, default 64); builtin:tac7 also takes one dark frame per view and\n"
+    "exposure time (--dark-frames off to leave them out). DIR must not exist yet.\n";
 const char* kCheckHelp =
     "usage: spax capture check DIR\n\n"
     "Reads DIR/manifest.xml and every frame it lists; reports every problem in one message (exit 2)\n"
@@ -39,7 +40,8 @@ int run_simulate(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {{"--material", true}, {"--device", true}, {"-o", true}, {"--resolution", true}, {"--turntable-steps", true},
                    {"--exposures", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
-                   {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}, {"--vignetting", true}},
+                   {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}, {"--vignetting", true},
+                   {"--dark-frames", true}},
                   "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
   const std::filesystem::path out = args.required("-o");
@@ -68,10 +70,13 @@ int run_simulate(const std::vector<std::string>& argv) {
     const std::string vignetting = args.get_or("--vignetting", "off");
     if (vignetting != "on" && vignetting != "off") throw InputError("--vignetting '" + vignetting + "': use on or off");
     o.vignetting = vignetting == "on";
+    const std::string dark = args.get_or("--dark-frames", "on");
+    if (dark != "on" && dark != "off") throw InputError("--dark-frames '" + dark + "': use on or off");
+    o.dark_frames = dark == "on";
     capture = tac7_capture_plan(o);
   } else {
     for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--white-leds", "--filtered-leds", "--filters", "--projector",
-                               "--vignetting"})
+                               "--vignetting", "--dark-frames"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7; a device file fixes it");
     capture = read_capture_manifest(device);
   }

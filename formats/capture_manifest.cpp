@@ -187,7 +187,8 @@ std::string capture_manifest_xml(const Capture& c) {
   for (const CaptureFrame& f : c.frames)
     x += "  <frame file=\"" + xml_escape(f.file) + "\" subimage=\"" + std::to_string(f.subimage) + "\" camera=\"" + xml_escape(f.camera) +
          "\" step=\"" + std::to_string(f.step) + "\" light=\"" + xml_escape(f.light) + "\" filter=\"" + xml_escape(f.filter) +
-         "\" exposure_s=\"" + shortest_number(f.exposure_s) + "\" pattern=\"" + std::to_string(f.pattern) + "\"/>\n";
+         "\" exposure_s=\"" + shortest_number(f.exposure_s) + "\" pattern=\"" + std::to_string(f.pattern) + (f.dark ? "\" dark=\"true" : "") +
+         "\"/>\n";
   return x + "</capture>\n";
 }
 
@@ -316,7 +317,12 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     f.pattern = std::isfinite(pattern) ? static_cast<int>(pattern) : -1;
     if (f.pattern >= 0 && static_cast<std::size_t>(f.pattern) >= patterns)
       check.problem(*n, who + ": pattern " + std::to_string(f.pattern) + (patterns ? " beyond the projector's " + std::to_string(patterns) : " but the capture has no projector"));
-    if (f.light.empty() && f.pattern < 0) check.problem(*n, who + ": neither a light nor a projector pattern");
+    if (const std::string* dark = n->attribute("dark")) {
+      if (*dark != "true" && *dark != "false") check.problem(*n, who + ": dark=\"" + *dark + "\"; use true or false");
+      f.dark = *dark == "true";
+    }
+    if (f.dark && (!f.light.empty() || f.pattern >= 0)) check.problem(*n, who + ": a dark frame has neither a light nor a pattern");
+    if (!f.dark && f.light.empty() && f.pattern < 0) check.problem(*n, who + ": neither a light nor a projector pattern (dark=\"true\" for a dark frame)");
     c.frames.push_back(std::move(f));
   }
   if (c.frames.empty()) check.problem(root, "no <frame>");

@@ -66,6 +66,7 @@ struct CaptureFrame {
   std::uint32_t step = 0;             // turntable step
   double exposure_s = 0;
   int pattern = -1;                   // projector pattern index, −1 when the projector is off
+  bool dark = false;                  // a dark frame: no light, no pattern (light empty, pattern −1)
 };
 
 struct Capture {

@@ -1,6 +1,7 @@
 #include "render/tac7.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "render/gray_code.hpp"
@@ -117,6 +118,15 @@ Capture tac7_capture_plan(const Tac7Options& o) {
       for (std::uint32_t k = 0; k < o.filtered_leds; ++k)
         for (const CaptureFilter& f : c.filters) c.frames.push_back({file, page++, cam.id, "c" + std::to_string(k), f.id, s, 0.05, -1});
       for (std::size_t p = 0; p < patterns; ++p) c.frames.push_back({file, page++, cam.id, "", "", s, 0.02, static_cast<int>(p)});
+      if (o.dark_frames) {  // the lens capped: black level, dark current and read noise only
+        std::vector<double> times;
+        for (std::uint32_t e = 0; e < o.exposures; ++e) times.push_back(0.004 * std::pow(4.0, e));
+        if (o.filtered_leds > 0 && o.filters > 0) times.push_back(0.05);
+        if (patterns > 0) times.push_back(0.02);
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+        for (double t : times) c.frames.push_back({file, page++, cam.id, "", "", s, t, -1, true});
+      }
     }
   c.truth = "truth.spax";
   return c;

@@ -17,6 +17,7 @@ struct Tac7Options {
   std::uint32_t projector_width = 848, projector_height = 480;
   bool projector = true;
   bool vignetting = false;             // the cameras' natural cos⁴ fall-off
+  bool dark_frames = true;             // one dark frame per view and exposure time
   double holder_mm = 140;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "render/capture_geometry.hpp"
 #include "render/gray_code.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
@@ -34,21 +35,6 @@ std::vector<double> band_response(const SampledSpectrum& spd, const CaptureFilte
   return r;
 }
 
-Vec3 rotate_z(const Vec3& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
-}
-
-// Normalised image coordinates with radial distortion removed (fixed-point iteration).
-Eigen::Vector2d undistort(double xd, double yd, double k1, double k2) {
-  double x = xd, y = yd;
-  for (int i = 0; i < 20; ++i) {
-    const double r2 = x * x + y * y, factor = 1 + k1 * r2 + k2 * r2 * r2;
-    x = xd / factor, y = yd / factor;
-  }
-  return {x, y};
-}
-
 }  // namespace
 
 std::vector<double> frame_electrons(const Material& material, const Capture& capture, const CaptureFrame& frame,
@@ -57,6 +43,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
   const Representation& rep = material.primary();
   const WavelengthGrid& grid = rep.grid();
   const CaptureCamera& cam = by_id(capture.cameras, frame.camera, "camera");
+  if (frame.dark) return std::vector<double>(std::size_t(cam.width) * cam.height, 0.0);  // the sensor adds dark current
   const CaptureLight* light = frame.light.empty() ? nullptr : &by_id(capture.lights, frame.light, "light");
   const CaptureFilter* filter = frame.filter.empty() ? nullptr : &by_id(capture.filters, frame.filter, "filter");
   if (!light && (!capture.projector || frame.pattern < 0)) throw InputError("capture: a frame without light or projector pattern");
@@ -82,8 +69,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
   // turns by −θ; the sample is centred on the turntable axis.
   const double theta = capture.turntable_deg[frame.step] * M_PI / 180.0;
   const Vec3 offset(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), 0.0);
-  auto to_sample = [&](const Vec3& holder_point) -> Vec3 { return rotate_z(holder_point, -theta) + offset; };
-  const Vec3 eye = to_sample(cam.pose.translation);
+  auto to_sample = [&](const Vec3& holder_point) -> Vec3 { return to_turned_frame(holder_point, theta) + offset; };
   const bool projected = !light;
   const Vec3 source = projected ? to_sample(capture.projector->pose.translation) : to_sample(light->position);
   const double intensity = projected ? 1.0 : light->intensity;
@@ -95,8 +81,8 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
   std::vector<double> c(rep.basis_count());
   for (std::uint32_t py = 0; py < cam.height; ++py)
     for (std::uint32_t px = 0; px < cam.width; ++px) {
-      const Eigen::Vector2d xy = undistort((px + 0.5 - cam.cx) / cam.focal_px, (py + 0.5 - cam.cy) / cam.focal_px, cam.k1, cam.k2);
-      const Vec3 direction = rotate_z(cam.pose.rotation * Vec3(xy.x(), xy.y(), 1.0), -theta).normalized();
+      const PixelRay pixel = camera_ray(cam, px + 0.5, py + 0.5, theta);
+      const Vec3 eye = pixel.origin + offset, direction = pixel.direction;
       const Ray ray{eye, direction};
       Vec3 point, normal(0, 0, 1);
       double f_response = 0;  // Σ_k f(λ_k) · response_k, with f the BRDF times π
@@ -135,7 +121,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
         return total;
       };
       double& value = out[std::size_t(py) * cam.width + px];
-      const double falloff = 1.0 - cam.vignetting * (1.0 - std::pow(1.0 / (1.0 + xy.squaredNorm()), 2));  // cos⁴ off axis
+      const double falloff = pixel.falloff;
       // Room light in pattern frames: a dim, unshadowed light along each point's normal.
       if (projected && capture.projector->ambient > 0) value += falloff * scale * capture.projector->ambient * reflected(normal);
       const Vec3 to_source = source - point;
@@ -148,7 +134,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
       if (projected) {
         // Which projector pixel lights this point, and is it on in this pattern?
         const CaptureProjector& p = *capture.projector;
-        const Vec3 local = p.pose.rotation.transpose() * (rotate_z(point - offset, theta) - p.pose.translation);
+        const Vec3 local = p.pose.rotation.transpose() * (to_turned_frame(point - offset, -theta) - p.pose.translation);
         if (local.z() <= 0) continue;
         const double u = p.focal_px * local.x() / local.z() + p.cx, v = p.focal_px * local.y() / local.z() + p.cy;
         if (u < 0 || v < 0 || u >= p.width || v >= p.height) continue;

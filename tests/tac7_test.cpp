@@ -18,10 +18,17 @@ TEST_CASE("builtin:tac7: counts follow the options and the plan passes the manif
   CHECK(c.filters.front().centre_nm == 400);
   CHECK(c.filters.back().centre_nm == 700);
   CHECK(c.standards.size() == 4);
-  // Per view: 30 LEDs × 2 exposures + 4 LEDs × 10 filters + 40 patterns.
-  CHECK(c.frames.size() == 4u * 3 * (60 + 40 + 40));
+  // Per view: 30 LEDs × 2 exposures + 4 LEDs × 10 filters + 40 patterns + dark frames at the 4
+  // distinct exposure times (4, 16, 20, 50 ms).
+  CHECK(c.frames.size() == 4u * 3 * (60 + 40 + 40 + 4));
   const Capture back = parse_capture_manifest(capture_manifest_xml(c), "manifest.xml");
   CHECK(back.frames.size() == c.frames.size());
+  std::size_t dark = 0;
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    CHECK(back.frames[i].dark == c.frames[i].dark);
+    dark += c.frames[i].dark;
+  }
+  CHECK(dark == 4u * 3 * 4);
 }
 
 TEST_CASE("builtin:tac7 geometry: cameras aim at the centre at their inclinations, LEDs on the hemisphere") {

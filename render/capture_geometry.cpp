@@ -1,0 +1,36 @@
+#include "render/capture_geometry.hpp"
+
+#include <cmath>
+
+namespace spax {
+
+Eigen::Vector3d to_turned_frame(const Eigen::Vector3d& v, double turntable_rad) {
+  const double c = std::cos(-turntable_rad), s = std::sin(-turntable_rad);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
+}
+
+Eigen::Vector2d undistort(double xd, double yd, double k1, double k2) {
+  double x = xd, y = yd;
+  for (int i = 0; i < 20; ++i) {
+    const double r2 = x * x + y * y, factor = 1 + k1 * r2 + k2 * r2 * r2;
+    x = xd / factor, y = yd / factor;
+  }
+  return {x, y};
+}
+
+PixelRay camera_ray(const CaptureCamera& cam, double x, double y, double turntable_rad) {
+  const Eigen::Vector2d xy = undistort((x - cam.cx) / cam.focal_px, (y - cam.cy) / cam.focal_px, cam.k1, cam.k2);
+  PixelRay ray;
+  ray.origin = to_turned_frame(cam.pose.translation, turntable_rad);
+  ray.direction = to_turned_frame(cam.pose.rotation * Eigen::Vector3d(xy.x(), xy.y(), 1.0), turntable_rad).normalized();
+  ray.falloff = 1.0 - cam.vignetting * (1.0 - std::pow(1.0 / (1.0 + xy.squaredNorm()), 2));
+  return ray;
+}
+
+bool hit_holder_plane(const PixelRay& ray, Eigen::Vector3d& point) {
+  if (ray.direction.z() >= 0) return false;
+  point = ray.origin - ray.origin.z() / ray.direction.z() * ray.direction;
+  return true;
+}
+
+}  // namespace spax

@@ -1,0 +1,29 @@
+// Where a capture's camera pixels look: rays through the distorted pinhole model, expressed in
+// the sample's frame (the holder frame turned with the turntable), and the cameras' fall-off.
+// Shared by the virtual scanner (forward) and the calibration and geometry stages (inverse).
+#pragma once
+#include <Eigen/Core>
+
+#include "render/capture.hpp"
+
+namespace spax {
+
+// A device point or direction (holder frame, fixed to the device) seen from the sample after
+// the turntable turned it by `turntable_rad`: the device turns by −θ about the holder's z axis.
+Eigen::Vector3d to_turned_frame(const Eigen::Vector3d& device_vector, double turntable_rad);
+
+// Normalised image coordinates with radial distortion removed (fixed-point iteration).
+Eigen::Vector2d undistort(double xd, double yd, double k1, double k2);
+
+struct PixelRay {
+  Eigen::Vector3d origin, direction;  // turned frame, centred on the turntable axis; direction unit length
+  double falloff = 1;                 // the camera's vignetting at this pixel (1 − v(1 − cos⁴))
+};
+
+// The ray through image point (x, y) in pixels (pixel centres at +0.5).
+PixelRay camera_ray(const CaptureCamera& camera, double x, double y, double turntable_rad);
+
+// Where a ray meets the holder plane z = 0, if it does in front of the camera.
+bool hit_holder_plane(const PixelRay& ray, Eigen::Vector3d& point);
+
+}  // namespace spax
