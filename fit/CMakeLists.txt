@@ -1,4 +1,4 @@
-# The fit module has no sources yet (see docs/architecture.md); an interface target keeps the
-# dependency graph of DESIGN.md in place so later code drops in without rewiring.
-add_library(spax_fit INTERFACE)
-target_link_libraries(spax_fit INTERFACE spax_render spax_spectral)
+# Inverse problems on captures: calibration of the HDR frames so far (geometry and fitting follow).
+add_library(spax_fit capture_calibration.cpp)
+target_include_directories(spax_fit PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(spax_fit PUBLIC spax_render spax_spectral)

@@ -1,5 +1,6 @@
 #include "render/virtual_scanner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <optional>
@@ -23,14 +24,20 @@ const T& by_id(const std::vector<T>& items, const std::string& id, const char* k
   throw InputError(std::string("capture: unknown ") + kind + " '" + id + "'");
 }
 
-// SPD × filter × QE on the material grid, per band (Δλ included).
+// SPD × filter × QE integrated at 1 nm over 380–780 nm against the tent functions of the
+// material grid: response_k · f_k summed over k is then the exact integral of the band against
+// the material's piecewise-linear spectrum (narrow filters are not sampled at the grid's step).
 std::vector<double> band_response(const SampledSpectrum& spd, const CaptureFilter* filter, const SampledSpectrum& qe,
                                   const WavelengthGrid& grid) {
-  std::vector<double> r(grid.count);
-  for (std::size_t k = 0; k < grid.count; ++k) {
-    const double l = grid[k];
-    r[k] = spd.at(l, Extrapolation::Zero) * qe.at(l, Extrapolation::Zero) * grid.step *
-           (filter ? filter->transmission.at(l, Extrapolation::Zero) : 1.0);
+  std::vector<double> r(grid.count, 0.0);
+  for (int nm = 380; nm <= 780; ++nm) {
+    const double l = nm;
+    const double w = spd.at(l, Extrapolation::Zero) * qe.at(l, Extrapolation::Zero) * (filter ? filter->transmission.at(l, Extrapolation::Zero) : 1.0);
+    const double pos = std::clamp((l - grid.start) / grid.step, 0.0, static_cast<double>(grid.count - 1));
+    const std::size_t k = std::min(static_cast<std::size_t>(pos), grid.count - 1);
+    const double f = pos - static_cast<double>(k);
+    r[k] += w * (1 - f);
+    if (f > 0) r[k + 1] += w * f;
   }
   return r;
 }

@@ -143,7 +143,8 @@ MergeConstants constants_for(std::span<const LinearBracket> brackets, const Sens
   c.dark_rate = static_cast<float>(s.dark_current);
   for (std::size_t i = 0; i < brackets.size(); ++i) {
     c.time[i] = static_cast<float>(brackets[i].exposure_s);
-    c.offset[i] = static_cast<float>(s.black_level + s.dark_current * brackets[i].exposure_s / s.gain);
+    const double level = brackets[i].dark_level_dn;
+    c.offset[i] = static_cast<float>(std::isfinite(level) ? level : s.black_level + s.dark_current * brackets[i].exposure_s / s.gain);
   }
   return c;
 }
@@ -209,7 +210,7 @@ void merge_linear_reference(std::span<const LinearBracket> brackets, const Senso
     bool any = false, all = true, clipped = false;
     for (std::size_t i = 0; i < count; ++i) {
       const double t = brackets[i].exposure_s, z = brackets[i].dn[p];
-      const double dark = brackets[i].dark_dn.empty() ? s.black_level + s.dark_current * t / s.gain : brackets[i].dark_dn[p];
+      const double dark = brackets[i].dark_dn.empty() ? c.offset[i] : brackets[i].dark_dn[p];
       e[i] = (z - dark) * s.gain;
       ok[i] = z < saturated && z > 0 && !clipped;
       clipped = clipped || z >= saturated;
@@ -218,7 +219,7 @@ void merge_linear_reference(std::span<const LinearBracket> brackets, const Senso
     }
     if (!any) {
       const double t = brackets[0].exposure_s;
-      const double dark = brackets[0].dark_dn.empty() ? s.black_level + s.dark_current * t / s.gain : brackets[0].dark_dn[p];
+      const double dark = brackets[0].dark_dn.empty() ? c.offset[0] : brackets[0].dark_dn[p];
       const bool clipped = brackets[0].dn[p] > 0;
       value[p] = clipped ? static_cast<float>((saturated - dark) * s.gain / t) : 0.0f;
       variance[p] = std::numeric_limits<float>::infinity();

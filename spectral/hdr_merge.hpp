@@ -2,6 +2,7 @@
 // saturation and ADC-floor masks, and the inverse-variance weights of Granados et al. 2010.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,9 +21,11 @@ enum HdrFlag : std::uint8_t {
 struct LinearBracket {
   std::span<const std::uint16_t> dn;  // the frame, row-major
   double exposure_s = 0;
-  // Optional per-pixel dark level in DN (a master dark frame at this exposure); when empty the
-  // sensor's black level plus dark current × exposure is subtracted.
+  // Optional per-pixel dark level in DN (a master dark frame at this exposure); when empty,
+  // dark_level_dn if it is a number (a dark frame's mean), else the sensor's black level plus
+  // dark current × exposure, is subtracted.
   std::span<const float> dark_dn = {};
+  double dark_level_dn = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Photo-electrons per second per pixel, their variance, and HdrFlag bits.

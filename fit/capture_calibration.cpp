@@ -1,0 +1,258 @@
+#include "fit/capture_calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "render/capture_geometry.hpp"
+#include "spectral/error.hpp"
+#include "spectral/hdr_merge.hpp"
+#include "spectral/parallel.hpp"
+
+namespace spax {
+namespace {
+
+template <typename T>
+const T& by_id(const std::vector<T>& items, const std::string& id) {
+  for (const T& item : items)
+    if (item.id == id) return item;
+  throw InputError("capture: unknown id '" + id + "'");
+}
+
+std::string frame_label(const Capture& c, std::size_t index) {
+  const CaptureFrame& f = c.frames[index];
+  return f.file + "#" + std::to_string(f.subimage);
+}
+
+// Σ SPD × filter × QE at 1 nm, and the same weighted by a reflectance: what a band measures.
+struct Band {
+  std::vector<double> weight;  // 380..780 nm at 1 nm
+  double total = 0;
+  double of(const SampledSpectrum& reflectance) const {
+    double sum = 0;
+    for (std::size_t k = 0; k < weight.size(); ++k) sum += weight[k] * reflectance.at(380.0 + static_cast<double>(k), Extrapolation::Clamp);
+    return sum / total;
+  }
+};
+
+Band band_of(const CaptureLight& light, const CaptureFilter* filter, const CaptureCamera& camera) {
+  Band b;
+  for (int nm = 380; nm <= 780; ++nm) {
+    const double w = light.spd.at(nm, Extrapolation::Zero) * camera.qe.at(nm, Extrapolation::Zero) *
+                     (filter ? filter->transmission.at(nm, Extrapolation::Zero) : 1.0);
+    b.weight.push_back(w), b.total += w;
+  }
+  if (!(b.total > 0)) throw InputError("capture: light " + light.id + (filter ? " behind filter " + filter->id : "") + " gives camera " + camera.id + " no signal");
+  return b;
+}
+
+// Per view (camera, turntable step): where each pixel meets the holder plane, and which
+// standard it sees whole (the pixel's footprint inside the square), −1 for none.
+struct ViewGeometry {
+  std::vector<Eigen::Vector3d> point;  // turned frame, centred; NaN when the ray misses the plane
+  std::vector<float> falloff;
+  std::vector<int> standard;
+};
+
+ViewGeometry view_geometry(const Capture& c, const CaptureCamera& cam, double theta) {
+  ViewGeometry g;
+  const std::size_t n = std::size_t(cam.width) * cam.height;
+  g.point.assign(n, Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  g.falloff.resize(n), g.standard.assign(n, -1);
+  auto plane_point = [&](double x, double y, Eigen::Vector3d& q) { return hit_holder_plane(camera_ray(cam, x, y, theta), q); };
+  for (std::uint32_t py = 0; py < cam.height; ++py)
+    for (std::uint32_t px = 0; px < cam.width; ++px) {
+      const std::size_t i = std::size_t(py) * cam.width + px;
+      const PixelRay ray = camera_ray(cam, px + 0.5, py + 0.5, theta);
+      g.falloff[i] = static_cast<float>(ray.falloff);
+      Eigen::Vector3d q, qx, qy;
+      if (!hit_holder_plane(ray, q) || !plane_point(px + 1.5, py + 0.5, qx) || !plane_point(px + 0.5, py + 1.5, qy)) continue;
+      g.point[i] = q;
+      const double footprint = std::max((qx - q).norm(), (qy - q).norm());  // mm per pixel here
+      for (std::size_t s = 0; s < c.standards.size(); ++s) {
+        const CaptureStandard& st = c.standards[s];
+        const double inside = 0.5 * st.size_mm - footprint;  // the whole pixel, with half a pixel to spare
+        if (std::abs(q.x() - st.x_mm) <= inside && std::abs(q.y() - st.y_mm) <= inside) g.standard[i] = static_cast<int>(s);
+      }
+    }
+  return g;
+}
+
+// Mean after dropping values more than 4 robust σ (1.4826 MAD) from the median.
+double trimmed_mean(std::vector<double> v, std::size_t& kept) {
+  std::vector<double> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (double& x : sorted) x = std::abs(x - median);
+  std::sort(sorted.begin(), sorted.end());
+  const double spread = 4 * 1.4826 * sorted[sorted.size() / 2];
+  double sum = 0;
+  kept = 0;
+  for (double x : v)
+    if (std::abs(x - median) <= spread) sum += x, ++kept;
+  return kept ? sum / static_cast<double>(kept) : median;
+}
+
+}  // namespace
+
+std::string calibrated_frame_name(const CalibratedFrame& f) {
+  std::string name = f.camera + "_step" + std::to_string(f.step);
+  if (f.pattern >= 0) return name + "_p" + std::to_string(f.pattern);
+  name += "_" + f.light;
+  if (!f.filter.empty()) name += "_" + f.filter;
+  return name;
+}
+
+CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, const std::function<void(double)>& progress) {
+  CaptureCalibration out;
+  // Dark levels per camera and exposure time: the mean of every dark frame's pixels.
+  std::map<std::pair<std::string, double>, std::pair<double, std::size_t>> dark;  // sum of means, count
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    if (!c.frames[i].dark) continue;
+    const std::vector<std::uint16_t> dn = read(i);
+    double sum = 0;
+    for (std::uint16_t v : dn) sum += v;
+    auto& slot = dark[{c.frames[i].camera, c.frames[i].exposure_s}];
+    slot.first += sum / static_cast<double>(std::max<std::size_t>(dn.size(), 1)), slot.second += 1;
+  }
+  for (const auto& [key, value] : dark) {
+    const CaptureCamera& cam = by_id(c.cameras, key.first);
+    out.dark_levels.push_back({key.first, key.second, value.first / static_cast<double>(value.second),
+                               cam.sensor.black_level + cam.sensor.dark_current * key.second / cam.sensor.gain, value.second});
+  }
+
+  // Brackets: frames of one camera, step, light, filter and pattern, in order of first appearance.
+  std::map<std::tuple<std::string, std::uint32_t, std::string, std::string, int>, std::size_t> group_of;
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < c.frames.size(); ++i) {
+    const CaptureFrame& f = c.frames[i];
+    if (f.dark) continue;
+    const auto key = std::make_tuple(f.camera, f.step, f.light, f.filter, f.pattern);
+    auto [it, fresh] = group_of.try_emplace(key, groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(i);
+  }
+  for (auto& g : groups) {
+    std::stable_sort(g.begin(), g.end(), [&](std::size_t a, std::size_t b) { return c.frames[a].exposure_s < c.frames[b].exposure_s; });
+    for (std::size_t k = 1; k < g.size(); ++k)
+      if (c.frames[g[k]].exposure_s == c.frames[g[k - 1]].exposure_s)
+        throw InputError("capture: frames " + frame_label(c, g[k - 1]) + " and " + frame_label(c, g[k]) + " bracket the same light at the same exposure (" +
+                         format_number(c.frames[g[k]].exposure_s) + " s)");
+  }
+
+  std::map<std::pair<std::string, std::uint32_t>, ViewGeometry> views;
+  for (const auto& g : groups) {
+    const CaptureFrame& f = c.frames[g.front()];
+    if (!views.count({f.camera, f.step}))
+      views.emplace(std::make_pair(f.camera, f.step), view_geometry(c, by_id(c.cameras, f.camera), c.turntable_deg.at(f.step) * M_PI / 180.0));
+  }
+
+  out.frames.resize(groups.size());
+  for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+    const std::vector<std::size_t>& g = groups[gi];
+    const CaptureFrame& first = c.frames[g.front()];
+    const CaptureCamera& cam = by_id(c.cameras, first.camera);
+    CalibratedFrame& cf = out.frames[gi];
+    cf.camera = first.camera, cf.light = first.light, cf.filter = first.filter, cf.step = first.step, cf.pattern = first.pattern;
+    cf.sources = g, cf.width = cam.width, cf.height = cam.height;
+    std::vector<std::vector<std::uint16_t>> dn;
+    std::vector<LinearBracket> brackets;
+    std::vector<std::string> names;
+    for (std::size_t i : g) dn.push_back(read(i)), names.push_back(frame_label(c, i));
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      LinearBracket b{dn[k], c.frames[g[k]].exposure_s};
+      if (auto it = dark.find({cam.id, b.exposure_s}); it != dark.end()) b.dark_level_dn = it->second.first / static_cast<double>(it->second.second);
+      brackets.push_back(b);
+    }
+    check_brackets(brackets, names);
+    const std::size_t n = dn.front().size();
+    cf.value.resize(n), cf.variance.resize(n), cf.flags.resize(n);
+    merge_linear(brackets, cam.sensor, cf.value.data(), cf.variance.data(), cf.flags.data());
+    if (std::all_of(cf.flags.begin(), cf.flags.end(), [](std::uint8_t f) { return f == kHdrSaturated; }))
+      throw InputError("capture: every pixel of " + names.front() + (names.size() > 1 ? " … " + names.back() : "") + " is clipped in every exposure");
+    const ViewGeometry& view = views.at({first.camera, first.step});
+    for (std::size_t p = 0; p < n; ++p) {  // flat field: the camera's fall-off
+      cf.value[p] /= view.falloff[p];
+      cf.variance[p] /= view.falloff[p] * view.falloff[p];
+    }
+    if (first.pattern >= 0) continue;
+
+    // Scale from the standards: each standard's pixels give value / geometry; a trimmed mean
+    // per standard, then K by weighted least squares of those means against the band reflectances.
+    const CaptureLight& light = by_id(c.lights, first.light);
+    const CaptureFilter* filter = first.filter.empty() ? nullptr : &by_id(c.filters, first.filter);
+    const Band band = band_of(light, filter, cam);
+    const Eigen::Vector3d source = to_turned_frame(light.position, c.turntable_deg.at(first.step) * M_PI / 180.0);
+    std::vector<std::vector<double>> ratios(c.standards.size());
+    for (std::size_t p = 0; p < n; ++p) {
+      if (view.standard[p] < 0 || cf.flags[p] & (kHdrSaturated | kHdrDark)) continue;
+      const Eigen::Vector3d to_light = source - view.point[p];
+      const double d = to_light.norm(), cos_i = to_light.z() / d;
+      if (cos_i <= 0) continue;
+      const double geometry = cos_i * (kReferenceDistanceMm / d) * (kReferenceDistanceMm / d);
+      ratios[static_cast<std::size_t>(view.standard[p])].push_back(cf.value[p] / geometry);
+    }
+    std::vector<double> mean(c.standards.size()), weight(c.standards.size()), reference(c.standards.size());
+    for (std::size_t s = 0; s < c.standards.size(); ++s) {
+      reference[s] = band.of(c.standards[s].reflectance);
+      if (ratios[s].size() < 3) continue;  // fewer than 3 whole pixels: not usable
+      std::size_t kept = 0;
+      mean[s] = trimmed_mean(ratios[s], kept);
+      weight[s] = static_cast<double>(kept);
+    }
+    auto fit_scale = [&](std::size_t skip) {
+      double num = 0, den = 0;
+      // Shot noise: var(mean_s) ∝ K·ρ_s / n_s, so the weighted fit of mean_s = K ρ_s is Σ n m / Σ n ρ.
+      for (std::size_t s = 0; s < c.standards.size(); ++s)
+        if (s != skip && weight[s] > 0) num += weight[s] * mean[s], den += weight[s] * reference[s];
+      return den > 0 ? num / den : std::numeric_limits<double>::quiet_NaN();
+    };
+    cf.scale = fit_scale(c.standards.size());
+    if (!(cf.scale > 0))
+      throw InputError("capture: " + names.front() + " (camera " + cam.id + ", light " + light.id + (filter ? ", filter " + filter->id : "") +
+                       "): no reflectance standard in view, so the frame cannot be calibrated");
+    for (std::size_t s = 0; s < c.standards.size(); ++s) {
+      if (weight[s] <= 0) continue;
+      const double others = fit_scale(s);
+      cf.standards.push_back({c.standards[s].id, static_cast<std::size_t>(weight[s]), reference[s], mean[s] / (others > 0 ? others : cf.scale)});
+    }
+    cf.band_correction = cf.scale / (band.total * light.intensity);  // normalised below, against the white LEDs
+    const float inverse = static_cast<float>(1.0 / cf.scale);
+    for (std::size_t p = 0; p < n; ++p) cf.value[p] *= inverse, cf.variance[p] *= inverse * inverse;
+    cf.calibrated = true;
+    if (progress) progress(static_cast<double>(gi + 1) / static_cast<double>(groups.size()));
+  }
+
+  // Band corrections relative to the median white LED of the same view: 1 when the device's
+  // SPD × filter × QE predicts the standards' reading, otherwise the factor to correct it by.
+  std::map<std::pair<std::string, std::uint32_t>, std::vector<double>> white;
+  for (const CalibratedFrame& f : out.frames)
+    if (f.calibrated && f.filter.empty() && by_id(c.lights, f.light).kind == "white") white[{f.camera, f.step}].push_back(f.band_correction);
+  for (CalibratedFrame& f : out.frames) {
+    if (!f.calibrated) continue;
+    auto it = white.find({f.camera, f.step});
+    if (it == white.end()) {
+      f.band_correction = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    std::vector<double> v = it->second;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    f.band_correction /= v[v.size() / 2];
+  }
+  for (const CaptureStandard& st : c.standards) {
+    CaptureCalibration::StandardSummary summary{st.id, 0, 0};
+    double weights = 0;
+    for (const CalibratedFrame& f : out.frames)
+      for (const StandardReading& r : f.standards)
+        if (r.id == st.id) {
+          const double w = f.scale * r.reference * static_cast<double>(r.pixels);
+          summary.relative_error += w * (r.measured / r.reference - 1), weights += w, ++summary.frames;
+        }
+    if (weights > 0) summary.relative_error /= weights;
+    out.standards.push_back(summary);
+  }
+  return out;
+}
+
+}  // namespace spax
