@@ -1,10 +1,15 @@
-// `spax hdr merge IMG... --exposure-times T... [--response linear|debevec|robertson]
-// [--response-out CURVE.csv] -o OUT.exr`: brackets of a photograph → one linear HDR image.
+// `spax hdr merge IMG... --exposure-times T... [--response ...] -o OUT.exr`: brackets of a
+// photograph → one linear HDR image; `spax hdr CAPTURE -o DIR`: a capture → calibrated frames.
 #include <cmath>
 #include <iostream>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/json.hpp"
+#include "cli/progress.hpp"
+#include "fit/capture_calibration.hpp"
+#include "formats/capture_manifest.hpp"
+#include "formats/frame_tiff.hpp"
 #include "cli/number_arguments.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/image_input.hpp"
@@ -12,6 +17,7 @@
 #include "formats/text_lines.hpp"
 #include "spectral/camera_response.hpp"
 #include "spectral/error.hpp"
+#include "spectral/hdr_merge.hpp"
 
 namespace spax::cli {
 namespace {
@@ -104,12 +110,102 @@ int run_merge(const std::vector<std::string>& argv) {
   return 0;
 }
 
+const char* kCaptureHelp =
+    "usage: spax hdr CAPTURE -o DIR [--quiet]\n\n"
+    "Turns a capture folder into calibrated HDR frames: the exposures of each (camera, turntable\n"
+    "step, light, filter) are merged with the sensor's noise model after subtracting the dark\n"
+    "frames' level, divided by the camera's fall-off, and scaled by the reflectance standards in\n"
+    "view so a lit frame reads the radiance relative to a white diffuser facing the light at\n"
+    "400 mm (a Lambertian surface of reflectance r reads r cos(theta_i) (400 mm / d)^2). Pattern\n"
+    "frames stay in photo-electrons per second. DIR gets frames/NAME.exr (channels value,\n"
+    "variance, flags: 1 clipped in every exposure, 2 at the ADC floor, 4 some exposures dropped),\n"
+    "frames.csv (what each frame is) and calibration.json (dark levels, every frame's scale and\n"
+    "band correction, and each standard's reading). A camera that sees no standard whole takes the\n"
+    "scale of the one that saw most under the same light, times their predicted band ratio.\n";
+
+void write_calibration_json(const std::filesystem::path& path, const CaptureCalibration& cal) {
+  Json j;
+  j.begin_object().key("dark_levels").begin_array();
+  for (const auto& d : cal.dark_levels)
+    j.begin_object().key("camera").value(d.camera).key("exposure_s").value(d.exposure_s).key("mean_dn").value(d.mean_dn)
+        .key("model_dn").value(d.model_dn).key("frames").value(static_cast<double>(d.frames)).end_object();
+  j.end_array().key("standards").begin_array();
+  for (const auto& s : cal.standards)
+    j.begin_object().key("id").value(s.id).key("frames").value(static_cast<double>(s.frames)).key("relative_error").value(s.relative_error).end_object();
+  j.end_array().key("frames").begin_array();
+  for (const CalibratedFrame& f : cal.frames) {
+    j.begin_object().key("name").value(calibrated_frame_name(f)).key("calibrated").value(f.calibrated);
+    if (f.calibrated) {
+      j.key("scale_e_per_s").value(f.scale).key("scale_from").value(f.scale_from.empty() ? f.camera : f.scale_from);
+      if (std::isfinite(f.band_correction)) j.key("band_correction").value(f.band_correction);
+      j.key("standards").begin_array();
+      for (const StandardReading& r : f.standards)
+        j.begin_object().key("id").value(r.id).key("pixels").value(static_cast<double>(r.pixels)).key("reference").value(r.reference)
+            .key("measured").value(r.measured).end_object();
+      j.end_array();
+    }
+    j.end_object();
+  }
+  j.end_array().end_object();
+  write_file_atomically(path, j.str() + "\n");
+}
+
+int run_capture_hdr(const std::vector<std::string>& argv) {
+  const Args args(argv, 2, {{"-o", true}, {"--quiet", false}}, "spax hdr");
+  if (args.help()) return std::cout << kCaptureHelp, 0;
+  if (args.positional().size() != 1) throw InputError("spax hdr: give one capture folder (spax hdr CAPTURE -o DIR)");
+  const std::filesystem::path in = args.positional()[0], out = args.required("-o");
+  if (std::error_code ec; std::filesystem::exists(out, ec)) throw InputError(out.string() + ": already exists; choose a new folder");
+  const Capture capture = read_capture_manifest(in / "manifest.xml");
+  auto read = [&](std::size_t i) {
+    const CaptureFrame& f = capture.frames[i];
+    Frame16 frame = read_frame(in / f.file, f.subimage);
+    for (const CaptureCamera& cam : capture.cameras)
+      if (cam.id == f.camera && (frame.width != cam.width || frame.height != cam.height))
+        throw InputError((in / f.file).string() + " page " + std::to_string(f.subimage) + ": " + std::to_string(frame.width) + "x" +
+                         std::to_string(frame.height) + ", but camera " + cam.id + " is " + std::to_string(cam.width) + "x" + std::to_string(cam.height));
+    return std::move(frame.pixels);
+  };
+  Progress progress("calibrating " + std::to_string(capture.frames.size()) + " frames", args.flag("--quiet"));
+  const CaptureCalibration cal = calibrate_capture(capture, read, [&](double f) { progress.update(f); });
+
+  AtomicFolder folder(out);
+  std::filesystem::create_directories(folder.path() / "frames");
+  std::string csv = "name,camera,step,light,filter,pattern,unit,exposures,scale_e_per_s,scale_from,band_correction\n";
+  for (const CalibratedFrame& f : cal.frames) {
+    ChannelImage image{f.width, f.height, {"value", "variance", "flags"}, std::vector<float>(std::size_t(f.width) * f.height * 3)};
+    for (std::size_t p = 0; p < f.value.size(); ++p)
+      image.values[3 * p] = f.value[p], image.values[3 * p + 1] = f.variance[p], image.values[3 * p + 2] = f.flags[p];
+    const std::string name = calibrated_frame_name(f);
+    write_channel_exr(folder.path() / "frames" / (name + ".exr"), image);
+    csv.append(name).append(",").append(f.camera).append(",").append(std::to_string(f.step)).append(",").append(f.light).append(",")
+        .append(f.filter).append(",").append(std::to_string(f.pattern)).append(",").append(f.calibrated ? "white-diffuser" : "e-per-s")
+        .append(",").append(std::to_string(f.sources.size())).append(",")
+        .append(f.calibrated ? detail::shortest_number(f.scale) : "").append(",")
+        .append(f.calibrated ? (f.scale_from.empty() ? f.camera : f.scale_from) : "").append(",")
+        .append(std::isfinite(f.band_correction) ? detail::shortest_number(f.band_correction) : "").append("\n");
+  }
+  write_file_atomically(folder.path() / "frames.csv", csv);
+  write_calibration_json(folder.path() / "calibration.json", cal);
+  folder.commit();
+  if (!args.flag("--quiet")) {
+    std::size_t lit = 0;
+    for (const CalibratedFrame& f : cal.frames) lit += f.calibrated;
+    std::cout << out.string() << ": " << cal.frames.size() << " HDR frames (" << lit << " calibrated against the standards) from "
+              << capture.frames.size() << " captured\n";
+    for (const auto& s : cal.standards)
+      std::cout << "  standard " << s.id << ": " << format_fixed(100 * s.relative_error, 2) << " % over " << s.frames << " frames\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_hdr(const std::vector<std::string>& argv) {
   if (argv.size() >= 3 && argv[2] == "merge") return run_merge(argv);
-  if (argv.size() < 3 || argv[2] == "--help" || argv[2] == "-h") return std::cout << kMergeHelp, argv.size() < 3 ? 2 : 0;
-  throw InputError("spax hdr: unknown subcommand '" + argv[2] + "' (spax hdr merge ...)");
+  if (argv.size() < 3) return std::cout << kCaptureHelp << "\n" << kMergeHelp, 2;
+  if (argv[2] == "--help" || argv[2] == "-h") return std::cout << kCaptureHelp << "\n" << kMergeHelp, 0;
+  return run_capture_hdr(argv);
 }
 
 }  // namespace spax::cli

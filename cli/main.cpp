@@ -31,6 +31,7 @@ std::string overview_help() {
          "  patterns          the Gray-code structured-light patterns of a projector, as PNGs\n"
          "  simulate          the virtual scanner: a capture of a material by builtin:tac7\n"
          "  capture check     validate a capture folder and say what it holds\n"
+         "  hdr               a capture folder to calibrated HDR frames (spax hdr CAPTURE -o DIR)\n"
          "  hdr merge         merge exposure brackets of a photograph into a linear HDR EXR\n"
          "  help              this text\n"
          "  --version         the version\n";

@@ -72,7 +72,7 @@ ViewGeometry view_geometry(const Capture& c, const CaptureCamera& cam, double th
       const double footprint = std::max((qx - q).norm(), (qy - q).norm());  // mm per pixel here
       for (std::size_t s = 0; s < c.standards.size(); ++s) {
         const CaptureStandard& st = c.standards[s];
-        const double inside = 0.5 * st.size_mm - footprint;  // the whole pixel, with half a pixel to spare
+        const double inside = 0.5 * (st.size_mm - footprint);  // the whole pixel on the standard
         if (std::abs(q.x() - st.x_mm) <= inside && std::abs(q.y() - st.y_mm) <= inside) g.standard[i] = static_cast<int>(s);
       }
     }
@@ -149,6 +149,8 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   }
 
   out.frames.resize(groups.size());
+  std::vector<double> band_total(groups.size(), 0.0);
+  std::vector<std::pair<std::size_t, std::string>> unscaled;  // frames with no standard in view, and the error if nothing helps
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     const std::vector<std::size_t>& g = groups[gi];
     const CaptureFrame& first = c.frames[g.front()];
@@ -196,7 +198,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     std::vector<double> mean(c.standards.size()), weight(c.standards.size()), reference(c.standards.size());
     for (std::size_t s = 0; s < c.standards.size(); ++s) {
       reference[s] = band.of(c.standards[s].reflectance);
-      if (ratios[s].size() < 3) continue;  // fewer than 3 whole pixels: not usable
+      if (ratios[s].empty()) continue;
       std::size_t kept = 0;
       mean[s] = trimmed_mean(ratios[s], kept);
       weight[s] = static_cast<double>(kept);
@@ -208,29 +210,58 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
         if (s != skip && weight[s] > 0) num += weight[s] * mean[s], den += weight[s] * reference[s];
       return den > 0 ? num / den : std::numeric_limits<double>::quiet_NaN();
     };
+    band_total[gi] = band.total;
     cf.scale = fit_scale(c.standards.size());
-    if (!(cf.scale > 0))
-      throw InputError("capture: " + names.front() + " (camera " + cam.id + ", light " + light.id + (filter ? ", filter " + filter->id : "") +
-                       "): no reflectance standard in view, so the frame cannot be calibrated");
+    if (!(cf.scale > 0)) {
+      unscaled.push_back({gi, "capture: " + names.front() + " (camera " + cam.id + ", light " + light.id + (filter ? ", filter " + filter->id : "") +
+                                  "): no reflectance standard in view, and no other camera saw one under this light, so the frame cannot be calibrated"});
+      continue;
+    }
     for (std::size_t s = 0; s < c.standards.size(); ++s) {
       if (weight[s] <= 0) continue;
       const double others = fit_scale(s);
       cf.standards.push_back({c.standards[s].id, static_cast<std::size_t>(weight[s]), reference[s], mean[s] / (others > 0 ? others : cf.scale)});
     }
     cf.band_correction = cf.scale / (band.total * light.intensity);  // normalised below, against the white LEDs
-    const float inverse = static_cast<float>(1.0 / cf.scale);
-    for (std::size_t p = 0; p < n; ++p) cf.value[p] *= inverse, cf.variance[p] *= inverse * inverse;
     cf.calibrated = true;
     if (progress) progress(static_cast<double>(gi + 1) / static_cast<double>(groups.size()));
+  }
+  // A camera that sees no standard whole (a steep one at low resolution) borrows the scale of the
+  // camera that saw most of them under the same light, filter and step, times the ratio of their
+  // predicted band responses (SPD × filter × QE): this assumes the cameras' optics pass the same
+  // light, as the manifest has no per-camera aperture.
+  for (const auto& [gi, message] : unscaled) {
+    CalibratedFrame& cf = out.frames[gi];
+    std::size_t donor = out.frames.size(), best = 0;
+    for (std::size_t k = 0; k < out.frames.size(); ++k) {
+      const CalibratedFrame& o = out.frames[k];
+      if (!o.calibrated || !o.scale_from.empty() || o.step != cf.step || o.light != cf.light || o.filter != cf.filter) continue;
+      std::size_t pixels = 0;
+      for (const StandardReading& r : o.standards) pixels += r.pixels;
+      if (pixels > best) best = pixels, donor = k;
+    }
+    if (donor == out.frames.size()) throw InputError(message);
+    cf.scale = out.frames[donor].scale * band_total[gi] / band_total[donor];
+    cf.scale_from = out.frames[donor].camera;
+    cf.calibrated = true;
+  }
+  for (CalibratedFrame& cf : out.frames) {
+    if (!cf.calibrated) continue;
+    const float inverse = static_cast<float>(1.0 / cf.scale);
+    for (std::size_t p = 0; p < cf.value.size(); ++p) cf.value[p] *= inverse, cf.variance[p] *= inverse * inverse;
   }
 
   // Band corrections relative to the median white LED of the same view: 1 when the device's
   // SPD × filter × QE predicts the standards' reading, otherwise the factor to correct it by.
   std::map<std::pair<std::string, std::uint32_t>, std::vector<double>> white;
   for (const CalibratedFrame& f : out.frames)
-    if (f.calibrated && f.filter.empty() && by_id(c.lights, f.light).kind == "white") white[{f.camera, f.step}].push_back(f.band_correction);
+    if (f.calibrated && f.scale_from.empty() && f.filter.empty() && by_id(c.lights, f.light).kind == "white")
+      white[{f.camera, f.step}].push_back(f.band_correction);
   for (CalibratedFrame& f : out.frames) {
-    if (!f.calibrated) continue;
+    if (!f.calibrated || !f.scale_from.empty()) {
+      f.band_correction = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
     auto it = white.find({f.camera, f.step});
     if (it == white.end()) {
       f.band_correction = std::numeric_limits<double>::quiet_NaN();

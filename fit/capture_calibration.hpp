@@ -37,6 +37,7 @@ struct CalibratedFrame {
   double scale = std::numeric_limits<double>::quiet_NaN();            // K: e⁻/s of the reference white
   double band_correction = std::numeric_limits<double>::quiet_NaN();  // measured / device-predicted K, relative to the white LEDs
   std::vector<StandardReading> standards;
+  std::string scale_from;  // a camera whose standards gave the scale (none of its own in view), or empty
 };
 
 struct CaptureCalibration {
@@ -61,7 +62,7 @@ struct CaptureCalibration {
 using FrameReader = std::function<std::vector<std::uint16_t>(std::size_t index)>;
 
 // Throws InputError naming the frames for brackets with equal exposures, stacks clipped
-// everywhere, and lit frames with no reflectance standard in view.
+// everywhere, and lit frames with no reflectance standard in view of any camera.
 CaptureCalibration calibrate_capture(const Capture& capture, const FrameReader& read,
                                      const std::function<void(double)>& progress = {});
 

@@ -115,6 +115,27 @@ TEST_CASE("capture calibration: a drifting LED is tracked by the standards in it
   }
 }
 
+TEST_CASE("capture calibration: a camera that sees no standard whole borrows a scale under the same light") {
+  Tac7Options o = small_plan();
+  o.filtered_leds = 0;
+  Capture plan = tac7_capture_plan(o);
+  CaptureCamera& steep = plan.cameras[3];  // 67.5° at 16²: a standard is under a pixel across
+  const double shrink = 16.0 / steep.width;
+  steep.width = steep.height = 16, steep.focal_px *= shrink, steep.cx *= shrink, steep.cy *= shrink;
+  const Material tile = builtin_material("tile", {96, 1, nullptr});
+  const auto frames = simulate_frames(tile, plan, {});
+  const CaptureCalibration cal = calibrate_capture(plan, [&](std::size_t i) { return frames[i]; });
+  for (const CalibratedFrame& f : cal.frames) {
+    if (f.camera != "cam3") continue;
+    CHECK(f.standards.empty());
+    CHECK(f.scale_from != "");
+    CHECK(f.scale_from != "cam3");
+    CHECK(std::isnan(f.band_correction));
+    // The same cameras' QE: the borrowed scale is right; the holder reads its reflectance.
+    CHECK(holder_ratio(plan, f) == Approx(1).epsilon(0.02));
+  }
+}
+
 TEST_CASE("capture calibration: refused captures name the frames") {
   Tac7Options o = small_plan();
   o.resolution = 48, o.white_leds = 1, o.filtered_leds = 0;

@@ -44,5 +44,34 @@ expect_error 2 "no pixel has two usable" -- "$SPAX" hdr merge "$T"/white.png "$T
 expect_error 2 "truth.npy: not a PNG" -- "$SPAX" hdr merge "$T"/e0.png "$T"/truth.npy --exposure-times 1 2 -o "$T/x.exr"
 expect_error 2 "--response 'gamma'" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response gamma -o "$T/x.exr"
 [ ! -e "$T/x.exr" ] || fail "a refused merge left x.exr behind"
+
+# spax hdr CAPTURE: a small virtual capture to calibrated frames.
+"$SPAX" simulate --material builtin:tile --material-resolution 64 --resolution 64 --turntable-steps 1 --exposures 3 --white-leds 4 \
+  --filtered-leds 1 --filters 3 --projector off --seed 2 -o "$T/cap" --quiet || fail "simulate"
+"$SPAX" hdr "$T/cap" -o "$T/hdr" >"$T/hdr.log" 2>&1 || fail "spax hdr: $(cat "$T/hdr.log")"
+grep -q "28 HDR frames (28 calibrated" "$T/hdr.log" || fail "summary: $(cat "$T/hdr.log")"
+[ "$(ls "$T/hdr/frames" | wc -l)" = 28 ] || fail "4 cameras × (4 white + 3 filtered) = 28 frames: $(ls "$T/hdr/frames" | wc -l)"
+json_check "$T/hdr/calibration.json" "len(j['frames']) == 28 and all(abs(s['relative_error']) < 0.01 for s in j['standards'])"
+json_check "$T/hdr/calibration.json" "len(j['dark_levels']) == 4 * 4 and all(abs(d['mean_dn'] - d['model_dn']) < 0.1 for d in j['dark_levels'])"
+json_check "$T/hdr/calibration.json" "all(f['scale_from'] == f['name'].split('_')[0] for f in j['frames'])"
+"$PY" - "$T" <<'PY' || fail "calibrated frames"
+import sys, csv, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]
+rows = list(csv.DictReader(open(f"{d}/hdr/frames.csv")))
+assert len(rows) == 28 and all(r["unit"] == "white-diffuser" for r in rows), rows[0]
+b = oiio.ImageBuf(f"{d}/hdr/frames/cam0_step0_w0.exr"); names = list(b.spec().channelnames)
+assert sorted(names) == ["flags", "value", "variance"], names
+px = b.get_pixels(oiio.FLOAT); v = px[:, :, names.index("value")]; var = px[:, :, names.index("variance")]
+assert v.shape == (64, 64) and np.all(np.isfinite(v)) and 0.2 < np.percentile(v, 99) < 3, np.percentile(v, 99)
+assert np.all(var[np.isfinite(var)] >= 0)
+PY
+expect_error 2 "already exists" -- "$SPAX" hdr "$T/cap" -o "$T/hdr"
+cp -r "$T/cap" "$T/nostd"
+sed -i 's/x_mm="-65"/x_mm="-565"/g; s/x_mm="65"/x_mm="565"/g' "$T/nostd/manifest.xml"
+expect_error 2 "cam0_step0.tif#0 \(camera cam0, light w0\): no reflectance standard in view" -- "$SPAX" hdr "$T/nostd" -o "$T/h2"
+cp -r "$T/cap" "$T/cut"
+head -c 20000 "$T/cap/cam1_step0.tif" >"$T/cut/cam1_step0.tif"
+expect_error 2 "cam1_step0.tif" -- "$SPAX" hdr "$T/cut" -o "$T/h3"
+[ ! -e "$T/h2" ] && [ ! -e "$T/h3" ] || fail "a refused capture left output behind"
 ls "$T" | grep -q tmp- && fail "temporary files left behind"
 finish
