@@ -120,7 +120,8 @@ const char* kCaptureHelp =
     "frames stay in photo-electrons per second. DIR gets frames/NAME.exr (channels value,\n"
     "variance, flags: 1 clipped in every exposure, 2 at the ADC floor, 4 some exposures dropped),\n"
     "frames.csv (what each frame is) and calibration.json (dark levels, every frame's scale and\n"
-    "band correction, and each standard's reading). A camera that sees no standard whole takes the\n"
+    "band correction, each standard's reading, and the gain and read noise estimated by photon\n"
+    "transfer for cameras whose <sensor> leaves them out). A camera that sees no standard whole takes the\n"
     "scale of the one that saw most under the same light, times their predicted band ratio.\n";
 
 void write_calibration_json(const std::filesystem::path& path, const CaptureCalibration& cal) {
@@ -129,6 +130,10 @@ void write_calibration_json(const std::filesystem::path& path, const CaptureCali
   for (const auto& d : cal.dark_levels)
     j.begin_object().key("camera").value(d.camera).key("exposure_s").value(d.exposure_s).key("mean_dn").value(d.mean_dn)
         .key("model_dn").value(d.model_dn).key("frames").value(static_cast<double>(d.frames)).end_object();
+  j.end_array().key("noise_estimates").begin_array();
+  for (const auto& e : cal.noise_estimates)
+    j.begin_object().key("camera").value(e.camera).key("gain_e_per_dn").value(e.gain).key("read_noise_e").value(e.read_noise)
+        .key("pixels").value(static_cast<double>(e.pixels)).end_object();
   j.end_array().key("standards").begin_array();
   for (const auto& s : cal.standards)
     j.begin_object().key("id").value(s.id).key("frames").value(static_cast<double>(s.frames)).key("relative_error").value(s.relative_error).end_object();

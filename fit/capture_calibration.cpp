@@ -8,6 +8,7 @@
 #include "render/capture_geometry.hpp"
 #include "spectral/error.hpp"
 #include "spectral/hdr_merge.hpp"
+#include "spectral/photon_transfer.hpp"
 #include "spectral/parallel.hpp"
 
 namespace spax {
@@ -118,8 +119,8 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   }
   for (const auto& [key, value] : dark) {
     const CaptureCamera& cam = by_id(c.cameras, key.first);
-    out.dark_levels.push_back({key.first, key.second, value.first / static_cast<double>(value.second),
-                               cam.sensor.black_level + cam.sensor.dark_current * key.second / cam.sensor.gain, value.second});
+    const double model = cam.sensor.black_level + (cam.sensor.noise_known() ? cam.sensor.dark_current * key.second / cam.sensor.gain : 0.0);
+    out.dark_levels.push_back({key.first, key.second, value.first / static_cast<double>(value.second), model, value.second});
   }
 
   // Brackets: frames of one camera, step, light, filter and pattern, in order of first appearance.
@@ -139,6 +140,53 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
       if (c.frames[g[k]].exposure_s == c.frames[g[k - 1]].exposure_s)
         throw InputError("capture: frames " + frame_label(c, g[k - 1]) + " and " + frame_label(c, g[k]) + " bracket the same light at the same exposure (" +
                          format_number(c.frames[g[k]].exposure_s) + " s)");
+  }
+
+  // Sensors whose manifest leaves out gain and read noise: photon transfer from the dark frames
+  // and the bracket pairs of that camera (up to ~4 million pixels of them).
+  std::map<std::string, SensorModel> sensors;
+  for (const CaptureCamera& cam : c.cameras) {
+    SensorModel sensor = cam.sensor;
+    if (!sensor.noise_known()) {
+      std::vector<std::vector<std::uint16_t>> dark_frames, bracket_frames;
+      for (std::size_t i = 0; i < c.frames.size(); ++i)
+        if (c.frames[i].dark && c.frames[i].camera == cam.id) dark_frames.push_back(read(i));
+      struct PairIndex { std::size_t a, b; };
+      std::vector<PairIndex> pair_index;
+      for (const auto& g : groups) {
+        if (c.frames[g.front()].camera != cam.id || g.size() < 2 || c.frames[g.front()].pattern >= 0) continue;
+        for (std::size_t k = 0; k + 1 < g.size(); ++k) {
+          bracket_frames.push_back(read(g[k])), bracket_frames.push_back(read(g[k + 1]));
+          pair_index.push_back({g[k], g[k + 1]});
+        }
+        if (pair_index.size() * std::size_t(cam.width) * cam.height >= 4000000) break;  // plenty; bounds the memory
+      }
+      auto dark_level = [&](double t) {
+        auto it = dark.find({cam.id, t});
+        return it != dark.end() ? it->second.first / static_cast<double>(it->second.second) : sensor.black_level;
+      };
+      // The full well in DN is unknown too: stay 10 % below the largest reading seen, which a
+      // bright part of any bracketed scene pushes to the clip.
+      std::uint16_t brightest = 0;
+      for (const auto& f : bracket_frames)
+        for (std::uint16_t v : f) brightest = std::max(brightest, v);
+      const double clip = sensor.black_level + 0.9 * (brightest - sensor.black_level);
+      std::vector<DarkSample> darks;
+      for (const auto& d : dark_frames) darks.push_back({d});
+      std::vector<BracketPair> pairs;
+      for (std::size_t k = 0; k < pair_index.size(); ++k) {
+        const double ts = c.frames[pair_index[k].a].exposure_s, tl = c.frames[pair_index[k].b].exposure_s;
+        pairs.push_back({bracket_frames[2 * k], bracket_frames[2 * k + 1], tl / ts, dark_level(ts), dark_level(tl), clip});
+      }
+      try {
+        const NoiseEstimate e = estimate_sensor_noise(darks, pairs);
+        sensor.gain = e.gain, sensor.read_noise = e.read_noise;
+        out.noise_estimates.push_back({cam.id, e.gain, e.read_noise, e.pixels});
+      } catch (const InputError& e) {
+        throw InputError("camera " + cam.id + ": " + e.what());
+      }
+    }
+    sensors.emplace(cam.id, sensor);
   }
 
   std::map<std::pair<std::string, std::uint32_t>, ViewGeometry> views;
@@ -170,7 +218,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     check_brackets(brackets, names);
     const std::size_t n = dn.front().size();
     cf.value.resize(n), cf.variance.resize(n), cf.flags.resize(n);
-    merge_linear(brackets, cam.sensor, cf.value.data(), cf.variance.data(), cf.flags.data());
+    merge_linear(brackets, sensors.at(cam.id), cf.value.data(), cf.variance.data(), cf.flags.data());
     if (std::all_of(cf.flags.begin(), cf.flags.end(), [](std::uint8_t f) { return f == kHdrSaturated; }))
       throw InputError("capture: every pixel of " + names.front() + (names.size() > 1 ? " … " + names.back() : "") + " is clipped in every exposure");
     const ViewGeometry& view = views.at({first.camera, first.step});

@@ -48,6 +48,13 @@ struct CaptureCalibration {
     std::size_t frames;
   };
   std::vector<DarkLevel> dark_levels;
+  // Gain and read noise estimated by photon transfer, for cameras whose manifest left them out.
+  struct NoiseEstimate {
+    std::string camera;
+    double gain, read_noise;
+    std::size_t pixels;
+  };
+  std::vector<NoiseEstimate> noise_estimates;
   // Each standard over every calibrated frame: the mean relative error of its leave-one-out
   // readings, weighted by their shot-noise precision (∝ K · reference · pixels).
   struct StandardSummary {

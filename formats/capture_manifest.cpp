@@ -165,8 +165,9 @@ std::string capture_manifest_xml(const Capture& c) {
          shortest_number(k.vignetting) + "\">\n";
     x += "    " + pose_xml(k.pose) + "\n";
     const SensorModel& s = k.sensor;
-    x += "    <sensor gain_e_per_dn=\"" + shortest_number(s.gain) + "\" read_noise_e=\"" + shortest_number(s.read_noise) +
-         "\" dark_current_e_per_s=\"" + shortest_number(s.dark_current) + "\" black_level_dn=\"" + shortest_number(s.black_level) +
+    const std::string noise =
+        s.noise_known() ? " gain_e_per_dn=\"" + shortest_number(s.gain) + "\" read_noise_e=\"" + shortest_number(s.read_noise) + "\"" : "";
+    x += "    <sensor" + noise + " dark_current_e_per_s=\"" + shortest_number(s.dark_current) + "\" black_level_dn=\"" + shortest_number(s.black_level) +
          "\" full_well_e=\"" + shortest_number(s.full_well) + "\" adc_bits=\"" + std::to_string(s.adc_bits) + "\"/>\n";
     x += "    " + spectrum_xml("qe", k.qe) + "\n  </camera>\n";
   }
@@ -220,16 +221,18 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     if (n->attribute("vignetting")) k.vignetting = check.real(*n, "vignetting", who, 0, 1);
     k.pose = check.pose(*n, who);
     if (const XmlNode* s = n->child("sensor")) {
-      k.sensor.gain = check.real(*s, "gain_e_per_dn", who, 0, 1e6, true);
-      k.sensor.read_noise = check.real(*s, "read_noise_e", who, 0, 1e6);
+      // Gain and read noise go together; both absent means "estimate them from the frames".
+      const bool noise_given = s->attribute("gain_e_per_dn") || s->attribute("read_noise_e");
+      k.sensor.gain = noise_given ? check.real(*s, "gain_e_per_dn", who, 0, 1e6, true) : NAN;
+      k.sensor.read_noise = noise_given ? check.real(*s, "read_noise_e", who, 0, 1e6) : NAN;
       k.sensor.dark_current = check.real(*s, "dark_current_e_per_s", who, 0, 1e9);
       k.sensor.adc_bits = static_cast<int>(check.real(*s, "adc_bits", who, 8, 16));
       k.sensor.black_level = check.real(*s, "black_level_dn", who, 0, 65535);
       k.sensor.full_well = check.real(*s, "full_well_e", who, 0, 1e9, true);
       try {
-        k.sensor.validate(who.c_str());
+        k.sensor.validate(who.c_str(), !noise_given);
       } catch (const InputError& e) {
-        if (std::isfinite(k.sensor.gain) && std::isfinite(k.sensor.black_level)) check.problem(*s, e.what());
+        if ((!noise_given || std::isfinite(k.sensor.gain)) && std::isfinite(k.sensor.black_level)) check.problem(*s, e.what());
       }
     } else {
       check.problem(*n, who + ": missing <sensor>");

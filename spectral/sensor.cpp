@@ -33,12 +33,13 @@ std::uint16_t SensorModel::sample(double electrons, double exposure, std::mt1993
   return static_cast<std::uint16_t>(std::clamp(std::round(dn), 0.0, max_dn()));
 }
 
-void SensorModel::validate(const char* what) const {
+void SensorModel::validate(const char* what, bool noise_unknown) const {
   auto bad = [&](const char* name, double v, const char* rule) {
     return InputError(std::string(what) + ": " + name + " = " + format_number(v) + " " + rule);
   };
-  if (!(gain > 0 && std::isfinite(gain))) throw bad("gain (e-/DN)", gain, "must be positive");
-  if (!(read_noise >= 0 && std::isfinite(read_noise))) throw bad("read noise (e-)", read_noise, "must be zero or more");
+  const bool unknown = noise_unknown && std::isnan(gain) && std::isnan(read_noise);
+  if (!unknown && !(gain > 0 && std::isfinite(gain))) throw bad("gain (e-/DN)", gain, "must be positive");
+  if (!unknown && !(read_noise >= 0 && std::isfinite(read_noise))) throw bad("read noise (e-)", read_noise, "must be zero or more");
   if (!(dark_current >= 0 && std::isfinite(dark_current))) throw bad("dark current (e-/s)", dark_current, "must be zero or more");
   if (!(adc_bits >= 8 && adc_bits <= 16)) throw bad("ADC bits", adc_bits, "must be 8..16");
   if (!(black_level >= 0 && black_level < max_dn())) throw bad("black level (DN)", black_level, "must lie inside the ADC range");

@@ -2,6 +2,7 @@
 // current, read noise, gain (e⁻/DN), black level, quantisation and full-well saturation. The
 // virtual scanner draws frames from it; the HDR merge weights exposures by its variance.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -26,8 +27,11 @@ struct SensorModel {
   // divided by the gain, offset by the black level, rounded and clipped to the ADC range.
   std::uint16_t sample(double electrons, double exposure, std::mt19937_64& rng) const;
 
-  // Throws InputError naming the parameter when one is not physically meaningful.
-  void validate(const char* what) const;
+  // Throws InputError naming the parameter when one is not physically meaningful. With
+  // `noise_unknown`, a NaN gain and read noise are accepted: a capture whose manifest leaves
+  // them out, to be estimated from its data (spectral/photon_transfer.hpp).
+  void validate(const char* what, bool noise_unknown = false) const;
+  bool noise_known() const { return std::isfinite(gain) && std::isfinite(read_noise); }
 };
 
 }  // namespace spax

@@ -136,6 +136,30 @@ TEST_CASE("capture calibration: a camera that sees no standard whole borrows a s
   }
 }
 
+TEST_CASE("capture calibration: gain and read noise left out of the manifest are estimated by photon transfer") {
+  Tac7Options o = small_plan();
+  o.filtered_leds = 0;
+  const Simulated s = simulate(o);
+  Capture unknown = s.capture;
+  for (CaptureCamera& cam : unknown.cameras) cam.sensor.gain = NAN, cam.sensor.read_noise = NAN;
+  const CaptureCalibration cal = calibrate_capture(unknown, [&](std::size_t i) { return s.frames[i]; });
+  REQUIRE(cal.noise_estimates.size() == 4);
+  for (const auto& e : cal.noise_estimates) {
+    INFO(e.camera << ": gain " << e.gain << ", read noise " << e.read_noise << " from " << e.pixels << " pixels");
+    CHECK(e.gain == Approx(2.5).epsilon(0.03));
+    CHECK(e.read_noise == Approx(2.5).epsilon(0.05));
+  }
+  for (const auto& st : cal.standards) CHECK(std::abs(st.relative_error) < 0.005);
+  Capture no_darks = unknown;
+  std::erase_if(no_darks.frames, [](const CaptureFrame& f) { return f.dark; });
+  auto by_page = [&](std::size_t i) {  // the frames without dark ones: find each by file and page
+    for (std::size_t k = 0; k < s.capture.frames.size(); ++k)
+      if (s.capture.frames[k].file == no_darks.frames[i].file && s.capture.frames[k].subimage == no_darks.frames[i].subimage) return s.frames[k];
+    return std::vector<std::uint16_t>{};
+  };
+  CHECK_THROWS_WITH(calibrate_capture(no_darks, by_page), Catch::Matchers::Contains("camera cam0: photon transfer: the gain and read noise are not in the manifest, and there are no dark frames"));
+}
+
 TEST_CASE("capture calibration: refused captures name the frames") {
   Tac7Options o = small_plan();
   o.resolution = 48, o.white_leds = 1, o.filtered_leds = 0;

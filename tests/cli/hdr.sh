@@ -65,6 +65,13 @@ px = b.get_pixels(oiio.FLOAT); v = px[:, :, names.index("value")]; var = px[:, :
 assert v.shape == (64, 64) and np.all(np.isfinite(v)) and 0.2 < np.percentile(v, 99) < 3, np.percentile(v, 99)
 assert np.all(var[np.isfinite(var)] >= 0)
 PY
+# A manifest without gain and read noise: estimated by photon transfer; at 64² with 4 LEDs (~30 000
+# pixel pairs per camera, ~10 000 for the steep cam3) within 8 % of the truth (2.5, 2.5); the 128² unit test asserts 3 %.
+cp -r "$T/cap" "$T/nogain"
+sed -i 's/ gain_e_per_dn="[^"]*" read_noise_e="[^"]*"//' "$T/nogain/manifest.xml"
+grep -q gain_e_per_dn "$T/nogain/manifest.xml" && fail "sed did not remove the gain"
+"$SPAX" hdr "$T/nogain" -o "$T/hdr2" --quiet || fail "spax hdr without gain"
+json_check "$T/hdr2/calibration.json" "len(j['noise_estimates']) == 4 and all(abs(e['gain_e_per_dn'] / 2.5 - 1) < 0.08 and abs(e['read_noise_e'] / 2.5 - 1) < 0.08 for e in j['noise_estimates'])"
 expect_error 2 "already exists" -- "$SPAX" hdr "$T/cap" -o "$T/hdr"
 cp -r "$T/cap" "$T/nostd"
 sed -i 's/x_mm="-65"/x_mm="-565"/g; s/x_mm="65"/x_mm="565"/g' "$T/nostd/manifest.xml"
