@@ -129,7 +129,7 @@ int color_illuminant(const std::vector<std::string>& argv) {
 }
 
 const char* kColorHelp =
-    "usage: spax color lab|delta-e|illuminant [options]   (spax color SUBCOMMAND --help)\n";
+    "usage: spax color lab|delta-e|illuminant|calibrate [options]   (spax color SUBCOMMAND --help)\n";
 
 }  // namespace
 
@@ -138,7 +138,8 @@ int run_color(const std::vector<std::string>& argv) {
   if (argv[2] == "lab") return color_lab(argv);
   if (argv[2] == "delta-e") return color_delta_e(argv);
   if (argv[2] == "illuminant") return color_illuminant(argv);
-  throw InputError("spax color: unknown subcommand '" + argv[2] + "' (lab, delta-e, illuminant)");
+  if (argv[2] == "calibrate") return run_color_calibrate(argv);
+  throw InputError("spax color: unknown subcommand '" + argv[2] + "' (lab, delta-e, illuminant, calibrate)");
 }
 
 }  // namespace spax::cli

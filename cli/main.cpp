@@ -23,6 +23,7 @@ std::string overview_help() {
          "  color lab         reflectance spectra → XYZ and L*a*b* under an illuminant\n"
          "  color delta-e     colour differences (CIE76, CIE94, CMC l:c, CIEDE2000) of L*a*b* pairs\n"
          "  color illuminant  an illuminant's SPD, chromaticity and CCT\n"
+         "  color calibrate   a band/RGB → XYZ matrix from a chart with a CGATS reference, ΔE00 per patch\n"
          "  render            relight a material under an illuminant (spectral or RGB) to PNG or EXR\n"
          "  audit             spectral vs RGB relighting under several illuminants: ΔE00 maps, tables, report\n"
          "  material          write a built-in material as a .spax file\n"

@@ -181,6 +181,12 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
       try {
         const NoiseEstimate e = estimate_sensor_noise(darks, pairs);
         sensor.gain = e.gain, sensor.read_noise = e.read_noise;
+        // The clip in DN is full well / gain, and a gain off by 0.3 % moves it past the clipped
+        // readings. Take the clip from the data instead: 8σ below the brightest reading seen
+        // (clipped readings scatter ±4σ about it). Without any clipped pixel this drops only the
+        // top few DN of the brightest ones.
+        const double sigma_dn = std::sqrt(e.read_noise * e.read_noise / (e.gain * e.gain) + 1.0 / 12.0);
+        sensor.full_well = std::max(1.0, (brightest - sensor.black_level - 4 * sigma_dn) * e.gain);
         out.noise_estimates.push_back({cam.id, e.gain, e.read_noise, e.pixels});
       } catch (const InputError& e) {
         throw InputError("camera " + cam.id + ": " + e.what());

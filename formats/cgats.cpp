@@ -5,6 +5,7 @@
 #include <map>
 
 #include "formats/text_lines.hpp"
+#include "spectral/color_spaces.hpp"
 #include "spectral/error.hpp"
 
 namespace spax {
@@ -167,6 +168,36 @@ SpectralTable spectra_from_cgats(const std::vector<CgatsTable>& tables, const st
     return out;
   }
   throw InputError(source + ": no spectral fields (SPEC_<nm>) in any table");
+}
+
+ChartReference chart_reference_from_cgats(const std::vector<CgatsTable>& tables, const std::string& source, const Eigen::Vector3d& white) {
+  for (const CgatsTable& table : tables) {
+    const int x = table.field_index("XYZ_X"), y = table.field_index("XYZ_Y"), z = table.field_index("XYZ_Z");
+    const int l = table.field_index("LAB_L"), a = table.field_index("LAB_A"), b = table.field_index("LAB_B");
+    const bool has_xyz = x >= 0 && y >= 0 && z >= 0, has_lab = l >= 0 && a >= 0 && b >= 0;
+    if (!has_xyz && !has_lab) continue;
+    int name_field = table.field_index("SAMPLE_NAME");
+    if (name_field < 0) name_field = table.field_index("SAMPLE_ID");
+    if (name_field < 0) name_field = table.field_index("SAMPLE_LOC");
+    ChartReference out;
+    std::map<std::string, std::size_t> seen;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      std::string name = name_field >= 0 ? table.rows[r][static_cast<std::size_t>(name_field)] : std::to_string(r + 1);
+      if (!seen.emplace(name, r).second) throw input_error_at(source, table.row_lines[r], "sample name '" + name + "' appears twice");
+      Eigen::Vector3d v;
+      const int fields[3] = {has_xyz ? x : l, has_xyz ? y : a, has_xyz ? z : b};
+      for (int k = 0; k < 3; ++k) {
+        const std::string& text = table.rows[r][static_cast<std::size_t>(fields[k])];
+        if (!detail::parse_finite(text, v[k]))
+          throw input_error_at(source, table.row_lines[r], "field " + table.fields[static_cast<std::size_t>(fields[k])] + ": '" + text + "' is not a finite number");
+      }
+      out.names.push_back(std::move(name));
+      out.xyz.push_back(has_xyz ? v : lab_to_xyz(v, white));
+    }
+    if (out.names.empty()) throw InputError(source + ": the colour table has no data rows");
+    return out;
+  }
+  throw InputError(source + ": no XYZ_X/XYZ_Y/XYZ_Z or LAB_L/LAB_A/LAB_B fields in any table");
 }
 
 std::string format_spectra_cgats(const SpectralTable& table, const std::string& descriptor, bool emission) {

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "spectral/spectral_table.hpp"
 
 namespace spax {
@@ -30,6 +32,15 @@ std::vector<CgatsTable> parse_cgats(std::string_view text, const std::string& so
 // keeps those in percent), else kept as they are (e.g. colord's CIE-TCS.sp, in 0..1).
 // Names come from SAMPLE_NAME, else SAMPLE_ID, else the row number.
 SpectralTable spectra_from_cgats(const std::vector<CgatsTable>& tables, const std::string& source);
+
+// A chart's reference colours from the first table with XYZ_X/Y/Z or LAB_L/A/B fields (XYZ
+// preferred; L*a*b* taken back to XYZ with `white`). Names from SAMPLE_NAME, SAMPLE_ID or
+// SAMPLE_LOC. XYZ with the perfect white at Y = 100, as the .cie files of ArgyllCMS have it.
+struct ChartReference {
+  std::vector<std::string> names;
+  std::vector<Eigen::Vector3d> xyz;
+};
+ChartReference chart_reference_from_cgats(const std::vector<CgatsTable>& tables, const std::string& source, const Eigen::Vector3d& white);
 
 // A spectral table as a CGATS "SPECT" file with SAMPLE_ID and SPEC_<nm> fields and MEAS_TYPE,
 // which ArgyllCMS requires: reflectances in percent (SPECTRAL_NORM 100), emission as given.
