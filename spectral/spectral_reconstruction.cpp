@@ -25,15 +25,38 @@ SpectralReconstruction::SpectralReconstruction(const WavelengthGrid& grid, const
   for (Eigen::Index i = 0; i + 2 < k; ++i) d(i, i) = 1, d(i, i + 1) = -2, d(i, i + 2) = 1;
   const Eigen::MatrixXd data = sensitivity_.transpose() * sensitivity_, prior = d.transpose() * d;
   hessian_ = data + smoothness * data.trace() / prior.trace() * prior;
-  operator_ = hessian_.ldlt().solve(sensitivity_.transpose());
+  factor_.compute(hessian_);
+  operator_ = factor_.solve(sensitivity_.transpose());
+  prior_pull_ = Eigen::VectorXd::Zero(k);
+}
+
+void SpectralReconstruction::use_pca_prior(const Eigen::MatrixXd& training, std::size_t components, double weight) {
+  const Eigen::Index k = static_cast<Eigen::Index>(grid_.count);
+  if (training.rows() != k || training.cols() < 2)
+    throw InputError("spectral reconstruction: the PCA training set needs at least 2 spectra on the grid of " + std::to_string(grid_.count));
+  if (components < 1 || components >= static_cast<std::size_t>(training.cols()))
+    throw InputError("spectral reconstruction: " + std::to_string(components) + " PCA components from " + std::to_string(training.cols()) +
+                     " training spectra; use 1.." + std::to_string(training.cols() - 1));
+  if (!training.allFinite() || !(weight > 0)) throw InputError("spectral reconstruction: the PCA prior needs finite spectra and a positive weight");
+  const Eigen::VectorXd mean = training.rowwise().mean();
+  const Eigen::MatrixXd centred = training.colwise() - mean;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinU);
+  const Eigen::MatrixXd basis = svd.matrixU().leftCols(static_cast<Eigen::Index>(components));
+  const Eigen::MatrixXd outside = Eigen::MatrixXd::Identity(k, k) - basis * basis.transpose();  // I − P
+  const Eigen::MatrixXd data = sensitivity_.transpose() * sensitivity_;
+  const double nu = weight * data.trace() / outside.trace();
+  hessian_ += nu * outside;
+  prior_pull_ = nu * outside * mean;
+  factor_.compute(hessian_);
+  operator_ = factor_.solve(sensitivity_.transpose());
 }
 
 Eigen::VectorXd SpectralReconstruction::reconstruct(const Eigen::VectorXd& bands) const {
   if (bands.size() != sensitivity_.rows())
     throw InputError("spectral reconstruction: " + std::to_string(bands.size()) + " band values for " + std::to_string(sensitivity_.rows()) + " bands");
   if (!bands.allFinite()) throw InputError("spectral reconstruction: a band value is not finite");
-  const Eigen::VectorXd g = sensitivity_.transpose() * bands;
-  Eigen::VectorXd r = (operator_ * bands).cwiseMax(0.0).cwiseMin(1.0);
+  const Eigen::VectorXd g = sensitivity_.transpose() * bands + prior_pull_;
+  Eigen::VectorXd r = factor_.solve(g).cwiseMax(0.0).cwiseMin(1.0);
   // Coordinate descent on ½ rᵀHr − gᵀr within the box: each step is exact for its coordinate,
   // so the objective falls monotonically to the constrained minimum (H is positive definite).
   Eigen::VectorXd hr = hessian_ * r;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 
 #include "spectral/wavelength_grid.hpp"
 
@@ -15,6 +16,12 @@ public:
   // normalised so a perfect white diffuser reads 1 in every band (reflectance factors).
   // smoothness: weight of ‖D² r‖² relative to the data term, per unit trace.
   SpectralReconstruction(const WavelengthGrid& grid, const Eigen::MatrixXd& sensitivity, double smoothness = 1e-3);
+
+  // Optional PCA prior: `training` holds reflectances on the grid, one per column; the first
+  // `components` principal directions about their mean span a subspace, and ‖(I − P)(r − mean)‖²
+  // (the distance from it), weighted by `weight` per unit trace, joins the smoothness term. The
+  // problem stays a box-constrained quadratic, so the bounds still hold exactly.
+  void use_pca_prior(const Eigen::MatrixXd& training, std::size_t components, double weight = 1.0);
 
   // The reflectance on the grid best explaining the band reflectance factors, within [0, 1]
   // (the bound-constrained problem is solved exactly by projected coordinate descent).
@@ -32,8 +39,10 @@ public:
 private:
   WavelengthGrid grid_;
   Eigen::MatrixXd sensitivity_;  // normalised rows
-  Eigen::MatrixXd hessian_;      // AᵀA + μ DᵀD
-  Eigen::MatrixXd operator_;     // (AᵀA + μ DᵀD)⁻¹ Aᵀ
+  Eigen::MatrixXd hessian_;      // AᵀA + μ DᵀD (+ ν (I − P))
+  Eigen::MatrixXd operator_;     // H⁻¹ Aᵀ
+  Eigen::VectorXd prior_pull_;   // ν (I − P) mean: the PCA prior's linear term (zero without one)
+  Eigen::LDLT<Eigen::MatrixXd> factor_;  // of hessian_, for the unconstrained start
 };
 
 }  // namespace spax

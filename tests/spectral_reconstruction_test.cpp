@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <Eigen/SVD>
 #include <random>
 #include <set>
 
@@ -11,6 +12,8 @@
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 #include "spectral/spectral_reconstruction.hpp"
+#include "formats/spectra_file.hpp"
+#include "test_support.hpp"
 
 using namespace spax;
 
@@ -94,4 +97,44 @@ TEST_CASE("spectral reconstruction: bounds hold, smooth spectra are near exact, 
   CHECK(e1.maxCoeff() > 0);
   CHECK_THROWS_AS(rec.reconstruct(Eigen::VectorXd::Zero(3)), InputError);
   CHECK_THROWS_AS(SpectralReconstruction(grid, Eigen::MatrixXd::Zero(2, static_cast<Eigen::Index>(grid.count))), InputError);
+  SpectralReconstruction pca = rec;
+  CHECK_THROWS_WITH(pca.use_pca_prior(Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(grid.count), 4), 4), Catch::Matchers::Contains("4 PCA components from 4"));
+  CHECK_THROWS_AS(pca.use_pca_prior(Eigen::MatrixXd::Ones(3, 4), 2), InputError);
+}
+
+TEST_CASE("spectral reconstruction: a PCA prior pulls toward its subspace; measured against smoothness alone") {
+  const WavelengthGrid grid = WavelengthGrid::range(380, 780, 10);
+  const SpectralTable tcs = read_spectra(test::source_path("data/cie_tcs_5nm.csv"));
+  Eigen::MatrixXd training(static_cast<Eigen::Index>(grid.count), static_cast<Eigen::Index>(tcs.size()));
+  for (std::size_t j = 0; j < tcs.size(); ++j)
+    for (std::size_t k = 0; k < grid.count; ++k)
+      training(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = tcs.spectrum(j).at(grid[k], Extrapolation::Clamp);
+  const SpectralReconstruction smooth(grid, tac7_bands(grid));
+  SpectralReconstruction pca = smooth;
+  pca.use_pca_prior(training, 4, 10.0);
+  // A spectrum inside the 4-component subspace (mean + a mix of the training spectra's first
+  // directions, through the training set itself): the prior's reconstruction is closer in L2.
+  const Eigen::VectorXd mean = training.rowwise().mean();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(training.colwise() - mean, Eigen::ComputeThinU);
+  const Eigen::VectorXd inside = mean + 0.3 * svd.matrixU().col(0) - 0.2 * svd.matrixU().col(2);
+  REQUIRE(inside.minCoeff() > 0);
+  const Eigen::VectorXd bands = smooth.bands_of(inside);
+  CHECK((pca.reconstruct(bands) - inside).norm() < 0.5 * (smooth.reconstruct(bands) - inside).norm());
+
+  // Measured, not asserted: on the TCS themselves, each left out of a 6-component prior, the
+  // prior does worse than smoothness alone under F4 (ΔE00 0.29 against 0.12), as it does on the
+  // tile's pigments; a prior helps only with a training set that represents the objects.
+  const auto f4 = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("F4"), grid);
+  double plain = 0, with_prior = 0;
+  for (std::size_t held = 0; held < tcs.size(); ++held) {
+    Eigen::MatrixXd others(training.rows(), training.cols() - 1);
+    for (Eigen::Index j = 0, col = 0; j < training.cols(); ++j)
+      if (static_cast<std::size_t>(j) != held) others.col(col++) = training.col(j);
+    SpectralReconstruction loo = smooth;
+    loo.use_pca_prior(others, 6, 0.01);
+    const Eigen::VectorXd truth = training.col(static_cast<Eigen::Index>(held)), b = smooth.bands_of(truth);
+    plain += delta_e_2000(lab_of(f4, truth), lab_of(f4, smooth.reconstruct(b)));
+    with_prior += delta_e_2000(lab_of(f4, truth), lab_of(f4, loo.reconstruct(b)));
+  }
+  WARN("F4, TCS left out one at a time: mean ΔE00 " << plain / tcs.size() << " with smoothness, " << with_prior / tcs.size() << " with a PCA prior");
 }
