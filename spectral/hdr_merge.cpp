@@ -40,7 +40,7 @@ void refine_censored(const LinearBracket* brackets, std::size_t count, const Mer
   }
   if (!informative) return;
   double x = x0, curvature = 0;
-  for (int iteration = 0; iteration < 30; ++iteration) {
+  for (int iteration = 0; iteration < 8; ++iteration) {  // Newton from the merged rate: 2–4 steps
     double slope = 0;
     curvature = 0;
     for (std::size_t i = 0; i < count; ++i) {
@@ -58,7 +58,7 @@ void refine_censored(const LinearBracket* brackets, std::size_t count, const Mer
     if (!(curvature > 0)) return;
     const double step = slope / curvature;
     x += step;
-    if (std::abs(step) <= 1e-6 * std::max(std::abs(x), 1.0)) break;  // far below the noise
+    if (std::abs(step) <= 1e-4 * std::max(std::abs(x), 1.0)) break;  // a hundredth of the noise or less
   }
   if (std::isfinite(x) && curvature > 0) value = static_cast<float>(x), variance = static_cast<float>(1.0 / curvature);
 }
