@@ -163,7 +163,7 @@ void write_channel_exr(const std::filesystem::path& path, const ChannelImage& im
   if (image.values.size() != image.width * image.height * image.channels.size()) throw std::invalid_argument("write_channel_exr: buffer size");
   std::vector<std::pair<std::string, const float*>> channels;
   for (std::size_t c = 0; c < image.channels.size(); ++c) channels.emplace_back(image.channels[c], image.values.data() + c);
-  write_channels(path, image.width, image.height, channels, image.channels.size(), half, {}, compression);
+  write_channels(path, image.width, image.height, channels, image.channels.size(), half, image.attributes, compression);
 }
 
 ChannelImage read_channel_exr(const std::filesystem::path& path, const std::vector<std::string>& channels) {
@@ -173,6 +173,8 @@ ChannelImage read_channel_exr(const std::filesystem::path& path, const std::vect
       if (!file.header().channels().findChannel(c)) throw InputError(path.string() + ": no channel '" + c + "'");
     ChannelImage image;
     image.channels = channels;
+    for (auto it = file.header().begin(); it != file.header().end(); ++it)
+      if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) image.attributes.emplace_back(it.name(), a->value());
     read_into(path, file, channels, image.values, image.width, image.height);
     return image;
   } catch (const InputError&) {

@@ -36,10 +36,11 @@ struct ChannelImage {
   std::size_t width = 0, height = 0;
   std::vector<std::string> channels;
   std::vector<float> values;
+  std::vector<std::pair<std::string, std::string>> attributes = {};  // string header attributes (e.g. "spax:pitch_mm")
 };
 void write_channel_exr(const std::filesystem::path& path, const ChannelImage& image, bool half = false,
                        ExrCompression compression = ExrCompression::Zip);
-// Reads exactly the named channels (InputError if one is missing).
+// Reads exactly the named channels (InputError if one is missing) and every string attribute.
 ChannelImage read_channel_exr(const std::filesystem::path& path, const std::vector<std::string>& channels);
 
 }  // namespace spax

@@ -1,0 +1,65 @@
+#include "fit/geometry_pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "spectral/error.hpp"
+
+namespace spax {
+
+GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& o) {
+  if (!capture.projector) throw InputError("geometry: the capture has no projector, so there is no structured light to decode");
+  const GrayCodePatterns patterns(capture.projector->width, capture.projector->height);
+  // Only the pattern and dark frames are needed: calibrate those (no standards involved).
+  Capture only = capture;
+  std::vector<std::size_t> source;
+  only.frames.clear();
+  for (std::size_t i = 0; i < capture.frames.size(); ++i)
+    if (capture.frames[i].pattern >= 0 || capture.frames[i].dark) only.frames.push_back(capture.frames[i]), source.push_back(i);
+  if (only.frames.empty()) throw InputError("geometry: the capture has no pattern frames");
+  const CaptureCalibration cal = calibrate_capture(only, [&](std::size_t i) { return read(source[i]); });
+
+  std::map<std::pair<std::string, std::uint32_t>, std::vector<const CalibratedFrame*>> views;
+  for (const CalibratedFrame& f : cal.frames) {
+    auto& slots = views[{f.camera, f.step}];
+    slots.resize(patterns.count(), nullptr);
+    if (f.pattern >= 0 && static_cast<std::size_t>(f.pattern) < patterns.count()) slots[static_cast<std::size_t>(f.pattern)] = &f;
+  }
+  GeometryResult out;
+  std::vector<SurfacePoint> all;
+  for (const auto& [view, slots] : views) {
+    std::vector<PatternFrame> frames;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      if (!slots[i])
+        throw InputError("geometry: camera " + view.first + ", turntable step " + std::to_string(view.second) + " has no frame of pattern " +
+                         std::to_string(i) + " (" + patterns.pattern(i).name() + ")");
+      frames.push_back({slots[i]->value, slots[i]->variance});
+    }
+    const CaptureCamera* cam = nullptr;
+    for (const CaptureCamera& k : capture.cameras)
+      if (k.id == view.first) cam = &k;
+    const DecodedView decoded = decode_gray_code(patterns, frames, o.decode);
+    const std::vector<SurfacePoint> points = triangulate_view(capture, *cam, view.second, decoded, o.max_gap_mm);
+    GeometryResult::View stats{view.first, view.second, decoded.decoded, 0, 0, points.size()};
+    for (std::uint8_t s : decoded.state) stats.shadowed += s == kShadowed, stats.uncertain += s == kUncertainBit;
+    out.views.push_back(stats);
+    all.insert(all.end(), points.begin(), points.end());
+  }
+  if (all.size() < 3) throw InputError("geometry: no camera pixel decoded to a projector pixel (is the projector lighting the sample?)");
+  out.points = remove_outliers(all);
+  out.outliers = all.size() - out.points.size();
+
+  double extent = o.extent_mm;
+  if (extent <= 0) {
+    extent = capture.holder_mm;
+    for (const CaptureStandard& s : capture.standards)
+      extent = std::min(extent, 2 * (std::max(std::abs(s.x_mm), std::abs(s.y_mm)) - 0.5 * s.size_mm) - 2);
+  }
+  std::vector<Eigen::Vector3d> xyz;
+  for (const SurfacePoint& p : out.points) xyz.push_back(p.position);
+  out.raster = grid_heights(xyz, o.pitch_mm, extent);
+  return out;
+}
+
+}  // namespace spax

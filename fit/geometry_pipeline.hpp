@@ -1,0 +1,37 @@
+// A capture's geometry end to end: HDR pattern frames → Gray-code decoding per view →
+// triangulation → one point cloud in the holder frame → outliers removed → height raster.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "fit/capture_calibration.hpp"
+#include "fit/gray_code_decode.hpp"
+#include "fit/height_from_points.hpp"
+#include "fit/triangulation.hpp"
+
+namespace spax {
+
+struct GeometryOptions {
+  double pitch_mm = 0.5;
+  double extent_mm = 0;  // 0: the square inside the reflectance standards (or the holder)
+  double max_gap_mm = 1.0;
+  DecodeOptions decode;
+};
+
+struct GeometryResult {
+  HeightRaster raster;
+  std::vector<SurfacePoint> points;  // after outlier removal
+  struct View {
+    std::string camera;
+    std::uint32_t step;
+    std::size_t decoded, shadowed, uncertain, points;
+  };
+  std::vector<View> views;
+  std::size_t outliers = 0;
+};
+
+// InputError when the capture has no projector, a view lacks a pattern frame (named), or no
+// pixel decodes anywhere.
+GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& options = {});
+
+}  // namespace spax

@@ -1,0 +1,113 @@
+#include "fit/triangulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "render/capture_geometry.hpp"
+#include "spectral/error.hpp"
+
+namespace spax {
+
+std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera& cam, std::uint32_t step, const DecodedView& d, double max_gap) {
+  if (!c.projector) throw InputError("triangulation: the capture has no projector");
+  const CaptureProjector& pr = *c.projector;
+  const double theta = c.turntable_deg.at(step) * M_PI / 180.0;
+  const Eigen::Vector3d projector_origin = to_turned_frame(pr.pose.translation, theta);
+  std::vector<SurfacePoint> out;
+  for (std::uint32_t py = 0; py < cam.height; ++py)
+    for (std::uint32_t px = 0; px < cam.width; ++px) {
+      const std::size_t i = std::size_t(py) * cam.width + px;
+      if (d.state[i] != kDecoded) continue;
+      const PixelRay ray = camera_ray(cam, px + 0.5, py + 0.5, theta);
+      const Eigen::Vector3d pd =
+          to_turned_frame(pr.pose.rotation * Eigen::Vector3d((d.column[i] + 0.5 - pr.cx) / pr.focal_px, (d.row[i] + 0.5 - pr.cy) / pr.focal_px, 1.0), theta)
+              .normalized();
+      // Closest points of o1 + s d1 and o2 + t d2.
+      const Eigen::Vector3d w = ray.origin - projector_origin;
+      const double b = ray.direction.dot(pd), dd = ray.direction.dot(w), e = pd.dot(w), denom = 1 - b * b;
+      if (denom < 1e-8) continue;  // parallel rays
+      const double s = (b * e - dd) / denom, t = (e - b * dd) / denom;
+      if (s <= 0 || t <= 0) continue;
+      const Eigen::Vector3d p1 = ray.origin + s * ray.direction, p2 = projector_origin + t * pd;
+      const double gap = (p1 - p2).norm();
+      if (gap > max_gap) continue;
+      out.push_back({0.5 * (p1 + p2), static_cast<float>(gap)});
+    }
+  return out;
+}
+
+std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, std::size_t k, double sigmas, double link_mm, double min_fraction) {
+  if (points.size() <= k + 1) return points;
+  // A hash grid of cells about link_mm on a side.
+  const double cell = link_mm;
+  auto key = [&](const Eigen::Vector3d& p) {
+    const long x = static_cast<long>(std::floor(p.x() / cell)), y = static_cast<long>(std::floor(p.y() / cell)), z = static_cast<long>(std::floor(p.z() / cell));
+    return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(z & 0x1FFFFF);
+  };
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)), static_cast<int>(std::floor(p.z() / cell)));
+  };
+  auto key_of_cell = [&](const Eigen::Vector3i& c3) { return key(Eigen::Vector3d((c3.x() + 0.5) * cell, (c3.y() + 0.5) * cell, (c3.z() + 0.5) * cell)); };
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
+  for (std::uint32_t i = 0; i < points.size(); ++i) grid[key(points[i].position)].push_back(i);
+
+  // Mean distance to the k nearest within the 27 cells around (points with fewer neighbours there
+  // get the cell size as their distance for the missing ones: isolated points score high).
+  std::vector<double> score(points.size());
+  std::vector<double> dist;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    dist.clear();
+    const Eigen::Vector3i c3 = cell_of(points[i].position);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          auto it = grid.find(key_of_cell(c3 + Eigen::Vector3i(dx, dy, dz)));
+          if (it == grid.end()) continue;
+          for (std::uint32_t j : it->second)
+            if (j != i) dist.push_back((points[j].position - points[i].position).norm());
+        }
+    std::sort(dist.begin(), dist.end());
+    double sum = 0;
+    for (std::size_t n = 0; n < k; ++n) sum += n < dist.size() ? std::min(dist[n], 2 * cell) : 2 * cell;
+    score[i] = sum / static_cast<double>(k);
+  }
+  std::vector<double> sorted = score;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  for (double& v : sorted) v = std::abs(v - median);
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double limit = median + sigmas * 1.4826 * std::max(sorted[sorted.size() / 2], 1e-9);
+  std::vector<char> keep(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) keep[i] = score[i] <= limit;
+
+  // Fragments: occupied cells joined to their 26 neighbours (union–find over cells).
+  std::unordered_map<std::uint64_t, std::uint32_t> cell_index;
+  std::vector<Eigen::Vector3i> cells;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (keep[i] && cell_index.emplace(key(points[i].position), static_cast<std::uint32_t>(cells.size())).second) cells.push_back(cell_of(points[i].position));
+  std::vector<std::uint32_t> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (std::uint32_t a = 0; a < cells.size(); ++a)
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          auto it = cell_index.find(key_of_cell(cells[a] + Eigen::Vector3i(dx, dy, dz)));
+          if (it != cell_index.end()) parent[find(a)] = find(it->second);
+        }
+  std::vector<std::size_t> size(cells.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (keep[i]) ++size[find(cell_index.at(key(points[i].position)))];
+  std::vector<SurfacePoint> out;
+  const double minimum = min_fraction * static_cast<double>(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (keep[i] && static_cast<double>(size[find(cell_index.at(key(points[i].position)))]) >= minimum) out.push_back(points[i]);
+  return out;
+}
+
+}  // namespace spax

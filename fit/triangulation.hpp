@@ -1,0 +1,29 @@
+// Structured-light triangulation: each decoded camera pixel's ray against the ray of the
+// projector pixel it saw, both from the calibrated poses, into the sample-holder frame (which
+// turns with the turntable, so every view lands in the same frame).
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fit/gray_code_decode.hpp"
+#include "render/capture.hpp"
+
+namespace spax {
+
+struct SurfacePoint {
+  Eigen::Vector3d position;  // mm, holder frame centred on the turntable axis, z up from the holder
+  float gap_mm;              // closest distance between the two rays
+};
+
+// Points of one view; pairs whose rays pass further apart than `max_gap_mm` are dropped.
+std::vector<SurfacePoint> triangulate_view(const Capture& capture, const CaptureCamera& camera, std::uint32_t step, const DecodedView& decoded,
+                                           double max_gap_mm = 1.0);
+
+// Statistical outlier removal: a point goes when its mean distance to its k nearest neighbours
+// exceeds the median of that over all points by `sigmas` robust σ; then fragments (connected
+// within `link_mm`) holding under `min_fraction` of the points go too. Returns what stays.
+std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, std::size_t k = 8, double sigmas = 4,
+                                          double link_mm = 3, double min_fraction = 0.01);
+
+}  // namespace spax
