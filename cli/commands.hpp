@@ -19,6 +19,7 @@ int run_patterns(const std::vector<std::string>& argv);
 int run_simulate(const std::vector<std::string>& argv);
 int run_capture(const std::vector<std::string>& argv);
 int run_hdr(const std::vector<std::string>& argv);
+int run_geometry(const std::vector<std::string>& argv);
 int run_color_calibrate(const std::vector<std::string>& argv);  // spax color calibrate
 
 // Shared by render and audit.

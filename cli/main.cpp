@@ -33,6 +33,7 @@ std::string overview_help() {
          "  simulate          the virtual scanner: a capture of a material by builtin:tac7\n"
          "  capture check     validate a capture folder and say what it holds\n"
          "  hdr               a capture folder to calibrated HDR frames (spax hdr CAPTURE -o DIR)\n"
+         "  geometry          structured light → height raster in mm (+ confidence, normals, PLY points)\n"
          "  hdr merge         merge exposure brackets of a photograph into a linear HDR EXR\n"
          "  help              this text\n"
          "  --version         the version\n";
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     if (args[1] == "simulate") return spax::cli::run_simulate(args);
     if (args[1] == "capture") return spax::cli::run_capture(args);
     if (args[1] == "hdr") return spax::cli::run_hdr(args);
+    if (args[1] == "geometry") return spax::cli::run_geometry(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

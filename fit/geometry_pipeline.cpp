@@ -46,7 +46,12 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
     out.views.push_back(stats);
     all.insert(all.end(), points.begin(), points.end());
   }
-  if (all.size() < 3) throw InputError("geometry: no camera pixel decoded to a projector pixel (is the projector lighting the sample?)");
+  std::size_t decoded = 0;
+  for (const auto& v : out.views) decoded += v.decoded;
+  if (decoded == 0) throw InputError("geometry: no camera pixel decoded to a projector pixel (is the projector lighting the sample?)");
+  if (all.size() < 3)
+    throw InputError("geometry: " + std::to_string(decoded) + " pixels decoded, but no camera ray met its projector ray within " +
+                     format_number(o.max_gap_mm) + " mm: are the camera and projector poses in the manifest right?");
   out.points = remove_outliers(all);
   out.outliers = all.size() - out.points.size();
 

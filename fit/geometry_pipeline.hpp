@@ -12,7 +12,7 @@
 namespace spax {
 
 struct GeometryOptions {
-  double pitch_mm = 0.5;
+  double pitch_mm = 1.0;
   double extent_mm = 0;  // 0: the square inside the reflectance standards (or the holder)
   double max_gap_mm = 1.0;
   DecodeOptions decode;
