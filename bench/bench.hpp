@@ -10,6 +10,7 @@ int relight(int argc, char** argv);
 int format(int argc, char** argv);
 int simulate(int argc, char** argv);
 int hdr(int argc, char** argv);
+int geometry(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

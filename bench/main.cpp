@@ -18,6 +18,7 @@ const Entry kBenches[] = {
     {"simulate", "virtual-scanner frames per second, builtin:tac7 at 64² (or the given size) on builtin:tile", spax::bench::simulate},
     {"hdr", "linear HDR merge, 4096² mono 16-bit × 3 exposures, against a per-pixel reference and the measured bandwidth limit",
      spax::bench::hdr},
+    {"geometry", "Gray-code decoding (Mpixel/s) and triangulation (points/s) of one 2048² view of builtin:tac7", spax::bench::geometry},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace

@@ -6,7 +6,9 @@
 #include <unordered_map>
 
 #include "render/capture_geometry.hpp"
+#include "spectral/big_buffer.hpp"
 #include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
 
 namespace spax {
 
@@ -15,26 +17,36 @@ std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera
   const CaptureProjector& pr = *c.projector;
   const double theta = c.turntable_deg.at(step) * M_PI / 180.0;
   const Eigen::Vector3d projector_origin = to_turned_frame(pr.pose.translation, theta);
+  // Pixels in parallel into one slot each (huge pages: page faults dominated a vector per row),
+  // then compacted in pixel order: the same cloud for any thread count.
+  BigBuffer<SurfacePoint> slot(std::size_t(cam.width) * cam.height);
+  BigBuffer<std::uint8_t> hit(slot.size(), 0);
+  parallel_for(cam.height, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t py = begin; py < end; ++py)
+      for (std::uint32_t px = 0; px < cam.width; ++px) {
+        const std::size_t i = py * cam.width + px;
+        if (d.state[i] != kDecoded) continue;
+        const PixelRay ray = camera_ray(cam, px + 0.5, static_cast<double>(py) + 0.5, theta);
+        const Eigen::Vector3d pd = to_turned_frame(pr.pose.rotation * Eigen::Vector3d((d.column[i] + 0.5 - pr.cx) / pr.focal_px,
+                                                                                      (d.row[i] + 0.5 - pr.cy) / pr.focal_px, 1.0),
+                                                   theta)
+                                       .normalized();
+        // Closest points of o1 + s d1 and o2 + t d2.
+        const Eigen::Vector3d w = ray.origin - projector_origin;
+        const double b = ray.direction.dot(pd), dd = ray.direction.dot(w), e = pd.dot(w), denom = 1 - b * b;
+        if (denom < 1e-8) continue;  // parallel rays
+        const double s = (b * e - dd) / denom, t = (e - b * dd) / denom;
+        if (s <= 0 || t <= 0) continue;
+        const Eigen::Vector3d p1 = ray.origin + s * ray.direction, p2 = projector_origin + t * pd;
+        const double gap = (p1 - p2).norm();
+        if (gap > max_gap) continue;
+        slot[i] = {0.5 * (p1 + p2), static_cast<float>(gap)}, hit[i] = 1;
+      }
+  });
   std::vector<SurfacePoint> out;
-  for (std::uint32_t py = 0; py < cam.height; ++py)
-    for (std::uint32_t px = 0; px < cam.width; ++px) {
-      const std::size_t i = std::size_t(py) * cam.width + px;
-      if (d.state[i] != kDecoded) continue;
-      const PixelRay ray = camera_ray(cam, px + 0.5, py + 0.5, theta);
-      const Eigen::Vector3d pd =
-          to_turned_frame(pr.pose.rotation * Eigen::Vector3d((d.column[i] + 0.5 - pr.cx) / pr.focal_px, (d.row[i] + 0.5 - pr.cy) / pr.focal_px, 1.0), theta)
-              .normalized();
-      // Closest points of o1 + s d1 and o2 + t d2.
-      const Eigen::Vector3d w = ray.origin - projector_origin;
-      const double b = ray.direction.dot(pd), dd = ray.direction.dot(w), e = pd.dot(w), denom = 1 - b * b;
-      if (denom < 1e-8) continue;  // parallel rays
-      const double s = (b * e - dd) / denom, t = (e - b * dd) / denom;
-      if (s <= 0 || t <= 0) continue;
-      const Eigen::Vector3d p1 = ray.origin + s * ray.direction, p2 = projector_origin + t * pd;
-      const double gap = (p1 - p2).norm();
-      if (gap > max_gap) continue;
-      out.push_back({0.5 * (p1 + p2), static_cast<float>(gap)});
-    }
+  out.reserve(d.decoded);
+  for (std::size_t i = 0; i < slot.size(); ++i)
+    if (hit[i]) out.push_back(slot[i]);
   return out;
 }
 

@@ -10,10 +10,14 @@ Eigen::Vector3d to_turned_frame(const Eigen::Vector3d& v, double turntable_rad) 
 }
 
 Eigen::Vector2d undistort(double xd, double yd, double k1, double k2) {
+  if (k1 == 0 && k2 == 0) return {xd, yd};
   double x = xd, y = yd;
   for (int i = 0; i < 20; ++i) {
     const double r2 = x * x + y * y, factor = 1 + k1 * r2 + k2 * r2 * r2;
-    x = xd / factor, y = yd / factor;
+    const double nx = xd / factor, ny = yd / factor;
+    const bool converged = std::abs(nx - x) + std::abs(ny - y) < 1e-15;
+    x = nx, y = ny;
+    if (converged) break;
   }
   return {x, y};
 }
