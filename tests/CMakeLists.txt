@@ -1,12 +1,19 @@
 include(Catch)
 find_package(OpenEXR REQUIRED)  # a test writes EXR files as other writers name their channels
+# OpenCV's structured_light is a baseline for one test, never a dependency of the library.
+# Debian's libopencv-contrib-dev has no CMake config of its own (libopencv-dev does, with all
+# of OpenCV): find the two libraries directly.
+find_path(OPENCV_INCLUDE opencv2/structured_light/graycodepattern.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE opencv_core REQUIRED)
+find_library(OPENCV_STRUCTURED_LIGHT opencv_structured_light REQUIRED)
 
 add_executable(spax_tests
   main.cpp test_support.cpp spax_test_files.cpp
   spectrum_test.cpp observer_test.cpp illuminant_test.cpp color_spaces_test.cpp rgb_space_test.cpp
   chromatic_adaptation_test.cpp delta_e_test.cpp cct_test.cpp upsampling_test.cpp
-  spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp sensor_test.cpp gray_code_test.cpp capture_manifest_test.cpp frame_tiff_test.cpp tac7_test.cpp virtual_scanner_test.cpp hdr_merge_test.cpp camera_response_test.cpp spectral_reconstruction_test.cpp capture_calibration_test.cpp photon_transfer_test.cpp colour_correction_test.cpp delaunay_test.cpp geometry_test.cpp ply_test.cpp gdal_grid_test.cpp)
-target_link_libraries(spax_tests PRIVATE spax_fit spax_formats spax_render spax_spectral OpenEXR::OpenEXR Catch2::Catch2)
+  spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp sensor_test.cpp gray_code_test.cpp capture_manifest_test.cpp frame_tiff_test.cpp tac7_test.cpp virtual_scanner_test.cpp hdr_merge_test.cpp camera_response_test.cpp spectral_reconstruction_test.cpp capture_calibration_test.cpp photon_transfer_test.cpp colour_correction_test.cpp delaunay_test.cpp geometry_test.cpp ply_test.cpp gdal_grid_test.cpp opencv_gray_code_test.cpp)
+target_link_libraries(spax_tests PRIVATE spax_fit spax_formats spax_render spax_spectral OpenEXR::OpenEXR Catch2::Catch2 ${OPENCV_STRUCTURED_LIGHT} ${OPENCV_CORE})
+target_include_directories(spax_tests SYSTEM PRIVATE ${OPENCV_INCLUDE})
 target_compile_definitions(spax_tests PRIVATE SPAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(spax_tests)
 
