@@ -31,6 +31,15 @@ PixelRay camera_ray(const CaptureCamera& cam, double x, double y, double turntab
   return ray;
 }
 
+std::optional<Eigen::Vector2d> project_to_camera(const CaptureCamera& cam, const Eigen::Vector3d& point, double turntable_rad) {
+  // The inverse of camera_ray: back to the device frame (turn by +θ), into the camera's axes.
+  const Eigen::Vector3d local = cam.pose.rotation.transpose() * (to_turned_frame(point, -turntable_rad) - cam.pose.translation);
+  if (local.z() <= 0) return std::nullopt;
+  const double x = local.x() / local.z(), y = local.y() / local.z(), r2 = x * x + y * y;
+  const double factor = 1 + cam.k1 * r2 + cam.k2 * r2 * r2;
+  return Eigen::Vector2d(cam.focal_px * x * factor + cam.cx, cam.focal_px * y * factor + cam.cy);
+}
+
 bool hit_holder_plane(const PixelRay& ray, Eigen::Vector3d& point) {
   if (ray.direction.z() >= 0) return false;
   point = ray.origin - ray.origin.z() / ray.direction.z() * ray.direction;

@@ -2,6 +2,8 @@
 // the sample's frame (the holder frame turned with the turntable), and the cameras' fall-off.
 // Shared by the virtual scanner (forward) and the calibration and geometry stages (inverse).
 #pragma once
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "render/capture.hpp"
@@ -22,6 +24,10 @@ struct PixelRay {
 
 // The ray through image point (x, y) in pixels (pixel centres at +0.5).
 PixelRay camera_ray(const CaptureCamera& camera, double x, double y, double turntable_rad);
+
+// Where a point of the turned frame lands in the camera, in pixels (centres at +0.5), with the
+// radial distortion applied; nothing when the point is behind the camera.
+std::optional<Eigen::Vector2d> project_to_camera(const CaptureCamera& camera, const Eigen::Vector3d& point, double turntable_rad);
 
 // Where a ray meets the holder plane z = 0, if it does in front of the camera.
 bool hit_holder_plane(const PixelRay& ray, Eigen::Vector3d& point);

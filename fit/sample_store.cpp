@@ -1,0 +1,120 @@
+#include "fit/sample_store.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "render/capture_geometry.hpp"
+#include "render/heightfield.hpp"
+#include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
+
+namespace spax {
+namespace {
+
+template <typename T>
+const T& by_id(const std::vector<T>& items, const std::string& id) {
+  for (const T& item : items)
+    if (item.id == id) return item;
+  throw InputError("sample store: unknown id '" + id + "'");
+}
+
+constexpr double kFacing = 0.1;  // cos of the steepest angle kept, to the raster's normal
+
+// Per texel, what a direction toward a device point sees: blocked or not, the unit direction, the distance.
+struct Toward {
+  std::vector<char> clear;
+  std::vector<Eigen::Vector3f> direction;
+  std::vector<float> distance;
+};
+
+}  // namespace
+
+SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, const HeightRaster& r) {
+  const Heightfield hf(r.width, r.height, r.pitch_mm, r.height_mm);
+  const std::vector<float> normals = raster_normals(r);
+  const std::size_t texels = r.width * r.height;
+  auto point_of = [&](std::size_t t) {  // holder frame, centred
+    const std::size_t x = t % r.width, y = t / r.width;
+    return Eigen::Vector3d(r.origin_x_mm + static_cast<double>(x) * r.pitch_mm, r.origin_y_mm + static_cast<double>(y) * r.pitch_mm, r.height_mm[t]);
+  };
+  const Eigen::Vector3d offset(r.origin_x_mm, r.origin_y_mm, 0);  // heightfield coordinates = holder − offset
+  const double epsilon = 1e-3 * r.pitch_mm;
+  auto compute_toward = [&](const Eigen::Vector3d& source) {
+    Toward to{std::vector<char>(texels, 0), std::vector<Eigen::Vector3f>(texels), std::vector<float>(texels)};
+    parallel_for(texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) {
+        const Eigen::Vector3d p = point_of(t), n(normals[3 * t], normals[3 * t + 1], normals[3 * t + 2]);
+        const Eigen::Vector3d d = source - p;
+        const double distance = d.norm();
+        const Eigen::Vector3d w = d / distance;
+        to.direction[t] = w.cast<float>(), to.distance[t] = static_cast<float>(distance);
+        if (w.dot(n) < kFacing) continue;
+        to.clear[t] = !hf.occluded({p - offset + 4 * epsilon * n, w}, epsilon, distance);
+      }
+    });
+    return to;
+  };
+
+  SampleStore store;
+  store.width = r.width, store.height = r.height;
+  std::map<std::pair<std::string, std::string>, std::uint16_t> band_of;
+  std::map<std::pair<std::string, std::uint32_t>, Toward> cameras, lights;
+  std::vector<const CalibratedFrame*> frames;
+  std::vector<std::uint16_t> frame_band;
+  for (const CalibratedFrame& f : cal.frames) {
+    if (!f.calibrated) continue;
+    const CaptureLight& light = by_id(c.lights, f.light);
+    const auto key = std::make_pair(light.kind, f.filter);
+    if (!band_of.count(key)) {
+      band_of.emplace(key, static_cast<std::uint16_t>(store.bands.size()));
+      store.bands.push_back({light.kind, f.filter, f.filter.empty() ? 0.0 : by_id(c.filters, f.filter).centre_nm});
+    }
+    frames.push_back(&f), frame_band.push_back(band_of.at(key));
+    const double theta = c.turntable_deg.at(f.step) * M_PI / 180.0;
+    if (!cameras.count({f.camera, f.step}))
+      cameras.emplace(std::make_pair(f.camera, f.step), compute_toward(to_turned_frame(by_id(c.cameras, f.camera).pose.translation, theta)));
+    if (!lights.count({f.light, f.step})) lights.emplace(std::make_pair(f.light, f.step), compute_toward(to_turned_frame(light.position, theta)));
+  }
+  if (frames.empty()) throw InputError("sample store: the calibration holds no lit frame");
+
+  // Per texel, every frame that sees it lit: sampled bilinearly where all four pixels are clean.
+  std::vector<std::vector<Sample>> per_texel(texels);
+  parallel_for(texels, [&](std::size_t b, std::size_t e) {
+    for (std::size_t t = b; t < e; ++t) {
+      const Eigen::Vector3d p = point_of(t);
+      for (std::size_t k = 0; k < frames.size(); ++k) {
+        const CalibratedFrame& f = *frames[k];
+        const Toward& view = cameras.at({f.camera, f.step});
+        const Toward& lit = lights.at({f.light, f.step});
+        if (!view.clear[t] || !lit.clear[t]) continue;
+        const CaptureCamera& cam = by_id(c.cameras, f.camera);
+        const std::optional<Eigen::Vector2d> pixel = project_to_camera(cam, p, c.turntable_deg.at(f.step) * M_PI / 180.0);
+        if (!pixel) continue;
+        const double x = pixel->x() - 0.5, y = pixel->y() - 0.5;
+        const long x0 = static_cast<long>(std::floor(x)), y0 = static_cast<long>(std::floor(y));
+        if (x0 < 0 || y0 < 0 || x0 + 1 >= static_cast<long>(f.width) || y0 + 1 >= static_cast<long>(f.height)) continue;
+        const double fx = x - static_cast<double>(x0), fy = y - static_cast<double>(y0);
+        double value = 0, variance = 0;
+        bool clean = true;
+        for (int j = 0; j < 2 && clean; ++j)
+          for (int i = 0; i < 2 && clean; ++i) {
+            const std::size_t q = static_cast<std::size_t>(y0 + j) * f.width + static_cast<std::size_t>(x0 + i);
+            const double w = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
+            clean = f.flags[q] == 0 || f.flags[q] == 4;  // 4: some exposures dropped, the rest merged
+            value += w * f.value[q], variance += w * w * f.variance[q];
+          }
+        if (!clean || !(variance > 0) || !std::isfinite(variance)) continue;
+        const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
+        per_texel[t].push_back({lit.direction[t], view.direction[t], static_cast<float>(value * falloff),
+                                static_cast<float>(1.0 / (variance * falloff * falloff)), frame_band[k]});
+      }
+    }
+  });
+  store.offsets.resize(texels + 1, 0);
+  for (std::size_t t = 0; t < texels; ++t) store.offsets[t + 1] = store.offsets[t] + per_texel[t].size();
+  store.samples.reserve(store.offsets.back());
+  for (auto& v : per_texel) store.samples.insert(store.samples.end(), v.begin(), v.end());
+  return store;
+}
+
+}  // namespace spax

@@ -1,0 +1,71 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fit/geometry_pipeline.hpp"
+#include "fit/photometric_stereo.hpp"
+#include "fit/sample_store.hpp"
+#include "render/builtin_materials.hpp"
+#include "render/capture_geometry.hpp"
+#include "render/tac7.hpp"
+#include "render/virtual_scanner.hpp"
+
+using namespace spax;
+
+TEST_CASE("camera projection inverts camera rays, with radial distortion and the turntable") {
+  const Capture c = tac7_capture_plan({});
+  CaptureCamera cam = c.cameras[2];
+  cam.k1 = -0.08, cam.k2 = 0.01;
+  for (double theta : {0.0, 1.1}) {
+    for (double x : {3.5, 20.25, 40.0, 61.75})
+      for (double y : {2.0, 33.3, 60.5}) {
+        const PixelRay ray = camera_ray(cam, x, y, theta);
+        const Eigen::Vector3d point = ray.origin + 480.0 * ray.direction;
+        const auto pixel = project_to_camera(cam, point, theta);
+        REQUIRE(pixel);
+        CHECK(pixel->x() == Approx(x).margin(1e-7));
+        CHECK(pixel->y() == Approx(y).margin(1e-7));
+      }
+    const PixelRay ray = camera_ray(cam, 10, 10, theta);
+    CHECK_FALSE(project_to_camera(cam, ray.origin - 100.0 * ray.direction, theta));  // behind the camera
+  }
+}
+
+TEST_CASE("sample store and photometric stereo on the virtual tile: normals and albedo against the truth") {
+  Tac7Options o;
+  o.resolution = 128, o.turntable_steps = 2, o.white_leds = 12, o.filtered_leds = 0;
+  const Capture c = tac7_capture_plan(o);
+  const Material tile = builtin_material("tile", {256, 1, nullptr});
+  const auto frames = simulate_frames(tile, c, {});
+  auto read = [&](std::size_t i) { return frames[i]; };
+  GeometryOptions go;
+  go.pitch_mm = 1.0;
+  const GeometryResult g = reconstruct_geometry(c, read, go);
+  const CaptureCalibration cal = calibrate_capture(c, read);
+  const SampleStore store = build_sample_store(c, cal, g.raster);
+  REQUIRE(store.bands.size() == 1);
+  std::size_t with_samples = 0;
+  for (std::size_t t = 0; t < store.texels(); ++t) with_samples += store.of(t).size() >= 6;
+  INFO(store.samples.size() << " samples; " << with_samples << " of " << store.texels() << " texels with at least 6");
+  CHECK(with_samples > store.texels() / 2);
+
+  const PhotometricNormals ps = photometric_stereo(store, 0);
+  // Truth: the heightfield's normal at each texel (the tile's normal maps are flat where it is diffuse).
+  std::vector<double> errors;
+  const Heightfield& hf = tile.heightfield;
+  for (std::size_t t = 0; t < store.texels(); ++t) {
+    if (!ps.solved[t] || g.raster.confidence[t] < 0.5) continue;
+    const double hx = g.raster.origin_x_mm + (t % g.raster.width) * g.raster.pitch_mm + 0.5 * hf.extent_x();
+    const double hy = g.raster.origin_y_mm + (t / g.raster.width) * g.raster.pitch_mm + 0.5 * hf.extent_y();
+    const double u = hx / hf.pitch(), v = hy / hf.pitch();
+    if (u < 2 || v < 2 || u > hf.width() - 3.0 || v > hf.height() - 3.0) continue;
+    const Vec3 n = hf.normal_at(u, v);
+    errors.push_back(std::acos(std::clamp(static_cast<double>(ps.normal[t].cast<double>().dot(n)), -1.0, 1.0)) * 180 / M_PI);
+  }
+  std::sort(errors.begin(), errors.end());
+  INFO("photometric stereo over " << errors.size() << " texels: median normal error " << errors[errors.size() / 2] << "°, 90th percentile "
+                                  << errors[errors.size() * 9 / 10] << "°");
+  CHECK(errors.size() > store.texels() / 2);
+  CHECK(errors[errors.size() / 2] < 3.0);
+}
