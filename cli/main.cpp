@@ -33,8 +33,8 @@ std::string overview_help() {
          "  simulate          the virtual scanner: a capture of a material by builtin:tac7\n"
          "  capture check     validate a capture folder and say what it holds\n"
          "  hdr               a capture folder to calibrated HDR frames (spax hdr CAPTURE -o DIR)\n"
-         "  geometry          structured light → height raster in mm (+ confidence, normals, PLY points)\n"
          "  hdr merge         merge exposure brackets of a photograph into a linear HDR EXR\n"
+         "  geometry          structured light → height raster in mm (+ confidence, normals, PLY points)\n"
          "  help              this text\n"
          "  --version         the version\n";
 }
