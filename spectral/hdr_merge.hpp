@@ -41,11 +41,13 @@ inline constexpr std::size_t kMaxBrackets = 16;
 double saturation_dn(const SensorModel& sensor);
 
 // Brackets in increasing exposure; all the same size. Each pixel: e_i = (DN_i − dark_i)·gain;
-// a reading is dropped when clipped, at the ADC floor (0), or when the shorter exposures predict
-// it within 4√(full well) of full well (so readings near clipping never bias the mean). The first
-// estimate X₀ = Σe/Σt (Poisson ML) fixes the variances v_i = (X₀ + dark)t_i + σr² + g²/12, then
-// X = Σ(t_i e_i/v_i) / Σ(t_i²/v_i) with variance 1/Σ(t_i²/v_i). Unbiased: X may be negative in
-// the dark. Throws InputError (naming the bracket) for sizes that differ or times that do not increase.
+// a reading is dropped when clipped, at the ADC floor (0), or when a shorter exposure clipped.
+// The first estimate X₀ = Σe/Σt (Poisson ML) fixes the variances v_i = (X₀ + dark)t_i + σr² +
+// g²/12, then X = Σ(t_i e_i/v_i) / Σ(t_i²/v_i) with variance 1/Σ(t_i²/v_i). Where a clipped
+// exposure's expected electrons lie within 4σ of its clip, the kept readings alone would be
+// biased low, so X is refined by the censored (Tobit) likelihood; a bias of ≤ 0.25 % (¼ σ)
+// remains there (tests/hdr_merge_test.cpp). Unbiased elsewhere: X may be negative in the dark.
+// Throws InputError (naming the bracket) for sizes that differ or times that do not increase.
 void merge_linear(std::span<const LinearBracket> brackets, const SensorModel& sensor, float* value, float* variance,
                   std::uint8_t* flags);
 HdrImage merge_linear(std::span<const LinearBracket> brackets, const SensorModel& sensor);
