@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "fit/geometry_pipeline.hpp"
 #include "fit/photometric_stereo.hpp"
 #include "fit/sample_store.hpp"
+#include "fit/texel_clustering.hpp"
 #include "render/builtin_materials.hpp"
 #include "render/capture_geometry.hpp"
 #include "render/tac7.hpp"
@@ -68,4 +70,30 @@ TEST_CASE("sample store and photometric stereo on the virtual tile: normals and 
                                   << errors[errors.size() * 9 / 10] << "°");
   CHECK(errors.size() > store.texels() / 2);
   CHECK(errors[errors.size() / 2] < 3.0);
+
+  // Clusters on (albedo, the largest excess over the Lambertian fit relative to it) against the
+  // tile's own regions: how much of each cluster is one region.
+  std::vector<float> features;
+  std::vector<std::uint8_t> valid(store.texels(), 0);
+  for (std::size_t t = 0; t < store.texels(); ++t) {
+    double excess = 0;
+    for (const Sample& s : store.of(t)) excess = std::max(excess, static_cast<double>((s.value - ps.albedo[t] * ps.normal[t].dot(s.wi)) / std::max(ps.albedo[t], 1e-3f)));
+    features.push_back(ps.albedo[t]), features.push_back(static_cast<float>(std::log1p(std::max(excess, 0.0))));
+    valid[t] = ps.solved[t] && g.raster.confidence[t] >= 0.5;
+  }
+  const std::size_t k = std::clamp<std::size_t>(tile.region_names.size(), 1, 64);  // bounded: GCC 12 warns on k + 1 otherwise
+  const TexelClusters clusters = cluster_texels(features, 2, valid, k);
+  std::vector<std::vector<std::size_t>> counts(k, std::vector<std::size_t>(k + 1, 0));
+  for (std::size_t t = 0; t < store.texels(); ++t) {
+    if (clusters.label[t] < 0) continue;
+    const double hx = g.raster.origin_x_mm + (t % g.raster.width) * g.raster.pitch_mm + 0.5 * hf.extent_x();
+    const double hy = g.raster.origin_y_mm + (t / g.raster.width) * g.raster.pitch_mm + 0.5 * hf.extent_y();
+    const std::size_t tx = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hx / hf.pitch())), hf.width() - 1);
+    const std::size_t ty = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hy / hf.pitch())), hf.height() - 1);
+    ++counts[static_cast<std::size_t>(clusters.label[t])][std::min<std::size_t>(tile.regions[ty * hf.width() + tx], k)];
+  }
+  std::size_t majority = 0, total = 0;
+  for (const auto& row : counts) majority += *std::max_element(row.begin(), row.end()), total += std::accumulate(row.begin(), row.end(), std::size_t(0));
+  WARN("k-means into " << k << " clusters: " << 100.0 * majority / total << " % of texels in their cluster's majority region");
+  CHECK(majority > total / 2);
 }
