@@ -14,13 +14,6 @@
 namespace spax {
 namespace {
 
-template <typename T>
-const T& by_id(const std::vector<T>& items, const std::string& id) {
-  for (const T& item : items)
-    if (item.id == id) return item;
-  throw InputError("capture: unknown id '" + id + "'");
-}
-
 std::string frame_label(const Capture& c, std::size_t index) {
   const CaptureFrame& f = c.frames[index];
   return f.file + "#" + std::to_string(f.subimage);
@@ -118,7 +111,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     slot.first += sum / static_cast<double>(std::max<std::size_t>(dn.size(), 1)), slot.second += 1;
   }
   for (const auto& [key, value] : dark) {
-    const CaptureCamera& cam = by_id(c.cameras, key.first);
+    const CaptureCamera& cam = capture_item(c.cameras, key.first, "camera");
     const double model = cam.sensor.black_level + (cam.sensor.noise_known() ? cam.sensor.dark_current * key.second / cam.sensor.gain : 0.0);
     out.dark_levels.push_back({key.first, key.second, value.first / static_cast<double>(value.second), model, value.second});
   }
@@ -199,7 +192,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   for (const auto& g : groups) {
     const CaptureFrame& f = c.frames[g.front()];
     if (!views.count({f.camera, f.step}))
-      views.emplace(std::make_pair(f.camera, f.step), view_geometry(c, by_id(c.cameras, f.camera), c.turntable_deg.at(f.step) * M_PI / 180.0));
+      views.emplace(std::make_pair(f.camera, f.step), view_geometry(c, capture_item(c.cameras, f.camera, "camera"), c.turntable_deg.at(f.step) * M_PI / 180.0));
   }
 
   out.frames.resize(groups.size());
@@ -208,7 +201,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
     const std::vector<std::size_t>& g = groups[gi];
     const CaptureFrame& first = c.frames[g.front()];
-    const CaptureCamera& cam = by_id(c.cameras, first.camera);
+    const CaptureCamera& cam = capture_item(c.cameras, first.camera, "camera");
     CalibratedFrame& cf = out.frames[gi];
     cf.camera = first.camera, cf.light = first.light, cf.filter = first.filter, cf.step = first.step, cf.pattern = first.pattern;
     cf.sources = g, cf.width = cam.width, cf.height = cam.height;
@@ -236,8 +229,8 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
 
     // Scale from the standards: each standard's pixels give value / geometry; a trimmed mean
     // per standard, then K by weighted least squares of those means against the band reflectances.
-    const CaptureLight& light = by_id(c.lights, first.light);
-    const CaptureFilter* filter = first.filter.empty() ? nullptr : &by_id(c.filters, first.filter);
+    const CaptureLight& light = capture_item(c.lights, first.light, "light");
+    const CaptureFilter* filter = first.filter.empty() ? nullptr : &capture_item(c.filters, first.filter, "filter");
     const Band band = band_of(light, filter, cam);
     const Eigen::Vector3d source = to_turned_frame(light.position, c.turntable_deg.at(first.step) * M_PI / 180.0);
     std::vector<std::vector<double>> ratios(c.standards.size());
@@ -309,7 +302,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   // SPD × filter × QE predicts the standards' reading, otherwise the factor to correct it by.
   std::map<std::pair<std::string, std::uint32_t>, std::vector<double>> white;
   for (const CalibratedFrame& f : out.frames)
-    if (f.calibrated && f.scale_from.empty() && f.filter.empty() && by_id(c.lights, f.light).kind == "white")
+    if (f.calibrated && f.scale_from.empty() && f.filter.empty() && capture_item(c.lights, f.light, "light").kind == "white")
       white[{f.camera, f.step}].push_back(f.band_correction);
   for (CalibratedFrame& f : out.frames) {
     if (!f.calibrated || !f.scale_from.empty()) {

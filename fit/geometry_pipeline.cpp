@@ -36,11 +36,9 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
                          std::to_string(i) + " (" + patterns.pattern(i).name() + ")");
       frames.push_back({slots[i]->value, slots[i]->variance});
     }
-    const CaptureCamera* cam = nullptr;
-    for (const CaptureCamera& k : capture.cameras)
-      if (k.id == view.first) cam = &k;
     const DecodedView decoded = decode_gray_code(patterns, frames, o.decode);
-    const std::vector<SurfacePoint> points = triangulate_view(capture, *cam, view.second, decoded, o.max_gap_mm);
+    const std::vector<SurfacePoint> points =
+        triangulate_view(capture, capture_item(capture.cameras, view.first, "camera"), view.second, decoded, o.max_gap_mm);
     GeometryResult::View stats{view.first, view.second, decoded.decoded, 0, 0, points.size()};
     for (std::uint8_t s : decoded.state) stats.shadowed += s == kShadowed, stats.uncertain += s == kUncertainBit;
     out.views.push_back(stats);

@@ -11,13 +11,6 @@
 namespace spax {
 namespace {
 
-template <typename T>
-const T& by_id(const std::vector<T>& items, const std::string& id) {
-  for (const T& item : items)
-    if (item.id == id) return item;
-  throw InputError("sample store: unknown id '" + id + "'");
-}
-
 constexpr double kFacing = 0.1;  // cos of the steepest angle kept, to the raster's normal
 
 // Per texel, what a direction toward a device point sees: blocked or not, the unit direction, the distance.
@@ -59,21 +52,28 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   store.width = r.width, store.height = r.height;
   std::map<std::pair<std::string, std::string>, std::uint16_t> band_of;
   std::map<std::pair<std::string, std::uint32_t>, Toward> cameras, lights;
-  std::vector<const CalibratedFrame*> frames;
-  std::vector<std::uint16_t> frame_band;
+  // What each lit frame needs in the per-texel loop, looked up once here.
+  struct LitFrame {
+    const CalibratedFrame* frame;
+    const CaptureCamera* camera;
+    double theta;
+    const Toward *view, *lit;
+    std::uint16_t band;
+  };
+  std::vector<LitFrame> frames;
   for (const CalibratedFrame& f : cal.frames) {
     if (!f.calibrated) continue;
-    const CaptureLight& light = by_id(c.lights, f.light);
+    const CaptureLight& light = capture_item(c.lights, f.light, "light");
     const auto key = std::make_pair(light.kind, f.filter);
     if (!band_of.count(key)) {
       band_of.emplace(key, static_cast<std::uint16_t>(store.bands.size()));
-      store.bands.push_back({light.kind, f.filter, f.filter.empty() ? 0.0 : by_id(c.filters, f.filter).centre_nm});
+      store.bands.push_back({light.kind, f.filter, f.filter.empty() ? 0.0 : capture_item(c.filters, f.filter, "filter").centre_nm});
     }
-    frames.push_back(&f), frame_band.push_back(band_of.at(key));
+    const CaptureCamera& camera = capture_item(c.cameras, f.camera, "camera");
     const double theta = c.turntable_deg.at(f.step) * M_PI / 180.0;
-    if (!cameras.count({f.camera, f.step}))
-      cameras.emplace(std::make_pair(f.camera, f.step), compute_toward(to_turned_frame(by_id(c.cameras, f.camera).pose.translation, theta)));
+    if (!cameras.count({f.camera, f.step})) cameras.emplace(std::make_pair(f.camera, f.step), compute_toward(to_turned_frame(camera.pose.translation, theta)));
     if (!lights.count({f.light, f.step})) lights.emplace(std::make_pair(f.light, f.step), compute_toward(to_turned_frame(light.position, theta)));
+    frames.push_back({&f, &camera, theta, &cameras.at({f.camera, f.step}), &lights.at({f.light, f.step}), band_of.at(key)});
   }
   if (frames.empty()) throw InputError("sample store: the calibration holds no lit frame");
 
@@ -82,13 +82,11 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   parallel_for(texels, [&](std::size_t b, std::size_t e) {
     for (std::size_t t = b; t < e; ++t) {
       const Eigen::Vector3d p = point_of(t);
-      for (std::size_t k = 0; k < frames.size(); ++k) {
-        const CalibratedFrame& f = *frames[k];
-        const Toward& view = cameras.at({f.camera, f.step});
-        const Toward& lit = lights.at({f.light, f.step});
+      for (const LitFrame& lf : frames) {
+        const CalibratedFrame& f = *lf.frame;
+        const Toward &view = *lf.view, &lit = *lf.lit;
         if (!view.clear[t] || !lit.clear[t]) continue;
-        const CaptureCamera& cam = by_id(c.cameras, f.camera);
-        const std::optional<Eigen::Vector2d> pixel = project_to_camera(cam, p, c.turntable_deg.at(f.step) * M_PI / 180.0);
+        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, p, lf.theta);
         if (!pixel) continue;
         const double x = pixel->x() - 0.5, y = pixel->y() - 0.5;
         const long x0 = static_cast<long>(std::floor(x)), y0 = static_cast<long>(std::floor(y));
@@ -106,7 +104,7 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
         if (!clean || !(variance > 0) || !std::isfinite(variance)) continue;
         const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
         per_texel[t].push_back({lit.direction[t], view.direction[t], static_cast<float>(value * falloff),
-                                static_cast<float>(1.0 / (variance * falloff * falloff)), frame_band[k]});
+                                static_cast<float>(1.0 / (variance * falloff * falloff)), lf.band});
       }
     }
   });

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "spectral/error.hpp"
 #include "spectral/sensor.hpp"
 #include "spectral/spectral_table.hpp"
 
@@ -81,5 +82,13 @@ struct Capture {
   std::vector<CaptureFrame> frames;
   std::string truth;  // ground-truth material file of a simulated capture, relative to the folder
 };
+
+// The camera, light or filter with this id; InputError naming the kind and id otherwise.
+template <typename T>
+const T& capture_item(const std::vector<T>& items, const std::string& id, const char* kind) {
+  for (const T& item : items)
+    if (item.id == id) return item;
+  throw InputError(std::string("capture: unknown ") + kind + " '" + id + "'");
+}
 
 }  // namespace spax

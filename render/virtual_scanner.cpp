@@ -17,13 +17,6 @@ constexpr double kLedRadius = 400;         // mm: intensity 1 gives the referenc
 constexpr double kReferenceExposure = 0.004;  // s
 constexpr double kHolderReflectance = 0.05;   // black anodised aluminium
 
-template <typename T>
-const T& by_id(const std::vector<T>& items, const std::string& id, const char* kind) {
-  for (const T& item : items)
-    if (item.id == id) return item;
-  throw InputError(std::string("capture: unknown ") + kind + " '" + id + "'");
-}
-
 // SPD × filter × QE integrated at 1 nm over 380–780 nm against the tent functions of the
 // material grid: response_k · f_k summed over k is then the exact integral of the band against
 // the material's piecewise-linear spectrum (narrow filters are not sampled at the grid's step).
@@ -49,10 +42,10 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
   const Heightfield& hf = material.heightfield;
   const Representation& rep = material.primary();
   const WavelengthGrid& grid = rep.grid();
-  const CaptureCamera& cam = by_id(capture.cameras, frame.camera, "camera");
+  const CaptureCamera& cam = capture_item(capture.cameras, frame.camera, "camera");
   if (frame.dark) return std::vector<double>(std::size_t(cam.width) * cam.height, 0.0);  // the sensor adds dark current
-  const CaptureLight* light = frame.light.empty() ? nullptr : &by_id(capture.lights, frame.light, "light");
-  const CaptureFilter* filter = frame.filter.empty() ? nullptr : &by_id(capture.filters, frame.filter, "filter");
+  const CaptureLight* light = frame.light.empty() ? nullptr : &capture_item(capture.lights, frame.light, "light");
+  const CaptureFilter* filter = frame.filter.empty() ? nullptr : &capture_item(capture.filters, frame.filter, "filter");
   if (!light && (!capture.projector || frame.pattern < 0)) throw InputError("capture: a frame without light or projector pattern");
   if (frame.step >= capture.turntable_deg.size()) throw InputError("capture: turntable step beyond the angles");
   const CaptureLight* reference = nullptr;
@@ -162,7 +155,7 @@ std::vector<std::vector<std::uint16_t>> simulate_frames(const Material& material
   parallel_for(capture.frames.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) {
       const CaptureFrame& frame = capture.frames[f];
-      const CaptureCamera& cam = by_id(capture.cameras, frame.camera, "camera");
+      const CaptureCamera& cam = capture_item(capture.cameras, frame.camera, "camera");
       const std::vector<double> electrons = frame_electrons(material, capture, frame, options);
       std::vector<std::uint16_t>& dn = frames[f];
       dn.resize(electrons.size());
