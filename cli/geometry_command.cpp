@@ -46,11 +46,7 @@ int run_geometry(const std::vector<std::string>& argv) {
   if (auto v = args.get("--extent")) o.extent_mm = parse_real(*v, "--extent");
   if (!(o.pitch_mm > 0)) throw InputError("--pitch " + format_number(o.pitch_mm) + ": must be positive");
   const Capture capture = read_capture_manifest(in / "manifest.xml");
-  auto read = [&](std::size_t i) {
-    const CaptureFrame& f = capture.frames[i];
-    Frame16 frame = read_frame(in / f.file, f.subimage);
-    return std::move(frame.pixels);
-  };
+  auto read = [&](std::size_t i) { return read_capture_frame(in, capture, i); };
   Progress progress("structured light", args.flag("--quiet"));
   const GeometryResult g = reconstruct_geometry(capture, read, o);
   const HeightRaster& r = g.raster;

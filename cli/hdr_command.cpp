@@ -162,15 +162,7 @@ int run_capture_hdr(const std::vector<std::string>& argv) {
   const std::filesystem::path in = args.positional()[0], out = args.required("-o");
   if (std::error_code ec; std::filesystem::exists(out, ec)) throw InputError(out.string() + ": already exists; choose a new folder");
   const Capture capture = read_capture_manifest(in / "manifest.xml");
-  auto read = [&](std::size_t i) {
-    const CaptureFrame& f = capture.frames[i];
-    Frame16 frame = read_frame(in / f.file, f.subimage);
-    for (const CaptureCamera& cam : capture.cameras)
-      if (cam.id == f.camera && (frame.width != cam.width || frame.height != cam.height))
-        throw InputError((in / f.file).string() + " page " + std::to_string(f.subimage) + ": " + std::to_string(frame.width) + "x" +
-                         std::to_string(frame.height) + ", but camera " + cam.id + " is " + std::to_string(cam.width) + "x" + std::to_string(cam.height));
-    return std::move(frame.pixels);
-  };
+  auto read = [&](std::size_t i) { return read_capture_frame(in, capture, i); };
   Progress progress("calibrating " + std::to_string(capture.frames.size()) + " frames", args.flag("--quiet"));
   const CaptureCalibration cal = calibrate_capture(capture, read, [&](double f) { progress.update(f); });
 

@@ -94,4 +94,14 @@ Frame16 read_frame(const std::filesystem::path& path, std::size_t page) {
   return f;
 }
 
+std::vector<std::uint16_t> read_capture_frame(const std::filesystem::path& folder, const Capture& capture, std::size_t index) {
+  const CaptureFrame& f = capture.frames.at(index);
+  const CaptureCamera& cam = capture_item(capture.cameras, f.camera, "camera");
+  Frame16 frame = read_frame(folder / f.file, f.subimage);
+  if (frame.width != cam.width || frame.height != cam.height)
+    throw InputError((folder / f.file).string() + " page " + std::to_string(f.subimage) + ": " + std::to_string(frame.width) + "x" +
+                     std::to_string(frame.height) + ", but camera " + cam.id + " is " + std::to_string(cam.width) + "x" + std::to_string(cam.height));
+  return std::move(frame.pixels);
+}
+
 }  // namespace spax

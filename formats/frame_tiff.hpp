@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "render/capture.hpp"
+
 namespace spax {
 
 struct Frame16 {
@@ -22,5 +24,9 @@ std::size_t frame_stack_pages(const std::filesystem::path& path);
 
 // One page; InputError naming the file and page if it is missing or not 16-bit single-channel.
 Frame16 read_frame(const std::filesystem::path& path, std::size_t page);
+
+// Frame `index` of a capture in `folder`: its pixels, checked against its camera's size
+// (InputError naming the file, page and sizes otherwise).
+std::vector<std::uint16_t> read_capture_frame(const std::filesystem::path& folder, const Capture& capture, std::size_t index);
 
 }  // namespace spax
