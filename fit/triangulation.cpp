@@ -54,14 +54,14 @@ std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& point
   if (points.size() <= k + 1) return points;
   // A hash grid of cells about link_mm on a side.
   const double cell = link_mm;
-  auto key = [&](const Eigen::Vector3d& p) {
-    const long x = static_cast<long>(std::floor(p.x() / cell)), y = static_cast<long>(std::floor(p.y() / cell)), z = static_cast<long>(std::floor(p.z() / cell));
-    return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(z & 0x1FFFFF);
-  };
   auto cell_of = [&](const Eigen::Vector3d& p) {
     return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)), static_cast<int>(std::floor(p.z() / cell)));
   };
-  auto key_of_cell = [&](const Eigen::Vector3i& c3) { return key(Eigen::Vector3d((c3.x() + 0.5) * cell, (c3.y() + 0.5) * cell, (c3.z() + 0.5) * cell)); };
+  auto key_of_cell = [](const Eigen::Vector3i& c3) {  // 21 bits per axis
+    return (static_cast<std::uint64_t>(c3.x() & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(c3.y() & 0x1FFFFF) << 21) |
+           static_cast<std::uint64_t>(c3.z() & 0x1FFFFF);
+  };
+  auto key = [&](const Eigen::Vector3d& p) { return key_of_cell(cell_of(p)); };
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
   for (std::uint32_t i = 0; i < points.size(); ++i) grid[key(points[i].position)].push_back(i);
 
