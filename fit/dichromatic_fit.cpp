@@ -29,22 +29,18 @@ DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormal
       // (The order-statistics recipe — kd from the mean without the minimum and maximum — fails
       // when a broad lobe holds many samples: kd 3× too high at Ke = 20 under a dense dome.)
       auto solve = [&](double ke, double& kd, double& ks) {
-        double s11 = 0, s12 = 0, s22 = 0, b1 = 0, b2 = 0;
+        double s11 = 0, s12 = 0, s22 = 0, b1 = 0, b2 = 0, rr = 0;
         for (std::size_t k = 0; k < r.size(); ++k) {
           const double g = M_PI * std::pow(std::max(cos_h[k], 0.0), ke);
-          s11 += 1, s12 += g, s22 += g * g, b1 += r[k], b2 += g * r[k];
+          s11 += 1, s12 += g, s22 += g * g, b1 += r[k], b2 += g * r[k], rr += r[k] * r[k];
         }
         const double det = s11 * s22 - s12 * s12;
         ks = det > 1e-12 * s11 * s22 ? (s11 * b2 - s12 * b1) / det : 0.0;
         if (ks < 0) ks = 0;
         kd = std::max((b1 - s12 * ks) / s11, 0.0);
         if (kd == 0 && s22 > 0) ks = std::max(b2 / s22, 0.0);
-        double e = 0;
-        for (std::size_t k = 0; k < r.size(); ++k) {
-          const double d = r[k] - kd - ks * M_PI * std::pow(std::max(cos_h[k], 0.0), ke);
-          e += d * d;
-        }
-        return e;
+        // Σ (r − kd − ks g)² from the same sums.
+        return rr + kd * kd * s11 + ks * ks * s22 - 2 * kd * b1 - 2 * ks * b2 + 2 * kd * ks * s12;
       };
       double best_ke = 1, best_e = INFINITY, kd = 0, ks = 0;
       for (double log_ke = 0; log_ke <= std::log(1e4) + 1e-9; log_ke += std::log(1e4) / 40) {
