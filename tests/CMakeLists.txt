@@ -8,7 +8,7 @@ find_library(OPENCV_CORE opencv_core REQUIRED)
 find_library(OPENCV_STRUCTURED_LIGHT opencv_structured_light REQUIRED)
 
 add_executable(spax_tests
-  main.cpp test_support.cpp spax_test_files.cpp
+  main.cpp test_support.cpp spax_test_files.cpp virtual_scan.cpp
   spectrum_test.cpp observer_test.cpp illuminant_test.cpp color_spaces_test.cpp rgb_space_test.cpp
   chromatic_adaptation_test.cpp delta_e_test.cpp cct_test.cpp upsampling_test.cpp
   spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp sensor_test.cpp gray_code_test.cpp capture_manifest_test.cpp frame_tiff_test.cpp tac7_test.cpp virtual_scanner_test.cpp hdr_merge_test.cpp camera_response_test.cpp spectral_reconstruction_test.cpp capture_calibration_test.cpp photon_transfer_test.cpp colour_correction_test.cpp delaunay_test.cpp geometry_test.cpp ply_test.cpp gdal_grid_test.cpp opencv_gray_code_test.cpp sample_store_test.cpp texel_clustering_test.cpp dichromatic_fit_test.cpp)

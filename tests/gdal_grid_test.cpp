@@ -14,6 +14,7 @@
 #include "render/tac7.hpp"
 #include "render/virtual_scanner.hpp"
 #include "test_support.hpp"
+#include "virtual_scan.hpp"
 
 using namespace spax;
 
@@ -77,10 +78,9 @@ TEST_CASE("gridding: spax and gdal_grid -a linear agree within 1e-6 mm on a plan
 TEST_CASE("gridding: spax and gdal_grid -a linear on the virtual tile's points, each against the truth") {
   Tac7Options o;
   o.resolution = 128, o.turntable_steps = 2, o.white_leds = 1, o.filtered_leds = 0;
-  const Capture c = tac7_capture_plan(o);
-  const Material tile = builtin_material("tile", {256, 1, nullptr});
-  const auto frames = simulate_frames(tile, c, {});
-  const GeometryResult g = reconstruct_geometry(c, [&](std::size_t i) { return frames[i]; });
+  const test::VirtualScan s = test::virtual_scan(o);
+  const Material& tile = s.truth;
+  const GeometryResult g = reconstruct_geometry(s.capture, s.reader());
   std::vector<Eigen::Vector3d> points;
   for (const SurfacePoint& p : g.points) points.push_back(p.position);
   test::TempDir dir;

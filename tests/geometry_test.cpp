@@ -6,6 +6,7 @@
 
 #include "fit/geometry_pipeline.hpp"
 #include "fit/height_comparison.hpp"
+#include "virtual_scan.hpp"
 #include "render/builtin_materials.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "render/tac7.hpp"
@@ -16,30 +17,20 @@ using namespace spax;
 
 namespace {
 
-struct Scan {
-  Capture capture;
-  Material truth;
-  std::vector<std::vector<std::uint16_t>> frames;
-};
-
-Scan scan(bool noise, std::uint32_t resolution = 128) {
+Tac7Options two_steps() {
   Tac7Options o;
-  o.resolution = resolution, o.turntable_steps = 2, o.white_leds = 1, o.filtered_leds = 0;
-  Scan s{tac7_capture_plan(o), builtin_material("tile", {256, 1, nullptr}), {}};
-  SimulationOptions so;
-  so.noise = noise;
-  s.frames = simulate_frames(s.truth, s.capture, so);
-  return s;
+  o.resolution = 128, o.turntable_steps = 2, o.white_leds = 1, o.filtered_leds = 0;
+  return o;
 }
 
 }  // namespace
 
 TEST_CASE("geometry: the virtual tile's heights from Gray-code structured light") {
   for (bool noise : {false, true}) {
-    const Scan s = scan(noise);
+    const test::VirtualScan s = test::virtual_scan(two_steps(), noise);
     GeometryOptions o;
     o.pitch_mm = 1.0;
-    const GeometryResult g = reconstruct_geometry(s.capture, [&](std::size_t i) { return s.frames[i]; }, o);
+    const GeometryResult g = reconstruct_geometry(s.capture, s.reader(), o);
     REQUIRE(g.views.size() == 8);
     std::size_t decoded = 0;
     for (const auto& v : g.views) decoded += v.decoded;

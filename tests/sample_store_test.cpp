@@ -12,6 +12,7 @@
 #include "render/capture_geometry.hpp"
 #include "render/tac7.hpp"
 #include "render/virtual_scanner.hpp"
+#include "virtual_scan.hpp"
 
 using namespace spax;
 
@@ -37,10 +38,10 @@ TEST_CASE("camera projection inverts camera rays, with radial distortion and the
 TEST_CASE("sample store and photometric stereo on the virtual tile: normals and albedo against the truth") {
   Tac7Options o;
   o.resolution = 128, o.turntable_steps = 2, o.white_leds = 12, o.filtered_leds = 0;
-  const Capture c = tac7_capture_plan(o);
-  const Material tile = builtin_material("tile", {256, 1, nullptr});
-  const auto frames = simulate_frames(tile, c, {});
-  auto read = [&](std::size_t i) { return frames[i]; };
+  const test::VirtualScan scan = test::virtual_scan(o);
+  const Capture& c = scan.capture;
+  const Material& tile = scan.truth;
+  const FrameReader read = scan.reader();
   GeometryOptions go;
   go.pitch_mm = 1.0;
   const GeometryResult g = reconstruct_geometry(c, read, go);

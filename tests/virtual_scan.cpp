@@ -1,0 +1,16 @@
+#include "virtual_scan.hpp"
+
+#include "render/builtin_materials.hpp"
+#include "render/virtual_scanner.hpp"
+
+namespace spax::test {
+
+VirtualScan virtual_scan(const Tac7Options& options, bool noise, std::size_t tile_resolution) {
+  VirtualScan s{tac7_capture_plan(options), builtin_material("tile", {tile_resolution, 1, nullptr}), {}};
+  SimulationOptions so;
+  so.noise = noise;
+  s.frames = simulate_frames(s.truth, s.capture, so);
+  return s;
+}
+
+}  // namespace spax::test
