@@ -11,6 +11,7 @@ int format(int argc, char** argv);
 int simulate(int argc, char** argv);
 int hdr(int argc, char** argv);
 int geometry(int argc, char** argv);
+int fit(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

@@ -19,6 +19,8 @@ const Entry kBenches[] = {
     {"hdr", "linear HDR merge, 4096² mono 16-bit × 3 exposures, against a per-pixel reference and the measured bandwidth limit",
      spax::bench::hdr},
     {"geometry", "Gray-code decoding (Mpixel/s) and triangulation (points/s) of one 2048² view of builtin:tac7", spax::bench::geometry},
+    {"fit", "per-texel Lambert + anisotropic Ward fit (96 mono observations) in texels/s, against one Ceres Problem per texel; the dichromatic backend",
+     spax::bench::fit},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace
