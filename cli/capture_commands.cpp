@@ -21,13 +21,14 @@ namespace {
 
 const char* kSimulateHelp =
     "usage: spax simulate --material builtin:tile|FILE.spax --device builtin:tac7|MANIFEST.xml -o DIR\n"
-    "                     [--resolution N] [--turntable-steps K] [--exposures N] [--seed S] [--noise on|off]\n"
-    "                     [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off] [--vignetting on|off]\n"
+    "                     [--resolution N] [--turntable-steps K] [--exposures N] [--shortest-exposure S] [--seed S]\n"
+    "                     [--noise on|off] [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off] [--vignetting on|off]\n"
     "                     [--dark-frames on|off] [--material-resolution N] [--quiet]\n\n"
     "Renders every frame of the device's plan from the material with the device's geometry, light\n"
     "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
     "turntable step, and DIR/truth.spax (the material that was simulated). --resolution is the\n"
-    "cameras' (builtin:tac7, default 64); builtin:tac7 also takes one dark frame per view and\n"
+    "cameras' (builtin:tac7, default 64); the white LEDs' brackets are --exposures times ×4 apart from\n"
+    "--shortest-exposure (default 0.004 s; shorter keeps highlights unclipped). builtin:tac7 also takes one dark frame per view and\n"
     "exposure time (--dark-frames off to leave them out). DIR must not exist yet.\n";
 const char* kCheckHelp =
     "usage: spax capture check DIR\n\n"
@@ -39,7 +40,7 @@ const char* kCheckHelp =
 int run_simulate(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {{"--material", true}, {"--device", true}, {"-o", true}, {"--resolution", true}, {"--turntable-steps", true},
-                   {"--exposures", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
+                   {"--exposures", true}, {"--shortest-exposure", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
                    {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}, {"--vignetting", true},
                    {"--dark-frames", true}},
                   "spax simulate");
@@ -56,6 +57,7 @@ int run_simulate(const std::vector<std::string>& argv) {
     if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
     if (auto v = args.get("--turntable-steps")) o.turntable_steps = static_cast<std::uint32_t>(parse_count(*v, "--turntable-steps"));
     if (auto v = args.get("--exposures")) o.exposures = static_cast<std::uint32_t>(parse_count(*v, "--exposures"));
+    if (auto v = args.get("--shortest-exposure")) o.shortest_exposure_s = parse_real(*v, "--shortest-exposure");
     if (auto v = args.get("--white-leds")) o.white_leds = static_cast<std::uint32_t>(parse_count(*v, "--white-leds"));
     if (auto v = args.get("--filtered-leds")) o.filtered_leds = static_cast<std::uint32_t>(parse_count(*v, "--filtered-leds"));
     if (auto v = args.get("--filters")) o.filters = static_cast<std::uint32_t>(parse_count(*v, "--filters"));
@@ -75,7 +77,7 @@ int run_simulate(const std::vector<std::string>& argv) {
     o.dark_frames = dark == "on";
     capture = tac7_capture_plan(o);
   } else {
-    for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--white-leds", "--filtered-leds", "--filters", "--projector",
+    for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--shortest-exposure", "--white-leds", "--filtered-leds", "--filters", "--projector",
                                "--vignetting", "--dark-frames"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7; a device file fixes it");
     capture = read_capture_manifest(device);

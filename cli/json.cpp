@@ -69,6 +69,13 @@ void Json::write_string(std::string_view text) {
 Json& Json::value(double number) { separate(); out_ += json_number(number); return *this; }
 Json& Json::value(bool flag) { separate(); out_ += flag ? "true" : "false"; return *this; }
 
+Json& Json::raw(std::string_view json) {
+  separate();
+  while (!json.empty() && (json.back() == '\n' || json.back() == ' ')) json.remove_suffix(1);
+  out_ += json;
+  return *this;
+}
+
 Json& Json::numbers(const double* values, std::size_t count) {
   begin_array();
   for (std::size_t i = 0; i < count; ++i) value(values[i]);

@@ -20,6 +20,7 @@ public:
   Json& value(int number) { return value(static_cast<double>(number)); }
   Json& value(bool flag);
   Json& numbers(const double* values, std::size_t count);
+  Json& raw(std::string_view json);  // a value that is JSON text already (another writer's output, a file)
   const std::string& str() const { return out_; }
 
 private:

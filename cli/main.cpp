@@ -35,6 +35,8 @@ std::string overview_help() {
          "  hdr               a capture folder to calibrated HDR frames (spax hdr CAPTURE -o DIR)\n"
          "  hdr merge         merge exposure brackets of a photograph into a linear HDR EXR\n"
          "  geometry          structured light → height raster in mm (+ confidence, normals, PLY points)\n"
+         "  scan              a capture → measured spectral SVBRDF (.spax): HDR, calibration, geometry, fit\n"
+         "  demo              builtin:tile → simulate → scan → audit → compare with the truth (report.json, index.html)\n"
          "  help              this text\n"
          "  --version         the version\n";
 }
@@ -63,6 +65,8 @@ int main(int argc, char** argv) {
     if (args[1] == "capture") return spax::cli::run_capture(args);
     if (args[1] == "hdr") return spax::cli::run_hdr(args);
     if (args[1] == "geometry") return spax::cli::run_geometry(args);
+    if (args[1] == "scan") return spax::cli::run_scan(args);
+    if (args[1] == "demo") return spax::cli::run_demo(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

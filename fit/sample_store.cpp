@@ -22,7 +22,8 @@ struct Toward {
 
 }  // namespace
 
-SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, const HeightRaster& r) {
+SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, const HeightRaster& r,
+                               const std::function<bool(const CalibratedFrame&)>& use) {
   const Heightfield hf(r.width, r.height, r.pitch_mm, r.height_mm);
   const std::vector<float> normals = raster_normals(r);
   const std::size_t texels = r.width * r.height;
@@ -62,7 +63,7 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   };
   std::vector<LitFrame> frames;
   for (const CalibratedFrame& f : cal.frames) {
-    if (!f.calibrated) continue;
+    if (!f.calibrated || (use && !use(f))) continue;
     const CaptureLight& light = capture_item(c.lights, f.light, "light");
     const auto key = std::make_pair(light.kind, f.filter);
     if (!band_of.count(key)) {

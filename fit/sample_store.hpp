@@ -3,6 +3,7 @@
 // by the heightfield, so that per-texel fits read their samples contiguously.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ public:
 // Projects every calibrated lit frame of `calibration` onto `raster`. A sample is kept when the
 // texel faces the camera and the light (by the raster's own normal, with a margin), the camera's
 // pixel is unflagged, and neither the camera's nor the light's ray is blocked by the heightfield.
-SampleStore build_sample_store(const Capture& capture, const CaptureCalibration& calibration, const HeightRaster& raster);
+// `use`, when given, selects the frames (held-out frames stay out of a fit this way).
+SampleStore build_sample_store(const Capture& capture, const CaptureCalibration& calibration, const HeightRaster& raster,
+                               const std::function<bool(const CalibratedFrame&)>& use = {});
 
 }  // namespace spax

@@ -31,23 +31,29 @@ struct BandSums {
   double aa = 0, as = 0, ss = 0, am = 0, sm = 0, mm = 0;
   double kd = 0, ks = 0;
   bool use_kd = true, use_ks = true;
-  void solve() {
-    // Non-negative least squares in two unknowns: the unconstrained solution, else the better
-    // of the two one-column solutions, else zero.
+  // Least squares in two unknowns within kd ≥ 0, 0 ≤ ks ≤ ks_max (a bounded lobe: without the
+  // upper bound, a grazing-only Fresnel lobe can take ks in the thousands): the unconstrained
+  // solution if feasible, else the best point on the box's edges.
+  void solve(double ks_max) {
     const double ridge = 1e-12 * (aa + ss) + 1e-300;
     const double det = (aa + ridge) * (ss + ridge) - as * as;
-    kd = ks = 0, use_kd = use_ks = false;
     if (det > 1e-9 * (aa + ridge) * (ss + ridge)) {
       const double d = ((ss + ridge) * am - as * sm) / det, s = ((aa + ridge) * sm - as * am) / det;
-      if (d >= 0 && s >= 0) {
+      if (d >= 0 && s >= 0 && s <= ks_max) {
         kd = d, ks = s, use_kd = use_ks = true;
         return;
       }
     }
-    const double d_only = aa > 0 ? std::max(am / aa, 0.0) : 0.0, s_only = ss > 0 ? std::max(sm / ss, 0.0) : 0.0;
-    const double gain_d = d_only * am, gain_s = s_only * sm;  // cost decrease of each one-column fit
-    if (gain_d >= gain_s && d_only > 0) kd = d_only, use_kd = true;
-    else if (s_only > 0) ks = s_only, use_ks = true;
+    double best = INFINITY, best_kd = 0, best_ks = 0;
+    bool best_uses_kd = false, best_uses_ks = false;
+    auto consider = [&](double d, double s, bool free_kd, bool free_ks) {
+      kd = d, ks = s;
+      const double c = cost();
+      if (c < best) best = c, best_kd = d, best_ks = s, best_uses_kd = free_kd, best_uses_ks = free_ks;
+    };
+    for (double s : {0.0, ks_max}) consider(aa > 0 ? std::max((am - s * as) / aa, 0.0) : 0.0, s, aa > 0, false);  // ks on a bound, kd free
+    consider(0.0, ss > 0 ? std::clamp(sm / ss, 0.0, ks_max) : 0.0, false, ss > 0);                                // kd = 0, ks free
+    kd = best_kd, ks = best_ks, use_kd = best_uses_kd && kd > 0, use_ks = best_uses_ks && ks > 0 && ks < ks_max;
   }
   double cost() const { return mm + kd * kd * aa + ks * ks * ss + 2 * kd * ks * as - 2 * kd * am - 2 * ks * sm; }
 };
@@ -113,7 +119,7 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
     b.am += row.a * m, b.sm += row.s * m, b.mm += m * m;
   }
   ev.data_cost = 0;
-  for (BandSums& b : ev.bands) b.solve(), ev.data_cost += std::max(b.cost(), 0.0);
+  for (BandSums& b : ev.bands) b.solve(set.max_ks), ev.data_cost += std::max(b.cost(), 0.0);
   ev.cost = ev.data_cost;
   const double w2 = set.prior_weight * set.prior_weight;
   const double pax = st.log_ax - std::log(set.prior.alpha_x), pay = st.log_ay - std::log(set.prior.alpha_y);

@@ -29,6 +29,7 @@ struct WardFitSettings {
   double epsilon = 0.01;
   int max_iterations = 40;
   double min_alpha = 0.005, max_alpha = 1.0;
+  double max_ks = 1.0;  // ks is a tint of a lobe normalised to ρs = 1: a physical lobe has ks ≤ 1
   // A weak pull of ln α toward `prior` (the texel's cluster) so texels that saw no highlight keep
   // their cluster's lobe instead of drifting: residual prior_weight · (ln α − ln α_prior).
   double prior_weight = 0;

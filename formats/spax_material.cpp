@@ -102,6 +102,10 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
   add_floats("phi", svbrdf->phi.data(), 1, appearance, "anisotropy rotation about the normal, rad");
   add_floats("f0", svbrdf->f0.data(), 1, appearance, "Schlick F0");
   add_floats("normal", svbrdf->normal.front().data(), 3, appearance, "shading normal x, y, z in the surface frame");
+  for (const AuxiliaryMap& a : material.auxiliary) {
+    if (a.values.size() != std::size_t(w) * h) throw std::invalid_argument("write_spax: auxiliary map '" + a.name + "' does not match the heightfield");
+    add_floats(a.name, a.values.data(), 1, Dtype::F32, a.meaning);
+  }
 
   bool anisotropic = false;
   for (std::size_t t = 0; t < std::size_t(w) * h && !anisotropic; ++t) anisotropic = svbrdf->alpha_x[t] != svbrdf->alpha_y[t];
@@ -122,6 +126,11 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
     for (std::size_t r = 0; r < material.region_names.size(); ++r)
       x += "      <region index=\"" + std::to_string(r) + "\" name=\"" + xml_escape(material.region_names[r]) + "\"/>\n";
     x += "    </regions>\n";
+  }
+  if (!material.auxiliary.empty()) {
+    x += "    <auxiliary>\n";
+    for (const AuxiliaryMap& a : material.auxiliary) x += "      <entry map=\"" + xml_escape(a.name) + "\"/>\n";
+    x += "    </auxiliary>\n";
   }
   x += "    <colour space=\"spectral\" observer=\"1931\" note=\"linear reflectance factors on the grid\"/>\n";
   x += "    <provenance>\n      <entry key=\"software\" value=\"" + xml_escape(spax_version_string()) + "\"/>\n";
@@ -241,6 +250,12 @@ Material read_spax(const std::filesystem::path& path) {
                          std::to_string(m.regions[t]) + ", but only " + std::to_string(m.region_names.size()) + " are listed");
     }
   }
+  if (const XmlNode* auxiliary = material_node.child("auxiliary"))
+    for (const XmlNode* e : auxiliary->children_named("entry")) {
+      const MapInfo& info = reader.map(required(*e, "map"));
+      const BigBuffer<float> values = load(info.name, 1);
+      m.auxiliary.push_back({info.name, info.meaning, std::vector<float>(values.begin(), values.end())});
+    }
   if (const XmlNode* provenance = material_node.child("provenance"))
     for (const XmlNode* e : provenance->children_named("entry"))
       if (required(*e, "key") != "software") m.metadata[required(*e, "key")] = required(*e, "value");

@@ -12,6 +12,13 @@
 
 namespace spax {
 
+// A per-texel float map that travels with a material without being part of its appearance:
+// a fit's residual, iterations and flags.
+struct AuxiliaryMap {
+  std::string name, meaning;
+  std::vector<float> values;  // texel-major, one per texel
+};
+
 struct Material {
   std::string name;
   Heightfield heightfield;
@@ -20,6 +27,7 @@ struct Material {
   std::vector<std::uint16_t> regions;
   std::vector<std::string> region_names;
   std::map<std::string, std::string> metadata;
+  std::vector<AuxiliaryMap> auxiliary;
 
   const Representation& primary() const { return *representations.front(); }
 };

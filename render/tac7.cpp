@@ -42,6 +42,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
   if (o.resolution < 8 || o.resolution > 8192) throw InputError("--resolution " + std::to_string(o.resolution) + " must be 8..8192");
   if (o.turntable_steps < 1 || o.turntable_steps > 360) throw InputError("--turntable-steps must be 1..360");
   if (o.exposures < 1 || o.exposures > 8) throw InputError("--exposures must be 1..8");
+  if (!(o.shortest_exposure_s >= 1e-6 && o.shortest_exposure_s <= 10)) throw InputError("--shortest-exposure must be 1e-6 .. 10 s");
   if (o.white_leds < 1 || o.white_leds > 1000 || o.filters > 64 || o.filtered_leds > 64)
     throw InputError("builtin:tac7: LED and filter counts out of range");
 
@@ -114,13 +115,13 @@ Capture tac7_capture_plan(const Tac7Options& o) {
       std::uint32_t page = 0;
       for (std::uint32_t k = 0; k < o.white_leds; ++k)
         for (std::uint32_t e = 0; e < o.exposures; ++e)
-          c.frames.push_back({file, page++, cam.id, "w" + std::to_string(k), "", s, 0.004 * std::pow(4.0, e), -1});
+          c.frames.push_back({file, page++, cam.id, "w" + std::to_string(k), "", s, o.shortest_exposure_s * std::pow(4.0, e), -1});
       for (std::uint32_t k = 0; k < o.filtered_leds; ++k)
         for (const CaptureFilter& f : c.filters) c.frames.push_back({file, page++, cam.id, "c" + std::to_string(k), f.id, s, 0.05, -1});
       for (std::size_t p = 0; p < patterns; ++p) c.frames.push_back({file, page++, cam.id, "", "", s, 0.02, static_cast<int>(p)});
       if (o.dark_frames) {  // the lens capped: black level, dark current and read noise only
         std::vector<double> times;
-        for (std::uint32_t e = 0; e < o.exposures; ++e) times.push_back(0.004 * std::pow(4.0, e));
+        for (std::uint32_t e = 0; e < o.exposures; ++e) times.push_back(o.shortest_exposure_s * std::pow(4.0, e));
         if (o.filtered_leds > 0 && o.filters > 0) times.push_back(0.05);
         if (patterns > 0) times.push_back(0.02);
         std::sort(times.begin(), times.end());

@@ -11,6 +11,7 @@ struct Tac7Options {
   std::uint32_t resolution = 64;       // camera pixels per side
   std::uint32_t turntable_steps = 2;
   std::uint32_t exposures = 1;         // exposure brackets for the white LEDs (×4 apart)
+  double shortest_exposure_s = 0.004;  // the first bracket; highlights need it short
   std::uint32_t white_leds = 30;
   std::uint32_t filtered_leds = 4;     // behind the filter wheel
   std::uint32_t filters = 10;

@@ -17,9 +17,8 @@ constexpr double kLedRadius = 400;         // mm: intensity 1 gives the referenc
 constexpr double kReferenceExposure = 0.004;  // s
 constexpr double kHolderReflectance = 0.05;   // black anodised aluminium
 
-// SPD × filter × QE integrated at 1 nm over 380–780 nm against the tent functions of the
-// material grid: response_k · f_k summed over k is then the exact integral of the band against
-// the material's piecewise-linear spectrum (narrow filters are not sampled at the grid's step).
+}  // namespace
+
 std::vector<double> band_response(const SampledSpectrum& spd, const CaptureFilter* filter, const SampledSpectrum& qe,
                                   const WavelengthGrid& grid) {
   std::vector<double> r(grid.count, 0.0);
@@ -35,7 +34,6 @@ std::vector<double> band_response(const SampledSpectrum& spd, const CaptureFilte
   return r;
 }
 
-}  // namespace
 
 std::vector<double> frame_electrons(const Material& material, const Capture& capture, const CaptureFrame& frame,
                                     const SimulationOptions& options) {

@@ -18,6 +18,12 @@ struct SimulationOptions {
   std::function<void(double)> progress;  // fraction of frames done
 };
 
+// A device band (light SPD × filter × camera QE; no filter: nullptr) integrated at 1 nm over
+// 380–780 nm against the tent functions of `grid`: Σ_k response_k f_k is the exact integral of
+// the band against the piecewise-linear spectrum f on the grid. The forward model's bands, and
+// the rows the fit reconstructs spectra from.
+std::vector<double> band_response(const SampledSpectrum& spd, const CaptureFilter* filter, const SampledSpectrum& qe, const WavelengthGrid& grid);
+
 // The expected photo-electrons of one frame, per pixel (no noise), row-major.
 std::vector<double> frame_electrons(const Material& material, const Capture& capture, const CaptureFrame& frame,
                                     const SimulationOptions& options);

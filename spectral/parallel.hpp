@@ -3,6 +3,7 @@
 // for any thread count.
 #pragma once
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdlib>
 #include <exception>
@@ -42,6 +43,22 @@ void parallel_for(std::size_t count, Body&& body, unsigned threads = default_thr
   for (auto& w : workers) w.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+// Like parallel_for, but threads take chunks of `grain` indices in turn from a shared counter,
+// so uneven work (texels with many samples, several starts) stays balanced. body(begin, end)
+// must write only per-index results for the outcome to be independent of the schedule.
+template <typename Body>
+void parallel_for_dynamic(std::size_t count, std::size_t grain, Body&& body, unsigned threads = default_thread_count()) {
+  grain = std::max<std::size_t>(grain, 1);
+  const std::size_t chunks = (count + grain - 1) / grain;
+  std::atomic<std::size_t> next{0};
+  parallel_for(
+      std::min<std::size_t>(threads, std::max<std::size_t>(chunks, 1)),
+      [&](std::size_t, std::size_t) {
+        for (std::size_t c; (c = next.fetch_add(1)) < chunks;) body(c * grain, std::min(count, (c + 1) * grain));
+      },
+      threads);
 }
 
 }  // namespace spax

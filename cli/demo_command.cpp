@@ -1,0 +1,142 @@
+// `spax demo [-o DIR] [--size small|medium]`: builtin:tile → spax simulate → spax scan → spax
+// audit → the scan compared with the truth, in DIR/report.json and DIR/index.html.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/json.hpp"
+#include "cli/number_arguments.hpp"
+#include "cli/scan_report.hpp"
+#include "fit/svbrdf_comparison.hpp"
+#include "formats/atomic_file.hpp"
+#include "formats/capture_manifest.hpp"
+#include "formats/spax_material.hpp"
+#include "formats/text_lines.hpp"
+#include "spectral/error.hpp"
+
+namespace spax::cli {
+namespace {
+
+const char* kDemoHelp =
+    "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward] [--threads N] [--quiet]\n\n"
+    "The main job on built-in data: builtin:tile (a glazed relief tile with a brushed-metal band)\n"
+    "captured by the virtual builtin:tac7 with sensor noise (small: 192² cameras, 2 turntable steps,\n"
+    "exposures of 0.25, 1 and 4 ms, 30 white LEDs, 4 LEDs behind 10 filters; medium: 320², 3 steps), scanned with every\n"
+    "sixth white LED held out, audited, and compared with the truth: median normal, roughness and\n"
+    "anisotropy-axis errors, kd ΔE00 under D65, height RMSE, and the held-out samples' relative\n"
+    "RMSE. Writes DIR (default spax-demo; must not exist) with capture/, material.spax, audit/,\n"
+    "report.json and index.html, and prints the table.\n";
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+struct Goal {
+  const char* key;
+  const char* what;
+  double value, limit;  // limit ≤ 0: no goal
+};
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+int run_demo(const std::vector<std::string>& argv) {
+  const Args args(argv, 2, {{"-o", true}, {"--size", true}, {"--model", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
+  if (args.help()) return std::cout << kDemoHelp, 0;
+  const std::filesystem::path out = args.get_or("-o", "spax-demo");
+  const std::string size = args.get_or("--size", "small");
+  if (size != "small" && size != "medium") throw InputError("--size '" + size + "': use small or medium");
+  const WardFitSettings model = parse_model(args);
+  apply_threads(args);
+  const bool quiet = args.flag("--quiet");
+  AtomicFolder folder(out);  // nothing appears at DIR unless every step succeeds
+  const std::filesystem::path work = folder.path();
+
+  // 1. The virtual capture, through the same command a user runs.
+  auto t = std::chrono::steady_clock::now();
+  const bool small = size == "small";
+  run_simulate({"spax", "simulate", "--material", "builtin:tile", "--device", "builtin:tac7", "-o", (work / "capture").string(), "--resolution",
+                small ? "192" : "320", "--turntable-steps", small ? "2" : "3", "--exposures", "3", "--shortest-exposure", "0.00025", "--material-resolution", small ? "256" : "512",
+                "--quiet"});
+  const double simulate_s = seconds_since(t);
+
+  // 2. The scan, every sixth white LED held out of the fit.
+  t = std::chrono::steady_clock::now();
+  const Capture capture = read_capture_manifest(work / "capture" / "manifest.xml");
+  std::set<std::string> held_out;
+  std::size_t white = 0;
+  for (const CaptureLight& l : capture.lights)
+    if (l.kind == "white" && white++ % 6 == 3) held_out.insert(l.id);
+  ScanOptions options;
+  options.fit.ward = model;
+  options.fit.ward.fresnel = true;  // the tile's glaze and metal have Fresnel
+  options.hold_out = [&](const CalibratedFrame& f) { return held_out.count(f.light) > 0; };
+  const ScanResult scan = scan_folder(work / "capture", options, quiet);
+  write_spax(work / "material.spax", scan.material);
+  const double scan_s = seconds_since(t);
+
+  // 3. The audit of the scanned material.
+  t = std::chrono::steady_clock::now();
+  run_audit({"spax", "audit", (work / "material.spax").string(), "--size", "384x384", "--quiet", "-o", (work / "audit").string()});
+  const double audit_s = seconds_since(t);
+
+  // 4. Against the truth.
+  const Material truth = read_spax(work / "capture" / "truth.spax");
+  const SvbrdfRecovery rec = compare_svbrdf(scan, truth, capture);
+  const std::vector<Goal> goals = {
+      {"normal_deg_median", "median normal error, deg", rec.normal_deg_median, 1.0},
+      {"alpha_rel_median", "median relative error of alpha_x, alpha_y", rec.alpha_rel_median, 0.05},
+      {"phi_deg_median", "median anisotropy-axis error, deg (alpha_y/alpha_x > 1.5)", rec.phi_deg_median, 3.0},
+      {"kd_dE00_mean", "mean kd CIEDE2000 under D65", rec.kd_dE00_mean, 1.0},
+      {"height_rmse_mm", "height RMSE, mm", rec.height_rmse_mm, 0},
+      {"rerender_rel_rmse", "relative RMSE of held-out samples", rec.rerender_rel_rmse, 0.03},
+      {"rerender_rel_median", "median relative error of held-out samples", rec.rerender_rel_median, 0},
+      {"measured_rel_rmse", "relative RMSE of the held-out measurements themselves", rec.measured_rel_rmse, 0},
+  };
+
+  Json j;
+  j.begin_object().key("size").value(size).key("recovery").begin_object();
+  for (const Goal& g : goals) j.key(g.key).value(g.value);
+  j.key("texels").value(static_cast<double>(rec.texels)).key("specular_texels").value(static_cast<double>(rec.specular_texels));
+  j.key("anisotropic_texels").value(static_cast<double>(rec.anisotropic_texels)).key("held_out_samples").value(static_cast<double>(rec.held_out_samples));
+  j.end_object();
+  j.key("audit").raw(detail::read_text_file(work / "audit" / "audit.json"));
+  j.key("timing_s").begin_object().key("simulate").value(simulate_s).key("scan").value(scan_s).key("audit").value(audit_s).end_object();
+  j.key("scan").raw(scan_report_json(scan).str());
+  j.end_object();
+  write_file_atomically(work / "report.json", j.str() + "\n");
+
+  std::ostringstream html;
+  html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>spax demo</title><style>body{font-family:sans-serif;max-width:60em;margin:2em auto}"
+          "td,th{padding:.2em .8em;text-align:left}.ok{color:#070}.miss{color:#a00}</style></head><body>\n";
+  html << "<h1>spax demo: builtin:tile through the virtual tac7</h1>\n<p>" << html_escape(size) << " capture: " << capture.frames.size()
+       << " frames; " << scan.samples << " samples on " << scan.geometry.raster.width << "×" << scan.geometry.raster.height
+       << " texels; " << held_out.size() << " white LEDs held out of the fit.</p>\n<table><tr><th>recovery</th><th>value</th><th>goal</th></tr>\n";
+  for (const Goal& g : goals)
+    html << "<tr><td>" << g.what << "</td><td>" << format_fixed(g.value, 4) << "</td><td"
+         << (g.limit > 0 ? (g.value < g.limit ? " class=\"ok\">&lt; " : " class=\"miss\">&lt; ") + format_number(g.limit) : std::string(">")) << "</td></tr>\n";
+  html << "</table>\n<p>Timing: simulate " << format_fixed(simulate_s, 1) << " s, scan " << format_fixed(scan_s, 1) << " s, audit "
+       << format_fixed(audit_s, 1) << " s.</p>\n<p>The scanned material's audit (spectral against RGB relighting): <a href=\"audit/index.html\">audit/index.html</a>. "
+       << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n</body></html>\n";
+  write_file_atomically(work / "index.html", html.str());
+  folder.commit();
+
+  std::printf("spax demo (%s): simulate %.1f s, scan %.1f s, audit %.1f s\n", size.c_str(), simulate_s, scan_s, audit_s);
+  for (const Goal& g : goals)
+    std::printf("  %-58s %10s %s\n", g.what, format_fixed(g.value, 4).c_str(),
+                g.limit > 0 ? ((g.value < g.limit ? "ok, < " : "MISSED, goal < ") + format_number(g.limit)).c_str() : "");
+  std::printf("%s: report.json, index.html, material.spax, audit/, capture/\n", out.string().c_str());
+  return 0;
+}
+
+}  // namespace spax::cli

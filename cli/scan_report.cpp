@@ -1,0 +1,75 @@
+#include "cli/scan_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "cli/number_arguments.hpp"
+
+namespace spax::cli {
+namespace {
+
+struct FitCounts {
+  std::size_t fitted = 0, filled = 0, unseen = 0;
+  double median_residual = 0, median_iterations = 0;
+};
+
+FitCounts count_fit(const SvbrdfFitResult& fit) {
+  FitCounts c;
+  std::vector<double> residual, iterations;
+  for (std::size_t t = 0; t < fit.flag.size(); ++t) {
+    if (fit.flag[t] == kTexelFitted) ++c.fitted, residual.push_back(fit.rel_rms[t]), iterations.push_back(fit.iterations[t]);
+    else if (fit.flag[t] == kTexelFilled) ++c.filled;
+    else ++c.unseen;
+  }
+  auto median = [](std::vector<double>& v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  c.median_residual = median(residual), c.median_iterations = median(iterations);
+  return c;
+}
+
+}  // namespace
+
+Json scan_report_json(const ScanResult& scan) {
+  const FitCounts c = count_fit(scan.fit);
+  const HeightRaster& r = scan.geometry.raster;
+  Json j;
+  j.begin_object();
+  j.key("texels").value(static_cast<double>(r.width * r.height)).key("width").value(static_cast<double>(r.width));
+  j.key("height").value(static_cast<double>(r.height)).key("pitch_mm").value(r.pitch_mm);
+  j.key("bands").begin_array();
+  for (const SampleBand& b : scan.bands) j.value(b.filter.empty() ? b.light_kind : b.filter);
+  j.end_array();
+  j.key("frames").value(static_cast<double>(scan.frames)).key("samples").value(static_cast<double>(scan.samples));
+  j.key("fit").begin_object();
+  j.key("model").value(scan.material.metadata.count("model") ? scan.material.metadata.at("model") : std::string());
+  j.key("fitted").value(static_cast<double>(c.fitted)).key("filled").value(static_cast<double>(c.filled)).key("unseen").value(static_cast<double>(c.unseen));
+  j.key("median_rel_residual").value(c.median_residual).key("median_iterations").value(c.median_iterations);
+  j.key("clusters").begin_array();
+  for (const ClusterSeed& s : scan.fit.seeds)
+    j.begin_object().key("alpha_x").value(s.shape.alpha_x).key("alpha_y").value(s.shape.alpha_y).key("phi").value(s.phi).key("f0").value(s.shape.f0)
+        .key("anisotropic").value(s.anisotropic).key("median_rel_residual").value(s.rel_rms).end_object();
+  j.end_array().end_object();
+  std::size_t points = scan.geometry.points.size();
+  j.key("geometry").begin_object().key("points").value(static_cast<double>(points)).key("outliers").value(static_cast<double>(scan.geometry.outliers)).end_object();
+  j.key("seconds").begin_object();
+  for (const auto& [stage, s] : scan.seconds) j.key(stage).value(s);
+  j.end_object();
+  j.end_object();
+  return j;
+}
+
+void print_scan_summary(const ScanResult& scan, const std::filesystem::path& out) {
+  const FitCounts c = count_fit(scan.fit);
+  const HeightRaster& r = scan.geometry.raster;
+  double total = 0;
+  for (const auto& [stage, s] : scan.seconds) total += s;
+  std::printf("%s: %zux%zu texels at %s mm, %zu bands, %zu samples from %zu lit frames\n", out.string().c_str(), r.width, r.height,
+              format_fixed(r.pitch_mm, 3).c_str(), scan.bands.size(), scan.samples, scan.frames);
+  std::printf("fit: %zu texels fitted, %zu filled from their cluster, %zu unseen; median relative residual %s, median %g iterations; %s s\n",
+              c.fitted, c.filled, c.unseen, format_fixed(c.median_residual, 4).c_str(), c.median_iterations, format_fixed(total, 1).c_str());
+}
+
+}  // namespace spax::cli

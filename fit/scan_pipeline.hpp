@@ -1,0 +1,37 @@
+// `spax scan` as a library call: a capture → calibrated HDR frames → geometry → the sample store
+// → the SVBRDF fit → a Material, with what each stage measured and how long it took.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+
+#include "fit/capture_calibration.hpp"
+#include "fit/geometry_pipeline.hpp"
+#include "fit/sample_store.hpp"
+#include "fit/svbrdf_fit.hpp"
+#include "render/material.hpp"
+
+namespace spax {
+
+struct ScanOptions {
+  GeometryOptions geometry;
+  SvbrdfFitOptions fit;
+  WavelengthGrid grid = WavelengthGrid::range(380, 780, 10);  // of the material's spectra
+  // Frames for which this is true stay out of the fit; their samples are kept aside (ScanResult::held_out).
+  std::function<bool(const CalibratedFrame&)> hold_out;
+  std::function<void(const std::string& stage, double fraction)> progress;
+};
+
+struct ScanResult {
+  Material material;
+  GeometryResult geometry;
+  SvbrdfFitResult fit;
+  SampleStore held_out;                  // empty without ScanOptions::hold_out
+  std::vector<SampleBand> bands;         // of the fit's store
+  std::size_t samples = 0, frames = 0;   // in the fit's store; calibrated lit frames used
+  std::map<std::string, double> seconds; // per stage: calibration, geometry, samples, fit, material
+};
+
+ScanResult scan_capture(const Capture& capture, const FrameReader& read, const ScanOptions& options);
+
+}  // namespace spax

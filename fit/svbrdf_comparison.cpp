@@ -1,0 +1,122 @@
+#include "fit/svbrdf_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "fit/height_comparison.hpp"
+#include "fit/svbrdf_material.hpp"
+#include "render/svbrdf_ward.hpp"
+#include "spectral/colorimetry.hpp"
+#include "spectral/color_spaces.hpp"
+#include "spectral/delta_e.hpp"
+#include "spectral/error.hpp"
+#include "spectral/illuminant.hpp"
+#include "spectral/observer.hpp"
+
+namespace spax {
+namespace {
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+double degrees(double cosine) { return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / M_PI; }
+
+}  // namespace
+
+SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture) {
+  const auto* true_rep = dynamic_cast<const SvbrdfWard*>(&truth.primary());
+  const auto* fit_rep = dynamic_cast<const SvbrdfWard*>(&scan.material.primary());
+  if (!true_rep || !fit_rep) throw InputError("comparison: both materials must be Lambert + Ward SVBRDFs");
+  const HeightRaster& r = scan.geometry.raster;
+  const Heightfield& hf = truth.heightfield;
+  const SvbrdfFitResult& fit = scan.fit;
+  const std::size_t nb = fit.bands;
+
+  SvbrdfRecovery out;
+  out.height_rmse_mm = compare_heights(r, hf).rmse_mm;
+  const auto d65 = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), true_rep->grid());
+  const auto d65_fit = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), fit_rep->grid());
+  // Band responses on the truth's grid, normalised, to give the truth's value in each fitted band.
+  const Eigen::MatrixXd response = band_sensitivities(capture, scan.bands, true_rep->grid());
+  std::map<std::pair<std::string, std::string>, std::size_t> band_index;
+  for (std::size_t b = 0; b < scan.bands.size(); ++b) band_index[{scan.bands[b].light_kind, scan.bands[b].filter}] = b;
+
+  std::vector<double> normal_err, alpha_err, phi_err, kd_err;
+  double diff2 = 0, truth2 = 0, measured2 = 0;
+  std::vector<double> rerender_rel;
+  std::vector<double> c(2);
+  WardFitSettings model;
+  model.variant = fit_rep->variant(), model.fresnel = fit_rep->fresnel();
+  for (std::size_t t = 0; t < r.width * r.height; ++t) {
+    if (fit.flag[t] != kTexelFitted || r.confidence[t] < 0.5) continue;
+    const double u = (r.origin_x_mm + static_cast<double>(t % r.width) * r.pitch_mm + 0.5 * hf.extent_x()) / hf.pitch();
+    const double v = (r.origin_y_mm + static_cast<double>(t / r.width) * r.pitch_mm + 0.5 * hf.extent_y()) / hf.pitch();
+    if (u < 2 || v < 2 || u > static_cast<double>(hf.width()) - 3 || v > static_cast<double>(hf.height()) - 3) continue;
+    const std::size_t tx = static_cast<std::size_t>(std::lround(u)), ty = static_cast<std::size_t>(std::lround(v)), tt = ty * hf.width() + tx;
+    const LocalFrame surface = LocalFrame::from_normal(hf.normal_at(u, v));
+    const Eigen::Vector3f& nl = true_rep->normal[tt];
+    const Vec3 true_normal = surface.to_world(Vec3(nl.x(), nl.y(), nl.z()).normalized());
+    const WardShape& shape = fit.shape[t];
+    ++out.texels;
+    normal_err.push_back(degrees(shape.frame.col(2).dot(true_normal)));
+
+    double ax = true_rep->alpha_x[tt], ay = true_rep->alpha_y[tt];
+    const LocalFrame shading = LocalFrame::from_normal(surface.to_local(true_normal)).rotated(true_rep->phi[tt]);
+    Vec3 axis = surface.to_world(shading.tangent);
+    if (ax > ay) std::swap(ax, ay), axis = surface.to_world(shading.bitangent);
+    double ks_mean = 0;
+    for (float k : true_rep->basis(tx, ty, 1)) ks_mean += k;
+    if (ks_mean / static_cast<double>(true_rep->grid().count) > 0.05) {
+      ++out.specular_texels;
+      alpha_err.push_back(std::abs(shape.alpha_x / ax - 1)), alpha_err.push_back(std::abs(shape.alpha_y / ay - 1));
+      if (ay > 1.5 * ax) ++out.anisotropic_texels, phi_err.push_back(degrees(std::abs(shape.frame.col(0).dot(axis))));
+    }
+    const auto true_kd = true_rep->basis(tx, ty, 0);
+    const auto fit_kd = fit_rep->basis(t % r.width, t / r.width, 0);
+    const Eigen::Vector3d lab_true = xyz_to_lab(d65.xyz(std::vector<double>(true_kd.begin(), true_kd.end())), d65.white);
+    const Eigen::Vector3d lab_fit = xyz_to_lab(d65_fit.xyz(std::vector<double>(fit_kd.begin(), fit_kd.end())), d65_fit.white);
+    kd_err.push_back(delta_e_2000(lab_true, lab_fit));
+
+    // Held-out samples of this texel: the fit's prediction against the truth's noise-free value.
+    if (scan.held_out.texels() != r.width * r.height) continue;
+    for (const Sample& s : scan.held_out.of(t)) {
+      const SampleBand& hb = scan.held_out.bands[s.band];
+      const auto it = band_index.find({hb.light_kind, hb.filter});
+      if (it == band_index.end()) continue;
+      const std::size_t b = it->second;
+      const Vec3 wi = s.wi.cast<double>(), wo = s.wo.cast<double>();
+      const double cos_i = wi.dot(surface.normal);
+      if (cos_i <= 0 || wo.dot(surface.normal) <= 0) continue;
+      true_rep->weights(tx, ty, surface.to_local(wi), surface.to_local(wo), c);
+      double f = 0, norm = 0;
+      const auto kd = true_rep->basis(tx, ty, 0), ks = true_rep->basis(tx, ty, 1);
+      for (std::size_t k = 0; k < kd.size(); ++k) {
+        const double w = response(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(k));
+        f += w * (c[0] * kd[k] + c[1] * ks[k]), norm += w;
+      }
+      const double true_value = M_PI * f / norm * cos_i;
+      const double predicted = ward_model_value(shape, fit.kd[t * nb + b], fit.ks[t * nb + b], model, wi, wo);
+      diff2 += (predicted - true_value) * (predicted - true_value), truth2 += true_value * true_value;
+      measured2 += (s.value - true_value) * (s.value - true_value);
+      rerender_rel.push_back(std::abs(predicted - true_value) / (true_value + 0.01));
+      ++out.held_out_samples;
+    }
+  }
+  if (out.texels == 0) throw InputError("comparison: no fitted texel overlaps the truth");
+  out.normal_deg_median = median_of(normal_err);
+  out.alpha_rel_median = median_of(alpha_err);
+  out.phi_deg_median = median_of(phi_err);
+  double sum = 0;
+  for (double e : kd_err) sum += e;
+  out.kd_dE00_mean = sum / static_cast<double>(kd_err.size());
+  out.rerender_rel_rmse = truth2 > 0 ? std::sqrt(diff2 / truth2) : NAN;
+  out.measured_rel_rmse = truth2 > 0 ? std::sqrt(measured2 / truth2) : NAN;
+  out.rerender_rel_median = median_of(rerender_rel);
+  return out;
+}
+
+}  // namespace spax

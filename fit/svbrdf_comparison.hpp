@@ -1,0 +1,29 @@
+// A scanned SVBRDF against the material that was simulated: normal, roughness, anisotropy axis
+// and diffuse colour per texel, heights, and the fit's predictions of samples held out of it
+// against the true material's values for the same directions (noise-free).
+#pragma once
+#include <cstddef>
+
+#include "fit/scan_pipeline.hpp"
+#include "render/capture.hpp"
+#include "render/material.hpp"
+
+namespace spax {
+
+struct SvbrdfRecovery {
+  double normal_deg_median = 0;   // fitted shading normal vs the true one (heightfield ∘ normal map)
+  double alpha_rel_median = 0;    // |α_fit / α_true − 1| of αx and αy, texels whose truth is specular
+  double phi_deg_median = 0;      // anisotropy axis, texels with true αy / αx > 1.5
+  double kd_dE00_mean = 0;        // CIEDE2000 of kd under D65 (CIE 1931)
+  double height_rmse_mm = 0;
+  double rerender_rel_rmse = 0;   // ‖fit − truth‖ / ‖truth‖ over the held-out samples
+  double rerender_rel_median = 0; // median |fit − truth| / (truth + 0.01) over them
+  double measured_rel_rmse = 0;   // ‖measured − truth‖ / ‖truth‖: how far the held-out samples themselves are from the truth
+  std::size_t texels = 0, specular_texels = 0, anisotropic_texels = 0, held_out_samples = 0;
+};
+
+// Texels compared: fitted ones (flag 0) with height confidence ≥ 0.5, 2 texels inside the
+// truth's border. The truth's texel is the nearest to the raster cell's position.
+SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture);
+
+}  // namespace spax

@@ -1,0 +1,99 @@
+#include "fit/svbrdf_material.hpp"
+
+#include <cmath>
+#include <deque>
+
+#include "render/svbrdf_ward.hpp"
+#include "render/virtual_scanner.hpp"
+#include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
+#include "spectral/spectral_reconstruction.hpp"
+
+namespace spax {
+namespace {
+
+// For every texel, the nearest texel with `has` set (4-neighbour breadth-first order, so ties
+// resolve the same way every run); −1 if none anywhere.
+std::vector<std::int64_t> nearest_source(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& has) {
+  std::vector<std::int64_t> source(width * height, -1);
+  std::deque<std::size_t> queue;
+  for (std::size_t t = 0; t < has.size(); ++t)
+    if (has[t]) source[t] = static_cast<std::int64_t>(t), queue.push_back(t);
+  while (!queue.empty()) {
+    const std::size_t t = queue.front();
+    queue.pop_front();
+    const std::size_t x = t % width, y = t / width;
+    const std::size_t next[4] = {x > 0 ? t - 1 : t, x + 1 < width ? t + 1 : t, y > 0 ? t - width : t, y + 1 < height ? t + width : t};
+    for (std::size_t n : next)
+      if (source[n] < 0) source[n] = source[t], queue.push_back(n);
+  }
+  return source;
+}
+
+}  // namespace
+
+Eigen::MatrixXd band_sensitivities(const Capture& capture, const std::vector<SampleBand>& bands, const WavelengthGrid& grid) {
+  if (capture.cameras.empty()) throw InputError("capture: no camera");
+  Eigen::MatrixXd rows(static_cast<Eigen::Index>(bands.size()), static_cast<Eigen::Index>(grid.count));
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const CaptureLight* light = nullptr;
+    for (const CaptureLight& l : capture.lights)
+      if (l.kind == bands[b].light_kind && !light) light = &l;
+    if (!light) throw InputError("capture: no " + bands[b].light_kind + " light for band " + std::to_string(b));
+    const CaptureFilter* filter = bands[b].filter.empty() ? nullptr : &capture_item(capture.filters, bands[b].filter, "filter");
+    const std::vector<double> r = band_response(light->spd, filter, capture.cameras.front().qe, grid);
+    for (std::size_t k = 0; k < grid.count; ++k) rows(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(k)) = r[k];
+  }
+  return rows;
+}
+
+Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Capture& capture, const std::vector<SampleBand>& bands,
+                         const WardFitSettings& model, const WavelengthGrid& grid) {
+  const std::size_t w = raster.width, h = raster.height, texels = w * h, nb = fit.bands;
+  if (fit.width != w || fit.height != h || bands.size() != nb) throw std::invalid_argument("svbrdf_material: the fit does not match the raster");
+  std::vector<std::uint8_t> fitted(texels, 0);
+  for (std::size_t t = 0; t < texels; ++t) fitted[t] = fit.flag[t] != kTexelUnseen;
+  const std::vector<std::int64_t> source = nearest_source(w, h, fitted);
+  if (texels == 0 || source[0] < 0) throw InputError("SVBRDF fit: no texel could be fitted (no texel was lit and seen often enough)");
+
+  Material m;
+  m.heightfield = Heightfield(w, h, raster.pitch_mm, raster.height_mm);
+  auto svbrdf = std::make_shared<SvbrdfWard>(w, h, grid, model.variant, model.fresnel);
+  const SpectralReconstruction reconstruction(grid, band_sensitivities(capture, bands, grid));
+  parallel_for(texels, [&](std::size_t b, std::size_t e) {
+    Eigen::VectorXd kd(static_cast<Eigen::Index>(nb)), ks(static_cast<Eigen::Index>(nb));
+    for (std::size_t t = b; t < e; ++t) {
+      const std::size_t s = static_cast<std::size_t>(source[t]);
+      for (std::size_t k = 0; k < nb; ++k) kd(static_cast<Eigen::Index>(k)) = fit.kd[s * nb + k], ks(static_cast<Eigen::Index>(k)) = fit.ks[s * nb + k];
+      const Eigen::VectorXd kd_spectrum = reconstruction.reconstruct(kd), ks_spectrum = reconstruction.reconstruct(ks);
+      for (std::size_t k = 0; k < grid.count; ++k)
+        svbrdf->kd[t * grid.count + k] = static_cast<float>(kd_spectrum(static_cast<Eigen::Index>(k))),
+                                    svbrdf->ks[t * grid.count + k] = static_cast<float>(ks_spectrum(static_cast<Eigen::Index>(k)));
+      const WardShape& shape = fit.shape[s];
+      svbrdf->alpha_x[t] = static_cast<float>(shape.alpha_x), svbrdf->alpha_y[t] = static_cast<float>(shape.alpha_y);
+      svbrdf->f0[t] = static_cast<float>(model.fresnel ? shape.f0 : 0.04);
+      // The fitted frame (holder) in the heightfield's surface frame, as the renderer builds it.
+      const LocalFrame surface = LocalFrame::from_normal(m.heightfield.normal_at(static_cast<double>(t % w), static_cast<double>(t / w)));
+      Vec3 n = surface.to_local(shape.frame.col(2));
+      if (!(n.z() > 0.05)) n = Vec3::UnitZ();  // a shading normal must face up; the flag map says which texels were odd
+      n.normalize();
+      const LocalFrame shading = LocalFrame::from_normal(n);
+      const Vec3 tangent = surface.to_local(shape.frame.col(0));
+      svbrdf->normal[t] = n.cast<float>();
+      svbrdf->phi[t] = static_cast<float>(std::atan2(tangent.dot(shading.bitangent), tangent.dot(shading.tangent)));
+    }
+  });
+  svbrdf->validate();
+  m.representations.push_back(svbrdf);
+  std::vector<float> residual(texels), iterations(texels), flag(texels), cluster(texels);
+  for (std::size_t t = 0; t < texels; ++t)
+    residual[t] = fit.rel_rms[t], iterations[t] = fit.iterations[t], flag[t] = fit.flag[t], cluster[t] = static_cast<float>(fit.cluster[t]);
+  m.auxiliary.push_back({"fit_residual", "RMS relative residual of the texel's samples", std::move(residual)});
+  m.auxiliary.push_back({"fit_iterations", "Levenberg-Marquardt iterations (0: not fitted itself)", std::move(iterations)});
+  m.auxiliary.push_back({"fit_flag", "0 fitted, 1 filled from its cluster (own fit failed), 2 unseen (nearest fitted texel)", std::move(flag)});
+  m.auxiliary.push_back({"fit_cluster", "appearance cluster (-1: none)", std::move(cluster)});
+  m.metadata["origin_mm"] = std::to_string(raster.origin_x_mm) + " " + std::to_string(raster.origin_y_mm);
+  return m;
+}
+
+}  // namespace spax

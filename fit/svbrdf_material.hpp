@@ -1,0 +1,22 @@
+// A fitted SVBRDF as a Material: the height raster as the heightfield, per-band kd and ks made
+// spectra on a wavelength grid by the spectral reconstruction (from the device's bands: light
+// SPD × filter × QE), the fitted normal and φ expressed in the heightfield's surface frame, and
+// the fit's residual, iteration and flag maps.
+#pragma once
+#include "fit/height_from_points.hpp"
+#include "fit/sample_store.hpp"
+#include "fit/svbrdf_fit.hpp"
+#include "render/capture.hpp"
+#include "render/material.hpp"
+
+namespace spax {
+
+// One row per store band on `grid` (any scale; the reconstruction normalises rows).
+Eigen::MatrixXd band_sensitivities(const Capture& capture, const std::vector<SampleBand>& bands, const WavelengthGrid& grid);
+
+// Texels never fitted (unseen, no cluster) take the nearest fitted texel's parameters and keep
+// their flag; InputError if no texel was fitted at all.
+Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Capture& capture, const std::vector<SampleBand>& bands,
+                         const WardFitSettings& model, const WavelengthGrid& grid);
+
+}  // namespace spax
