@@ -92,7 +92,8 @@ int run_demo(const std::vector<std::string>& argv) {
 
   // 4. Against the truth.
   const Material truth = read_spax(work / "capture" / "truth.spax");
-  const SvbrdfRecovery rec = compare_svbrdf(scan, truth, capture);
+  const SvbrdfComparison comparison = compare_svbrdf(scan, truth, capture);
+  const SvbrdfRecovery& rec = comparison.smooth;
   const std::vector<Goal> goals = {
       {"normal_deg_median", "median normal error, deg", rec.normal_deg_median, 1.0},
       {"alpha_rel_median", "median relative error of alpha_x, alpha_y", rec.alpha_rel_median, 0.05},
@@ -109,6 +110,14 @@ int run_demo(const std::vector<std::string>& argv) {
   for (const Goal& g : goals) j.key(g.key).value(g.value);
   j.key("texels").value(static_cast<double>(rec.texels)).key("specular_texels").value(static_cast<double>(rec.specular_texels));
   j.key("anisotropic_texels").value(static_cast<double>(rec.anisotropic_texels)).key("held_out_samples").value(static_cast<double>(rec.held_out_samples));
+  j.key("smooth_deg").value(comparison.smooth_deg);
+  j.end_object();
+  // The same over every compared texel, grooves and ridges narrower than a texel included.
+  const SvbrdfRecovery& all = comparison.all;
+  j.key("recovery_all_texels").begin_object();
+  j.key("normal_deg_median").value(all.normal_deg_median).key("alpha_rel_median").value(all.alpha_rel_median).key("phi_deg_median").value(all.phi_deg_median);
+  j.key("kd_dE00_mean").value(all.kd_dE00_mean).key("rerender_rel_rmse").value(all.rerender_rel_rmse).key("rerender_rel_median").value(all.rerender_rel_median);
+  j.key("measured_rel_rmse").value(all.measured_rel_rmse).key("texels").value(static_cast<double>(all.texels));
   j.end_object();
   j.key("audit").raw(detail::read_text_file(work / "audit" / "audit.json"));
   j.key("timing_s").begin_object().key("simulate").value(simulate_s).key("scan").value(scan_s).key("audit").value(audit_s).end_object();
@@ -121,7 +130,9 @@ int run_demo(const std::vector<std::string>& argv) {
           "td,th{padding:.2em .8em;text-align:left}.ok{color:#070}.miss{color:#a00}</style></head><body>\n";
   html << "<h1>spax demo: builtin:tile through the virtual tac7</h1>\n<p>" << html_escape(size) << " capture: " << capture.frames.size()
        << " frames; " << scan.samples << " samples on " << scan.geometry.raster.width << "×" << scan.geometry.raster.height
-       << " texels; " << held_out.size() << " white LEDs held out of the fit.</p>\n<table><tr><th>recovery</th><th>value</th><th>goal</th></tr>\n";
+       << " texels; " << held_out.size() << " white LEDs held out of the fit.</p>\n<p>Recovery over the " << rec.texels << " texels where the tile is smooth at the texel's scale (its normal turns by less than "
+       << comparison.smooth_deg << "° across a texel; " << comparison.all.texels << " texels compared in all, see report.json's recovery_all_texels):</p>\n"
+       << "<table><tr><th>recovery</th><th>value</th><th>goal</th></tr>\n";
   for (const Goal& g : goals)
     html << "<tr><td>" << g.what << "</td><td>" << format_fixed(g.value, 4) << "</td><td"
          << (g.limit > 0 ? (g.value < g.limit ? " class=\"ok\">&lt; " : " class=\"miss\">&lt; ") + format_number(g.limit) : std::string(">")) << "</td></tr>\n";
@@ -132,6 +143,8 @@ int run_demo(const std::vector<std::string>& argv) {
   folder.commit();
 
   std::printf("spax demo (%s): simulate %.1f s, scan %.1f s, audit %.1f s\n", size.c_str(), simulate_s, scan_s, audit_s);
+  std::printf("over the %zu texels where the tile is smooth at 1 mm (normal turns < %g° across a texel; %zu compared in all):\n", rec.texels,
+              comparison.smooth_deg, all.texels);
   for (const Goal& g : goals)
     std::printf("  %-58s %10s %s\n", g.what, format_fixed(g.value, 4).c_str(),
                 g.limit > 0 ? ((g.value < g.limit ? "ok, < " : "MISSED, goal < ") + format_number(g.limit)).c_str() : "");

@@ -27,7 +27,7 @@ double degrees(double cosine) { return std::acos(std::clamp(cosine, -1.0, 1.0)) 
 
 }  // namespace
 
-SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture) {
+SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture, double smooth_deg) {
   const auto* true_rep = dynamic_cast<const SvbrdfWard*>(&truth.primary());
   const auto* fit_rep = dynamic_cast<const SvbrdfWard*>(&scan.material.primary());
   if (!true_rep || !fit_rep) throw InputError("comparison: both materials must be Lambert + Ward SVBRDFs");
@@ -36,8 +36,10 @@ SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, con
   const SvbrdfFitResult& fit = scan.fit;
   const std::size_t nb = fit.bands;
 
-  SvbrdfRecovery out;
-  out.height_rmse_mm = compare_heights(r, hf).rmse_mm;
+  SvbrdfComparison result;
+  result.smooth_deg = smooth_deg;
+  const double height_rmse = compare_heights(r, hf).rmse_mm;
+  const double epsilon = 1e-3 * hf.pitch();
   const auto d65 = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), true_rep->grid());
   const auto d65_fit = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), fit_rep->grid());
   // Band responses on the truth's grid, normalised, to give the truth's value in each fitted band.
@@ -45,9 +47,11 @@ SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, con
   std::map<std::pair<std::string, std::string>, std::size_t> band_index;
   for (std::size_t b = 0; b < scan.bands.size(); ++b) band_index[{scan.bands[b].light_kind, scan.bands[b].filter}] = b;
 
-  std::vector<double> normal_err, alpha_err, phi_err, kd_err;
-  double diff2 = 0, truth2 = 0, measured2 = 0;
-  std::vector<double> rerender_rel;
+  struct Sums {
+    SvbrdfRecovery out;
+    std::vector<double> normal_err, alpha_err, phi_err, kd_err, rerender_rel;
+    double diff2 = 0, truth2 = 0, measured2 = 0;
+  } sums[2];  // smooth, all
   std::vector<double> c(2);
   WardFitSettings model;
   model.variant = fit_rep->variant(), model.fresnel = fit_rep->fresnel();
@@ -58,11 +62,20 @@ SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, con
     if (u < 2 || v < 2 || u > static_cast<double>(hf.width()) - 3 || v > static_cast<double>(hf.height()) - 3) continue;
     const std::size_t tx = static_cast<std::size_t>(std::lround(u)), ty = static_cast<std::size_t>(std::lround(v)), tt = ty * hf.width() + tx;
     const LocalFrame surface = LocalFrame::from_normal(hf.normal_at(u, v));
+    const Vec3 point(u * hf.pitch(), v * hf.pitch(), hf.height_at(u, v));
     const Eigen::Vector3f& nl = true_rep->normal[tt];
     const Vec3 true_normal = surface.to_world(Vec3(nl.x(), nl.y(), nl.z()).normalized());
     const WardShape& shape = fit.shape[t];
+    // Smooth: the geometric normal half a raster cell away on either axis stays within smooth_deg.
+    const double half = 0.5 * r.pitch_mm / hf.pitch();
+    double turn = 0;
+    for (const auto& [du, dv] : {std::pair{half, 0.0}, {-half, 0.0}, {0.0, half}, {0.0, -half}})
+      turn = std::max(turn, degrees(hf.normal_at(u + du, v + dv).dot(surface.normal)));
+    for (int set = turn < smooth_deg ? 0 : 1; set < 2; ++set) {
+    Sums& S = sums[set];
+    SvbrdfRecovery& out = S.out;
     ++out.texels;
-    normal_err.push_back(degrees(shape.frame.col(2).dot(true_normal)));
+    S.normal_err.push_back(degrees(shape.frame.col(2).dot(true_normal)));
 
     double ax = true_rep->alpha_x[tt], ay = true_rep->alpha_y[tt];
     const LocalFrame shading = LocalFrame::from_normal(surface.to_local(true_normal)).rotated(true_rep->phi[tt]);
@@ -72,14 +85,14 @@ SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, con
     for (float k : true_rep->basis(tx, ty, 1)) ks_mean += k;
     if (ks_mean / static_cast<double>(true_rep->grid().count) > 0.05) {
       ++out.specular_texels;
-      alpha_err.push_back(std::abs(shape.alpha_x / ax - 1)), alpha_err.push_back(std::abs(shape.alpha_y / ay - 1));
-      if (ay > 1.5 * ax) ++out.anisotropic_texels, phi_err.push_back(degrees(std::abs(shape.frame.col(0).dot(axis))));
+      S.alpha_err.push_back(std::abs(shape.alpha_x / ax - 1)), S.alpha_err.push_back(std::abs(shape.alpha_y / ay - 1));
+      if (ay > 1.5 * ax) ++out.anisotropic_texels, S.phi_err.push_back(degrees(std::abs(shape.frame.col(0).dot(axis))));
     }
     const auto true_kd = true_rep->basis(tx, ty, 0);
     const auto fit_kd = fit_rep->basis(t % r.width, t / r.width, 0);
     const Eigen::Vector3d lab_true = xyz_to_lab(d65.xyz(std::vector<double>(true_kd.begin(), true_kd.end())), d65.white);
     const Eigen::Vector3d lab_fit = xyz_to_lab(d65_fit.xyz(std::vector<double>(fit_kd.begin(), fit_kd.end())), d65_fit.white);
-    kd_err.push_back(delta_e_2000(lab_true, lab_fit));
+    S.kd_err.push_back(delta_e_2000(lab_true, lab_fit));
 
     // Held-out samples of this texel: the fit's prediction against the truth's noise-free value.
     if (scan.held_out.texels() != r.width * r.height) continue;
@@ -91,6 +104,9 @@ SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, con
       const Vec3 wi = s.wi.cast<double>(), wo = s.wo.cast<double>();
       const double cos_i = wi.dot(surface.normal);
       if (cos_i <= 0 || wo.dot(surface.normal) <= 0) continue;
+      // Only where the true surface is lit and seen: a shadowed sample is the heightfield's
+      // business (the renderer shadows with it), not the BRDF's.
+      if (hf.occluded({point + epsilon * surface.normal, wi}, epsilon, 1e4) || hf.occluded({point + epsilon * surface.normal, wo}, epsilon, 1e4)) continue;
       true_rep->weights(tx, ty, surface.to_local(wi), surface.to_local(wo), c);
       double f = 0, norm = 0;
       const auto kd = true_rep->basis(tx, ty, 0), ks = true_rep->basis(tx, ty, 1);
@@ -100,23 +116,30 @@ SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, con
       }
       const double true_value = M_PI * f / norm * cos_i;
       const double predicted = ward_model_value(shape, fit.kd[t * nb + b], fit.ks[t * nb + b], model, wi, wo);
-      diff2 += (predicted - true_value) * (predicted - true_value), truth2 += true_value * true_value;
-      measured2 += (s.value - true_value) * (s.value - true_value);
-      rerender_rel.push_back(std::abs(predicted - true_value) / (true_value + 0.01));
+      S.diff2 += (predicted - true_value) * (predicted - true_value), S.truth2 += true_value * true_value;
+      S.measured2 += (s.value - true_value) * (s.value - true_value);
+      S.rerender_rel.push_back(std::abs(predicted - true_value) / (true_value + 0.01));
       ++out.held_out_samples;
     }
+    }
   }
-  if (out.texels == 0) throw InputError("comparison: no fitted texel overlaps the truth");
-  out.normal_deg_median = median_of(normal_err);
-  out.alpha_rel_median = median_of(alpha_err);
-  out.phi_deg_median = median_of(phi_err);
-  double sum = 0;
-  for (double e : kd_err) sum += e;
-  out.kd_dE00_mean = sum / static_cast<double>(kd_err.size());
-  out.rerender_rel_rmse = truth2 > 0 ? std::sqrt(diff2 / truth2) : NAN;
-  out.measured_rel_rmse = truth2 > 0 ? std::sqrt(measured2 / truth2) : NAN;
-  out.rerender_rel_median = median_of(rerender_rel);
-  return out;
+  if (sums[1].out.texels == 0) throw InputError("comparison: no fitted texel overlaps the truth");
+  for (int set = 0; set < 2; ++set) {
+    Sums& S = sums[set];
+    SvbrdfRecovery& out = S.out;
+    out.height_rmse_mm = height_rmse;
+    out.normal_deg_median = median_of(S.normal_err);
+    out.alpha_rel_median = median_of(S.alpha_err);
+    out.phi_deg_median = median_of(S.phi_err);
+    double sum = 0;
+    for (double e : S.kd_err) sum += e;
+    out.kd_dE00_mean = S.kd_err.empty() ? NAN : sum / static_cast<double>(S.kd_err.size());
+    out.rerender_rel_rmse = S.truth2 > 0 ? std::sqrt(S.diff2 / S.truth2) : NAN;
+    out.measured_rel_rmse = S.truth2 > 0 ? std::sqrt(S.measured2 / S.truth2) : NAN;
+    out.rerender_rel_median = median_of(S.rerender_rel);
+  }
+  result.smooth = sums[0].out, result.all = sums[1].out;
+  return result;
 }
 
 }  // namespace spax

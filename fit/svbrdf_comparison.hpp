@@ -22,8 +22,16 @@ struct SvbrdfRecovery {
   std::size_t texels = 0, specular_texels = 0, anisotropic_texels = 0, held_out_samples = 0;
 };
 
+struct SvbrdfComparison {
+  // Over texels where the true surface is smooth at the texel's scale (its normal turns by less
+  // than `smooth_deg` across the texel): what one texel can hold. Grooves and ridges narrower
+  // than a texel (or a camera pixel) are not, and `all` shows what they cost.
+  SvbrdfRecovery smooth, all;
+  double smooth_deg = 0;
+};
+
 // Texels compared: fitted ones (flag 0) with height confidence ≥ 0.5, 2 texels inside the
 // truth's border. The truth's texel is the nearest to the raster cell's position.
-SvbrdfRecovery compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture);
+SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture, double smooth_deg = 1.0);
 
 }  // namespace spax

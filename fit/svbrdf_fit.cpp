@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kMaxNormalChange = 30 * M_PI / 180;  // from the photometric-stereo normal
 constexpr double kAnisotropic = 1.3;                   // αy / αx of a cluster fitted with several φ starts
+constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half its prediction, by 0.3 relative: unseen shadow
 
 double median_of(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -57,7 +58,9 @@ struct TexelFitter {
   WardObservations obs;
   WardFitWorkspace work;
 
-  // The best of fits from each start (lowest cost).
+  // The best of fits from each start (lowest cost); then once more without the samples far
+  // darker than that fit predicts (shadows the height raster missed: light blocked by relief it
+  // does not resolve), if there are any.
   WardTexelFit best_fit(std::size_t t, const std::vector<WardShape>& starts, const WardFitSettings& set) {
     obs.assign(store.of(t), store.bands.size(), set.epsilon);
     WardTexelFit best;
@@ -66,7 +69,16 @@ struct TexelFitter {
       WardTexelFit f = fit_ward_texel(obs, s, set, work);
       if (f.cost < best.cost) best = std::move(f);
     }
-    return best;
+    if (!std::isfinite(best.cost)) return best;
+    std::size_t dropped = 0;
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+      const double model = ward_model_value(best.shape, best.kd[obs.band[k]], best.ks[obs.band[k]], set, obs.wi[k], obs.wo[k]);
+      if (obs.value[k] < kShadowed * model && (model - obs.value[k]) * obs.scale[k] > kShadowResidual) obs.scale[k] = 0, ++dropped;
+    }
+    if (dropped == 0) return best;
+    WardTexelFit refit = fit_ward_texel(obs, best.shape, set, work);
+    refit.rel_rms *= std::sqrt(static_cast<double>(obs.size()) / static_cast<double>(obs.size() - std::min(dropped, obs.size() - 1)));
+    return refit;
   }
 };
 
@@ -77,21 +89,40 @@ bool plausible(const WardTexelFit& f, const Eigen::Vector3d& ps_normal) {
   return f.shape.frame.col(2).dot(ps_normal) > std::cos(kMaxNormalChange) && f.shape.frame.col(2).z() > 0;
 }
 
-// A cluster's seed: per-texel fits of a spread of its texels from generic isotropic starts, then
+// A cluster's seed, from per-texel fits (generic isotropic starts) of a spread of candidates
+// from the half of its texels with the most highlight evidence (the largest specular excess):
+// the better-fitting half of those (texels on sub-texel relief fit badly and are left out), then
 // the medians of ln αx, ln αy and F0 and the doubled-angle mean of φ.
-ClusterSeed seed_cluster(const std::vector<std::size_t>& members, const PhotometricNormals& ps, TexelFitter& fitter) {
+ClusterSeed seed_cluster(std::vector<std::size_t> members, const std::vector<float>& features, std::size_t dims, const PhotometricNormals& ps,
+                         TexelFitter& fitter) {
   const SvbrdfFitOptions& o = fitter.options;
-  std::vector<double> lax, lay, f0;
-  double c2 = 0, s2 = 0;
-  const std::size_t n = std::min(o.seed_texels, members.size());
+  std::stable_sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) { return features[a * dims + 1] > features[b * dims + 1]; });
+  members.resize(std::max<std::size_t>(std::min(members.size(), 2 * o.seed_texels), members.size() / 2));
+  struct Candidate {
+    WardShape shape;
+    double rel_rms;
+    std::vector<double> ks;
+  };
+  std::vector<Candidate> fits;
+  const std::size_t n = std::min(2 * o.seed_texels, members.size());
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t t = members[k * members.size() / n];
     std::vector<WardShape> starts;
     for (double alpha : {0.03, 0.1, 0.3}) starts.push_back({ward_frame(ps.normal[t].cast<double>(), 0), alpha, alpha, 0.1});
     const WardTexelFit f = fitter.best_fit(t, starts, o.ward);
-    if (!plausible(f, ps.normal[t].cast<double>())) continue;
-    lax.push_back(std::log(f.shape.alpha_x)), lay.push_back(std::log(f.shape.alpha_y)), f0.push_back(f.shape.f0);
-    const double phi = ward_shape_phi(f.shape);
+    if (plausible(f, ps.normal[t].cast<double>())) fits.push_back({f.shape, f.rel_rms, f.ks});
+  }
+  std::vector<double> residuals;
+  for (const Candidate& c : fits) residuals.push_back(c.rel_rms);
+  const double cut = median_of(residuals);
+  std::vector<double> lax, lay, f0;
+  std::vector<std::vector<double>> ks(fitter.store.bands.size());
+  double c2 = 0, s2 = 0;
+  for (const Candidate& c : fits) {
+    if (c.rel_rms > cut) continue;
+    for (std::size_t b = 0; b < ks.size(); ++b) ks[b].push_back(c.ks[b]);
+    lax.push_back(std::log(c.shape.alpha_x)), lay.push_back(std::log(c.shape.alpha_y)), f0.push_back(c.shape.f0);
+    const double phi = ward_shape_phi(c.shape);
     c2 += std::cos(2 * phi), s2 += std::sin(2 * phi);
   }
   ClusterSeed seed;
@@ -100,6 +131,7 @@ ClusterSeed seed_cluster(const std::vector<std::size_t>& members, const Photomet
   seed.shape.f0 = f0.empty() ? 0.04 : median_of(f0);
   seed.phi = 0.5 * std::atan2(s2, c2);
   seed.anisotropic = seed.shape.alpha_y > kAnisotropic * seed.shape.alpha_x;
+  for (auto& k : ks) seed.ks.push_back(median_of(k));
   return seed;
 }
 
@@ -144,7 +176,7 @@ SvbrdfFitResult fit_svbrdf(const SampleStore& store, const SvbrdfFitOptions& opt
   r.seeds.resize(k);
   parallel_for_dynamic(k, 1, [&](std::size_t b, std::size_t e) {
     TexelFitter fitter{store, options, {}, {}};
-    for (std::size_t c = b; c < e; ++c) r.seeds[c] = seed_cluster(members[c], ps, fitter);
+    for (std::size_t c = b; c < e; ++c) r.seeds[c] = seed_cluster(members[c], features, dims, ps, fitter);
   });
 
   // Per texel, in batches so progress can be drawn between them.
@@ -157,7 +189,7 @@ SvbrdfFitResult fit_svbrdf(const SampleStore& store, const SvbrdfFitOptions& opt
         if (clusters.label[t] < 0) continue;
         const ClusterSeed& seed = r.seeds[static_cast<std::size_t>(clusters.label[t])];
         WardFitSettings set = options.ward;
-        set.prior_weight = options.prior_weight, set.prior = seed.shape;
+        set.prior_weight = options.prior_weight, set.prior = seed.shape, set.prior_ks = seed.ks;
         const Eigen::Vector3d normal = ps.normal[t].cast<double>();
         const WardTexelFit f = fitter.best_fit(t, starts_of(seed, normal), set);
         if (!plausible(f, normal)) {

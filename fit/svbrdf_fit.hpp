@@ -23,6 +23,7 @@ enum TexelFitFlag : std::uint8_t {
 struct ClusterSeed {
   WardShape shape;         // normal (0, 0, 1); φ as a turn of the reference tangent
   double phi = 0;
+  std::vector<double> ks;  // per band: the median of the seeding fits (the ks prior of its texels)
   double rel_rms = 0;      // median relative residual of its texels (set after the per-texel fit)
   bool anisotropic = false;
 };
@@ -32,7 +33,7 @@ struct SvbrdfFitOptions {
   std::size_t clusters = 8;
   std::size_t seed_texels = 24;   // per cluster, fitted from generic starts to seed it
   std::size_t min_samples = 12;   // fewer: the texel is unseen
-  double prior_weight = 0.03;     // the pull of ln α toward the cluster (see WardFitSettings)
+  double prior_weight = 0.3;      // the pull of ln α, logit F0 toward the cluster (see WardFitSettings)
 };
 
 struct SvbrdfFitResult {

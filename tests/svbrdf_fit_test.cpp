@@ -22,7 +22,7 @@ TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe
   REQUIRE_NOTHROW(fitted.validate());  // no NaN, every parameter in range
   REQUIRE(r.material.auxiliary.size() == 4);
 
-  const SvbrdfRecovery rec = compare_svbrdf(r, scan.truth, scan.capture);
+  const SvbrdfRecovery rec = compare_svbrdf(r, scan.truth, scan.capture).all;
   WARN("normal " << rec.normal_deg_median << "°, α " << rec.alpha_rel_median << ", φ " << rec.phi_deg_median << "° over " << rec.anisotropic_texels
                  << " anisotropic texels, kd ΔE00 " << rec.kd_dE00_mean << ", held-out median relative error " << rec.rerender_rel_median);
   CHECK(rec.texels > 8000);
