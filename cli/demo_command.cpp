@@ -56,7 +56,9 @@ int run_demo(const std::vector<std::string>& argv) {
   const std::filesystem::path out = args.get_or("-o", "spax-demo");
   const std::string size = args.get_or("--size", "small");
   if (size != "small" && size != "medium") throw InputError("--size '" + size + "': use small or medium");
-  const WardFitSettings model = parse_model(args);
+  ScanOptions options;
+  parse_model(args, options);
+  if (options.dichromatic) throw InputError("--model blinn-phong: the demo compares Ward fits with the tile's Ward truth; use spax scan for blinn-phong");
   apply_threads(args);
   const bool quiet = args.flag("--quiet");
   AtomicFolder folder(out);  // nothing appears at DIR unless every step succeeds
@@ -77,8 +79,6 @@ int run_demo(const std::vector<std::string>& argv) {
   std::size_t white = 0;
   for (const CaptureLight& l : capture.lights)
     if (l.kind == "white" && white++ % 6 == 3) held_out.insert(l.id);
-  ScanOptions options;
-  options.fit.ward = model;
   options.fit.ward.fresnel = true;  // the tile's glaze and metal have Fresnel
   options.hold_out = [&](const CalibratedFrame& f) { return held_out.count(f.light) > 0; };
   const ScanResult scan = scan_folder(work / "capture", options, quiet);

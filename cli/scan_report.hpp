@@ -15,7 +15,8 @@ void print_scan_summary(const ScanResult& scan, const std::filesystem::path& out
 
 // Shared by scan and demo: --model/--fresnel, --threads, and a scan of a capture folder with
 // progress on the terminal.
-WardFitSettings parse_model(const Args& args);
+// --model (ward-gm|ward-duer|ward|blinn-phong) and --fresnel into the scan's options.
+void parse_model(const Args& args, ScanOptions& options);
 void apply_threads(const Args& args);
 ScanResult scan_folder(const std::filesystem::path& capture, ScanOptions options, bool quiet);
 

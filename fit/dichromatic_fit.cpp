@@ -7,10 +7,12 @@
 
 namespace spax {
 
-DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormals& normals, std::uint16_t band, double threshold) {
+DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormals& normals, std::uint16_t band, double threshold,
+                               const std::vector<float>* exponent) {
   const std::size_t texels = store.texels();
   DichromaticFit out{std::vector<float>(texels, 0), std::vector<float>(texels, 0), std::vector<float>(texels, 0), std::vector<std::uint8_t>(texels, 0)};
   constexpr double kGrazing = 0.05;  // cos 87°
+  constexpr std::size_t kMinLobeSamples = 3;
   parallel_for(texels, [&](std::size_t begin, std::size_t end) {
     std::vector<double> r, cos_h;
     for (std::size_t t = begin; t < end; ++t) {
@@ -30,9 +32,17 @@ DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormal
       // when a broad lobe holds many samples: kd 3× too high at Ke = 20 under a dense dome.)
       auto solve = [&](double ke, double& kd, double& ks) {
         double s11 = 0, s12 = 0, s22 = 0, b1 = 0, b2 = 0, rr = 0;
+        std::size_t in_lobe = 0;
         for (std::size_t k = 0; k < r.size(); ++k) {
           const double g = M_PI * std::pow(std::max(cos_h[k], 0.0), ke);
           s11 += 1, s12 += g, s22 += g * g, b1 += r[k], b2 += g * r[k], rr += r[k] * r[k];
+          in_lobe += g > 0.5 * M_PI;
+        }
+        // A lobe narrower than the sampling (under 3 samples above half its peak) is a spike
+        // fitted to one reading, not a measurement of Ke: no specular term then.
+        if (in_lobe < kMinLobeSamples) {
+          kd = b1 / s11, ks = 0;
+          return rr - b1 * b1 / s11 + (ke > 0 ? 1e-9 * rr : 0.0);
         }
         const double det = s11 * s22 - s12 * s12;
         ks = det > 1e-12 * s11 * s22 ? (s11 * b2 - s12 * b1) / det : 0.0;
@@ -42,7 +52,15 @@ DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormal
         // Σ (r − kd − ks g)² from the same sums.
         return rr + kd * kd * s11 + ks * ks * s22 - 2 * kd * b1 - 2 * ks * b2 + 2 * kd * ks * s12;
       };
-      double best_ke = 1, best_e = INFINITY, kd = 0, ks = 0;
+      double kd = 0, ks = 0;
+      if (exponent) {
+        const double ke = (*exponent)[t];
+        if (ke > 0) solve(ke, kd, ks);
+        else for (double v : r) kd += v / static_cast<double>(r.size());
+        out.kd[t] = static_cast<float>(kd), out.ks[t] = static_cast<float>(ke > 0 ? ks : 0.0), out.ke[t] = static_cast<float>(ke), out.solved[t] = 1;
+        continue;
+      }
+      double best_ke = 1, best_e = INFINITY;
       for (double log_ke = 0; log_ke <= std::log(1e4) + 1e-9; log_ke += std::log(1e4) / 40) {
         const double e = solve(std::exp(log_ke), kd, ks);
         if (e < best_e) best_e = e, best_ke = log_ke;

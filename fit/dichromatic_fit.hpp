@@ -21,6 +21,9 @@ struct DichromaticFit {
 // beyond 87° from it (light or view) are dropped. Ke on a log grid 1..10⁴ refined by golden
 // section; kd, Ks ≥ 0 by least squares for each. A texel whose lobe peak is under `threshold`
 // of its brightest response is Lambertian (ks = ke = 0).
-DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormals& normals, std::uint16_t band, double threshold = 0.05);
+// With `exponent` (one Ke per texel, e.g. another band's), only kd and Ks are solved, at that Ke
+// (Ke = 0: Lambertian).
+DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormals& normals, std::uint16_t band, double threshold = 0.05,
+                               const std::vector<float>* exponent = nullptr);
 
 }  // namespace spax

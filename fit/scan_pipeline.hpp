@@ -16,6 +16,7 @@ namespace spax {
 struct ScanOptions {
   GeometryOptions geometry;
   SvbrdfFitOptions fit;
+  bool dichromatic = false;  // the dichromatic (Blinn-Phong) backend instead of the Ward fit
   WavelengthGrid grid = WavelengthGrid::range(380, 780, 10);  // of the material's spectra
   // Frames for which this is true stay out of the fit; their samples are kept aside (ScanResult::held_out).
   std::function<bool(const CalibratedFrame&)> hold_out;
@@ -25,7 +26,7 @@ struct ScanOptions {
 struct ScanResult {
   Material material;
   GeometryResult geometry;
-  SvbrdfFitResult fit;
+  SvbrdfFitResult fit;  // for the dichromatic backend, only the flags (the rest zero)
   SampleStore held_out;                  // empty without ScanOptions::hold_out
   std::vector<SampleBand> bands;         // of the fit's store
   std::size_t samples = 0, frames = 0;   // in the fit's store; calibrated lit frames used

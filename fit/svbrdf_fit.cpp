@@ -189,7 +189,7 @@ SvbrdfFitResult fit_svbrdf(const SampleStore& store, const SvbrdfFitOptions& opt
         if (clusters.label[t] < 0) continue;
         const ClusterSeed& seed = r.seeds[static_cast<std::size_t>(clusters.label[t])];
         WardFitSettings set = options.ward;
-        set.prior_weight = options.prior_weight, set.prior = seed.shape, set.prior_ks = seed.ks;
+        set.prior_weight = options.prior_weight, set.f0_prior_weight = options.f0_prior_weight, set.prior = seed.shape, set.prior_ks = seed.ks;
         const Eigen::Vector3d normal = ps.normal[t].cast<double>();
         const WardTexelFit f = fitter.best_fit(t, starts_of(seed, normal), set);
         if (!plausible(f, normal)) {

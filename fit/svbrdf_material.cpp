@@ -1,8 +1,8 @@
 #include "fit/svbrdf_material.hpp"
 
 #include <cmath>
-#include <deque>
 
+#include "fit/texel_maps.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "render/virtual_scanner.hpp"
 #include "spectral/error.hpp"
@@ -10,27 +10,6 @@
 #include "spectral/spectral_reconstruction.hpp"
 
 namespace spax {
-namespace {
-
-// For every texel, the nearest texel with `has` set (4-neighbour breadth-first order, so ties
-// resolve the same way every run); −1 if none anywhere.
-std::vector<std::int64_t> nearest_source(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& has) {
-  std::vector<std::int64_t> source(width * height, -1);
-  std::deque<std::size_t> queue;
-  for (std::size_t t = 0; t < has.size(); ++t)
-    if (has[t]) source[t] = static_cast<std::int64_t>(t), queue.push_back(t);
-  while (!queue.empty()) {
-    const std::size_t t = queue.front();
-    queue.pop_front();
-    const std::size_t x = t % width, y = t / width;
-    const std::size_t next[4] = {x > 0 ? t - 1 : t, x + 1 < width ? t + 1 : t, y > 0 ? t - width : t, y + 1 < height ? t + width : t};
-    for (std::size_t n : next)
-      if (source[n] < 0) source[n] = source[t], queue.push_back(n);
-  }
-  return source;
-}
-
-}  // namespace
 
 Eigen::MatrixXd band_sensitivities(const Capture& capture, const std::vector<SampleBand>& bands, const WavelengthGrid& grid) {
   if (capture.cameras.empty()) throw InputError("capture: no camera");
@@ -72,15 +51,8 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
       const WardShape& shape = fit.shape[s];
       svbrdf->alpha_x[t] = static_cast<float>(shape.alpha_x), svbrdf->alpha_y[t] = static_cast<float>(shape.alpha_y);
       svbrdf->f0[t] = static_cast<float>(model.fresnel ? shape.f0 : 0.04);
-      // The fitted frame (holder) in the heightfield's surface frame, as the renderer builds it.
-      const LocalFrame surface = LocalFrame::from_normal(m.heightfield.normal_at(static_cast<double>(t % w), static_cast<double>(t / w)));
-      Vec3 n = surface.to_local(shape.frame.col(2));
-      if (!(n.z() > 0.05)) n = Vec3::UnitZ();  // a shading normal must face up; the flag map says which texels were odd
-      n.normalize();
-      const LocalFrame shading = LocalFrame::from_normal(n);
-      const Vec3 tangent = surface.to_local(shape.frame.col(0));
-      svbrdf->normal[t] = n.cast<float>();
-      svbrdf->phi[t] = static_cast<float>(std::atan2(tangent.dot(shading.bitangent), tangent.dot(shading.tangent)));
+      const SurfaceShading shading = surface_shading(m.heightfield, t, shape.frame.col(2), shape.frame.col(0));
+      svbrdf->normal[t] = shading.normal, svbrdf->phi[t] = shading.phi;
     }
   });
   svbrdf->validate();

@@ -133,8 +133,9 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
     ev.data_cost += ks_prior ? std::max(c - w2 * (b.ks - k0) * (b.ks - k0), 0.0) : c;
   }
   const double pax = st.log_ax - std::log(set.prior.alpha_x), pay = st.log_ay - std::log(set.prior.alpha_y);
-  const double pq = set.fresnel ? st.q - logit(set.prior.f0) : 0.0;
-  if (w2 > 0) ev.cost += w2 * (pax * pax + pay * pay + pq * pq);
+  const double pq = set.fresnel ? st.q - logit(set.prior.f0) : 0.0, wq2 = set.f0_prior_weight * set.f0_prior_weight;
+  if (w2 > 0) ev.cost += w2 * (pax * pax + pay * pay);
+  ev.cost += wq2 * pq * pq;
   if (!jacobian) return;
 
   ev.hessian.setZero(), ev.gradient.setZero();
@@ -166,10 +167,10 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
       ev.hessian -= gb.col(1) * gb.col(1).transpose() / b.ss;
     }
   }
+  if (set.fresnel) ev.hessian(5, 5) += wq2, ev.gradient(5) += wq2 * pq;
   if (w2 > 0) {
     ev.hessian(3, 3) += w2, ev.hessian(4, 4) += w2;
     ev.gradient(3) += w2 * pax, ev.gradient(4) += w2 * pay;
-    if (set.fresnel) ev.hessian(5, 5) += w2, ev.gradient(5) += w2 * pq;
   }
 }
 

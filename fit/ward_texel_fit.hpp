@@ -30,10 +30,11 @@ struct WardFitSettings {
   int max_iterations = 40;
   double min_alpha = 0.005, max_alpha = 1.0;
   double max_ks = 1.0;  // ks is a tint of a lobe normalised to ρs = 1: a physical lobe has ks ≤ 1
-  // A pull of ln α (and logit F0) toward `prior` (the texel's cluster), so a texel whose own
-  // samples do not pin its lobe down (no sample near the peak, no grazing highlight for F0)
-  // keeps its cluster's instead of drifting: residuals prior_weight · (ln α − ln α_prior).
+  // A pull of ln α toward `prior` (the texel's cluster), so a texel whose own
+  // samples do not pin its lobe down (no sample near the peak) keeps its cluster's instead of
+  // drifting: residuals prior_weight · (ln α − ln α_prior).
   double prior_weight = 0;
+  double f0_prior_weight = 0;  // the same for logit F0 (only with Fresnel)
   WardShape prior;
   // ks per band of the prior (empty: none). It joins each band's linear solve as a ridge toward
   // it, so a texel with no highlight sample keeps its cluster's ks rather than ks = 0.

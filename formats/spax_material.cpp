@@ -8,6 +8,7 @@
 
 #include "formats/spax_container.hpp"
 #include "formats/text_lines.hpp"
+#include "render/dichromatic.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
 
@@ -69,10 +70,11 @@ std::string spax_version_string() { return "spax " SPAX_VERSION; }
 
 void write_spax(const std::filesystem::path& path, const Material& material, const SpaxWriteOptions& options) {
   const auto* svbrdf = dynamic_cast<const SvbrdfWard*>(&material.primary());
-  if (!svbrdf) throw InputError(path.string() + ": only SVBRDF (Lambert + Ward) materials can be written so far");
+  const auto* dichromatic = dynamic_cast<const DichromaticBlinnPhong*>(&material.primary());
+  if (!svbrdf && !dichromatic) throw InputError(path.string() + ": only SVBRDF (Lambert + Ward) and dichromatic (Blinn-Phong) materials can be written so far");
   const Heightfield& hf = material.heightfield;
   const std::uint32_t w = static_cast<std::uint32_t>(hf.width()), h = static_cast<std::uint32_t>(hf.height());
-  const std::size_t bands = svbrdf->grid().count;
+  const std::size_t bands = material.primary().grid().count;
   const Dtype appearance = options.half ? Dtype::F16 : Dtype::F32;
 
   SpaxWriter writer(path, options.level);
@@ -94,22 +96,29 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
       return out;
     });
   }
-  add_floats("kd", svbrdf->kd.data(), static_cast<std::uint32_t>(bands), appearance, "diffuse reflectance kd at the grid wavelengths");
-  add_floats("ks", svbrdf->ks.data(), static_cast<std::uint32_t>(bands), appearance, "specular colour ks (a tint) at the grid wavelengths");
-  std::vector<float> alpha(2 * std::size_t(w) * h);
-  for (std::size_t t = 0; t < std::size_t(w) * h; ++t) alpha[2 * t] = svbrdf->alpha_x[t], alpha[2 * t + 1] = svbrdf->alpha_y[t];
-  add_floats("alpha", alpha.data(), 2, appearance, "Ward roughness alpha_x, alpha_y");
-  add_floats("phi", svbrdf->phi.data(), 1, appearance, "anisotropy rotation about the normal, rad");
-  add_floats("f0", svbrdf->f0.data(), 1, appearance, "Schlick F0");
-  add_floats("normal", svbrdf->normal.front().data(), 3, appearance, "shading normal x, y, z in the surface frame");
+  if (svbrdf) {
+    add_floats("kd", svbrdf->kd.data(), static_cast<std::uint32_t>(bands), appearance, "diffuse reflectance kd at the grid wavelengths");
+    add_floats("ks", svbrdf->ks.data(), static_cast<std::uint32_t>(bands), appearance, "specular colour ks (a tint) at the grid wavelengths");
+    std::vector<float> alpha(2 * std::size_t(w) * h);
+    for (std::size_t t = 0; t < std::size_t(w) * h; ++t) alpha[2 * t] = svbrdf->alpha_x[t], alpha[2 * t + 1] = svbrdf->alpha_y[t];
+    add_floats("alpha", alpha.data(), 2, appearance, "Ward roughness alpha_x, alpha_y");
+    add_floats("phi", svbrdf->phi.data(), 1, appearance, "anisotropy rotation about the normal, rad");
+    add_floats("f0", svbrdf->f0.data(), 1, appearance, "Schlick F0");
+    add_floats("normal", svbrdf->normal.front().data(), 3, appearance, "shading normal x, y, z in the surface frame");
+  } else {
+    add_floats("kd", dichromatic->kd.data(), static_cast<std::uint32_t>(bands), appearance, "diffuse reflectance kd at the grid wavelengths");
+    add_floats("ks", dichromatic->ks.data(), static_cast<std::uint32_t>(bands), appearance, "Blinn-Phong Ks at the grid wavelengths, sr^-1");
+    add_floats("exponent", dichromatic->exponent.data(), 1, appearance, "Blinn-Phong exponent Ke");
+    add_floats("normal", dichromatic->normal.front().data(), 3, appearance, "shading normal x, y, z in the surface frame");
+  }
   for (const AuxiliaryMap& a : material.auxiliary) {
     if (a.values.size() != std::size_t(w) * h) throw std::invalid_argument("write_spax: auxiliary map '" + a.name + "' does not match the heightfield");
     add_floats(a.name, a.values.data(), 1, Dtype::F32, a.meaning);
   }
 
   bool anisotropic = false;
-  for (std::size_t t = 0; t < std::size_t(w) * h && !anisotropic; ++t) anisotropic = svbrdf->alpha_x[t] != svbrdf->alpha_y[t];
-  const WavelengthGrid& g = svbrdf->grid();
+  for (std::size_t t = 0; svbrdf && t < std::size_t(w) * h && !anisotropic; ++t) anisotropic = svbrdf->alpha_x[t] != svbrdf->alpha_y[t];
+  const WavelengthGrid& g = material.primary().grid();
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<spax major=\"" + std::to_string(kSpaxMajor) + "\" minor=\"" +
                   std::to_string(kSpaxMinor) + "\">\n";
   x += "  <material name=\"" + xml_escape(material.name) + "\" width_mm=\"" + detail::shortest_number(hf.extent_x()) + "\" height_mm=\"" +
@@ -117,10 +126,15 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
   x += "    <units length=\"mm\" wavelength=\"nm\" reflectance=\"factor\" angle=\"rad\"/>\n";
   x += "    <grid start_nm=\"" + detail::shortest_number(g.start) + "\" step_nm=\"" + detail::shortest_number(g.step) + "\" count=\"" + std::to_string(g.count) + "\"/>\n";
   x += "    <heightfield map=\"height\" pitch_mm=\"" + detail::shortest_number(hf.pitch()) + "\"/>\n";
-  x += "    <representation type=\"svbrdf\">\n      <diffuse model=\"lambert\" color=\"kd\"/>\n";
-  x += "      <specular model=\"ward\" variant=\"" + ward_variant_name(svbrdf->variant()) + "\" fresnel=\"" +
-       (svbrdf->fresnel() ? "schlick" : "none") + "\" anisotropic=\"" + (anisotropic ? "yes" : "no") +
-       "\" color=\"ks\" lobes=\"alpha\" rotation=\"phi\" f0=\"f0\" normal=\"normal\"/>\n    </representation>\n";
+  if (svbrdf) {
+    x += "    <representation type=\"svbrdf\">\n      <diffuse model=\"lambert\" color=\"kd\"/>\n";
+    x += "      <specular model=\"ward\" variant=\"" + ward_variant_name(svbrdf->variant()) + "\" fresnel=\"" +
+         (svbrdf->fresnel() ? "schlick" : "none") + "\" anisotropic=\"" + (anisotropic ? "yes" : "no") +
+         "\" color=\"ks\" lobes=\"alpha\" rotation=\"phi\" f0=\"f0\" normal=\"normal\"/>\n    </representation>\n";
+  } else {
+    x += "    <representation type=\"dichromatic\">\n      <diffuse model=\"lambert\" color=\"kd\"/>\n";
+    x += "      <specular model=\"blinn-phong\" color=\"ks\" exponent=\"exponent\" normal=\"normal\"/>\n    </representation>\n";
+  }
   if (!material.regions.empty()) {
     x += "    <regions map=\"regions\">\n";
     for (std::size_t r = 0; r < material.region_names.size(); ++r)
@@ -187,20 +201,11 @@ Material read_spax(const std::filesystem::path& path) {
       throw InputError(source + ": height map: texel (" + std::to_string(i % w) + ", " + std::to_string(i / w) + ") is not finite");
 
   const XmlNode& rep = child(material_node, "representation");
-  if (required(rep, "type") != "svbrdf") throw fail(rep, "representation type '" + required(rep, "type") + "' is not supported by this spax");
+  const std::string& type = required(rep, "type");
+  if (type != "svbrdf" && type != "dichromatic") throw fail(rep, "representation type '" + type + "' is not supported by this spax");
   const XmlNode& diffuse = child(rep, "diffuse");
   const XmlNode& specular = child(rep, "specular");
   if (required(diffuse, "model") != "lambert") throw fail(diffuse, "diffuse model must be lambert");
-  if (required(specular, "model") != "ward") throw fail(specular, "specular model must be ward");
-  WardVariant variant;
-  try {
-    variant = ward_variant_by_name(required(specular, "variant"));
-  } catch (const InputError& e) {
-    throw fail(specular, e.what());
-  }
-  const std::string& fresnel = required(specular, "fresnel");
-  if (fresnel != "none" && fresnel != "schlick") throw fail(specular, "fresnel must be none or schlick");
-
   auto load = [&](const std::string& name, std::uint32_t channels) {
     const MapInfo& m = reader.map(name);
     if (m.width != w || m.height != h || m.channels != channels || (m.dtype != Dtype::F32 && m.dtype != Dtype::F16))
@@ -209,29 +214,59 @@ Material read_spax(const std::filesystem::path& path) {
                        std::to_string(h) + "x" + std::to_string(channels) + " f32 or f16");
     return read_floats(reader, m);
   };
-  SvbrdfWard::Maps maps;
-  maps.kd = load(required(diffuse, "color"), static_cast<std::uint32_t>(grid.count));
-  maps.ks = load(required(specular, "color"), static_cast<std::uint32_t>(grid.count));
-  const BigBuffer<float> alpha = load(required(specular, "lobes"), 2);
   const std::size_t texels = std::size_t(w) * h;
-  maps.alpha_x.resize(texels), maps.alpha_y.resize(texels);
-  for (std::size_t t = 0; t < texels; ++t) maps.alpha_x[t] = alpha[2 * t], maps.alpha_y[t] = alpha[2 * t + 1];
-  maps.phi = load(required(specular, "rotation"), 1);
-  maps.f0 = load(required(specular, "f0"), 1);
-  const BigBuffer<float> normal = load(required(specular, "normal"), 3);
-  maps.normal.resize(texels);
-  for (std::size_t t = 0; t < texels; ++t) maps.normal[t] = Eigen::Vector3f(normal[3 * t], normal[3 * t + 1], normal[3 * t + 2]);
-  auto svbrdf = std::make_shared<SvbrdfWard>(w, h, grid, variant, fresnel == "schlick", std::move(maps));
-  try {
-    svbrdf->validate();
-  } catch (const InputError& e) {
-    throw InputError(source + ": " + e.what());
+  auto load_normals = [&](const std::string& name) {
+    const BigBuffer<float> normal = load(name, 3);
+    BigBuffer<Eigen::Vector3f> out(texels);
+    for (std::size_t t = 0; t < texels; ++t) out[t] = Eigen::Vector3f(normal[3 * t], normal[3 * t + 1], normal[3 * t + 2]);
+    return out;
+  };
+  std::shared_ptr<const Representation> representation;
+  if (type == "dichromatic") {
+    if (required(specular, "model") != "blinn-phong") throw fail(specular, "the dichromatic specular model must be blinn-phong");
+    auto d = std::make_shared<DichromaticBlinnPhong>(w, h, grid);
+    d->kd = load(required(diffuse, "color"), static_cast<std::uint32_t>(grid.count));
+    d->ks = load(required(specular, "color"), static_cast<std::uint32_t>(grid.count));
+    d->exponent = load(required(specular, "exponent"), 1);
+    d->normal = load_normals(required(specular, "normal"));
+    try {
+      d->validate();
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+    representation = d;
+  } else {
+    if (required(specular, "model") != "ward") throw fail(specular, "specular model must be ward");
+    WardVariant variant;
+    try {
+      variant = ward_variant_by_name(required(specular, "variant"));
+    } catch (const InputError& e) {
+      throw fail(specular, e.what());
+    }
+    const std::string& fresnel = required(specular, "fresnel");
+    if (fresnel != "none" && fresnel != "schlick") throw fail(specular, "fresnel must be none or schlick");
+    SvbrdfWard::Maps maps;
+    maps.kd = load(required(diffuse, "color"), static_cast<std::uint32_t>(grid.count));
+    maps.ks = load(required(specular, "color"), static_cast<std::uint32_t>(grid.count));
+    const BigBuffer<float> alpha = load(required(specular, "lobes"), 2);
+    maps.alpha_x.resize(texels), maps.alpha_y.resize(texels);
+    for (std::size_t t = 0; t < texels; ++t) maps.alpha_x[t] = alpha[2 * t], maps.alpha_y[t] = alpha[2 * t + 1];
+    maps.phi = load(required(specular, "rotation"), 1);
+    maps.f0 = load(required(specular, "f0"), 1);
+    maps.normal = load_normals(required(specular, "normal"));
+    auto svbrdf = std::make_shared<SvbrdfWard>(w, h, grid, variant, fresnel == "schlick", std::move(maps));
+    try {
+      svbrdf->validate();
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+    representation = svbrdf;
   }
 
   Material m;
   m.name = required(material_node, "name");
   m.heightfield = Heightfield(w, h, pitch, std::move(heights));
-  m.representations.push_back(svbrdf);
+  m.representations.push_back(representation);
   if (const XmlNode* regions = material_node.child("regions")) {
     const MapInfo& rm = reader.map(required(*regions, "map"));
     if (rm.width != w || rm.height != h || rm.channels != 1 || rm.dtype != Dtype::U16)

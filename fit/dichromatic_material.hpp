@@ -1,0 +1,17 @@
+// The dichromatic backend end to end: photometric-stereo normals, the white band's Blinn-Phong
+// fit for Ke, every band's kd and Ks at that Ke, spectra by the spectral reconstruction.
+#pragma once
+#include "fit/height_from_points.hpp"
+#include "fit/sample_store.hpp"
+#include "fit/svbrdf_fit.hpp"
+#include "render/capture.hpp"
+#include "render/material.hpp"
+
+namespace spax {
+
+// `flags` gets kTexelFitted or kTexelUnseen per texel (unseen texels take the nearest fitted
+// texel's values). InputError if no texel could be fitted.
+Material dichromatic_material(const SampleStore& store, const HeightRaster& raster, const Capture& capture, const WavelengthGrid& grid,
+                              std::vector<std::uint8_t>& flags);
+
+}  // namespace spax
