@@ -10,6 +10,7 @@
 #include "formats/spax_container.hpp"
 #include "formats/spax_material.hpp"
 #include "render/builtin_materials.hpp"
+#include "render/dichromatic.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
 #include "spax_test_files.hpp"
@@ -238,4 +239,38 @@ TEST_CASE("a 2048² × 41-band f16 map streams through writer and reader in boun
 #else
   CHECK(peak_mb() - before < 150);
 #endif
+}
+
+TEST_CASE(".spax round trip of a dichromatic (Blinn-Phong) material with auxiliary maps") {
+  const test::TempDir dir;
+  const WavelengthGrid grid = WavelengthGrid::range(400, 700, 50);
+  Material m;
+  m.name = "dichromatic";
+  m.heightfield = Heightfield(5, 4, 0.5, std::vector<float>(20, 0.25f));
+  auto d = std::make_shared<DichromaticBlinnPhong>(5, 4, grid);
+  for (std::size_t t = 0; t < 20; ++t) {
+    for (std::size_t k = 0; k < grid.count; ++k) d->kd[t * grid.count + k] = 0.01f * static_cast<float>(t + k), d->ks[t * grid.count + k] = 3.5f + static_cast<float>(k);
+    d->exponent[t] = 10.0f + static_cast<float>(t);
+    d->normal[t] = Eigen::Vector3f(0.1f, -0.2f, 1.0f).normalized();
+  }
+  m.representations.push_back(d);
+  m.auxiliary.push_back({"fit_flag", "flags", std::vector<float>(20, 2.0f)});
+  write_spax(dir / "d.spax", m);
+  const Material back = read_spax(dir / "d.spax");
+  const auto* r = dynamic_cast<const DichromaticBlinnPhong*>(&back.primary());
+  REQUIRE(r);
+  CHECK(std::vector<float>(r->kd.begin(), r->kd.end()) == std::vector<float>(d->kd.begin(), d->kd.end()));
+  CHECK(std::vector<float>(r->ks.begin(), r->ks.end()) == std::vector<float>(d->ks.begin(), d->ks.end()));
+  CHECK(std::vector<float>(r->exponent.begin(), r->exponent.end()) == std::vector<float>(d->exponent.begin(), d->exponent.end()));
+  CHECK(r->normal[7] == d->normal[7]);
+  REQUIRE(back.auxiliary.size() == 1);
+  CHECK(back.auxiliary[0].name == "fit_flag");
+  CHECK(back.auxiliary[0].values == std::vector<float>(20, 2.0f));
+  // The weights are the model's: 1/π and (n·h)^Ke in the shading frame.
+  std::vector<double> c(2);
+  const Vec3 n = Vec3(0.1, -0.2, 1.0).normalized(), i = Vec3(0.3, 0.1, 1).normalized(), o = Vec3(-0.2, 0.2, 1).normalized();
+  r->weights(2, 1, i, o, c);
+  const LocalFrame f = LocalFrame::from_normal(n);
+  CHECK(c[0] == Approx(1 / M_PI));
+  CHECK(c[1] == Approx(std::pow(f.to_local((i + o).normalized()).z(), 17.0)).epsilon(1e-5));
 }

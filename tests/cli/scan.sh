@@ -15,6 +15,13 @@ for map in fit_residual fit_iterations fit_flag fit_cluster kd ks alpha phi f0 n
 # The scanned material renders (and is finite: the reader validates every map).
 "$SPAX" render "$T/m.spax" --illuminant D65 --size 64x64 -o "$T/r.png" --quiet || fail "render of the scan"
 
+# The dichromatic backend: its own representation in the file, rendered.
+"$SPAX" scan "$T/cap" -o "$T/bp.spax" --model blinn-phong --quiet || fail "spax scan --model blinn-phong"
+"$SPAX" info "$T/bp.spax" >"$T/bpinfo" || fail "spax info of the blinn-phong scan"
+grep -q "exponent" "$T/bpinfo" || fail "no exponent map: $(cat "$T/bpinfo")"
+"$SPAX" render "$T/bp.spax" --illuminant A --size 64x64 -o "$T/bp.png" --quiet || fail "render of the blinn-phong scan"
+expect_error 2 "--fresnel schlick applies to the Ward models" -- "$SPAX" scan "$T/cap" -o "$T/x.spax" --model blinn-phong --fresnel schlick
+
 # Bad input: no standards, no projector, unknown model, zero threads, missing capture.
 cp -r "$T/cap" "$T/nostd"
 grep -v '<standard ' "$T/cap/manifest.xml" >"$T/nostd/manifest.xml"
@@ -22,7 +29,7 @@ expect_error 2 "standard" -- "$SPAX" scan "$T/nostd" -o "$T/x.spax"
 "$SPAX" simulate --material builtin:tile --material-resolution 32 --resolution 16 --turntable-steps 1 --white-leds 1 --filtered-leds 0 \
   --projector off -o "$T/noproj" --quiet
 expect_error 2 "has no projector" -- "$SPAX" scan "$T/noproj" -o "$T/x.spax"
-expect_error 2 "--model 'phong': use ward-gm, ward-duer or ward" -- "$SPAX" scan "$T/cap" -o "$T/x.spax" --model phong
+expect_error 2 "--model 'phong': use ward-gm, ward-duer, ward or blinn-phong" -- "$SPAX" scan "$T/cap" -o "$T/x.spax" --model phong
 expect_error 2 "--threads 0: give 1 to 4096" -- "$SPAX" scan "$T/cap" -o "$T/x.spax" --threads 0
 expect_error 2 "manifest.xml" -- "$SPAX" scan "$T/none" -o "$T/x.spax"
 expect_error 2 "--size 'large': use small or medium" -- "$SPAX" demo --size large -o "$T/d"
