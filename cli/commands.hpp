@@ -23,6 +23,7 @@ int run_geometry(const std::vector<std::string>& argv);
 int run_color_calibrate(const std::vector<std::string>& argv);  // spax color calibrate
 int run_scan(const std::vector<std::string>& argv);
 int run_demo(const std::vector<std::string>& argv);
+int run_fit_images(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);

@@ -4,7 +4,6 @@
 
 #include "fit/dichromatic_fit.hpp"
 #include "fit/photometric_stereo.hpp"
-#include "fit/svbrdf_material.hpp"
 #include "fit/texel_maps.hpp"
 #include "render/dichromatic.hpp"
 #include "spectral/error.hpp"
@@ -13,7 +12,7 @@
 
 namespace spax {
 
-Material dichromatic_material(const SampleStore& store, const HeightRaster& raster, const Capture& capture, const WavelengthGrid& grid,
+Material dichromatic_material(const SampleStore& store, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WavelengthGrid& grid,
                               std::vector<std::uint8_t>& flags) {
   const std::size_t w = raster.width, h = raster.height, texels = w * h, nb = store.bands.size();
   if (store.texels() != texels || nb == 0) throw std::invalid_argument("dichromatic_material: the store does not match the raster");
@@ -36,7 +35,7 @@ Material dichromatic_material(const SampleStore& store, const HeightRaster& rast
   Material m;
   m.heightfield = Heightfield(w, h, raster.pitch_mm, raster.height_mm);
   auto d = std::make_shared<DichromaticBlinnPhong>(w, h, grid);
-  const SpectralReconstruction reconstruction(grid, band_sensitivities(capture, store.bands, grid));
+  const SpectralReconstruction reconstruction(grid, sensitivities);
   parallel_for(texels, [&](std::size_t b, std::size_t e) {
     Eigen::VectorXd kd(static_cast<Eigen::Index>(nb)), ks(static_cast<Eigen::Index>(nb));
     for (std::size_t t = b; t < e; ++t) {

@@ -11,7 +11,8 @@ namespace spax {
 
 // `flags` gets kTexelFitted or kTexelUnseen per texel (unseen texels take the nearest fitted
 // texel's values). InputError if no texel could be fitted.
-Material dichromatic_material(const SampleStore& store, const HeightRaster& raster, const Capture& capture, const WavelengthGrid& grid,
+// `sensitivities`: one row per band on `grid`.
+Material dichromatic_material(const SampleStore& store, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WavelengthGrid& grid,
                               std::vector<std::uint8_t>& flags);
 
 }  // namespace spax

@@ -48,7 +48,7 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
     report("fit", 0);
     const HeightRaster& raster = r.geometry.raster;
     r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store.bands.size();
-    r.material = dichromatic_material(store, raster, capture, o.grid, r.fit.flag);
+    r.material = dichromatic_material(store, raster, band_sensitivities(capture, store.bands, o.grid), o.grid, r.fit.flag);
     const std::size_t texels = raster.width * raster.height;
     r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
     r.seconds["fit"] = clock.lap();
@@ -56,7 +56,7 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
   } else {
     r.fit = fit_svbrdf(store, o.fit, [&](std::size_t done, std::size_t total) { report("fit", static_cast<double>(done) / static_cast<double>(total)); });
     r.seconds["fit"] = clock.lap();
-    r.material = svbrdf_material(r.fit, r.geometry.raster, capture, store.bands, o.fit.ward, o.grid);
+    r.material = svbrdf_material(r.fit, r.geometry.raster, band_sensitivities(capture, store.bands, o.grid), o.fit.ward, o.grid);
     r.material.metadata["model"] = ward_variant_name(o.fit.ward.variant) + (o.fit.ward.fresnel ? " + schlick" : "");
   }
   r.material.name = "scan of " + capture.device;

@@ -26,10 +26,10 @@ Eigen::MatrixXd band_sensitivities(const Capture& capture, const std::vector<Sam
   return rows;
 }
 
-Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Capture& capture, const std::vector<SampleBand>& bands,
-                         const WardFitSettings& model, const WavelengthGrid& grid) {
+Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WardFitSettings& model,
+                         const WavelengthGrid& grid) {
   const std::size_t w = raster.width, h = raster.height, texels = w * h, nb = fit.bands;
-  if (fit.width != w || fit.height != h || bands.size() != nb) throw std::invalid_argument("svbrdf_material: the fit does not match the raster");
+  if (fit.width != w || fit.height != h || static_cast<std::size_t>(sensitivities.rows()) != nb) throw std::invalid_argument("svbrdf_material: the fit does not match the raster");
   std::vector<std::uint8_t> fitted(texels, 0);
   for (std::size_t t = 0; t < texels; ++t) fitted[t] = fit.flag[t] != kTexelUnseen;
   const std::vector<std::int64_t> source = nearest_source(w, h, fitted);
@@ -38,7 +38,7 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
   Material m;
   m.heightfield = Heightfield(w, h, raster.pitch_mm, raster.height_mm);
   auto svbrdf = std::make_shared<SvbrdfWard>(w, h, grid, model.variant, model.fresnel);
-  const SpectralReconstruction reconstruction(grid, band_sensitivities(capture, bands, grid));
+  const SpectralReconstruction reconstruction(grid, sensitivities);
   parallel_for(texels, [&](std::size_t b, std::size_t e) {
     Eigen::VectorXd kd(static_cast<Eigen::Index>(nb)), ks(static_cast<Eigen::Index>(nb));
     for (std::size_t t = b; t < e; ++t) {

@@ -16,7 +16,8 @@ Eigen::MatrixXd band_sensitivities(const Capture& capture, const std::vector<Sam
 
 // Texels never fitted (unseen, no cluster) take the nearest fitted texel's parameters and keep
 // their flag; InputError if no texel was fitted at all.
-Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Capture& capture, const std::vector<SampleBand>& bands,
-                         const WardFitSettings& model, const WavelengthGrid& grid);
+// `sensitivities`: one row per band on `grid` (band_sensitivities for a capture).
+Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WardFitSettings& model,
+                         const WavelengthGrid& grid);
 
 }  // namespace spax

@@ -1,0 +1,264 @@
+// `spax fit-images --images LIST.txt --lights DIRS.txt [--intensities RGB.txt] [--mask MASK.png]
+// [--model ..] -o OUT.spax [--normals-out N.exr]`: single-view multi-light images (a light
+// dome, RTI, photometric stereo) to per-pixel normals and a material.
+#include <cmath>
+#include <iostream>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/number_arguments.hpp"
+#include "cli/progress.hpp"
+#include "cli/scan_report.hpp"
+#include "fit/dichromatic_material.hpp"
+#include "fit/photometric_stereo.hpp"
+#include "fit/single_view.hpp"
+#include "fit/svbrdf_material.hpp"
+#include "formats/atomic_file.hpp"
+#include "formats/frame_tiff.hpp"
+#include "formats/image_input.hpp"
+#include "formats/spax_material.hpp"
+#include "formats/spectral_exr.hpp"
+#include "formats/text_lines.hpp"
+#include "spectral/error.hpp"
+#include "spectral/illuminant.hpp"
+#include "spectral/observer.hpp"
+#include "spectral/colorimetry.hpp"
+#include "spectral/rgb_space.hpp"
+
+namespace spax::cli {
+namespace {
+
+using detail::NumberedLine;
+using detail::split_lines;
+using detail::trim;
+
+const char* kFitImagesHelp =
+    "usage: spax fit-images --images LIST.txt --lights DIRS.txt [--intensities RGB.txt] [--mask MASK.png]\n"
+    "                       [--model lambert|ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
+    "                       [--pitch MM] [--normals-out N.exr] [--quiet] -o OUT.spax\n\n"
+    "One camera looking down -z, many calibrated lights. LIST.txt names one image per line (paths\n"
+    "relative to LIST.txt; # comments): 8/16-bit grey or RGB PNG, or 16-bit grey TIFF, linear.\n"
+    "DIRS.txt has one 'x y z' row per image, the direction toward the light in the camera frame\n"
+    "(x right, y up, z toward the camera); RGB.txt one 'r g b' (or one value) per image, the light's\n"
+    "intensity, which divides the image. MASK.png: pixels to fit (non-zero). --model lambert is\n"
+    "photometric stereo alone (normals and albedo, outliers such as highlights and shadows left\n"
+    "out); the Ward models and blinn-phong fit as spax scan does. The material is flat (--pitch,\n"
+    "default 0.1 mm per pixel) with the fitted normals as its shading normals. RGB is taken as\n"
+    "linear sRGB and fitted in CIE XYZ (D65), whose matching functions the spectral reconstruction\n"
+    "turns into spectra; grey is luminance.\n"
+    "--normals-out writes normal.x/y/z (camera frame) and the albedo per channel, rows as the images.\n";
+
+std::vector<NumberedLine> content_lines(const std::string& text) {
+  std::vector<NumberedLine> out;
+  for (const NumberedLine& l : split_lines(text)) {
+    const std::string_view t = trim(l.text);
+    if (!t.empty() && t.front() != '#') out.push_back({l.number, t});
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> number_rows(const std::filesystem::path& file, std::size_t min_columns, std::size_t max_columns) {
+  const std::string text = detail::read_text_file(file);
+  std::vector<std::vector<double>> rows;
+  for (const NumberedLine& l : content_lines(text)) {
+    std::vector<double> row;
+    std::size_t i = 0;
+    const std::string_view s = l.text;
+    while (i < s.size()) {
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == ',')) ++i;
+      std::size_t j = i;
+      while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != ',') ++j;
+      if (j == i) break;
+      double v;
+      if (!detail::parse_finite(s.substr(i, j - i), v))
+        throw input_error_at(file.string(), l.number, "'" + std::string(s.substr(i, j - i)) + "' is not a finite number");
+      row.push_back(v), i = j;
+    }
+    if (row.size() < min_columns || row.size() > max_columns)
+      throw input_error_at(file.string(), l.number, std::to_string(row.size()) + " numbers; expected " + std::to_string(min_columns) +
+                                                       (max_columns > min_columns ? " or " + std::to_string(max_columns) : std::string()));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// An image as linear floats in [0, 1] of its storage range.
+LightImage read_light_image(const std::filesystem::path& path) {
+  LightImage im;
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".tif" || ext == ".tiff") {
+    const Frame16 f = read_frame(path, 0);
+    im.width = f.width, im.height = f.height, im.channels = 1;
+    for (std::uint16_t v : f.pixels) im.values.push_back(static_cast<float>(v) / 65535.0f);
+  } else if (ext == ".png") {
+    const StoredImage s = read_png(path);
+    im.width = s.width, im.height = s.height, im.channels = s.channels;
+    const float scale = s.bits == 16 ? 65535.0f : 255.0f;
+    for (std::uint16_t v : s.values) im.values.push_back(static_cast<float>(v) / scale);
+  } else {
+    throw InputError(path.string() + ": images must be .png or .tif");
+  }
+  return im;
+}
+
+// RGB images are fitted in CIE XYZ (D65) scaled so the white is (1, 1, 1): every sRGB → XYZ
+// weight is positive, so the bands stay non-negative, and the XYZ matching functions under D65
+// are the non-negative sensitivities the spectral reconstruction needs. The models are linear
+// in kd and ks per band, so this is the RGB fit in another basis.
+struct ImageBands {
+  Eigen::Matrix3d rgb_to_bands;  // linear sRGB → white-normalised XYZ
+  std::vector<std::string> names;
+  Eigen::MatrixXd sensitivities;  // rows on the grid
+};
+
+ImageBands image_bands(std::size_t channels, const WavelengthGrid& grid) {
+  const auto d65 = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), grid);
+  const Eigen::Matrix3d& to_xyz = RgbSpace::by_name("srgb").to_xyz;
+  const Eigen::Vector3d white = to_xyz * Eigen::Vector3d::Ones();
+  ImageBands b;
+  b.rgb_to_bands = white.cwiseInverse().asDiagonal() * to_xyz;
+  b.names = channels == 1 ? std::vector<std::string>{""} : std::vector<std::string>{"X", "Y", "Z"};
+  b.sensitivities.resize(static_cast<Eigen::Index>(channels), static_cast<Eigen::Index>(grid.count));
+  for (std::size_t k = 0; k < grid.count; ++k) {
+    const auto col = static_cast<Eigen::Index>(k);
+    if (channels == 1) b.sensitivities(0, col) = d65.y[k];
+    else b.sensitivities(0, col) = d65.x[k], b.sensitivities(1, col) = d65.y[k], b.sensitivities(2, col) = d65.z[k];
+  }
+  return b;
+}
+
+}  // namespace
+
+int run_fit_images(const std::vector<std::string>& argv) {
+  const Args args(argv, 2,
+                  {{"--images", true}, {"--lights", true}, {"--intensities", true}, {"--mask", true}, {"--model", true}, {"--fresnel", true},
+                   {"--pitch", true}, {"--normals-out", true}, {"--threads", true}, {"--quiet", false}, {"-o", true}},
+                  "spax fit-images");
+  if (args.help()) return std::cout << kFitImagesHelp, 0;
+  if (!args.positional().empty()) throw InputError("spax fit-images: unexpected argument '" + args.positional()[0] + "' (see --help)");
+  const std::filesystem::path list = args.required("--images"), out = args.required("-o");
+  const std::string model = args.get_or("--model", "ward-gm");
+  const bool lambert = model == "lambert";
+  ScanOptions options;
+  if (!lambert) parse_model(args, options);
+  else if (args.get("--fresnel")) throw InputError("--fresnel applies to the Ward models, not lambert");
+  apply_threads(args);
+  const double pitch = args.get("--pitch") ? parse_real(*args.get("--pitch"), "--pitch") : 0.1;
+  if (!(pitch > 0)) throw InputError("--pitch: must be positive");
+
+  std::vector<std::filesystem::path> files;
+  const std::string list_text = detail::read_text_file(list);  // the lines below are views into it
+  for (const NumberedLine& l : content_lines(list_text)) files.push_back(list.parent_path() / std::string(l.text));
+  if (files.size() < 3) throw InputError(list.string() + ": " + std::to_string(files.size()) + " images; photometric stereo needs at least 3");
+  const std::vector<std::vector<double>> dirs = number_rows(args.required("--lights"), 3, 3);
+  if (dirs.size() != files.size())
+    throw InputError(args.required("--lights") + ": " + std::to_string(dirs.size()) + " directions for " + std::to_string(files.size()) + " images");
+  std::vector<std::vector<double>> intensities;
+  if (auto f = args.get("--intensities")) {
+    intensities = number_rows(*f, 1, 3);
+    if (intensities.size() != files.size())
+      throw InputError(*f + ": " + std::to_string(intensities.size()) + " intensities for " + std::to_string(files.size()) + " images");
+  }
+  Progress progress("fit-images", args.flag("--quiet"));
+  std::vector<LightImage> images;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    LightImage im = read_light_image(files[k]);
+    const Eigen::Vector3d d(dirs[k][0], dirs[k][1], dirs[k][2]);
+    if (!(d.norm() > 1e-9)) throw input_error_at(args.required("--lights"), k + 1, "the direction is zero");
+    im.direction = d.normalized();
+    if (!intensities.empty()) {
+      const std::vector<double>& i = intensities[k];
+      for (std::size_t p = 0; p < im.values.size(); ++p) {
+        const double v = im.channels == 3 && i.size() == 3 ? i[p % 3] : (i.size() == 3 ? (i[0] + i[1] + i[2]) / 3 : i[0]);
+        if (!(v > 0)) throw InputError(*args.get("--intensities") + ": intensities must be positive (image " + std::to_string(k + 1) + ")");
+        im.values[p] = static_cast<float>(im.values[p] / v);
+      }
+    }
+    images.push_back(std::move(im));
+    progress.update(0.3 * static_cast<double>(k + 1) / static_cast<double>(files.size()));
+  }
+  std::vector<std::uint8_t> mask;
+  if (auto m = args.get("--mask")) {
+    const StoredImage s = read_png(*m);
+    if (s.width != images[0].width || s.height != images[0].height)
+      throw InputError(*m + ": the mask is " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", the images " +
+                       std::to_string(images[0].width) + "x" + std::to_string(images[0].height));
+    for (std::size_t p = 0; p < s.width * s.height; ++p) mask.push_back(s.values[p * s.channels] > 0);
+  }
+
+  const ImageBands bands = image_bands(images[0].channels, options.grid);
+  if (images[0].channels == 3)
+    for (LightImage& im : images)
+      for (std::size_t p = 0; p + 2 < im.values.size(); p += 3) {
+        const Eigen::Vector3d v = bands.rgb_to_bands * Eigen::Vector3d(im.values[p], im.values[p + 1], im.values[p + 2]);
+        for (int k = 0; k < 3; ++k) im.values[p + static_cast<std::size_t>(k)] = static_cast<float>(v[k]);
+      }
+  const SampleStore store = single_view_store(images, mask, bands.names);
+  const HeightRaster raster = flat_raster(store.width, store.height, pitch);
+  const Eigen::MatrixXd& sensitivities = bands.sensitivities;
+  const std::size_t texels = store.texels(), nb = store.bands.size();
+  // Photometric stereo of every band; the normal from the band with the most light.
+  std::vector<PhotometricNormals> ps;
+  for (std::size_t b = 0; b < nb; ++b) ps.push_back(photometric_stereo(store, static_cast<std::uint16_t>(b)));
+  progress.update(0.5);
+  Material material;
+  if (lambert) {
+    SvbrdfFitResult fit;
+    fit.width = store.width, fit.height = store.height, fit.bands = nb;
+    fit.shape.resize(texels), fit.kd.assign(texels * nb, 0), fit.ks.assign(texels * nb, 0), fit.rel_rms.assign(texels, 0);
+    fit.iterations.assign(texels, 0), fit.flag.assign(texels, kTexelUnseen), fit.cluster.assign(texels, -1);
+    for (std::size_t t = 0; t < texels; ++t) {
+      std::size_t best = 0;
+      for (std::size_t b = 1; b < nb; ++b)
+        if (ps[b].albedo[t] > ps[best].albedo[t]) best = b;
+      if (!ps[best].solved[t]) continue;
+      fit.flag[t] = kTexelFitted, fit.shape[t].frame = ward_frame(ps[best].normal[t].cast<double>(), 0);
+      for (std::size_t b = 0; b < nb; ++b) fit.kd[t * nb + b] = ps[b].albedo[t];
+    }
+    material = svbrdf_material(fit, raster, sensitivities, options.fit.ward, options.grid);
+    material.metadata["model"] = "lambert (photometric stereo)";
+  } else if (options.dichromatic) {
+    std::vector<std::uint8_t> flags;
+    material = dichromatic_material(store, raster, sensitivities, options.grid, flags);
+    material.metadata["model"] = "dichromatic blinn-phong";
+  } else {
+    const SvbrdfFitResult fit = fit_svbrdf(store, options.fit, [&](std::size_t d, std::size_t n) { progress.update(0.5 + 0.5 * static_cast<double>(d) / static_cast<double>(n)); });
+    material = svbrdf_material(fit, raster, sensitivities, options.fit.ward, options.grid);
+    material.metadata["model"] = ward_variant_name(options.fit.ward.variant) + (options.fit.ward.fresnel ? " + schlick" : "");
+  }
+  material.name = "fit-images of " + list.filename().string();
+  material.metadata["source"] = "spax fit-images";
+
+  std::optional<AtomicOutput> normals_out;
+  if (auto n = args.get("--normals-out")) {
+    normals_out.emplace(*n);
+    const std::size_t w = store.width, h = store.height;
+    ChannelImage im{w, h, {"normal.x", "normal.y", "normal.z"}, {}};
+    for (std::size_t b = 0; b < nb; ++b) im.channels.push_back(nb == 1 ? "albedo.Y" : std::string("albedo.") + "RGB"[b]);
+    im.values.assign(w * h * im.channels.size(), 0.0f);
+    for (std::size_t p = 0; p < w * h; ++p) {
+      const std::size_t t = (h - 1 - p / w) * w + p % w;  // image row 0 is texel row h − 1
+      std::size_t best = 0;
+      for (std::size_t b = 1; b < nb; ++b)
+        if (ps[b].albedo[t] > ps[best].albedo[t]) best = b;
+      for (int k = 0; k < 3; ++k) im.values[p * im.channels.size() + static_cast<std::size_t>(k)] = ps[best].normal[t][k];
+      if (nb == 1) {
+        im.values[p * im.channels.size() + 3] = ps[0].albedo[t];
+      } else {  // back from the fitted XYZ bands to the images' RGB
+        const Eigen::Vector3d rgb = bands.rgb_to_bands.inverse() * Eigen::Vector3d(ps[0].albedo[t], ps[1].albedo[t], ps[2].albedo[t]);
+        for (int k = 0; k < 3; ++k) im.values[p * im.channels.size() + 3 + static_cast<std::size_t>(k)] = static_cast<float>(rgb[k]);
+      }
+    }
+    im.attributes = {{"spax:frame", "camera: x right, y up, z toward the camera"}};
+    write_channel_exr(normals_out->temporary(), im);
+  }
+  write_spax(out, material);
+  if (normals_out) normals_out->commit();
+  if (!args.flag("--quiet"))
+    std::cout << out.string() << ": " << store.width << "x" << store.height << " pixels, " << images.size() << " images, " << nb << " band"
+              << (nb == 1 ? "" : "s") << ", " << material.metadata["model"] << "\n";
+  return 0;
+}
+
+}  // namespace spax::cli
