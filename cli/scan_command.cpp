@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/args.hpp"
+#include "cli/fit_checkpoint.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
@@ -13,7 +14,9 @@
 #include "formats/atomic_file.hpp"
 #include "formats/capture_manifest.hpp"
 #include "formats/frame_tiff.hpp"
+#include "formats/sha256.hpp"
 #include "formats/spax_material.hpp"
+#include "formats/text_lines.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {
@@ -21,7 +24,7 @@ namespace {
 
 const char* kScanHelp =
     "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
-    "                 [--threads N] [--clusters K] [--pitch MM] [--report FIT.json] [--quiet]\n\n"
+    "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--report FIT.json] [--quiet]\n\n"
     "The whole measurement: the capture's brackets merged and calibrated against its reflectance\n"
     "standards, the heightfield from its Gray-code frames (--pitch, default 1 mm), every lit frame\n"
     "projected onto it (visibility and shadows by the heightfield), photometric-stereo normals,\n"
@@ -32,7 +35,10 @@ const char* kScanHelp =
     "kd + Ks (n.h)^Ke per texel at the photometric-stereo normal, Ke from the white LEDs, kd and Ks\n"
     "per band in closed form. MATERIAL.spax also holds the maps fit_residual,\n"
     "fit_iterations, fit_flag (0 fitted, 1 filled from its cluster, 2 unseen) and fit_cluster.\n"
-    "--report writes what each stage measured and its time as JSON. --threads sets the worker count.\n";
+    "--report writes what each stage measured and its time as JSON. --threads sets the worker count.\n"
+    "The fit streams the sample store in tiles of whole rows (--tile-texels, default 65536 texels), so\n"
+    "memory stays bounded; each finished tile is saved in MATERIAL.spax.fit-tiles/, and a scan that\n"
+    "was interrupted restarts from them (same capture and options), then removes the folder.\n";
 
 }  // namespace
 
@@ -70,7 +76,7 @@ ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, boo
 int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {{"-o", true}, {"--model", true}, {"--fresnel", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
-                   {"--report", true}, {"--quiet", false}},
+                   {"--report", true}, {"--tile-texels", true}, {"--quiet", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax scan: give one capture folder (spax scan CAPTURE -o MATERIAL.spax)");
@@ -85,8 +91,20 @@ int run_scan(const std::vector<std::string>& argv) {
   std::optional<AtomicOutput> report;
   if (auto r = args.get("--report")) report.emplace(*r);  // refused early if its folder is missing
 
+  if (auto v = args.get("--tile-texels")) options.tile_texels = parse_count(*v, "--tile-texels");
+  if (options.tile_texels == 0) throw InputError("--tile-texels 0: give at least 1");
+  // Finished tiles survive an interruption beside the output, keyed by the capture and the options.
+  std::string key = spax_version_string() + "\n" + detail::read_text_file(in / "manifest.xml") + "\n";
+  for (const char* option : {"--model", "--fresnel", "--clusters", "--pitch", "--tile-texels"}) key += std::string(option) + "=" + args.get_or(option, "") + ";";
+  Sha256 hash;
+  hash.update(std::span(reinterpret_cast<const std::uint8_t*>(key.data()), key.size()));
+  const Sha256Digest digest = hash.finish();
+  FitCheckpointFolder checkpoint(out.string() + ".fit-tiles", to_hex(digest));
+  options.checkpoint = checkpoint.callbacks();
   const ScanResult scan = scan_folder(in, options, args.flag("--quiet"));
   write_spax(out, scan.material);
+  checkpoint.remove();
+  if (checkpoint.loaded() && !args.flag("--quiet")) std::printf("resumed: %zu of %zu tiles were read from %s.fit-tiles\n", checkpoint.loaded(), scan.tiles, out.string().c_str());
   if (report) {
     std::ofstream file(report->temporary());
     file << scan_report_json(scan).str() << "\n";

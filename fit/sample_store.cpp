@@ -1,6 +1,8 @@
 #include "fit/sample_store.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <map>
 
 #include "render/capture_geometry.hpp"
@@ -23,13 +25,15 @@ struct Toward {
 }  // namespace
 
 SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, const HeightRaster& r,
-                               const std::function<bool(const CalibratedFrame&)>& use) {
+                               const std::function<bool(const CalibratedFrame&)>& use, std::size_t row_begin, std::size_t row_end) {
   const Heightfield hf(r.width, r.height, r.pitch_mm, r.height_mm);
   const std::vector<float> normals = raster_normals(r);
-  const std::size_t texels = r.width * r.height;
+  row_end = std::min(row_end, r.height);
+  if (row_begin >= row_end) throw std::invalid_argument("build_sample_store: an empty row range");
+  const std::size_t texels = r.width * (row_end - row_begin), first = row_begin * r.width;  // local texel t is cell first + t
   auto point_of = [&](std::size_t t) {  // holder frame, centred
-    const std::size_t x = t % r.width, y = t / r.width;
-    return Eigen::Vector3d(r.origin_x_mm + static_cast<double>(x) * r.pitch_mm, r.origin_y_mm + static_cast<double>(y) * r.pitch_mm, r.height_mm[t]);
+    const std::size_t x = t % r.width, y = row_begin + t / r.width;
+    return Eigen::Vector3d(r.origin_x_mm + static_cast<double>(x) * r.pitch_mm, r.origin_y_mm + static_cast<double>(y) * r.pitch_mm, r.height_mm[y * r.width + x]);
   };
   const Eigen::Vector3d offset(r.origin_x_mm, r.origin_y_mm, 0);  // heightfield coordinates = holder − offset
   const double epsilon = 1e-3 * r.pitch_mm;
@@ -37,7 +41,8 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
     Toward to{std::vector<char>(texels, 0), std::vector<Eigen::Vector3f>(texels), std::vector<float>(texels)};
     parallel_for(texels, [&](std::size_t b, std::size_t e) {
       for (std::size_t t = b; t < e; ++t) {
-        const Eigen::Vector3d p = point_of(t), n(normals[3 * t], normals[3 * t + 1], normals[3 * t + 2]);
+        const std::size_t g = first + t;
+        const Eigen::Vector3d p = point_of(t), n(normals[3 * g], normals[3 * g + 1], normals[3 * g + 2]);
         const Eigen::Vector3d d = source - p;
         const double distance = d.norm();
         const Eigen::Vector3d w = d / distance;
@@ -50,7 +55,7 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   };
 
   SampleStore store;
-  store.width = r.width, store.height = r.height;
+  store.width = r.width, store.height = row_end - row_begin;
   std::map<std::pair<std::string, std::string>, std::uint16_t> band_of;
   std::map<std::pair<std::string, std::uint32_t>, Toward> cameras, lights;
   // What each lit frame needs in the per-texel loop, looked up once here.

@@ -48,8 +48,11 @@ public:
 // Projects every calibrated lit frame of `calibration` onto `raster`. A sample is kept when the
 // texel faces the camera and the light (by the raster's own normal, with a margin), the camera's
 // pixel is unflagged, and neither the camera's nor the light's ray is blocked by the heightfield.
-// `use`, when given, selects the frames (held-out frames stay out of a fit this way).
+// `use`, when given, selects the frames (held-out frames stay out of a fit this way). Only the
+// raster rows [row_begin, row_end) become texels (a tile; texel 0 is cell (0, row_begin)), while
+// shadows and visibility still come from the whole raster.
 SampleStore build_sample_store(const Capture& capture, const CaptureCalibration& calibration, const HeightRaster& raster,
-                               const std::function<bool(const CalibratedFrame&)>& use = {});
+                               const std::function<bool(const CalibratedFrame&)>& use = {}, std::size_t row_begin = 0,
+                               std::size_t row_end = static_cast<std::size_t>(-1));
 
 }  // namespace spax

@@ -1,6 +1,8 @@
 #include "fit/scan_pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <memory>
 
 #include "fit/dichromatic_material.hpp"
 #include "fit/svbrdf_material.hpp"
@@ -37,26 +39,49 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
   r.seconds["calibration"] = clock.lap();
 
   report("samples", 0);
+  const HeightRaster& raster = r.geometry.raster;
   auto fitted = [&](const CalibratedFrame& f) { return !o.hold_out || !o.hold_out(f); };
-  const SampleStore store = build_sample_store(capture, calibration, r.geometry.raster, fitted);
-  if (o.hold_out) r.held_out = build_sample_store(capture, calibration, r.geometry.raster, o.hold_out);
+  if (o.hold_out) r.held_out = build_sample_store(capture, calibration, raster, o.hold_out);
   for (const CalibratedFrame& f : calibration.frames) r.frames += f.calibrated && f.pattern < 0 && fitted(f);
-  r.samples = store.samples.size(), r.bands = store.bands;
+  // Tiles of whole rows, built on demand; the last one is kept, so a one-tile fit builds it once.
+  TiledSamples tiled;
+  tiled.width = raster.width, tiled.height = raster.height;
+  tiled.rows_per_tile = o.dichromatic ? raster.height : std::clamp<std::size_t>(o.tile_texels / std::max<std::size_t>(raster.width, 1), 1, raster.height);
+  std::pair<std::size_t, std::size_t> cached_rows{0, 0};
+  std::shared_ptr<const SampleStore> cached;
+  std::vector<char> counted(tiled.tiles(), 0);
+  tiled.build = [&](std::size_t begin, std::size_t end) {
+    if (!cached || cached_rows != std::pair{begin, end}) {
+      cached.reset();  // at most one tile in memory
+      cached = std::make_shared<const SampleStore>(build_sample_store(capture, calibration, raster, fitted, begin, end));
+      cached_rows = {begin, end};
+      if (!counted[begin / tiled.rows_per_tile]) {
+        counted[begin / tiled.rows_per_tile] = 1, r.samples += cached->samples.size();
+        r.largest_tile_samples = std::max(r.largest_tile_samples, cached->samples.size());
+      }
+    }
+    return cached;
+  };
+  r.tiles = tiled.tiles();
+  r.bands = tiled.build(0, std::min(tiled.rows_per_tile, raster.height))->bands;
+  tiled.bands = r.bands;
   r.seconds["samples"] = clock.lap();
 
   if (o.dichromatic) {
     report("fit", 0);
-    const HeightRaster& raster = r.geometry.raster;
+    const SampleStore& store = *tiled.build(0, raster.height);
     r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store.bands.size();
-    r.material = dichromatic_material(store, raster, band_sensitivities(capture, store.bands, o.grid), o.grid, r.fit.flag);
+    r.material = dichromatic_material(store, raster, band_sensitivities(capture, r.bands, o.grid), o.grid, r.fit.flag);
     const std::size_t texels = raster.width * raster.height;
     r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
     r.seconds["fit"] = clock.lap();
     r.material.metadata["model"] = "dichromatic blinn-phong";
   } else {
-    r.fit = fit_svbrdf(store, o.fit, [&](std::size_t done, std::size_t total) { report("fit", static_cast<double>(done) / static_cast<double>(total)); });
+    r.fit = fit_svbrdf(tiled, o.fit, [&](std::size_t done, std::size_t total) { report("fit", static_cast<double>(done) / static_cast<double>(total)); },
+                       o.checkpoint);
     r.seconds["fit"] = clock.lap();
-    r.material = svbrdf_material(r.fit, r.geometry.raster, band_sensitivities(capture, store.bands, o.grid), o.fit.ward, o.grid);
+    cached.reset();
+    r.material = svbrdf_material(r.fit, raster, band_sensitivities(capture, r.bands, o.grid), o.fit.ward, o.grid);
     r.material.metadata["model"] = ward_variant_name(o.fit.ward.variant) + (o.fit.ward.fresnel ? " + schlick" : "");
   }
   r.material.name = "scan of " + capture.device;

@@ -17,6 +17,9 @@ struct ScanOptions {
   GeometryOptions geometry;
   SvbrdfFitOptions fit;
   bool dichromatic = false;  // the dichromatic (Blinn-Phong) backend instead of the Ward fit
+  // The Ward fit streams the sample store in tiles of about this many texels (whole rows).
+  std::size_t tile_texels = 65536;
+  FitCheckpoint checkpoint;  // finished tiles of an interrupted fit (Ward models)
   WavelengthGrid grid = WavelengthGrid::range(380, 780, 10);  // of the material's spectra
   // Frames for which this is true stay out of the fit; their samples are kept aside (ScanResult::held_out).
   std::function<bool(const CalibratedFrame&)> hold_out;
@@ -30,6 +33,7 @@ struct ScanResult {
   SampleStore held_out;                  // empty without ScanOptions::hold_out
   std::vector<SampleBand> bands;         // of the fit's store
   std::size_t samples = 0, frames = 0;   // in the fit's store; calibrated lit frames used
+  std::size_t tiles = 1, largest_tile_samples = 0;
   std::map<std::string, double> seconds; // per stage: calibration, geometry, samples, fit, material
 };
 

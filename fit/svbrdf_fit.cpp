@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <stdexcept>
 
 #include "fit/photometric_stereo.hpp"
 #include "spectral/error.hpp"
@@ -20,9 +22,9 @@ double median_of(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-std::uint16_t white_band(const SampleStore& store) {
-  for (std::size_t b = 0; b < store.bands.size(); ++b)
-    if (store.bands[b].light_kind == "white") return static_cast<std::uint16_t>(b);
+std::uint16_t white_band(const std::vector<SampleBand>& bands) {
+  for (std::size_t b = 0; b < bands.size(); ++b)
+    if (bands[b].light_kind == "white") return static_cast<std::uint16_t>(b);
   return 0;
 }
 
@@ -54,6 +56,7 @@ std::vector<float> texel_features(const SampleStore& store, const PhotometricNor
 
 struct TexelFitter {
   const SampleStore& store;
+  std::size_t first;  // the global index of the store's texel 0
   const SvbrdfFitOptions& options;
   WardObservations obs;
   WardFitWorkspace work;
@@ -62,7 +65,7 @@ struct TexelFitter {
   // darker than that fit predicts (shadows the height raster missed: light blocked by relief it
   // does not resolve), if there are any.
   WardTexelFit best_fit(std::size_t t, const std::vector<WardShape>& starts, const WardFitSettings& set) {
-    obs.assign(store.of(t), store.bands.size(), set.epsilon);
+    obs.assign(store.of(t - first), store.bands.size(), set.epsilon);
     WardTexelFit best;
     best.cost = INFINITY;
     for (const WardShape& s : starts) {
@@ -89,39 +92,46 @@ bool plausible(const WardTexelFit& f, const Eigen::Vector3d& ps_normal) {
   return f.shape.frame.col(2).dot(ps_normal) > std::cos(kMaxNormalChange) && f.shape.frame.col(2).z() > 0;
 }
 
-// A cluster's seed, from per-texel fits (generic isotropic starts) of a spread of candidates
-// from the half of its texels with the most highlight evidence (the largest specular excess):
-// the better-fitting half of those (texels on sub-texel relief fit badly and are left out), then
-// the medians of ln αx, ln αy and F0 and the doubled-angle mean of φ.
-ClusterSeed seed_cluster(std::vector<std::size_t> members, const std::vector<float>& features, std::size_t dims, const PhotometricNormals& ps,
-                         TexelFitter& fitter) {
-  const SvbrdfFitOptions& o = fitter.options;
+// A cluster's seeding candidates: a spread of the half of its texels with the most highlight
+// evidence (the largest specular excess), where the lobe is observed.
+std::vector<std::size_t> seed_candidates(std::vector<std::size_t> members, const std::vector<float>& features, std::size_t dims, std::size_t count) {
   std::stable_sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) { return features[a * dims + 1] > features[b * dims + 1]; });
-  members.resize(std::max<std::size_t>(std::min(members.size(), 2 * o.seed_texels), members.size() / 2));
-  struct Candidate {
-    WardShape shape;
-    double rel_rms;
-    std::vector<double> ks;
-  };
-  std::vector<Candidate> fits;
-  const std::size_t n = std::min(2 * o.seed_texels, members.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t t = members[k * members.size() / n];
-    std::vector<WardShape> starts;
-    for (double alpha : {0.03, 0.1, 0.3}) starts.push_back({ward_frame(ps.normal[t].cast<double>(), 0), alpha, alpha, 0.1});
-    const WardTexelFit f = fitter.best_fit(t, starts, o.ward);
-    if (plausible(f, ps.normal[t].cast<double>())) fits.push_back({f.shape, f.rel_rms, f.ks});
-  }
+  members.resize(std::max<std::size_t>(std::min(members.size(), count), members.size() / 2));
+  std::vector<std::size_t> out;
+  const std::size_t n = std::min(count, members.size());
+  for (std::size_t k = 0; k < n; ++k) out.push_back(members[k * members.size() / n]);
+  return out;
+}
+
+struct SeedFit {
+  WardShape shape;
+  double rel_rms;
+  std::vector<double> ks;
+};
+
+// A candidate's fit from generic isotropic starts (nullopt if implausible).
+std::optional<SeedFit> seed_fit(std::size_t t, const Eigen::Vector3d& normal, TexelFitter& fitter) {
+  std::vector<WardShape> starts;
+  for (double alpha : {0.03, 0.1, 0.3}) starts.push_back({ward_frame(normal, 0), alpha, alpha, 0.1});
+  const WardTexelFit f = fitter.best_fit(t, starts, fitter.options.ward);
+  if (!plausible(f, normal)) return std::nullopt;
+  return SeedFit{f.shape, f.rel_rms, f.ks};
+}
+
+// The seed from its candidates' fits: the better-fitting half (texels on sub-texel relief fit
+// badly and are left out), then the medians of ln αx, ln αy, F0 and ks and the doubled-angle
+// mean of φ; its typical residual is theirs.
+ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
   std::vector<double> residuals;
-  for (const Candidate& c : fits) residuals.push_back(c.rel_rms);
+  for (const SeedFit& c : fits) residuals.push_back(c.rel_rms);
   const double cut = median_of(residuals);
-  std::vector<double> lax, lay, f0;
-  std::vector<std::vector<double>> ks(fitter.store.bands.size());
+  std::vector<double> lax, lay, f0, kept;
+  std::vector<std::vector<double>> ks(bands);
   double c2 = 0, s2 = 0;
-  for (const Candidate& c : fits) {
+  for (const SeedFit& c : fits) {
     if (c.rel_rms > cut) continue;
-    for (std::size_t b = 0; b < ks.size(); ++b) ks[b].push_back(c.ks[b]);
-    lax.push_back(std::log(c.shape.alpha_x)), lay.push_back(std::log(c.shape.alpha_y)), f0.push_back(c.shape.f0);
+    for (std::size_t b = 0; b < bands; ++b) ks[b].push_back(c.ks[b]);
+    lax.push_back(std::log(c.shape.alpha_x)), lay.push_back(std::log(c.shape.alpha_y)), f0.push_back(c.shape.f0), kept.push_back(c.rel_rms);
     const double phi = ward_shape_phi(c.shape);
     c2 += std::cos(2 * phi), s2 += std::sin(2 * phi);
   }
@@ -132,6 +142,7 @@ ClusterSeed seed_cluster(std::vector<std::size_t> members, const std::vector<flo
   seed.phi = 0.5 * std::atan2(s2, c2);
   seed.anisotropic = seed.shape.alpha_y > kAnisotropic * seed.shape.alpha_x;
   for (auto& k : ks) seed.ks.push_back(median_of(k));
+  seed.rel_rms = median_of(residuals);
   return seed;
 }
 
@@ -148,84 +159,149 @@ std::vector<WardShape> starts_of(const ClusterSeed& seed, const Eigen::Vector3d&
   return starts;
 }
 
-}  // namespace
-
-SvbrdfFitResult fit_svbrdf(const SampleStore& store, const SvbrdfFitOptions& options, const std::function<void(std::size_t, std::size_t)>& progress) {
-  if (store.bands.empty()) throw InputError("SVBRDF fit: the sample store has no bands");
-  const std::size_t texels = store.texels(), bands = store.bands.size();
+// The per-texel fit of one tile's texels (global indices first …): from its cluster's seed,
+// with the priors toward it; a texel whose fit is implausible or whose residual is far above its
+// cluster's typical one takes the cluster's lobe at its own normal, kd and ks solved for it.
+SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std::vector<ClusterSeed>& seeds, const std::vector<std::int32_t>& label,
+                         const PhotometricNormals& ps, const SvbrdfFitOptions& options, const std::function<void(std::size_t)>& progress) {
+  const std::size_t n = store.texels(), bands = store.bands.size();
   SvbrdfFitResult r;
   r.width = store.width, r.height = store.height, r.bands = bands;
+  r.shape.assign(n, WardShape{}), r.kd.assign(n * bands, 0.0f), r.ks.assign(n * bands, 0.0f);
+  r.rel_rms.assign(n, 0.0f), r.iterations.assign(n, 0), r.flag.assign(n, kTexelUnseen);
+  const std::size_t batch = 4096;  // progress between batches
+  for (std::size_t begin = 0; begin < n; begin += batch) {
+    const std::size_t end = std::min(n, begin + batch);
+    parallel_for_dynamic(end - begin, 64, [&](std::size_t b, std::size_t e) {
+      TexelFitter fitter{store, first, options, {}, {}};
+      for (std::size_t i = begin + b; i < begin + e; ++i) {
+        const std::size_t t = first + i;
+        if (label[t] < 0) continue;
+        const ClusterSeed& seed = seeds[static_cast<std::size_t>(label[t])];
+        WardFitSettings set = options.ward;
+        set.prior_weight = options.prior_weight, set.f0_prior_weight = options.f0_prior_weight, set.prior = seed.shape, set.prior_ks = seed.ks;
+        const Eigen::Vector3d normal = ps.normal[t].cast<double>();
+        WardTexelFit f = fitter.best_fit(t, starts_of(seed, normal), set);
+        r.flag[i] = kTexelFitted;
+        if (!plausible(f, normal) || f.rel_rms > 4 * seed.rel_rms + 0.02) {
+          fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
+          f = evaluate_ward_shape(fitter.obs, starts_of(seed, normal).front(), options.ward, fitter.work);
+          f.iterations = 0, r.flag[i] = kTexelFilled;
+        }
+        r.shape[i] = f.shape, r.rel_rms[i] = static_cast<float>(f.rel_rms), r.iterations[i] = static_cast<std::uint16_t>(std::min(f.iterations, 65535));
+        for (std::size_t band = 0; band < bands; ++band) r.kd[i * bands + band] = static_cast<float>(f.kd[band]), r.ks[i * bands + band] = static_cast<float>(f.ks[band]);
+      }
+    });
+    if (progress) progress(end);
+  }
+  return r;
+}
+
+}  // namespace
+
+SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& options, const std::function<void(std::size_t, std::size_t)>& progress,
+                           const FitCheckpoint& checkpoint) {
+  if (samples.bands.empty()) throw InputError("SVBRDF fit: the sample store has no bands");
+  const std::size_t width = samples.width, texels = samples.width * samples.height, bands = samples.bands.size();
+  SvbrdfFitResult r;
+  r.width = samples.width, r.height = samples.height, r.bands = bands;
   r.shape.assign(texels, WardShape{}), r.kd.assign(texels * bands, 0.0f), r.ks.assign(texels * bands, 0.0f);
   r.rel_rms.assign(texels, 0.0f), r.iterations.assign(texels, 0), r.flag.assign(texels, kTexelUnseen), r.cluster.assign(texels, -1);
+  auto tile_rows = [&](std::size_t tile) {
+    const std::size_t begin = tile * samples.rows_per_tile;
+    return std::pair{begin, std::min(samples.height, begin + samples.rows_per_tile)};
+  };
+  auto tile_store = [&](std::size_t tile) {
+    const auto [begin, end] = tile_rows(tile);
+    std::shared_ptr<const SampleStore> s = samples.build(begin, end);
+    if (!s || s->width != width || s->height != end - begin || s->bands.size() != bands)
+      throw std::logic_error("fit_svbrdf: a tile's store does not match its rows");
+    return s;
+  };
 
-  const std::uint16_t white = white_band(store);
-  const PhotometricNormals ps = photometric_stereo(store, white);
-  std::size_t dims = 0;
-  const std::vector<float> features = texel_features(store, ps, white, dims);
+  // Pass 1: photometric stereo and the clustering features, tile by tile.
+  PhotometricNormals ps{std::vector<Eigen::Vector3f>(texels, Eigen::Vector3f::UnitZ()), std::vector<float>(texels, 0.0f), std::vector<std::uint8_t>(texels, 0)};
+  std::vector<float> features;
   std::vector<std::uint8_t> valid(texels, 0);
-  std::size_t valid_count = 0;
-  for (std::size_t t = 0; t < texels; ++t) valid_count += valid[t] = ps.solved[t] && store.of(t).size() >= options.min_samples;
+  std::size_t dims = 0, valid_count = 0;
+  const std::uint16_t white = white_band(samples.bands);
+  for (std::size_t tile = 0; tile < samples.tiles(); ++tile) {
+    const auto store = tile_store(tile);
+    const std::size_t first = tile_rows(tile).first * width;
+    const PhotometricNormals tp = photometric_stereo(*store, white);
+    const std::vector<float> tf = texel_features(*store, tp, white, dims);
+    features.insert(features.end(), tf.begin(), tf.end());
+    for (std::size_t t = 0; t < store->texels(); ++t) {
+      ps.normal[first + t] = tp.normal[t], ps.albedo[first + t] = tp.albedo[t], ps.solved[first + t] = tp.solved[t];
+      valid_count += valid[first + t] = tp.solved[t] && store->of(t).size() >= options.min_samples;
+    }
+  }
   if (valid_count == 0) throw InputError("SVBRDF fit: no texel has " + std::to_string(options.min_samples) + " samples and a photometric-stereo normal");
   const TexelClusters clusters = cluster_texels(features, dims, valid, std::min(options.clusters, valid_count));
   r.cluster = clusters.label;
   const std::size_t k = clusters.sizes.size();
 
+  // Pass 2: each cluster's seeding candidates, fitted in the tile that holds them.
   std::vector<std::vector<std::size_t>> members(k);
   for (std::size_t t = 0; t < texels; ++t)
     if (clusters.label[t] >= 0) members[static_cast<std::size_t>(clusters.label[t])].push_back(t);
-  r.seeds.resize(k);
-  parallel_for_dynamic(k, 1, [&](std::size_t b, std::size_t e) {
-    TexelFitter fitter{store, options, {}, {}};
-    for (std::size_t c = b; c < e; ++c) r.seeds[c] = seed_cluster(members[c], features, dims, ps, fitter);
-  });
-
-  // Per texel, in batches so progress can be drawn between them.
-  const std::size_t batch = 4096;
-  for (std::size_t begin = 0; begin < texels; begin += batch) {
-    const std::size_t end = std::min(texels, begin + batch);
-    parallel_for_dynamic(end - begin, 64, [&](std::size_t b, std::size_t e) {
-      TexelFitter fitter{store, options, {}, {}};
-      for (std::size_t t = begin + b; t < begin + e; ++t) {
-        if (clusters.label[t] < 0) continue;
-        const ClusterSeed& seed = r.seeds[static_cast<std::size_t>(clusters.label[t])];
-        WardFitSettings set = options.ward;
-        set.prior_weight = options.prior_weight, set.f0_prior_weight = options.f0_prior_weight, set.prior = seed.shape, set.prior_ks = seed.ks;
-        const Eigen::Vector3d normal = ps.normal[t].cast<double>();
-        const WardTexelFit f = fitter.best_fit(t, starts_of(seed, normal), set);
-        if (!plausible(f, normal)) {
-          r.flag[t] = kTexelFilled;
-          continue;
-        }
-        r.flag[t] = kTexelFitted, r.shape[t] = f.shape, r.rel_rms[t] = static_cast<float>(f.rel_rms);
-        r.iterations[t] = static_cast<std::uint16_t>(std::min(f.iterations, 65535));
-        for (std::size_t band = 0; band < bands; ++band) r.kd[t * bands + band] = static_cast<float>(f.kd[band]), r.ks[t * bands + band] = static_cast<float>(f.ks[band]);
-      }
+  std::vector<std::size_t> candidates;
+  for (std::size_t c = 0; c < k; ++c)
+    for (std::size_t t : seed_candidates(members[c], features, dims, 2 * options.seed_texels)) candidates.push_back(t);
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<std::optional<SeedFit>> candidate_fits(candidates.size());
+  for (std::size_t tile = 0, i = 0; tile < samples.tiles() && i < candidates.size(); ++tile) {
+    const auto [row_begin, row_end] = tile_rows(tile);
+    const std::size_t first = row_begin * width, last = row_end * width;
+    std::size_t j = i;
+    while (j < candidates.size() && candidates[j] < last) ++j;
+    if (j == i) continue;
+    const auto store = tile_store(tile);
+    parallel_for_dynamic(j - i, 1, [&](std::size_t b, std::size_t e) {
+      TexelFitter fitter{*store, first, options, {}, {}};
+      for (std::size_t q = i + b; q < i + e; ++q) candidate_fits[q] = seed_fit(candidates[q], ps.normal[candidates[q]].cast<double>(), fitter);
     });
-    if (progress) progress(end, texels);
+    i = j;
+  }
+  r.seeds.resize(k);
+  for (std::size_t c = 0; c < k; ++c) {
+    std::vector<SeedFit> fits;
+    for (std::size_t q = 0; q < candidates.size(); ++q)
+      if (candidate_fits[q] && clusters.label[candidates[q]] == static_cast<std::int32_t>(c)) fits.push_back(*candidate_fits[q]);
+    r.seeds[c] = seed_of(fits, bands);
   }
 
-  // A texel far above its cluster's typical residual failed too; those and the implausible
-  // ones take the cluster's lobe at their own normal, with kd, ks solved for it.
-  for (std::size_t c = 0; c < k; ++c) {
-    std::vector<double> v;
-    for (std::size_t t : members[c])
-      if (r.flag[t] == kTexelFitted) v.push_back(r.rel_rms[t]);
-    r.seeds[c].rel_rms = median_of(v);
-  }
-  parallel_for(texels, [&](std::size_t b, std::size_t e) {
-    TexelFitter fitter{store, options, {}, {}};
-    for (std::size_t t = b; t < e; ++t) {
-      if (clusters.label[t] < 0) continue;
-      const ClusterSeed& seed = r.seeds[static_cast<std::size_t>(clusters.label[t])];
-      if (r.flag[t] == kTexelFitted && r.rel_rms[t] <= 4 * seed.rel_rms + 0.02) continue;
-      r.flag[t] = kTexelFilled;
-      fitter.obs.assign(store.of(t), bands, options.ward.epsilon);
-      const WardTexelFit f = evaluate_ward_shape(fitter.obs, starts_of(seed, ps.normal[t].cast<double>()).front(), options.ward, fitter.work);
-      r.shape[t] = f.shape, r.rel_rms[t] = static_cast<float>(f.rel_rms), r.iterations[t] = 0;
-      for (std::size_t band = 0; band < bands; ++band) r.kd[t * bands + band] = static_cast<float>(f.kd[band]), r.ks[t * bands + band] = static_cast<float>(f.ks[band]);
+  // Pass 3: per texel, tile by tile; a tile finished by an interrupted run is read back.
+  std::size_t done = 0;
+  for (std::size_t tile = 0; tile < samples.tiles(); ++tile) {
+    const auto [row_begin, row_end] = tile_rows(tile);
+    const std::size_t first = row_begin * width, count = (row_end - row_begin) * width;
+    SvbrdfFitResult slice;
+    if (checkpoint.load && checkpoint.load(tile, slice)) {
+      if (slice.width != width || slice.height != row_end - row_begin || slice.bands != bands || slice.shape.size() != count)
+        throw InputError("SVBRDF fit: the saved tile " + std::to_string(tile) + " does not match this fit; remove the checkpoint folder");
+    } else {
+      const auto store = tile_store(tile);
+      slice = fit_tile(*store, first, r.seeds, clusters.label, ps, options, [&](std::size_t d) {
+        if (progress) progress(done + d, texels);
+      });
+      if (checkpoint.save) checkpoint.save(tile, slice);
     }
-  });
+    for (std::size_t t = 0; t < count; ++t) {
+      r.shape[first + t] = slice.shape[t], r.rel_rms[first + t] = slice.rel_rms[t], r.iterations[first + t] = slice.iterations[t], r.flag[first + t] = slice.flag[t];
+      for (std::size_t b = 0; b < bands; ++b) r.kd[(first + t) * bands + b] = slice.kd[t * bands + b], r.ks[(first + t) * bands + b] = slice.ks[t * bands + b];
+    }
+    done += count;
+    if (progress) progress(done, texels);
+  }
   return r;
+}
+
+SvbrdfFitResult fit_svbrdf(const SampleStore& store, const SvbrdfFitOptions& options, const std::function<void(std::size_t, std::size_t)>& progress) {
+  TiledSamples whole;
+  whole.width = store.width, whole.height = store.height, whole.rows_per_tile = std::max<std::size_t>(store.height, 1), whole.bands = store.bands;
+  whole.build = [&](std::size_t, std::size_t) { return std::shared_ptr<const SampleStore>(&store, [](const SampleStore*) {}); };
+  return fit_svbrdf(whole, options, progress);
 }
 
 }  // namespace spax

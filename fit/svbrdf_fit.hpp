@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "fit/sample_store.hpp"
@@ -48,7 +49,29 @@ struct SvbrdfFitResult {
   std::vector<ClusterSeed> seeds;
 };
 
-// progress(done, total) is called from the calling thread only, between batches of texels.
+// Rows of texels with their samples, built on demand, so the fit streams the sample store in
+// tiles and memory stays bounded by one tile's samples (a 1024² scan's store would not fit).
+// Every tile must list the same bands.
+struct TiledSamples {
+  std::size_t width = 0, height = 0, rows_per_tile = 1;
+  std::vector<SampleBand> bands;
+  std::function<std::shared_ptr<const SampleStore>(std::size_t row_begin, std::size_t row_end)> build;
+  std::size_t tiles() const { return (height + rows_per_tile - 1) / rows_per_tile; }
+};
+
+// Finished tiles of an interrupted fit: load returns true (and fills the tile's slice, a
+// width × rows result) for a tile done before; save is called as each tile finishes.
+struct FitCheckpoint {
+  std::function<bool(std::size_t tile, SvbrdfFitResult& slice)> load;
+  std::function<void(std::size_t tile, const SvbrdfFitResult& slice)> save;
+};
+
+// Three passes over the tiles: photometric stereo and features (then clusters over all
+// texels), the seeding fits of each cluster's candidates, and the per-texel fit of each tile.
+// progress(done, total) counts texels of the last pass, called from the calling thread.
+SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& options,
+                           const std::function<void(std::size_t, std::size_t)>& progress = {}, const FitCheckpoint& checkpoint = {});
+// The same on a store held whole (one tile).
 SvbrdfFitResult fit_svbrdf(const SampleStore& store, const SvbrdfFitOptions& options,
                            const std::function<void(std::size_t, std::size_t)>& progress = {});
 

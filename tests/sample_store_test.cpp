@@ -53,6 +53,19 @@ TEST_CASE("sample store and photometric stereo on the virtual tile: normals and 
   INFO(store.samples.size() << " samples; " << with_samples << " of " << store.texels() << " texels with at least 6");
   CHECK(with_samples > store.texels() / 2);
 
+  // A tile of rows holds exactly the whole store's samples of those rows.
+  const std::size_t row_begin = 37, row_end = 81;
+  const SampleStore rows = build_sample_store(c, cal, g.raster, {}, row_begin, row_end);
+  REQUIRE(rows.width == store.width);
+  REQUIRE(rows.height == row_end - row_begin);
+  std::size_t differ = 0;
+  for (std::size_t t = 0; t < rows.texels(); ++t) {
+    const auto a = rows.of(t), b = store.of(row_begin * store.width + t);
+    differ += a.size() != b.size();
+    for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) differ += a[k].value != b[k].value || a[k].wi != b[k].wi || a[k].band != b[k].band;
+  }
+  CHECK(differ == 0);
+
   const PhotometricNormals ps = photometric_stereo(store, 0);
   // Truth: the heightfield's normal at each texel (the tile's normal maps are flat where it is diffuse).
   std::vector<double> errors;

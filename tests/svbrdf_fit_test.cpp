@@ -5,6 +5,8 @@
 
 #include "fit/svbrdf_comparison.hpp"
 #include "fit/svbrdf_fit.hpp"
+#include "fit/geometry_pipeline.hpp"
+#include <map>
 #include "render/svbrdf_ward.hpp"
 #include "virtual_scan.hpp"
 
@@ -40,4 +42,47 @@ TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe
   for (std::size_t t = 0; t < r.fit.shape.size(); ++t)
     differ += one.fit.shape[t].alpha_x != r.fit.shape[t].alpha_x || one.fit.shape[t].frame != r.fit.shape[t].frame || one.fit.kd != r.fit.kd;
   CHECK(differ == 0);
+}
+
+TEST_CASE("SVBRDF fit in tiles: the same as one tile, and an interrupted fit resumes from its finished tiles") {
+  Tac7Options o;
+  o.resolution = 64, o.turntable_steps = 2, o.white_leds = 10, o.filtered_leds = 0, o.exposures = 2, o.shortest_exposure_s = 0.001;
+  const test::VirtualScan scan = test::virtual_scan(o, true, 128);
+  const FrameReader read = scan.reader();
+  GeometryOptions go;
+  go.pitch_mm = 2.0;
+  const GeometryResult g = reconstruct_geometry(scan.capture, read, go);
+  const CaptureCalibration cal = calibrate_capture(scan.capture, read);
+  const SampleStore whole = build_sample_store(scan.capture, cal, g.raster);
+  SvbrdfFitOptions options;
+  const SvbrdfFitResult reference = fit_svbrdf(whole, options);
+
+  TiledSamples tiled;
+  tiled.width = g.raster.width, tiled.height = g.raster.height, tiled.rows_per_tile = 7, tiled.bands = whole.bands;
+  tiled.build = [&](std::size_t b, std::size_t e) { return std::make_shared<const SampleStore>(build_sample_store(scan.capture, cal, g.raster, {}, b, e)); };
+  REQUIRE(tiled.tiles() > 4);
+  auto same = [&](const SvbrdfFitResult& r) {
+    return r.kd == reference.kd && r.ks == reference.ks && r.flag == reference.flag && r.rel_rms == reference.rel_rms &&
+           r.cluster == reference.cluster;
+  };
+  CHECK(same(fit_svbrdf(tiled, options)));
+
+  // Interrupted after three tiles (save throws), then resumed: tiles 0–2 are read, not refitted.
+  std::map<std::size_t, SvbrdfFitResult> saved;
+  FitCheckpoint interrupted;
+  interrupted.save = [&](std::size_t tile, const SvbrdfFitResult& s) {
+    if (saved.size() == 3) throw std::runtime_error("interrupted");
+    saved[tile] = s;
+  };
+  CHECK_THROWS_WITH(fit_svbrdf(tiled, options, {}, interrupted), "interrupted");
+  REQUIRE(saved.size() == 3);
+  std::vector<std::size_t> loaded;
+  FitCheckpoint resume;
+  resume.load = [&](std::size_t tile, SvbrdfFitResult& s) {
+    if (!saved.count(tile)) return false;
+    s = saved[tile], loaded.push_back(tile);
+    return true;
+  };
+  CHECK(same(fit_svbrdf(tiled, options, {}, resume)));
+  CHECK(loaded == std::vector<std::size_t>{0, 1, 2});
 }

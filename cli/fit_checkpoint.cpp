@@ -1,0 +1,91 @@
+#include "cli/fit_checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "formats/atomic_file.hpp"
+
+namespace spax::cli {
+namespace {
+
+constexpr char kMagic[] = "SPAXFIT1";
+
+template <typename T>
+void put(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+template <typename T>
+void put_all(std::string& out, const std::vector<T>& values) {
+  out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+// Reads sizeof(T) bytes at `pos`; false past the end.
+template <typename T>
+bool get(const std::string& in, std::size_t& pos, T& value) {
+  if (pos + sizeof(T) > in.size()) return false;
+  std::memcpy(&value, in.data() + pos, sizeof(T)), pos += sizeof(T);
+  return true;
+}
+template <typename T>
+bool get_all(const std::string& in, std::size_t& pos, std::vector<T>& values, std::size_t count) {
+  if (pos + count * sizeof(T) > in.size()) return false;
+  values.resize(count);
+  std::memcpy(values.data(), in.data() + pos, count * sizeof(T)), pos += count * sizeof(T);
+  return true;
+}
+
+}  // namespace
+
+FitCheckpointFolder::FitCheckpointFolder(std::filesystem::path folder, std::string key) : folder_(std::move(folder)), key_(std::move(key)) {}
+
+FitCheckpoint FitCheckpointFolder::callbacks() {
+  FitCheckpoint c;
+  auto file_of = [this](std::size_t tile) { return folder_ / ("tile" + std::to_string(tile) + ".bin"); };
+  c.save = [this, file_of](std::size_t tile, const SvbrdfFitResult& s) {
+    std::filesystem::create_directories(folder_);
+    std::string out(kMagic);
+    put(out, static_cast<std::uint64_t>(key_.size()));
+    out += key_;
+    for (std::size_t v : {tile, s.width, s.height, s.bands}) put(out, static_cast<std::uint64_t>(v));
+    for (const WardShape& w : s.shape) {
+      out.append(reinterpret_cast<const char*>(w.frame.data()), 9 * sizeof(double));
+      put(out, w.alpha_x), put(out, w.alpha_y), put(out, w.f0);
+    }
+    put_all(out, s.kd), put_all(out, s.ks), put_all(out, s.rel_rms), put_all(out, s.iterations), put_all(out, s.flag);
+    write_file_atomically(file_of(tile), out);
+  };
+  c.load = [this, file_of](std::size_t tile, SvbrdfFitResult& s) {
+    std::ifstream file(file_of(tile), std::ios::binary);
+    if (!file) return false;
+    std::stringstream buffer;
+    buffer << file.rdbuf();
+    const std::string in = buffer.str();
+    std::size_t pos = std::strlen(kMagic);
+    std::uint64_t key_size = 0, saved_tile = 0, width = 0, height = 0, bands = 0;
+    if (in.compare(0, pos, kMagic) != 0 || !get(in, pos, key_size) || key_size != key_.size() || in.compare(pos, key_size, key_) != 0) return false;
+    pos += key_size;
+    if (!get(in, pos, saved_tile) || !get(in, pos, width) || !get(in, pos, height) || !get(in, pos, bands) || saved_tile != tile) return false;
+    const std::size_t n = width * height;
+    if (n > (std::size_t(1) << 32) || bands > 4096) return false;
+    s.width = width, s.height = height, s.bands = bands, s.shape.resize(n);
+    for (WardShape& w : s.shape) {
+      std::vector<double> frame;
+      if (!get_all(in, pos, frame, 9) || !get(in, pos, w.alpha_x) || !get(in, pos, w.alpha_y) || !get(in, pos, w.f0)) return false;
+      std::memcpy(w.frame.data(), frame.data(), 9 * sizeof(double));
+    }
+    if (!get_all(in, pos, s.kd, n * bands) || !get_all(in, pos, s.ks, n * bands) || !get_all(in, pos, s.rel_rms, n) || !get_all(in, pos, s.iterations, n) ||
+        !get_all(in, pos, s.flag, n) || pos != in.size())
+      return false;
+    ++loaded_;
+    return true;
+  };
+  return c;
+}
+
+void FitCheckpointFolder::remove() {
+  std::error_code ec;
+  std::filesystem::remove_all(folder_, ec);
+}
+
+}  // namespace spax::cli

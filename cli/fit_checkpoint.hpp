@@ -1,0 +1,25 @@
+// Finished tiles of `spax scan`'s fit in a folder beside the output (OUT.spax.fit-tiles/), so an
+// interrupted scan restarts from them. Each tile file carries a key of the capture and the fit
+// options; a file with another key, or damaged, is ignored and its tile fitted again.
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "fit/svbrdf_fit.hpp"
+
+namespace spax::cli {
+
+class FitCheckpointFolder {
+public:
+  FitCheckpointFolder(std::filesystem::path folder, std::string key);
+  FitCheckpoint callbacks();
+  void remove();  // after the output is written
+  std::size_t loaded() const { return loaded_; }
+
+private:
+  std::filesystem::path folder_;
+  std::string key_;
+  std::size_t loaded_ = 0;
+};
+
+}  // namespace spax::cli
