@@ -246,7 +246,7 @@ WardTexelFit fit_ward_texel(const WardObservations& obs, const WardShape& start,
       evaluate(obs, trial, set, work, true, trial_ev);
       if (trial_ev.cost < ev.cost) {
         const double decrease = ev.cost - trial_ev.cost;
-        converged = decrease <= 1e-9 * ev.cost || delta.norm() < 1e-8;
+        converged = decrease <= 1e-7 * ev.cost || delta.norm() < 1e-7;
         st = trial, std::swap(ev, trial_ev);
         lambda = std::max(lambda / 3, 1e-9);
         stepped = true;
