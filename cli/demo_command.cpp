@@ -90,6 +90,12 @@ int run_demo(const std::vector<std::string>& argv) {
   run_audit({"spax", "audit", (work / "material.spax").string(), "--size", "384x384", "--quiet", "-o", (work / "audit").string()});
   const double audit_s = seconds_since(t);
 
+  // Renders of the truth and the scan side by side, for the page.
+  for (const char* illuminant : {"D65", "A"})
+    for (const auto& [name, file] : {std::pair{"truth", work / "capture" / "truth.spax"}, std::pair{"scan", work / "material.spax"}})
+      run_render({"spax", "render", file.string(), "--illuminant", illuminant, "--light", "dir:35,60", "--view", "20,0", "--size", "384x384", "--quiet", "-o",
+                  (work / (std::string("render_") + name + "_" + illuminant + ".png")).string()});
+
   // 4. Against the truth.
   const Material truth = read_spax(work / "capture" / "truth.spax");
   const SvbrdfComparison comparison = compare_svbrdf(scan, truth, capture);
@@ -138,7 +144,11 @@ int run_demo(const std::vector<std::string>& argv) {
          << (g.limit > 0 ? (g.value < g.limit ? " class=\"ok\">&lt; " : " class=\"miss\">&lt; ") + format_number(g.limit) : std::string(">")) << "</td></tr>\n";
   html << "</table>\n<p>Timing: simulate " << format_fixed(simulate_s, 1) << " s, scan " << format_fixed(scan_s, 1) << " s, audit "
        << format_fixed(audit_s, 1) << " s.</p>\n<p>The scanned material's audit (spectral against RGB relighting): <a href=\"audit/index.html\">audit/index.html</a>. "
-       << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n</body></html>\n";
+       << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n";
+  for (const char* illuminant : {"D65", "A"})
+    html << "<p>Under " << illuminant << ", light from 35° at azimuth 60°, viewed from 20°: the truth, then the scan.<br><img src=\"render_truth_" << illuminant
+         << ".png\"> <img src=\"render_scan_" << illuminant << ".png\"></p>\n";
+  html << "</body></html>\n";
   write_file_atomically(work / "index.html", html.str());
   folder.commit();
 
