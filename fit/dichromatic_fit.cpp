@@ -14,7 +14,7 @@ DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormal
   constexpr double kGrazing = 0.05;  // cos 87°
   constexpr std::size_t kMinLobeSamples = 3;
   parallel_for(texels, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> r, cos_h;
+    std::vector<double> r, cos_h;  // cos_h holds ln(n·h)
     for (std::size_t t = begin; t < end; ++t) {
       const Eigen::Vector3f n = normals.normal[t];
       r.clear(), cos_h.clear();
@@ -23,7 +23,8 @@ DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormal
         const double ci = n.dot(s.wi), co = n.dot(s.wo);
         if (ci < kGrazing || co < kGrazing) continue;
         r.push_back(s.value / ci);
-        cos_h.push_back(static_cast<double>(n.dot((s.wi + s.wo).normalized())));
+        // ln(n·h), so that (n·h)^Ke = exp(Ke ln(n·h)) costs one exp per Ke tried, not a pow.
+        cos_h.push_back(std::log(std::max(static_cast<double>(n.dot((s.wi + s.wo).normalized())), 1e-300)));
       }
       if (r.size() < 5) continue;
       // r = kd + π Ks (n·h)^Ke is linear in kd and Ks for a given Ke: solve those in closed form
@@ -34,7 +35,7 @@ DichromaticFit fit_dichromatic(const SampleStore& store, const PhotometricNormal
         double s11 = 0, s12 = 0, s22 = 0, b1 = 0, b2 = 0, rr = 0;
         std::size_t in_lobe = 0;
         for (std::size_t k = 0; k < r.size(); ++k) {
-          const double g = M_PI * std::pow(std::max(cos_h[k], 0.0), ke);
+          const double g = M_PI * std::exp(ke * cos_h[k]);
           s11 += 1, s12 += g, s22 += g * g, b1 += r[k], b2 += g * r[k], rr += r[k] * r[k];
           in_lobe += g > 0.5 * M_PI;
         }

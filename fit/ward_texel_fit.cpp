@@ -148,7 +148,8 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
     for (int j = 0; j < 3; ++j) g(j) = b.kd * row.da[j] + b.ks * row.ds[j];
     for (int j = 3; j < kParams; ++j) g(j) = b.ks * row.ds[j];
     const double r = b.kd * row.a + b.ks * row.s - obs.scale[k] * obs.value[k];
-    ev.hessian.selfadjointView<Eigen::Lower>().rankUpdate(g);
+    for (int i = 0; i < kParams; ++i)  // the lower triangle of g gᵀ, unrolled (Eigen's rankUpdate costs more at 6 × 6)
+      for (int j = 0; j <= i; ++j) ev.hessian(i, j) += g(i) * g(j);
     ev.gradient += g * r;
     auto gb = ga(obs.band[k]);
     gb.col(0) += g * row.a, gb.col(1) += g * row.s;
