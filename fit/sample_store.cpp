@@ -30,27 +30,43 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   const std::vector<float> normals = raster_normals(r);
   row_end = std::min(row_end, r.height);
   if (row_begin >= row_end) throw std::invalid_argument("build_sample_store: an empty row range");
-  const std::size_t texels = r.width * (row_end - row_begin), first = row_begin * r.width;  // local texel t is cell first + t
+  const std::size_t texels = r.width * (row_end - row_begin);  // local texel t is cell row_begin · width + t
   auto point_of = [&](std::size_t t) {  // holder frame, centred
     const std::size_t x = t % r.width, y = row_begin + t / r.width;
     return Eigen::Vector3d(r.origin_x_mm + static_cast<double>(x) * r.pitch_mm, r.origin_y_mm + static_cast<double>(y) * r.pitch_mm, r.height_mm[y * r.width + x]);
   };
   const Eigen::Vector3d offset(r.origin_x_mm, r.origin_y_mm, 0);  // heightfield coordinates = holder − offset
   const double epsilon = 1e-3 * r.pitch_mm;
+  // Directions and blocking toward a device point for the tile's cells, computed with a halo row
+  // on either side: a cell next to a blocked one counts as blocked too, since the pixels a
+  // sample interpolates straddle a shadow or occlusion edge there (a margin of one cell).
+  const std::size_t halo_begin = row_begin > 0 ? row_begin - 1 : 0, halo_end = std::min(row_end + 1, r.height);
+  const std::size_t halo_texels = r.width * (halo_end - halo_begin), inner = (row_begin - halo_begin) * r.width;
   auto compute_toward = [&](const Eigen::Vector3d& source) {
+    std::vector<char> clear(halo_texels, 0);
     Toward to{std::vector<char>(texels, 0), std::vector<Eigen::Vector3f>(texels), std::vector<float>(texels)};
-    parallel_for(texels, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t) {
-        const std::size_t g = first + t;
-        const Eigen::Vector3d p = point_of(t), n(normals[3 * g], normals[3 * g + 1], normals[3 * g + 2]);
+    parallel_for(halo_texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t h = b; h < e; ++h) {
+        const std::size_t x = h % r.width, y = halo_begin + h / r.width, g = y * r.width + x;
+        const Eigen::Vector3d p(r.origin_x_mm + static_cast<double>(x) * r.pitch_mm, r.origin_y_mm + static_cast<double>(y) * r.pitch_mm, r.height_mm[g]);
+        const Eigen::Vector3d n(normals[3 * g], normals[3 * g + 1], normals[3 * g + 2]);
         const Eigen::Vector3d d = source - p;
         const double distance = d.norm();
         const Eigen::Vector3d w = d / distance;
-        to.direction[t] = w.cast<float>(), to.distance[t] = static_cast<float>(distance);
+        if (h >= inner && h < inner + texels) to.direction[h - inner] = w.cast<float>(), to.distance[h - inner] = static_cast<float>(distance);
         if (w.dot(n) < kFacing) continue;
-        to.clear[t] = !hf.occluded({p - offset + 4 * epsilon * n, w}, epsilon, distance);
+        clear[h] = !hf.occluded({p - offset + 4 * epsilon * n, w}, epsilon, distance);
       }
     });
+    for (std::size_t t = 0; t < texels; ++t) {
+      const std::size_t h = inner + t, x = t % r.width, y = row_begin + t / r.width;
+      bool c = clear[h];
+      if (x > 0) c = c && clear[h - 1];
+      if (x + 1 < r.width) c = c && clear[h + 1];
+      if (y > 0) c = c && clear[h - r.width];
+      if (y + 1 < r.height) c = c && clear[h + r.width];
+      to.clear[t] = c;
+    }
     return to;
   };
 
