@@ -68,8 +68,11 @@ void print_scan_summary(const ScanResult& scan, const std::filesystem::path& out
   for (const auto& [stage, s] : scan.seconds) total += s;
   std::printf("%s: %zux%zu texels at %s mm, %zu bands, %zu samples from %zu lit frames\n", out.string().c_str(), r.width, r.height,
               format_fixed(r.pitch_mm, 3).c_str(), scan.bands.size(), scan.samples, scan.frames);
-  std::printf("fit: %zu texels fitted, %zu filled from their cluster, %zu unseen; median relative residual %s, median %g iterations; %s s\n",
-              c.fitted, c.filled, c.unseen, format_fixed(c.median_residual, 4).c_str(), c.median_iterations, format_fixed(total, 1).c_str());
+  if (scan.fit.seeds.empty())  // the dichromatic backend: closed-form per texel, no residual map
+    std::printf("fit (dichromatic): %zu texels fitted, %zu unseen; %s s\n", c.fitted, c.unseen, format_fixed(total, 1).c_str());
+  else
+    std::printf("fit: %zu texels fitted, %zu filled from their cluster, %zu unseen; median relative residual %s, median %g iterations; %s s\n",
+                c.fitted, c.filled, c.unseen, format_fixed(c.median_residual, 4).c_str(), c.median_iterations, format_fixed(total, 1).c_str());
 }
 
 }  // namespace spax::cli
