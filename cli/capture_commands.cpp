@@ -23,13 +23,14 @@ const char* kSimulateHelp =
     "usage: spax simulate --material builtin:tile|FILE.spax --device builtin:tac7|MANIFEST.xml -o DIR\n"
     "                     [--resolution N] [--turntable-steps K] [--exposures N] [--shortest-exposure S] [--seed S]\n"
     "                     [--noise on|off] [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off] [--vignetting on|off]\n"
-    "                     [--dark-frames on|off] [--material-resolution N] [--quiet]\n\n"
+    "                     [--dark-frames on|off] [--material-resolution N] [--material-variant ward-gm|ward-duer|ward] [--quiet]\n\n"
     "Renders every frame of the device's plan from the material with the device's geometry, light\n"
     "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
     "turntable step, and DIR/truth.spax (the material that was simulated). --resolution is the\n"
     "cameras' (builtin:tac7, default 64); the white LEDs' brackets are --exposures times ×4 apart from\n"
     "--shortest-exposure (default 0.004 s; shorter keeps highlights unclipped). builtin:tac7 also takes one dark frame per view and\n"
-    "exposure time (--dark-frames off to leave them out). DIR must not exist yet.\n";
+    "exposure time (--dark-frames off to leave them out). --material-variant gives builtin:tile's\n"
+    "lobes another Ward variant (default ward-gm). DIR must not exist yet.\n";
 const char* kCheckHelp =
     "usage: spax capture check DIR\n\n"
     "Reads DIR/manifest.xml and every frame it lists; reports every problem in one message (exit 2)\n"
@@ -42,7 +43,7 @@ int run_simulate(const std::vector<std::string>& argv) {
                   {{"--material", true}, {"--device", true}, {"-o", true}, {"--resolution", true}, {"--turntable-steps", true},
                    {"--exposures", true}, {"--shortest-exposure", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
                    {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}, {"--vignetting", true},
-                   {"--dark-frames", true}},
+                   {"--dark-frames", true}, {"--material-variant", true}},
                   "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
   const std::filesystem::path out = args.required("-o");
@@ -87,6 +88,7 @@ int run_simulate(const std::vector<std::string>& argv) {
   if (material_name.starts_with("builtin:")) {
     BuiltinOptions b;
     if (auto v = args.get("--material-resolution")) b.resolution = parse_count(*v, "--material-resolution");
+    if (auto v = args.get("--material-variant")) b.variant = ward_variant_by_name(*v);
     material = builtin_material(material_name.substr(8), b);
   } else {
     material = read_spax(material_name);

@@ -5,8 +5,8 @@
 
 namespace spax::test {
 
-VirtualScan virtual_scan(const Tac7Options& options, bool noise, std::size_t tile_resolution) {
-  VirtualScan s{tac7_capture_plan(options), builtin_material("tile", {tile_resolution, 1, nullptr}), {}};
+VirtualScan virtual_scan(const Tac7Options& options, bool noise, std::size_t tile_resolution, WardVariant variant) {
+  VirtualScan s{tac7_capture_plan(options), builtin_material("tile", {tile_resolution, 1, nullptr, variant}), {}};
   SimulationOptions so;
   so.noise = noise;
   s.frames = simulate_frames(s.truth, s.capture, so);
