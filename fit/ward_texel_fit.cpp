@@ -65,9 +65,9 @@ struct Evaluation {
   Vec6 gradient;
 };
 
-// One pass over the samples at `st`: per-band kd, ks, the cost and, if asked, JᵀJ and Jᵀr of the
-// variable-projection problem (Kaufman: J = P⊥ (∂A/∂θ) c, so JᵀJ = GᵀG − GᵀA (AᵀA)⁻¹ AᵀG).
-void evaluate(const WardObservations& obs, const State& st, const WardFitSettings& set, WardFitWorkspace& work, bool jacobian, Evaluation& ev) {
+// One pass over the samples at `st`: per-band kd, ks and the cost; with `derivatives`, each
+// row's ∂a, ∂s too, for normal_equations().
+void evaluate(const WardObservations& obs, const State& st, const WardFitSettings& set, WardFitWorkspace& work, bool derivatives, Evaluation& ev) {
   const std::size_t n = obs.size();
   work.rows.resize(n);
   ev.bands.assign(obs.bands, BandSums{});
@@ -95,7 +95,7 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
       row.a = d * li.z(), row.s = d * s;
       // ∂(local x, y, z)/∂ω of a direction l: (0, −lz, ly), (lz, 0, −lx), (−ly, lx, 0).
       row.da[0] = -d * li.y(), row.da[1] = d * li.x(), row.da[2] = 0;
-      if (jacobian) {
+      if (derivatives) {
         const double dhx[3] = {0, -hz, hy}, dhy[3] = {hz, 0, -hx}, dhz[3] = {-hy, hx, 0};
         const double diz[3] = {-li.y(), li.x(), 0}, doz[3] = {-lo.y(), lo.x(), 0};
         for (int j = 0; j < 3; ++j) {
@@ -136,8 +136,15 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
   const double pq = set.fresnel ? st.q - logit(set.prior.f0) : 0.0, wq2 = set.f0_prior_weight * set.f0_prior_weight;
   if (w2 > 0) ev.cost += w2 * (pax * pax + pay * pay);
   ev.cost += wq2 * pq * pq;
-  if (!jacobian) return;
+}
 
+// JᵀJ and Jᵀr of the variable-projection problem at the point evaluate() last saw (its rows are
+// in `work`), with the priors' terms. Kaufman: J = P⊥ (∂A/∂θ) c, so JᵀJ = GᵀG − GᵀA (AᵀA)⁻¹ AᵀG.
+void normal_equations(const WardObservations& obs, const State& st, const WardFitSettings& set, WardFitWorkspace& work, Evaluation& ev) {
+  const std::size_t n = obs.size();
+  const double w2 = set.prior_weight * set.prior_weight, wq2 = set.f0_prior_weight * set.f0_prior_weight;
+  const double pax = st.log_ax - std::log(set.prior.alpha_x), pay = st.log_ay - std::log(set.prior.alpha_y);
+  const double pq = set.fresnel ? st.q - logit(set.prior.f0) : 0.0;
   ev.hessian.setZero(), ev.gradient.setZero();
   work.band_columns.assign(obs.bands * kParams * 2, 0.0);
   auto ga = [&](std::size_t band) { return Eigen::Map<Eigen::Matrix<double, kParams, 2>>(work.band_columns.data() + band * kParams * 2); };
@@ -223,6 +230,7 @@ WardTexelFit fit_ward_texel(const WardObservations& obs, const WardShape& start,
   State st = state_of(start, set);
   Evaluation ev, trial_ev;
   evaluate(obs, st, set, work, true, ev);
+  normal_equations(obs, st, set, work, ev);
   double lambda = 1e-3;
   int it = 0;
   bool converged = false;
@@ -248,6 +256,7 @@ WardTexelFit fit_ward_texel(const WardObservations& obs, const WardShape& start,
       if (trial_ev.cost < ev.cost) {
         const double decrease = ev.cost - trial_ev.cost;
         converged = decrease <= 1e-7 * ev.cost || delta.norm() < 1e-7;
+        if (!converged) normal_equations(obs, trial, set, work, trial_ev);  // only for a point that takes another step
         st = trial, std::swap(ev, trial_ev);
         lambda = std::max(lambda / 3, 1e-9);
         stepped = true;
