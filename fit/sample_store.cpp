@@ -14,6 +14,7 @@ namespace spax {
 namespace {
 
 constexpr double kFacing = 0.1;  // cos of the steepest angle kept, to the raster's normal
+constexpr std::size_t kMarginCells = 2;  // around shadow and occlusion edges, cells left out
 
 // Per texel, what a direction toward a device point sees: blocked or not, the unit direction, the distance.
 struct Toward {
@@ -40,7 +41,7 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   // Directions and blocking toward a device point for the tile's cells, computed with a halo row
   // on either side: a cell next to a blocked one counts as blocked too, since the pixels a
   // sample interpolates straddle a shadow or occlusion edge there (a margin of one cell).
-  const std::size_t halo_begin = row_begin > 0 ? row_begin - 1 : 0, halo_end = std::min(row_end + 1, r.height);
+  const std::size_t halo_begin = row_begin > kMarginCells ? row_begin - kMarginCells : 0, halo_end = std::min(row_end + kMarginCells, r.height);
   const std::size_t halo_texels = r.width * (halo_end - halo_begin), inner = (row_begin - halo_begin) * r.width;
   auto compute_toward = [&](const Eigen::Vector3d& source) {
     std::vector<char> clear(halo_texels, 0);
@@ -59,12 +60,14 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
       }
     });
     for (std::size_t t = 0; t < texels; ++t) {
-      const std::size_t h = inner + t, x = t % r.width, y = row_begin + t / r.width;
-      bool c = clear[h];
-      if (x > 0) c = c && clear[h - 1];
-      if (x + 1 < r.width) c = c && clear[h + 1];
-      if (y > 0) c = c && clear[h - r.width];
-      if (y + 1 < r.height) c = c && clear[h + r.width];
+      const long x = static_cast<long>(t % r.width), y = static_cast<long>(row_begin + t / r.width), m = static_cast<long>(kMarginCells);
+      bool c = true;
+      for (long dy = -m; dy <= m && c; ++dy)
+        for (long dx = -m; dx <= m && c; ++dx) {
+          const long nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= static_cast<long>(r.width) || ny >= static_cast<long>(r.height)) continue;
+          c = clear[static_cast<std::size_t>(ny - static_cast<long>(halo_begin)) * r.width + static_cast<std::size_t>(nx)];
+        }
       to.clear[t] = c;
     }
     return to;

@@ -35,7 +35,7 @@ struct SvbrdfFitOptions {
   std::size_t seed_texels = 24;   // per cluster, fitted from generic starts to seed it
   std::size_t min_samples = 12;   // fewer: the texel is unseen
   double prior_weight = 0.3;      // the pull of ln α and ks toward the cluster (see WardFitSettings)
-  double f0_prior_weight = 0.1;   // of logit F0: weaker, F0 of a metal shows only in how its highlights grow with angle
+  double f0_prior_weight = 0.03;  // of logit F0: weaker, F0 of a metal shows only in how its highlights grow with angle
 };
 
 struct SvbrdfFitResult {
