@@ -38,9 +38,9 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   };
   const Eigen::Vector3d offset(r.origin_x_mm, r.origin_y_mm, 0);  // heightfield coordinates = holder − offset
   const double epsilon = 1e-3 * r.pitch_mm;
-  // Directions and blocking toward a device point for the tile's cells, computed with a halo row
-  // on either side: a cell next to a blocked one counts as blocked too, since the pixels a
-  // sample interpolates straddle a shadow or occlusion edge there (a margin of one cell).
+  // Directions and blocking toward a device point for the tile's cells, computed with halo rows
+  // on either side: a cell within kMarginCells of a blocked one counts as blocked too, since the pixels a
+  // sample interpolates straddle a shadow or occlusion edge there (and the raster's edges are uncertain).
   const std::size_t halo_begin = row_begin > kMarginCells ? row_begin - kMarginCells : 0, halo_end = std::min(row_end + kMarginCells, r.height);
   const std::size_t halo_texels = r.width * (halo_end - halo_begin), inner = (row_begin - halo_begin) * r.width;
   auto compute_toward = [&](const Eigen::Vector3d& source) {
