@@ -15,6 +15,7 @@
 #include "fit/dichromatic_fit.hpp"
 #include "fit/synthetic_texels.hpp"
 #include "fit/ward_texel_fit.hpp"
+#include "spectral/median.hpp"
 #include "spectral/parallel.hpp"
 
 namespace spax::bench {
@@ -60,11 +61,6 @@ struct WardResidual {
     return true;
   }
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 }  // namespace
 
@@ -150,15 +146,15 @@ int fit(int argc, char** argv) {
   const double dich_rate = static_cast<double>(count) / dichromatic_s;
   std::vector<double> ours_on_baseline_texels(residual.begin(), residual.begin() + static_cast<std::ptrdiff_t>(baseline_count));
   std::vector<double> its(iterations.begin(), iterations.end());
-  std::printf("spax fit:        %9.0f texels/s (%.2f s), median relative residual %.5f, median %g iterations\n", rate, ours_s, median(residual), median(its));
+  std::printf("spax fit:        %9.0f texels/s (%.2f s), median relative residual %.5f, median %g iterations\n", rate, ours_s, median(residual, 0.0), median(its, 0.0));
   std::printf("Ceres per texel: %9.0f texels/s (%.2f s over %zu texels), median relative residual %.5f (spax on the same texels %.5f)\n",
-              base_rate, base_s, baseline_count, median(baseline_residual), median(ours_on_baseline_texels));
+              base_rate, base_s, baseline_count, median(baseline_residual, 0.0), median(ours_on_baseline_texels, 0.0));
   std::printf("ratio:           %9.2f x\n", rate / base_rate);
   std::printf("dichromatic:     %9.0f texels/s (%.2f s)\n", dich_rate, dichromatic_s);
   (void)d;
   std::printf("{\"bench\": \"fit\", \"threads\": %u, \"observations\": %zu, \"texels_per_s\": %.1f, \"baseline_texels_per_s\": %.1f, \"ratio\": %.3f, "
               "\"median_rel_residual\": %.6f, \"baseline_median_rel_residual\": %.6f, \"dichromatic_texels_per_s\": %.1f}\n",
-              threads, kObservations, rate, base_rate, rate / base_rate, median(ours_on_baseline_texels), median(baseline_residual), dich_rate);
+              threads, kObservations, rate, base_rate, rate / base_rate, median(ours_on_baseline_texels, 0.0), median(baseline_residual, 0.0), dich_rate);
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/number_arguments.hpp"
+#include "spectral/median.hpp"
 
 namespace spax::cli {
 namespace {
@@ -21,12 +22,7 @@ FitCounts count_fit(const SvbrdfFitResult& fit) {
     else if (fit.flag[t] == kTexelFilled) ++c.filled;
     else ++c.unseen;
   }
-  auto median = [](std::vector<double>& v) {
-    if (v.empty()) return 0.0;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
-  c.median_residual = median(residual), c.median_iterations = median(iterations);
+  c.median_residual = median(residual, 0.0), c.median_iterations = median(iterations, 0.0);
   return c;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "spectral/error.hpp"
+#include "spectral/median.hpp"
 
 namespace spax {
 
@@ -36,15 +37,11 @@ HeightComparison compare_heights(const HeightRaster& r, const Heightfield& truth
       normal_err.push_back(std::acos(std::clamp(m.dot(t), -1.0, 1.0)) * 180 / M_PI);
     }
   if (abs_err.empty()) throw InputError("height comparison: no confident cell lies over the truth");
-  auto median = [](std::vector<double>& v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
   HeightComparison out;
   out.cells = abs_err.size();
   out.rmse_mm = std::sqrt(sum2 / static_cast<double>(out.cells));
-  out.median_abs_mm = median(abs_err);
-  out.median_normal_deg = median(normal_err);
+  out.median_abs_mm = median(abs_err, NAN);
+  out.median_normal_deg = median(normal_err, NAN);
   return out;
 }
 

@@ -13,15 +13,10 @@
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 #include "spectral/observer.hpp"
+#include "spectral/median.hpp"
 
 namespace spax {
 namespace {
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 double degrees(double cosine) { return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / M_PI; }
 
@@ -128,15 +123,15 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     Sums& S = sums[set];
     SvbrdfRecovery& out = S.out;
     out.height_rmse_mm = height_rmse;
-    out.normal_deg_median = median_of(S.normal_err);
-    out.alpha_rel_median = median_of(S.alpha_err);
-    out.phi_deg_median = median_of(S.phi_err);
+    out.normal_deg_median = median(S.normal_err, NAN);
+    out.alpha_rel_median = median(S.alpha_err, NAN);
+    out.phi_deg_median = median(S.phi_err, NAN);
     double sum = 0;
     for (double e : S.kd_err) sum += e;
     out.kd_dE00_mean = S.kd_err.empty() ? NAN : sum / static_cast<double>(S.kd_err.size());
     out.rerender_rel_rmse = S.truth2 > 0 ? std::sqrt(S.diff2 / S.truth2) : NAN;
     out.measured_rel_rmse = S.truth2 > 0 ? std::sqrt(S.measured2 / S.truth2) : NAN;
-    out.rerender_rel_median = median_of(S.rerender_rel);
+    out.rerender_rel_median = median(S.rerender_rel, NAN);
   }
   result.smooth = sums[0].out, result.all = sums[1].out;
   return result;

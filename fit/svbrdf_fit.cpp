@@ -8,6 +8,7 @@
 #include "fit/photometric_stereo.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
+#include "spectral/median.hpp"
 
 namespace spax {
 namespace {
@@ -15,12 +16,6 @@ namespace {
 constexpr double kMaxNormalChange = 30 * M_PI / 180;  // from the photometric-stereo normal
 constexpr double kAnisotropic = 1.3;                   // αy / αx of a cluster fitted with several φ starts
 constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half its prediction, by 0.3 relative: unseen shadow
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 std::uint16_t white_band(const std::vector<SampleBand>& bands) {
   for (std::size_t b = 0; b < bands.size(); ++b)
@@ -48,7 +43,7 @@ std::vector<float> texel_features(const SampleStore& store, const PhotometricNor
       row[0] = ps.albedo[t], row[1] = static_cast<float>(std::log1p(std::max(excess, 0.0)));
       std::size_t k = 2;
       for (std::size_t band = 0; band < store.bands.size(); ++band)
-        if (band != white) row[k++] = static_cast<float>(median_of(ratios[band]));
+        if (band != white) row[k++] = static_cast<float>(median(ratios[band], 0.0));
     }
   });
   return f;
@@ -124,7 +119,7 @@ std::optional<SeedFit> seed_fit(std::size_t t, const Eigen::Vector3d& normal, Te
 ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
   std::vector<double> residuals;
   for (const SeedFit& c : fits) residuals.push_back(c.rel_rms);
-  const double cut = median_of(residuals);
+  const double cut = median(residuals, 0.0);
   std::vector<double> lax, lay, f0, kept;
   std::vector<std::vector<double>> ks(bands);
   double c2 = 0, s2 = 0;
@@ -136,13 +131,13 @@ ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
     c2 += std::cos(2 * phi), s2 += std::sin(2 * phi);
   }
   ClusterSeed seed;
-  seed.shape.alpha_x = lax.empty() ? 0.1 : std::exp(median_of(lax));
-  seed.shape.alpha_y = lay.empty() ? 0.1 : std::exp(median_of(lay));
-  seed.shape.f0 = f0.empty() ? 0.04 : median_of(f0);
+  seed.shape.alpha_x = std::exp(median(lax, std::log(0.1)));  // 0.1 and 0.04: no candidate fitted
+  seed.shape.alpha_y = std::exp(median(lay, std::log(0.1)));
+  seed.shape.f0 = median(f0, 0.04);
   seed.phi = 0.5 * std::atan2(s2, c2);
   seed.anisotropic = seed.shape.alpha_y > kAnisotropic * seed.shape.alpha_x;
-  for (auto& k : ks) seed.ks.push_back(median_of(k));
-  seed.rel_rms = median_of(residuals);
+  for (auto& k : ks) seed.ks.push_back(median(k, 0.0));
+  seed.rel_rms = median(residuals, 0.0);
   return seed;
 }
 
