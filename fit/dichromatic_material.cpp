@@ -16,9 +16,7 @@ Material dichromatic_material(const SampleStore& store, const HeightRaster& rast
                               std::vector<std::uint8_t>& flags) {
   const std::size_t w = raster.width, h = raster.height, texels = w * h, nb = store.bands.size();
   if (store.texels() != texels || nb == 0) throw std::invalid_argument("dichromatic_material: the store does not match the raster");
-  std::uint16_t white = 0;
-  for (std::size_t b = 0; b < nb; ++b)
-    if (store.bands[b].light_kind == "white") white = static_cast<std::uint16_t>(b);
+  const std::uint16_t white = white_band(store.bands);
   const PhotometricNormals ps = photometric_stereo(store, white);
   const DichromaticFit shape = fit_dichromatic(store, ps, white);
   std::vector<DichromaticFit> per_band;

@@ -25,6 +25,12 @@ struct Toward {
 
 }  // namespace
 
+std::uint16_t white_band(const std::vector<SampleBand>& bands) {
+  for (std::size_t b = 0; b < bands.size(); ++b)
+    if (bands[b].light_kind == "white") return static_cast<std::uint16_t>(b);
+  return 0;
+}
+
 SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, const HeightRaster& r,
                                const std::function<bool(const CalibratedFrame&)>& use, std::size_t row_begin, std::size_t row_end) {
   const Heightfield hf(r.width, r.height, r.pitch_mm, r.height_mm);

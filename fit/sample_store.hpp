@@ -31,6 +31,9 @@ struct Sample {
   std::uint16_t band;
 };
 
+// The first band lit by white light (photometric stereo and lobe shapes use it), else band 0.
+std::uint16_t white_band(const std::vector<SampleBand>& bands);
+
 class SampleStore {
 public:
   std::size_t width = 0, height = 0;  // texels = the raster's cells

@@ -17,12 +17,6 @@ constexpr double kMaxNormalChange = 30 * M_PI / 180;  // from the photometric-st
 constexpr double kAnisotropic = 1.3;                   // αy / αx of a cluster fitted with several φ starts
 constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half its prediction, by 0.3 relative: unseen shadow
 
-std::uint16_t white_band(const std::vector<SampleBand>& bands) {
-  for (std::size_t b = 0; b < bands.size(); ++b)
-    if (bands[b].light_kind == "white") return static_cast<std::uint16_t>(b);
-  return 0;
-}
-
 // Per texel: the white band's albedo, its largest excess over the Lambertian fit (a specular
 // indicator), and each other band's median of value / cos θi (its diffuse colour).
 std::vector<float> texel_features(const SampleStore& store, const PhotometricNormals& ps, std::uint16_t white, std::size_t& dims) {
