@@ -43,10 +43,11 @@ Json scan_report_json(const ScanResult& scan) {
   j.key("model").value(scan.material.metadata.count("model") ? scan.material.metadata.at("model") : std::string());
   j.key("fitted").value(static_cast<double>(c.fitted)).key("filled").value(static_cast<double>(c.filled)).key("unseen").value(static_cast<double>(c.unseen));
   j.key("median_rel_residual").value(c.median_residual).key("median_iterations").value(c.median_iterations);
-  j.key("clusters").begin_array();
+  j.key("seeds").begin_array();
   for (const ClusterSeed& s : scan.fit.seeds)
-    j.begin_object().key("alpha_x").value(s.shape.alpha_x).key("alpha_y").value(s.shape.alpha_y).key("phi").value(s.phi).key("f0").value(s.shape.f0)
-        .key("anisotropic").value(s.anisotropic).key("median_rel_residual").value(s.rel_rms).end_object();
+    j.begin_object().key("cluster").value(static_cast<double>(s.cluster)).key("alpha_x").value(s.shape.alpha_x).key("alpha_y").value(s.shape.alpha_y).key("phi").value(s.phi).key("f0").value(s.shape.f0)
+        .key("anisotropic").value(s.anisotropic).key("median_rel_residual").value(s.rel_rms)
+        .key("alpha_spread").value(s.alpha_spread).key("ks_spread").value(s.ks_spread).key("f0_spread").value(s.f0_spread).end_object();
   j.end_array().end_object();
   std::size_t points = scan.geometry.points.size();
   j.key("geometry").begin_object().key("points").value(static_cast<double>(points)).key("outliers").value(static_cast<double>(scan.geometry.outliers)).end_object();

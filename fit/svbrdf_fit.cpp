@@ -16,6 +16,14 @@ namespace {
 constexpr double kMaxNormalChange = 30 * M_PI / 180;  // from the photometric-stereo normal
 constexpr double kAnisotropic = 1.3;                   // αy / αx of a cluster fitted with several φ starts
 constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half its prediction, by 0.3 relative: unseen shadow
+// The least spreads of the priors (so a cluster whose few seeding fits agree does not pin its
+// texels): 1 % in α, 0.01 in ks, 0.05 in logit F0.
+constexpr double kMinAlphaSpread = 0.01, kMinKsSpread = 0.01, kMinF0Spread = 0.05;
+
+double logit_of(double p) {
+  const double q = std::clamp(p, 1e-6, 1 - 1e-6);
+  return std::log(q / (1 - q));
+}
 
 // Per texel: the white band's albedo, its largest excess over the Lambertian fit (a specular
 // indicator), and each other band's median of value / cos θi (its diffuse colour).
@@ -50,9 +58,7 @@ struct TexelFitter {
   WardObservations obs;
   WardFitWorkspace work;
 
-  // The best of fits from each start (lowest cost); then once more without the samples far
-  // darker than that fit predicts (shadows the height raster missed: light blocked by relief it
-  // does not resolve), if there are any.
+  // The best of fits from each start (lowest cost), then without unseen shadows.
   WardTexelFit best_fit(std::size_t t, const std::vector<WardShape>& starts, const WardFitSettings& set) {
     obs.assign(store.of(t - first), store.bands.size(), set.epsilon);
     WardTexelFit best;
@@ -61,6 +67,24 @@ struct TexelFitter {
       WardTexelFit f = fit_ward_texel(obs, s, set, work);
       if (f.cost < best.cost) best = std::move(f);
     }
+    return without_unseen_shadows(std::move(best), set);
+  }
+
+  // The better fit from the two starts with the lowest cost before any step (the samples assigned).
+  WardTexelFit fit_from_best_starts(const std::vector<WardShape>& starts, const WardFitSettings& set) {
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t k = 0; k < starts.size(); ++k) order.emplace_back(evaluate_ward_shape(obs, starts[k], set, work).cost, k);
+    std::sort(order.begin(), order.end());
+    WardTexelFit best;
+    best.cost = INFINITY;
+    for (std::size_t k = 0; k < std::min<std::size_t>(2, order.size()); ++k)
+      if (WardTexelFit f = fit_ward_texel(obs, starts[order[k].second], set, work); f.cost < best.cost || !std::isfinite(best.cost)) best = std::move(f);
+    return best;
+  }
+
+  // Once more without the samples far darker than the fit predicts (shadows the height raster
+  // missed: light blocked by relief it does not resolve), if there are any.
+  WardTexelFit without_unseen_shadows(WardTexelFit best, const WardFitSettings& set) {
     if (!std::isfinite(best.cost)) return best;
     std::size_t dropped = 0;
     for (std::size_t k = 0; k < obs.size(); ++k) {
@@ -128,11 +152,56 @@ ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
   seed.shape.alpha_x = std::exp(median(lax, std::log(0.1)));  // 0.1 and 0.04: no candidate fitted
   seed.shape.alpha_y = std::exp(median(lay, std::log(0.1)));
   seed.shape.f0 = median(f0, 0.04);
+  std::vector<double> d_alpha, d_ks, d_f0;
+  for (double v : lax) d_alpha.push_back(std::abs(v - std::log(seed.shape.alpha_x)));
+  for (double v : lay) d_alpha.push_back(std::abs(v - std::log(seed.shape.alpha_y)));
+  for (double v : f0) d_f0.push_back(std::abs(logit_of(v) - logit_of(seed.shape.f0)));
+  for (const auto& k : ks)
+    for (double v : k) d_ks.push_back(std::abs(v - median(k, 0.0)));
+  constexpr double kMadToSigma = 1.4826;
+  seed.alpha_spread = kMadToSigma * median(d_alpha, INFINITY), seed.ks_spread = kMadToSigma * median(d_ks, INFINITY);
+  seed.f0_spread = kMadToSigma * median(d_f0, INFINITY);
   seed.phi = 0.5 * std::atan2(s2, c2);
   seed.anisotropic = seed.shape.alpha_y > kAnisotropic * seed.shape.alpha_x;
   for (auto& k : ks) seed.ks.push_back(median(k, 0.0));
   seed.rel_rms = median(residuals, 0.0);
   return seed;
+}
+
+// A cluster's seeds: one, or two when its candidates' lobes fall into two groups (clusters on
+// colour and highlight strength can hold two materials: a glaze and a brushed metal inlay of
+// the same tint, whose lobes differ several-fold). Two-means on (ln αx, ln αy); the split is
+// kept when each group has at least an eighth of the fits and they differ by over 1.5× in αx or αy.
+std::vector<ClusterSeed> seeds_of(const std::vector<SeedFit>& fits, std::size_t bands) {
+  const std::size_t n = fits.size(), least = std::max<std::size_t>(4, n / 8);
+  if (n < 2 * least) return {seed_of(fits, bands)};
+  std::vector<Eigen::Vector2d> p;
+  for (const SeedFit& f : fits) p.emplace_back(std::log(f.shape.alpha_x), std::log(f.shape.alpha_y));
+  // Starts: the fit farthest from the first, then the one farthest from that.
+  auto farthest = [&](const Eigen::Vector2d& from) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((p[k] - from).squaredNorm() > (p[best] - from).squaredNorm()) best = k;
+    return p[best];
+  };
+  Eigen::Vector2d centre[2];
+  centre[0] = farthest(p[0]), centre[1] = farthest(centre[0]);
+  std::vector<int> group(n, 0);
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    Eigen::Vector2d sum[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+    std::size_t count[2] = {0, 0};
+    for (std::size_t k = 0; k < n; ++k) {
+      group[k] = (p[k] - centre[1]).squaredNorm() < (p[k] - centre[0]).squaredNorm();
+      sum[group[k]] += p[k], ++count[group[k]];
+    }
+    if (count[0] == 0 || count[1] == 0) return {seed_of(fits, bands)};
+    centre[0] = sum[0] / static_cast<double>(count[0]), centre[1] = sum[1] / static_cast<double>(count[1]);
+  }
+  std::vector<SeedFit> split[2];
+  for (std::size_t k = 0; k < n; ++k) split[group[k]].push_back(fits[k]);
+  const Eigen::Vector2d gap = (centre[1] - centre[0]).cwiseAbs();
+  if (split[0].size() < least || split[1].size() < least || gap.maxCoeff() < std::log(1.5)) return {seed_of(fits, bands)};
+  return {seed_of(split[0], bands), seed_of(split[1], bands)};
 }
 
 // The starts of a texel from its cluster: φ from the seed, and three more turns when the
@@ -148,16 +217,28 @@ std::vector<WardShape> starts_of(const ClusterSeed& seed, const Eigen::Vector3d&
   return starts;
 }
 
-// The per-texel fit of one tile's texels (global indices first …): from its cluster's seed,
-// with the priors toward it; a texel whose fit is implausible or whose residual is far above its
-// cluster's typical one takes the cluster's lobe at its own normal, kd and ks solved for it.
-SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std::vector<ClusterSeed>& seeds, const std::vector<std::int32_t>& label,
+// The fit's settings with the empirical-Bayes priors toward a seed.
+WardFitSettings prior_settings(const ClusterSeed& seed, const SvbrdfFitOptions& options) {
+  WardFitSettings set = options.ward;
+  set.prior = seed.shape, set.prior_ks = seed.ks;
+  set.prior_weight = options.prior_scale * seed.rel_rms / std::max(seed.alpha_spread, kMinAlphaSpread);
+  set.ks_prior_weight = options.prior_scale * seed.rel_rms / std::max(seed.ks_spread, kMinKsSpread);
+  set.f0_prior_weight = options.prior_scale * seed.rel_rms / std::max(seed.f0_spread, kMinF0Spread);
+  return set;
+}
+
+// The per-texel fit of one tile's texels (global indices first …): from each seed of its
+// cluster, with the priors toward that seed, keeping the lowest cost (priors included); a texel
+// whose fit is implausible or whose residual is far above its seed's typical one takes the seed's
+// lobe at its own normal, kd and ks solved for it. The texel's cluster becomes its seed's index.
+SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std::vector<ClusterSeed>& seeds,
+                         const std::vector<std::vector<std::size_t>>& seeds_of_cluster, const std::vector<std::int32_t>& label,
                          const PhotometricNormals& ps, const SvbrdfFitOptions& options, const std::function<void(std::size_t)>& progress) {
   const std::size_t n = store.texels(), bands = store.bands.size();
   SvbrdfFitResult r;
   r.width = store.width, r.height = store.height, r.bands = bands;
   r.shape.assign(n, WardShape{}), r.kd.assign(n * bands, 0.0f), r.ks.assign(n * bands, 0.0f);
-  r.rel_rms.assign(n, 0.0f), r.iterations.assign(n, 0), r.flag.assign(n, kTexelUnseen);
+  r.rel_rms.assign(n, 0.0f), r.iterations.assign(n, 0), r.flag.assign(n, kTexelUnseen), r.cluster.assign(n, -1);
   const std::size_t batch = 4096;  // progress between batches
   for (std::size_t begin = 0; begin < n; begin += batch) {
     const std::size_t end = std::min(n, begin + batch);
@@ -166,12 +247,18 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
       for (std::size_t i = begin + b; i < begin + e; ++i) {
         const std::size_t t = first + i;
         if (label[t] < 0) continue;
-        const ClusterSeed& seed = seeds[static_cast<std::size_t>(label[t])];
-        WardFitSettings set = options.ward;
-        set.prior_weight = options.prior_weight, set.f0_prior_weight = options.f0_prior_weight, set.prior = seed.shape, set.prior_ks = seed.ks;
         const Eigen::Vector3d normal = ps.normal[t].cast<double>();
-        WardTexelFit f = fitter.best_fit(t, starts_of(seed, normal), set);
-        r.flag[i] = kTexelFitted;
+        fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
+        WardTexelFit f;
+        f.cost = INFINITY;
+        std::size_t chosen = seeds_of_cluster[static_cast<std::size_t>(label[t])].front();
+        for (std::size_t index : seeds_of_cluster[static_cast<std::size_t>(label[t])]) {
+          WardTexelFit g = fitter.fit_from_best_starts(starts_of(seeds[index], normal), prior_settings(seeds[index], options));
+          if (g.cost < f.cost || !std::isfinite(f.cost)) f = std::move(g), chosen = index;
+        }
+        const ClusterSeed& seed = seeds[chosen];
+        f = fitter.without_unseen_shadows(std::move(f), prior_settings(seed, options));
+        r.flag[i] = kTexelFitted, r.cluster[i] = static_cast<std::int32_t>(chosen);
         if (!plausible(f, normal) || f.rel_rms > 4 * seed.rel_rms + 0.02) {
           fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
           f = evaluate_ward_shape(fitter.obs, starts_of(seed, normal).front(), options.ward, fitter.work);
@@ -227,7 +314,6 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
   }
   if (valid_count == 0) throw InputError("SVBRDF fit: no texel has " + std::to_string(options.min_samples) + " samples and a photometric-stereo normal");
   const TexelClusters clusters = cluster_texels(features, dims, valid, std::min(options.clusters, valid_count));
-  r.cluster = clusters.label;
   const std::size_t k = clusters.sizes.size();
 
   // Pass 2: each cluster's seeding candidates, fitted in the tile that holds them.
@@ -252,12 +338,15 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     });
     i = j;
   }
-  r.seeds.resize(k);
+  std::vector<std::vector<std::size_t>> seeds_of_cluster(k);
   for (std::size_t c = 0; c < k; ++c) {
     std::vector<SeedFit> fits;
     for (std::size_t q = 0; q < candidates.size(); ++q)
       if (candidate_fits[q] && clusters.label[candidates[q]] == static_cast<std::int32_t>(c)) fits.push_back(*candidate_fits[q]);
-    r.seeds[c] = seed_of(fits, bands);
+    for (ClusterSeed& seed : seeds_of(fits, bands)) {
+      seed.cluster = c;
+      seeds_of_cluster[c].push_back(r.seeds.size()), r.seeds.push_back(std::move(seed));
+    }
   }
 
   // Pass 3: per texel, tile by tile; a tile finished by an interrupted run is read back.
@@ -271,13 +360,14 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
         throw InputError("SVBRDF fit: the saved tile " + std::to_string(tile) + " does not match this fit; remove the checkpoint folder");
     } else {
       const auto store = tile_store(tile);
-      slice = fit_tile(*store, first, r.seeds, clusters.label, ps, options, [&](std::size_t d) {
+      slice = fit_tile(*store, first, r.seeds, seeds_of_cluster, clusters.label, ps, options, [&](std::size_t d) {
         if (progress) progress(done + d, texels);
       });
       if (checkpoint.save) checkpoint.save(tile, slice);
     }
     for (std::size_t t = 0; t < count; ++t) {
       r.shape[first + t] = slice.shape[t], r.rel_rms[first + t] = slice.rel_rms[t], r.iterations[first + t] = slice.iterations[t], r.flag[first + t] = slice.flag[t];
+      r.cluster[first + t] = slice.cluster[t];
       for (std::size_t b = 0; b < bands; ++b) r.kd[(first + t) * bands + b] = slice.kd[t * bands + b], r.ks[(first + t) * bands + b] = slice.ks[t * bands + b];
     }
     done += count;

@@ -1,8 +1,9 @@
 // The SVBRDF fit over a sample store: photometric-stereo normals from the white band, k-means
-// clusters on diffuse colour and specular response, a lobe seed per cluster, then the per-texel
-// Ward fit (fit/ward_texel_fit.hpp) from that seed, with failed texels flagged and filled from
-// their cluster. Parallel over texels; every texel's result depends only on its own samples and
-// its cluster's seed, so it is the same for any thread count.
+// clusters on diffuse colour and specular response, one or two lobe seeds per cluster, then the
+// per-texel Ward fit (fit/ward_texel_fit.hpp) from the seed that fits it best, with
+// empirical-Bayes priors toward that seed, failed texels flagged and filled from it. Parallel
+// over texels; every texel's result depends only on its own samples and its cluster's seeds, so
+// it is the same for any thread count.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -21,12 +22,18 @@ enum TexelFitFlag : std::uint8_t {
   kTexelUnseen = 2,  // too few samples (never lit or never seen): the cluster's lobe, or nothing
 };
 
+// A lobe that seeds and pulls the texels of a k-means cluster; a cluster has one or two (when
+// its seeding fits fall into two lobe groups), and each texel keeps the one that fits it best.
 struct ClusterSeed {
+  std::size_t cluster = 0;  // the k-means cluster it seeds
   WardShape shape;         // normal (0, 0, 1); φ as a turn of the reference tangent
   double phi = 0;
   std::vector<double> ks;  // per band: the median of the seeding fits (the ks prior of its texels)
-  double rel_rms = 0;      // median relative residual of its texels (set after the per-texel fit)
+  double rel_rms = 0;      // median relative residual of its seeding fits
   bool anisotropic = false;
+  // Robust standard deviations of its seeding fits' ln α (αx and αy pooled), ks (bands pooled)
+  // and logit F0: how much the material varies, which sets how hard it pulls its texels.
+  double alpha_spread = 0, ks_spread = 0, f0_spread = 0;
 };
 
 struct SvbrdfFitOptions {
@@ -34,8 +41,10 @@ struct SvbrdfFitOptions {
   std::size_t clusters = 8;
   std::size_t seed_texels = 24;   // per cluster, fitted from generic starts to seed it
   std::size_t min_samples = 12;   // fewer: the texel is unseen
-  double prior_weight = 0.3;      // the pull of ln α and ks toward the cluster (see WardFitSettings)
-  double f0_prior_weight = 0.03;  // of logit F0: weaker, F0 of a metal shows only in how its highlights grow with angle
+  // The priors toward the seed are empirical Bayes: each weight is the seed's typical residual
+  // over the spread of its seeding fits in that parameter (a uniform material pulls hard, a
+  // varied one lets its texels go), times this.
+  double prior_scale = 1.0;
 };
 
 struct SvbrdfFitResult {
@@ -45,7 +54,7 @@ struct SvbrdfFitResult {
   std::vector<float> rel_rms;        // per texel, RMS relative residual of its samples
   std::vector<std::uint16_t> iterations;
   std::vector<std::uint8_t> flag;    // TexelFitFlag
-  std::vector<std::int32_t> cluster; // −1: none
+  std::vector<std::int32_t> cluster; // per texel, the seed it was fitted from (an index into seeds); −1: none
   std::vector<ClusterSeed> seeds;
 };
 

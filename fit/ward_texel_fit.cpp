@@ -118,19 +118,19 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
     b.aa += row.a * row.a, b.as += row.a * row.s, b.ss += row.s * row.s;
     b.am += row.a * m, b.sm += row.s * m, b.mm += m * m;
   }
-  const double w2 = set.prior_weight * set.prior_weight;
+  const double w2 = set.prior_weight * set.prior_weight, wk2 = set.ks_prior_weight * set.ks_prior_weight;
   // The ks prior is a ridge in each band's sums (so the projection below sees it too); the
   // data cost leaves its term out.
-  const bool ks_prior = w2 > 0 && set.prior_ks.size() == ev.bands.size();
+  const bool ks_prior = wk2 > 0 && set.prior_ks.size() == ev.bands.size();
   ev.cost = ev.data_cost = 0;
   for (std::size_t band = 0; band < ev.bands.size(); ++band) {
     BandSums& b = ev.bands[band];
     const double k0 = ks_prior ? set.prior_ks[band] : 0.0;
-    if (ks_prior) b.ss += w2, b.sm += w2 * k0, b.mm += w2 * k0 * k0;
+    if (ks_prior) b.ss += wk2, b.sm += wk2 * k0, b.mm += wk2 * k0 * k0;
     b.solve(set.max_ks);
     const double c = std::max(b.cost(), 0.0);
     ev.cost += c;
-    ev.data_cost += ks_prior ? std::max(c - w2 * (b.ks - k0) * (b.ks - k0), 0.0) : c;
+    ev.data_cost += ks_prior ? std::max(c - wk2 * (b.ks - k0) * (b.ks - k0), 0.0) : c;
   }
   const double pax = st.log_ax - std::log(set.prior.alpha_x), pay = st.log_ay - std::log(set.prior.alpha_y);
   const double pq = set.fresnel ? st.q - logit(set.prior.f0) : 0.0, wq2 = set.f0_prior_weight * set.f0_prior_weight;

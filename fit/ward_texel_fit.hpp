@@ -37,7 +37,9 @@ struct WardFitSettings {
   double f0_prior_weight = 0;  // the same for logit F0 (only with Fresnel)
   WardShape prior;
   // ks per band of the prior (empty: none). It joins each band's linear solve as a ridge toward
-  // it, so a texel with no highlight sample keeps its cluster's ks rather than ks = 0.
+  // it, residuals ks_prior_weight · (ks − ks_prior), so a texel with no highlight sample keeps
+  // its cluster's ks rather than ks = 0.
+  double ks_prior_weight = 0;
   std::vector<double> prior_ks;
 };
 

@@ -9,7 +9,7 @@
 grep -q "120x120 texels at 1.000 mm, 5 bands" "$T/log" || fail "summary: $(cat "$T/log")"
 json_check "$T/fit.json" 'j["texels"] == 14400 and j["bands"] == ["white", "f400", "f500", "f600", "f700"] and j["fit"]["fitted"] > 10000'
 json_check "$T/fit.json" 'j["fit"]["fitted"] + j["fit"]["filled"] + j["fit"]["unseen"] == 14400 and 0 < j["fit"]["median_rel_residual"] < 0.2'
-json_check "$T/fit.json" 'set(j["seconds"]) == {"calibration", "geometry", "samples", "fit", "material"} and len(j["fit"]["clusters"]) == 8'
+json_check "$T/fit.json" 'set(j["seconds"]) == {"calibration", "geometry", "samples", "fit", "material"} and {s["cluster"] for s in j["fit"]["seeds"]} == set(range(8))'
 "$SPAX" info "$T/m.spax" >"$T/info" || fail "spax info"
 for map in fit_residual fit_iterations fit_flag fit_cluster kd ks alpha phi f0 normal; do grep -q "$map" "$T/info" || fail "no $map map: $(cat "$T/info")"; done
 # The scanned material renders (and is finite: the reader validates every map).
