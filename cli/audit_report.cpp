@@ -4,10 +4,10 @@
 #include <cstdio>
 
 #include "cli/display_output.hpp"
-#include "cli/json.hpp"
 #include "cli/number_arguments.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/image_output.hpp"
+#include "formats/json.hpp"
 #include "render/false_colour.hpp"
 #include "spectral/error.hpp"
 

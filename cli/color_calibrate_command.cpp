@@ -6,11 +6,11 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
-#include "cli/json.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/spectrum_source.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/cgats.hpp"
+#include "formats/json.hpp"
 #include "formats/spectra_file.hpp"
 #include "formats/text_lines.hpp"
 #include "spectral/color_spaces.hpp"

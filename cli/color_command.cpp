@@ -4,9 +4,9 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
-#include "cli/json.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/spectrum_source.hpp"
+#include "formats/json.hpp"
 #include "formats/numeric_csv.hpp"
 #include "formats/spectra_file.hpp"
 #include "formats/text_lines.hpp"

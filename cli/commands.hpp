@@ -24,6 +24,7 @@ int run_color_calibrate(const std::vector<std::string>& argv);  // spax color ca
 int run_scan(const std::vector<std::string>& argv);
 int run_demo(const std::vector<std::string>& argv);
 int run_fit_images(const std::vector<std::string>& argv);
+int run_export(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);

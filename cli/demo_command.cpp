@@ -9,12 +9,12 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
-#include "cli/json.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/scan_report.hpp"
 #include "fit/svbrdf_comparison.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/capture_manifest.hpp"
+#include "formats/json.hpp"
 #include "formats/spax_material.hpp"
 #include "formats/text_lines.hpp"
 #include "spectral/error.hpp"

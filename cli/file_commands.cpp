@@ -4,10 +4,10 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
-#include "cli/json.hpp"
 #include "cli/material_source.hpp"
 #include "cli/number_arguments.hpp"
 #include "formats/exr_maps.hpp"
+#include "formats/json.hpp"
 #include "formats/spax_container.hpp"
 #include "formats/spax_material.hpp"
 #include "spectral/error.hpp"

@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "cli/args.hpp"
-#include "cli/json.hpp"
 #include "fit/scan_pipeline.hpp"
+#include "formats/json.hpp"
 
 namespace spax::cli {
 

@@ -23,7 +23,7 @@ static bool encode_png(FILE* file, std::size_t width, std::size_t height, int ch
   }
   png_init_io(png, file);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+               channels == 1 ? PNG_COLOR_TYPE_GRAY : channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
   png_write_info(png, info);
@@ -48,6 +48,10 @@ static void write_png_channels(const std::filesystem::path& path, std::size_t wi
 
 void write_png(const std::filesystem::path& path, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb) {
   write_png_channels(path, width, height, 3, rgb);
+}
+
+void write_png_rgba(const std::filesystem::path& path, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgba) {
+  write_png_channels(path, width, height, 4, rgba);
 }
 
 void write_png_grey(const std::filesystem::path& path, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey) {

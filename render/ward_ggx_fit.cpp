@@ -41,14 +41,14 @@ std::vector<LobeSample> lobe_samples(const WardLobe& ward) {
   return out;
 }
 
-// The relative RMSE of scale × GGX against Ward, the scale in closed form.
-std::pair<double, double> misfit(const std::vector<LobeSample>& samples, double gx, double gy) {
+// The relative RMSE of scale × GGX against Ward, the scale in closed form (or 1).
+std::pair<double, double> misfit(const std::vector<LobeSample>& samples, double gx, double gy, bool unit_scale) {
   double fg = 0, gg = 0, ff = 0;
   for (const LobeSample& s : samples) {
     const double g = ggx_lobe(gx, gy, s.i, s.o);
     fg += s.weight * s.ward * g, gg += s.weight * g * g, ff += s.weight * s.ward * s.ward;
   }
-  const double scale = gg > 0 ? fg / gg : 0;
+  const double scale = unit_scale ? 1.0 : gg > 0 ? fg / gg : 0;
   const double err = std::max(ff - 2 * scale * fg + scale * scale * gg, 0.0);
   return {ff > 0 ? std::sqrt(err / ff) : 0.0, scale};
 }
@@ -57,7 +57,7 @@ constexpr double kMinAlpha = 1e-3, kMaxAlpha = 1.0;
 
 double clamp_log_alpha(double l) { return std::clamp(l, std::log(kMinAlpha), std::log(kMaxAlpha)); }
 
-long alpha_key(double alpha) { return std::lround(std::log(std::max(alpha, 1e-6)) / std::log1p(1e-3)); }
+const double kGridStep = std::log(1.02);
 
 }  // namespace
 
@@ -72,9 +72,9 @@ double ggx_lobe(double ax, double ay, const Vec3& i, const Vec3& o) {
   return d * v;
 }
 
-GgxFit fit_ggx_to_ward(const WardLobe& ward) {
+GgxFit fit_ggx_to_ward(const WardLobe& ward, bool unit_scale) {
   const std::vector<LobeSample> samples = lobe_samples(ward);
-  auto cost = [&](const std::array<double, 2>& x) { return misfit(samples, std::exp(x[0]), std::exp(x[1])).first; };
+  auto cost = [&](const std::array<double, 2>& x) { return misfit(samples, std::exp(x[0]), std::exp(x[1]), unit_scale).first; };
   // Nelder–Mead on (ln αx, ln αy) from the Ward α, steps of 20 %.
   std::array<std::array<double, 2>, 3> simplex;
   simplex[0] = {clamp_log_alpha(std::log(ward.alpha_x)), clamp_log_alpha(std::log(ward.alpha_y))};
@@ -117,26 +117,45 @@ GgxFit fit_ggx_to_ward(const WardLobe& ward) {
   const int best = static_cast<int>(std::min_element(value.begin(), value.end()) - value.begin());
   GgxFit fit;
   fit.alpha_x = std::exp(simplex[best][0]), fit.alpha_y = std::exp(simplex[best][1]);
-  std::tie(fit.rel_rmse, fit.scale) = misfit(samples, fit.alpha_x, fit.alpha_y);
-  fit.identity_rel_rmse = misfit(samples, std::clamp(ward.alpha_x, kMinAlpha, kMaxAlpha), std::clamp(ward.alpha_y, kMinAlpha, kMaxAlpha)).first;
+  std::tie(fit.rel_rmse, fit.scale) = misfit(samples, fit.alpha_x, fit.alpha_y, unit_scale);
+  fit.identity_rel_rmse = misfit(samples, std::clamp(ward.alpha_x, kMinAlpha, kMaxAlpha), std::clamp(ward.alpha_y, kMinAlpha, kMaxAlpha), unit_scale).first;
   return fit;
 }
 
-GgxFit WardGgxTable::operator()(double alpha_x, double alpha_y) {
-  const std::pair<long, long> key{alpha_key(alpha_x), alpha_key(alpha_y)};
+double WardGgxTable::node_alpha(long index) { return std::exp(static_cast<double>(index) * kGridStep); }
+
+GgxFit WardGgxTable::node(long x, long y, bool unit_scale) {
+  const std::tuple<long, long, bool> key{x, y, unit_scale};
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (auto it = fits_.find(key); it != fits_.end()) return it->second;
   }
-  const double step = std::log1p(1e-3);
-  const GgxFit fit = fit_ggx_to_ward(WardLobe{std::exp(static_cast<double>(key.first) * step), std::exp(static_cast<double>(key.second) * step), variant_});
+  const GgxFit fit = fit_ggx_to_ward(WardLobe{node_alpha(x), node_alpha(y), variant_}, unit_scale);
   std::lock_guard<std::mutex> lock(mutex_);
   return fits_.emplace(key, fit).first->second;
 }
 
-std::map<std::pair<long, long>, GgxFit> WardGgxTable::fits() const {
+GgxFit WardGgxTable::operator()(double alpha_x, double alpha_y, bool unit_scale) {
+  const double fx = clamp_log_alpha(std::log(alpha_x)) / kGridStep, fy = clamp_log_alpha(std::log(alpha_y)) / kGridStep;
+  const long x0 = static_cast<long>(std::floor(fx)), y0 = static_cast<long>(std::floor(fy));
+  const double tx = fx - static_cast<double>(x0), ty = fy - static_cast<double>(y0);
+  GgxFit out;
+  out.alpha_x = out.alpha_y = out.scale = 0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const double w = (i ? tx : 1 - tx) * (j ? ty : 1 - ty);
+      if (w == 0) continue;
+      const GgxFit n = node(x0 + i, y0 + j, unit_scale);
+      out.alpha_x += w * std::log(n.alpha_x), out.alpha_y += w * std::log(n.alpha_y), out.scale += w * n.scale;
+      out.rel_rmse += w * n.rel_rmse, out.identity_rel_rmse += w * n.identity_rel_rmse;
+    }
+  out.alpha_x = std::exp(out.alpha_x), out.alpha_y = std::exp(out.alpha_y);
+  return out;
+}
+
+std::size_t WardGgxTable::fits() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return fits_;
+  return fits_.size();
 }
 
 }  // namespace spax

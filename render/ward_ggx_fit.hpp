@@ -5,6 +5,7 @@
 // reflectance, and reports what is left.
 #pragma once
 #include <map>
+#include <tuple>
 #include <mutex>
 #include <utility>
 
@@ -25,22 +26,26 @@ struct GgxFit {
 };
 
 // The fit for one Ward lobe (ρs = 1): views at θo 0…75°, lights over the lobe's half-vector
-// slopes (±6 α), weighted by solid angle; Nelder–Mead on (ln αx, ln αy), the scale in closed form.
-GgxFit fit_ggx_to_ward(const WardLobe& ward);
+// slopes, weighted by solid angle; Nelder–Mead on (ln αx, ln αy), the scale in closed form, or
+// held at 1 with unit_scale (for targets whose specular cannot exceed 1: a lobe with ks = 1).
+GgxFit fit_ggx_to_ward(const WardLobe& ward, bool unit_scale = false);
 
-// Fits of the distinct (αx, αy) of a material, memoised on α rounded to 0.1 %: a fitted map has
-// few distinct lobes per cluster but many texels. Thread-safe.
+// Fits for a material's many (αx, αy): exact fits on a grid 2 % apart in ln αx and ln αy,
+// made as texels need them and interpolated bilinearly (the map from Ward to GGX is smooth, and
+// a fitted map has few distinct lobes but many texels). Thread-safe.
 class WardGgxTable {
  public:
   explicit WardGgxTable(WardVariant variant) : variant_(variant) {}
-  GgxFit operator()(double alpha_x, double alpha_y);
-  // Every fit made so far, by its rounded (αx, αy).
-  std::map<std::pair<long, long>, GgxFit> fits() const;
+  GgxFit operator()(double alpha_x, double alpha_y, bool unit_scale = false);
+  // How many of the grid's fits have been made.
+  std::size_t fits() const;
+  static double node_alpha(long index);
 
  private:
+  GgxFit node(long x, long y, bool unit_scale);
   WardVariant variant_;
   mutable std::mutex mutex_;
-  std::map<std::pair<long, long>, GgxFit> fits_;
+  std::map<std::tuple<long, long, bool>, GgxFit> fits_;
 };
 
 }  // namespace spax

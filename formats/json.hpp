@@ -1,11 +1,11 @@
-// A small JSON writer for the CLI's --json output: objects, arrays, strings, and numbers in
+// A small JSON writer (the CLI's --json output, glTF): objects, arrays, strings, and numbers in
 // the shortest form that reads back to the same double.
 #pragma once
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace spax::cli {
+namespace spax {
 
 class Json {
 public:
@@ -33,4 +33,4 @@ private:
 
 std::string json_number(double value);
 
-}  // namespace spax::cli
+}  // namespace spax

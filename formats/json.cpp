@@ -1,10 +1,10 @@
-#include "cli/json.hpp"
+#include "formats/json.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-namespace spax::cli {
+namespace spax {
 
 std::string json_number(double value) {
   if (!std::isfinite(value)) return "null";  // JSON has no NaN or infinity
@@ -82,4 +82,4 @@ Json& Json::numbers(const double* values, std::size_t count) {
   return end_array();
 }
 
-}  // namespace spax::cli
+}  // namespace spax
