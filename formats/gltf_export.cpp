@@ -2,31 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 
 #include "formats/atomic_file.hpp"
+#include "formats/export_maps.hpp"
+#include "formats/grid_mesh.hpp"
 #include "formats/image_output.hpp"
 #include "formats/json.hpp"
-#include "render/svbrdf_ward.hpp"
-#include "render/ward_ggx_fit.hpp"
-#include "spectral/error.hpp"
-#include "spectral/illuminant.hpp"
-#include "spectral/observer.hpp"
-#include "spectral/parallel.hpp"
-#include "spectral/reflectance_rgb.hpp"
+#include "spectral/rgb_space.hpp"
 
 namespace spax {
 namespace {
 
 constexpr int kFloat = 5126, kUnsignedInt = 5125, kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 constexpr int kLinear = 9729, kLinearMipmapLinear = 9987, kClampToEdge = 33071;
-
-// spax's heightfield frame (x, y on the tile, z up, mm) → glTF's (X right, Y up, Z toward the
-// viewer, m): a rotation, so cross products (the bitangent) carry over.
-Eigen::Vector3f to_gltf(const Vec3& v, double scale = 1) {
-  return Eigen::Vector3f(static_cast<float>(v.x() * scale), static_cast<float>(v.z() * scale), static_cast<float>(-v.y() * scale));
-}
 
 std::uint8_t byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); }
 
@@ -35,109 +23,70 @@ void append(std::string& bin, const std::vector<T>& values) {
   bin.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
 }
 
-// The textures of one texel (rows flipped so the image's top is the tile's high y).
+// The 8-bit textures (rows as ExportMaps::pixel: the image's top is the tile's high y).
 struct Textures {
-  std::size_t width, height;
   std::vector<std::uint8_t> base, normal, metallic_roughness, anisotropy, specular;  // specular: RGBA
-  Textures(std::size_t w, std::size_t h)
-      : width(w), height(h), base(3 * w * h), normal(3 * w * h), metallic_roughness(3 * w * h), anisotropy(3 * w * h), specular(4 * w * h) {}
-  std::size_t pixel(std::size_t x, std::size_t y) const { return (height - 1 - y) * width + x; }
+  Textures(std::size_t w, std::size_t h) : base(3 * w * h), normal(3 * w * h), metallic_roughness(3 * w * h), anisotropy(3 * w * h), specular(4 * w * h) {}
 };
 
 }  // namespace
 
 GltfExportReport export_gltf(const std::filesystem::path& dir, const Material& material, const GltfExportOptions& options) {
-  const auto* s = dynamic_cast<const SvbrdfWard*>(&material.primary());
-  if (!s)
-    throw InputError(dir.string() + ": glTF holds a Lambert + Ward SVBRDF (as GGX) only; this material's '" + material.primary().type() +
-                     "' representation would be lost");
+  const SvbrdfWard* s = &exportable_svbrdf(material, dir, "glTF");
   const Heightfield& hf = material.heightfield;
   const std::size_t w = s->width(), h = s->height(), n = w * h;
-  if (hf.width() != w || hf.height() != h) throw InputError(dir.string() + ": the material's maps and heightfield differ in size");
-  if (w < 2 || h < 2) throw InputError(dir.string() + ": a glTF grid mesh needs at least 2 × 2 texels");
   AtomicFolder folder(dir);  // refuses an existing DIR before any work; nothing appears there unless all is written
   const RgbSpace& srgb = RgbSpace::by_name("srgb");
-  const ReflectanceToRgb to_rgb = ReflectanceToRgb::make(srgb, TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name(options.illuminant), s->grid()));
+  const ExportMaps maps = export_maps(*s, options.illuminant, 1.0);  // glTF's F90 (the specular) is at most 1
 
-  // Per texel: colours, the GGX lobe of the Ward lobe, and glTF's Fresnel parameters.
-  WardGgxTable table(s->variant());
   Textures tex(w, h);
-  std::vector<double> lobe_error(n), identity_error(n);
-  std::vector<std::uint8_t> clamped(n, 0);
-  parallel_for(n, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> spectrum(s->grid().count);
-    auto rgb_of = [&](std::span<const float> values) {
-      std::copy(values.begin(), values.end(), spectrum.begin());
-      return to_rgb.rgb(spectrum);
-    };
-    for (std::size_t t = begin; t < end; ++t) {
-      const std::size_t x = t % w, y = t / w, p = tex.pixel(x, y);
-      const Eigen::Vector3d kd = rgb_of(s->basis(x, y, 0)).cwiseMax(0.0), ks = rgb_of(s->basis(x, y, 1)).cwiseMax(0.0);
-      const double ax = s->alpha_x[t], ay = s->alpha_y[t];
-      // glTF (ior 0): F = specular · (specularColor + (1 − specularColor)(1 − c)⁵) against spax's
-      // ks · scale · (F0 + (1 − F0)(1 − c)⁵): specular = ks · scale (its largest channel), at most 1;
-      // where the free fit's scale would pass 1, the fit with the scale held at 1.
-      GgxFit g = table(ax, ay);
-      if (g.scale * ks.maxCoeff() > 1) g = table(ax, ay, true);
-      lobe_error[t] = g.rel_rmse, identity_error[t] = g.identity_rel_rmse;
-      const Eigen::Vector3d lobe = g.scale * ks;
-      const double f0 = s->fresnel() ? s->f0[t] : 1.0;
-      const double specular = std::min(1.0, lobe.maxCoeff());
-      clamped[t] = lobe.maxCoeff() > 1 + 1e-3;
-      const Eigen::Vector3d colour = specular > 0 ? Eigen::Vector3d((lobe * f0 / specular).cwiseMin(1.0)) : Eigen::Vector3d::Zero();
-      // glTF dims the diffuse by 1 − F; spax does not: undo it at normal incidence.
-      const Eigen::Vector3d f0_gltf = specular * colour;
-      for (int c = 0; c < 3; ++c) {
-        tex.base[3 * p + c] = byte(srgb.encode(std::min(1.0, kd[c] / std::max(1 - f0_gltf[c], 1e-3))));
-        tex.specular[4 * p + c] = byte(srgb.encode(colour[c]));
-      }
-      tex.specular[4 * p + 3] = byte(specular);
-      const Eigen::Vector3f& nl = s->normal[t];
-      for (int c = 0; c < 3; ++c) tex.normal[3 * p + c] = byte(0.5 * (nl[c] + 1));
-      // KHR_materials_anisotropy: α_b = r², α_t = r² + s² (1 − r²) along the texture's direction.
-      const double ab = std::min(g.alpha_x, g.alpha_y), at = std::max(g.alpha_x, g.alpha_y);
-      const double strength = std::sqrt(std::clamp((at - ab) / (1 - ab), 0.0, 1.0));
-      const double direction = s->phi[t] + (ay >= ax ? M_PI / 2 : 0.0);  // the wide axis of the Ward frame
-      tex.metallic_roughness[3 * p + 0] = 255, tex.metallic_roughness[3 * p + 1] = byte(std::sqrt(ab)), tex.metallic_roughness[3 * p + 2] = 0;
-      tex.anisotropy[3 * p + 0] = byte(0.5 * (std::cos(direction) + 1)), tex.anisotropy[3 * p + 1] = byte(0.5 * (std::sin(direction) + 1));
-      tex.anisotropy[3 * p + 2] = byte(strength);
+  for (std::size_t t = 0; t < n; ++t) {
+    const std::size_t p = maps.pixel(t % w, t / w);
+    // glTF (ior 0): F = specular · (specularColor + (1 − specularColor)(1 − c)⁵) against spax's
+    // ks · scale · (F0 + (1 − F0)(1 − c)⁵): specular = ks · scale (its largest channel, at most 1).
+    const Eigen::Vector3d lobe = maps.scale[t] * maps.ks[t].cast<double>();
+    const double specular = std::min(1.0, lobe.maxCoeff());
+    const Eigen::Vector3d colour = specular > 0 ? Eigen::Vector3d((lobe * maps.f0[t] / specular).cwiseMin(1.0)) : Eigen::Vector3d::Zero();
+    // glTF dims the diffuse by 1 − F; spax does not: undo it at normal incidence.
+    const Eigen::Vector3d f0_gltf = specular * colour;
+    for (int c = 0; c < 3; ++c) {
+      tex.base[3 * p + c] = byte(srgb.encode(std::min(1.0, maps.kd[t][c] / std::max(1 - f0_gltf[c], 1e-3))));
+      tex.specular[4 * p + c] = byte(srgb.encode(colour[c]));
     }
-  });
+    tex.specular[4 * p + 3] = byte(specular);
+    const Eigen::Vector3f& nl = s->normal[t];
+    for (int c = 0; c < 3; ++c) tex.normal[3 * p + c] = byte(0.5 * (nl[c] + 1));
+    // KHR_materials_anisotropy: α_b = r², α_t = r² + s² (1 − r²) along the texture's direction.
+    const double ab = std::min(maps.ggx_x[t], maps.ggx_y[t]), at = std::max(maps.ggx_x[t], maps.ggx_y[t]);
+    const double strength = std::sqrt(std::clamp((at - ab) / (1 - ab), 0.0, 1.0));
+    const double direction = maps.phi[t] + (maps.ggx_y[t] >= maps.ggx_x[t] ? M_PI / 2 : 0.0);  // the wide axis of the Ward frame
+    tex.metallic_roughness[3 * p + 0] = 255, tex.metallic_roughness[3 * p + 1] = byte(std::sqrt(ab)), tex.metallic_roughness[3 * p + 2] = 0;
+    tex.anisotropy[3 * p + 0] = byte(0.5 * (std::cos(direction) + 1)), tex.anisotropy[3 * p + 1] = byte(0.5 * (std::sin(direction) + 1));
+    tex.anisotropy[3 * p + 2] = byte(strength);
+  }
 
-  // The displaced grid: a vertex per heightfield sample, centred, in metres.
-  std::vector<float> positions(3 * n), normals(3 * n), tangents(4 * n), uvs(2 * n);
+  // The displaced grid, turned from spax's frame (z up) to glTF's (Y up): a rotation, so the
+  // tangents' handedness carries over.
+  GridMesh mesh = grid_mesh(hf, true);
+  auto turn = [](float* v) {
+    const float y = v[1];
+    v[1] = v[2], v[2] = -y;
+  };
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
-  for (std::size_t j = 0; j < h; ++j)
-    for (std::size_t i = 0; i < w; ++i) {
-      const std::size_t t = j * w + i;
-      const Vec3 p(static_cast<double>(i) * hf.pitch() - 0.5 * hf.extent_x(), static_cast<double>(j) * hf.pitch() - 0.5 * hf.extent_y(), hf.at(i, j));
-      const Eigen::Vector3f q = to_gltf(p, 1e-3);
-      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-      const LocalFrame frame = LocalFrame::from_normal(hf.sample_normal(i, j));
-      const Eigen::Vector3f nn = to_gltf(frame.normal).normalized(), tt = to_gltf(frame.tangent).normalized();
-      for (int c = 0; c < 3; ++c) positions[3 * t + c] = q[c], normals[3 * t + c] = nn[c], tangents[4 * t + c] = tt[c];
-      tangents[4 * t + 3] = 1;  // bitangent = normal × tangent, spax's frame
-      uvs[2 * t] = static_cast<float>((static_cast<double>(i) + 0.5) / static_cast<double>(w));
-      uvs[2 * t + 1] = static_cast<float>(1 - (static_cast<double>(j) + 0.5) / static_cast<double>(h));
-    }
-  std::vector<std::uint32_t> indices;
-  indices.reserve(6 * (w - 1) * (h - 1));
-  for (std::size_t j = 0; j + 1 < h; ++j)
-    for (std::size_t i = 0; i + 1 < w; ++i) {
-      const auto a = static_cast<std::uint32_t>(j * w + i), b = a + 1, c = static_cast<std::uint32_t>(a + w), d = c + 1;
-      for (std::uint32_t v : {a, b, c, b, d, c}) indices.push_back(v);  // counter-clockwise seen from +Y
-    }
+  for (std::size_t t = 0; t < n; ++t) {
+    turn(&mesh.positions[3 * t]), turn(&mesh.normals[3 * t]), turn(&mesh.tangents[4 * t]);
+    const Eigen::Vector3f q(mesh.positions[3 * t], mesh.positions[3 * t + 1], mesh.positions[3 * t + 2]);
+    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  }
+  const std::vector<std::uint32_t>& indices = mesh.indices;
   std::string bin;
   const std::size_t offsets[5] = {0, 12 * n, 24 * n, 40 * n, 48 * n};
-  append(bin, positions), append(bin, normals), append(bin, tangents), append(bin, uvs), append(bin, indices);
+  append(bin, mesh.positions), append(bin, mesh.normals), append(bin, mesh.tangents), append(bin, mesh.uvs), append(bin, indices);
 
   GltfExportReport report;
-  report.vertices = n, report.triangles = indices.size() / 3, report.texels = n, report.lobe_fits = table.fits();
-  for (std::size_t t = 0; t < n; ++t) {
-    report.lobe_rel_rmse_mean += lobe_error[t] / static_cast<double>(n), report.identity_rel_rmse_mean += identity_error[t] / static_cast<double>(n);
-    report.lobe_rel_rmse_max = std::max(report.lobe_rel_rmse_max, lobe_error[t]);
-    report.specular_clamped += clamped[t];
-  }
+  report.vertices = n, report.triangles = indices.size() / 3, report.texels = n, report.lobe_fits = maps.fits;
+  report.lobe_rel_rmse_mean = maps.lobe_error_mean, report.lobe_rel_rmse_max = maps.lobe_error_max;
+  report.identity_rel_rmse_mean = maps.identity_error_mean, report.specular_clamped = maps.over_limit;
 
   Json j;
   j.begin_object();

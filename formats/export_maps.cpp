@@ -1,0 +1,63 @@
+#include "formats/export_maps.hpp"
+
+#include <algorithm>
+
+#include "render/ward_ggx_fit.hpp"
+#include "spectral/error.hpp"
+#include "spectral/illuminant.hpp"
+#include "spectral/observer.hpp"
+#include "spectral/parallel.hpp"
+#include "spectral/reflectance_rgb.hpp"
+
+namespace spax {
+
+const SvbrdfWard& exportable_svbrdf(const Material& material, const std::filesystem::path& out, const std::string& target) {
+  const auto* s = dynamic_cast<const SvbrdfWard*>(&material.primary());
+  if (!s)
+    throw InputError(out.string() + ": " + target + " holds a Lambert + Ward SVBRDF (as GGX) only; this material's '" + material.primary().type() +
+                     "' representation would be lost");
+  if (material.heightfield.width() != s->width() || material.heightfield.height() != s->height())
+    throw InputError(out.string() + ": the material's maps and heightfield differ in size");
+  if (s->width() < 2 || s->height() < 2) throw InputError(out.string() + ": an exported grid mesh needs at least 2 × 2 texels");
+  return *s;
+}
+
+ExportMaps export_maps(const SvbrdfWard& s, const std::string& illuminant, double specular_limit) {
+  const std::size_t n = s.width() * s.height();
+  const ReflectanceToRgb to_rgb =
+      ReflectanceToRgb::make(RgbSpace::by_name("srgb"), TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name(illuminant), s.grid()));
+  ExportMaps m;
+  m.width = s.width(), m.height = s.height();
+  m.kd.resize(n), m.ks.resize(n), m.ggx_x.resize(n), m.ggx_y.resize(n), m.scale.resize(n), m.f0.resize(n), m.phi.resize(n), m.lobe_error.resize(n);
+  std::vector<float> identity(n);
+  std::vector<std::uint8_t> over(n, 0);
+  WardGgxTable table(s.variant());
+  parallel_for(n, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> spectrum(s.grid().count);
+    auto rgb_of = [&](std::span<const float> values) {
+      std::copy(values.begin(), values.end(), spectrum.begin());
+      return Eigen::Vector3f(to_rgb.rgb(spectrum).cwiseMax(0.0).cast<float>());
+    };
+    for (std::size_t t = begin; t < end; ++t) {
+      const std::size_t x = t % s.width(), y = t / s.width();
+      m.kd[t] = rgb_of(s.basis(x, y, 0)), m.ks[t] = rgb_of(s.basis(x, y, 1));
+      GgxFit g = table(s.alpha_x[t], s.alpha_y[t]);
+      if (specular_limit > 0 && g.scale * m.ks[t].maxCoeff() > specular_limit) {
+        g = table(s.alpha_x[t], s.alpha_y[t], true);
+        over[t] = m.ks[t].maxCoeff() > specular_limit * (1 + 1e-3);
+      }
+      m.ggx_x[t] = static_cast<float>(g.alpha_x), m.ggx_y[t] = static_cast<float>(g.alpha_y), m.scale[t] = static_cast<float>(g.scale);
+      m.lobe_error[t] = static_cast<float>(g.rel_rmse), identity[t] = static_cast<float>(g.identity_rel_rmse);
+      m.f0[t] = s.fresnel() ? s.f0[t] : 1.0f, m.phi[t] = s.phi[t];
+    }
+  });
+  for (std::size_t t = 0; t < n; ++t) {
+    m.lobe_error_mean += m.lobe_error[t] / static_cast<double>(n), m.identity_error_mean += identity[t] / static_cast<double>(n);
+    m.lobe_error_max = std::max<double>(m.lobe_error_max, m.lobe_error[t]);
+    m.over_limit += over[t];
+  }
+  m.fits = table.fits();
+  return m;
+}
+
+}  // namespace spax
