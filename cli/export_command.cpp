@@ -1,11 +1,14 @@
-// `spax export`: a material for another renderer (formats/gltf_export.hpp, …).
+// `spax export`: a material for another renderer (formats/*_export.hpp).
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <map>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
 #include "formats/gltf_export.hpp"
+#include "formats/mtlx_export.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 
@@ -13,12 +16,18 @@ namespace spax::cli {
 namespace {
 
 const char* kExportHelp =
-    "usage: spax export MATERIAL.spax --to gltf -o DIR [--illuminant NAME] [--quiet]\n\n"
-    "gltf: DIR/material.gltf + material.bin + PNG textures. The heightfield becomes a displaced grid\n"
-    "mesh in metres with normals, tangents and UVs; kd and ks become sRGB as seen under the\n"
-    "illuminant (default D65); each Ward lobe becomes the GGX lobe of a numerical fit\n"
-    "(KHR_materials_anisotropy, KHR_materials_specular, KHR_materials_ior). What is approximate, and\n"
-    "the fit's error, are in asset.extras.spax and printed. Only Lambert + Ward SVBRDFs can be exported.\n";
+    "usage: spax export MATERIAL.spax --to gltf|mtlx -o DIR [--illuminant NAME] [--quiet]\n\n"
+    "Writes the material for another renderer into DIR (which must not exist). Colours are kd and ks\n"
+    "as seen under the illuminant (default D65) in linear or sRGB-encoded Rec.709; Ward lobes become\n"
+    "the GGX lobes of a numerical fit, whose error is printed. What each target holds exactly and what\n"
+    "approximately is written into its files (glTF: asset.extras.spax; MaterialX: the header comment).\n"
+    "  gltf  material.gltf + material.bin + PNG textures: the heightfield as a displaced grid mesh (m),\n"
+    "        KHR_materials_anisotropy, KHR_materials_specular, KHR_materials_ior\n"
+    "  mtlx  material.mtlx (MaterialX 1.38) + linear EXR textures: oren_nayar_diffuse_bsdf under\n"
+    "        generalized_schlick_bsdf, normal and tangent maps, displacement from the heightfield\n"
+    "Only Lambert + Ward SVBRDFs can be exported.\n";
+
+using Exporter = std::function<ExportReport(const std::filesystem::path&, const Material&, const ExportOptions&)>;
 
 }  // namespace
 
@@ -29,17 +38,24 @@ int run_export(const std::vector<std::string>& argv) {
   if (args.help()) return std::cout << kExportHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax export: give one material (spax export MATERIAL.spax --to gltf -o DIR)");
   const std::string target = args.required("--to"), out = args.required("-o");
-  if (target != "gltf") throw InputError("--to '" + target + "': spax exports gltf so far (mtlx, mitsuba, mitsuba3 and pbrt are not built yet)");
-  GltfExportOptions options;
+  const std::map<std::string, Exporter> exporters = {{"gltf", export_gltf}, {"mtlx", export_mtlx}};
+  const auto exporter = exporters.find(target);
+  if (exporter == exporters.end())
+    throw InputError("--to '" + target + "': spax exports gltf and mtlx so far (mitsuba, mitsuba3 and pbrt are not built yet)");
+  ExportOptions options;
   options.illuminant = args.get_or("--illuminant", "D65");
   illuminant_by_name(options.illuminant);  // an unknown name fails here, before the material is read
   const Material material = load_material(args.positional()[0], args);
-  const GltfExportReport r = export_gltf(out, material, options);
-  if (!args.flag("--quiet"))
-    std::printf("%s: %zu vertices, %zu triangles; Ward → GGX fit: relative RMSE %.3f mean, %.3f max over %zu texels (%.3f with α_GGX = α_Ward), "
-                "%zu fits; %zu texels' specular clamped to glTF's 1\n",
-                out.c_str(), r.vertices, r.triangles, r.lobe_rel_rmse_mean, r.lobe_rel_rmse_max, r.texels, r.identity_rel_rmse_mean, r.lobe_fits,
-                r.specular_clamped);
+  const ExportReport r = exporter->second(out, material, options);
+  if (!args.flag("--quiet")) {
+    std::printf("%s (%s): %zu texels", out.c_str(), target.c_str(), r.texels);
+    if (r.vertices) std::printf(", %zu vertices, %zu triangles", r.vertices, r.triangles);
+    if (r.ggx)
+      std::printf("; Ward → GGX fit: relative RMSE %.3f mean, %.3f max (%.3f with α_GGX = α_Ward), %zu fits", r.lobe_rel_rmse_mean, r.lobe_rel_rmse_max,
+                  r.identity_rel_rmse_mean, r.lobe_fits);
+    if (r.over_limit) std::printf("; %zu texels' specular clamped to the target's limit", r.over_limit);
+    std::printf("\n");
+  }
   return 0;
 }
 

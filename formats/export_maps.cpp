@@ -1,7 +1,9 @@
 #include "formats/export_maps.hpp"
 
 #include <algorithm>
+#include <cmath>
 
+#include "formats/spectral_exr.hpp"
 #include "render/ward_ggx_fit.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
@@ -28,6 +30,7 @@ ExportMaps export_maps(const SvbrdfWard& s, const std::string& illuminant, doubl
       ReflectanceToRgb::make(RgbSpace::by_name("srgb"), TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name(illuminant), s.grid()));
   ExportMaps m;
   m.width = s.width(), m.height = s.height();
+  m.normal.resize(n), m.tangent.resize(n);
   m.kd.resize(n), m.ks.resize(n), m.ggx_x.resize(n), m.ggx_y.resize(n), m.scale.resize(n), m.f0.resize(n), m.phi.resize(n), m.lobe_error.resize(n);
   std::vector<float> identity(n);
   std::vector<std::uint8_t> over(n, 0);
@@ -49,6 +52,8 @@ ExportMaps export_maps(const SvbrdfWard& s, const std::string& illuminant, doubl
       m.ggx_x[t] = static_cast<float>(g.alpha_x), m.ggx_y[t] = static_cast<float>(g.alpha_y), m.scale[t] = static_cast<float>(g.scale);
       m.lobe_error[t] = static_cast<float>(g.rel_rmse), identity[t] = static_cast<float>(g.identity_rel_rmse);
       m.f0[t] = s.fresnel() ? s.f0[t] : 1.0f, m.phi[t] = s.phi[t];
+      const LocalFrame frame = LocalFrame::from_normal(s.normal[t].cast<double>()).rotated(s.phi[t]);
+      m.normal[t] = frame.normal.cast<float>(), m.tangent[t] = frame.tangent.cast<float>();
     }
   });
   for (std::size_t t = 0; t < n; ++t) {
@@ -58,6 +63,26 @@ ExportMaps export_maps(const SvbrdfWard& s, const std::string& illuminant, doubl
   }
   m.fits = table.fits();
   return m;
+}
+
+ExportReport lobe_report(const ExportMaps& m) {
+  ExportReport r;
+  r.texels = m.width * m.height, r.lobe_fits = m.fits, r.over_limit = m.over_limit;
+  r.lobe_rel_rmse_mean = m.lobe_error_mean, r.lobe_rel_rmse_max = m.lobe_error_max, r.identity_rel_rmse_mean = m.identity_error_mean;
+  return r;
+}
+
+void write_texture_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::vector<std::string>& channels,
+                       const std::function<void(std::size_t texel, float* out)>& value) {
+  const std::size_t n = maps.width * maps.height, c = channels.size();
+  ChannelImage image{maps.width, maps.height, channels, std::vector<float>(n * c)};
+  for (std::size_t t = 0; t < n; ++t) value(t, &image.values[maps.pixel(t % maps.width, t / maps.width) * c]);
+  write_channel_exr(path, image);
+}
+
+std::pair<double, double> axis_aligned_alpha(double ax, double ay, double phi) {
+  const double c = std::cos(phi), s = std::sin(phi);
+  return {std::sqrt(ax * ax * c * c + ay * ay * s * s), std::sqrt(ax * ax * s * s + ay * ay * c * c)};
 }
 
 }  // namespace spax

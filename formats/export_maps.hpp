@@ -3,6 +3,8 @@
 // (render/ward_ggx_fit.hpp) and the lobe's axes; with the fit's error over the texels.
 #pragma once
 #include <filesystem>
+#include <functional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -20,12 +22,28 @@ struct ExportMaps {
   std::vector<float> scale;                // GGX lobe × scale ≈ Ward lobe
   std::vector<float> f0;                   // Schlick F0 (1 without Fresnel: F = 1)
   std::vector<float> phi;                  // the Ward frame's turn from the surface tangent
+  std::vector<Eigen::Vector3f> normal, tangent;  // shading normal and the Ward frame's x axis, in the surface frame (tangent space)
   std::vector<float> lobe_error;           // relative RMSE of the fit
   double lobe_error_mean = 0, lobe_error_max = 0, identity_error_mean = 0;  // over the texels; identity: α_GGX = α_Ward
   std::size_t fits = 0;                    // distinct GGX fits made
   std::size_t over_limit = 0;              // texels whose ks · scale passed the limit even at scale 1
   // Image index of a texel: rows flipped, so an image's top row is the tile's high y.
   std::size_t pixel(std::size_t x, std::size_t y) const { return (height - 1 - y) * width + x; }
+};
+
+struct ExportOptions {
+  std::string illuminant = "D65";  // kd and ks become sRGB as seen under it (white-balanced)
+};
+
+// What an export wrote and what its approximations cost.
+struct ExportReport {
+  std::size_t vertices = 0, triangles = 0, texels = 0;
+  bool ggx = true;                                        // the lobes went out as fitted GGX
+  double lobe_rel_rmse_mean = 0, lobe_rel_rmse_max = 0;  // Ward → GGX fit error over the texels
+  double identity_rel_rmse_mean = 0;                      // what α_GGX = α_Ward would leave
+  std::size_t over_limit = 0;                             // texels whose specular passed the target's limit even at scale 1
+  std::size_t lobe_fits = 0;                              // distinct Ward → GGX fits made
+  std::vector<std::string> files;
 };
 
 // The Lambert + Ward SVBRDF of a material an export of `target` to `out` can hold; InputError
@@ -35,5 +53,15 @@ const SvbrdfWard& exportable_svbrdf(const Material& material, const std::filesys
 // With specular_limit > 0 (glTF's F90 ≤ 1), texels whose ks · scale would pass it take the fit
 // with the scale held at 1.
 ExportMaps export_maps(const SvbrdfWard& svbrdf, const std::string& illuminant, double specular_limit = 0);
+// The report's lobe figures from the maps.
+ExportReport lobe_report(const ExportMaps& maps);
+
+// An EXR texture (rows as ExportMaps::pixel) of the named channels; value(texel, out) fills them.
+void write_texture_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::vector<std::string>& channels,
+                       const std::function<void(std::size_t texel, float* out)>& value);
+
+// For targets whose lobe axes follow the mesh's u and v: the widths of a lobe with αx along φ
+// and αy across it, along u and v (√ of its second moments): exact when φ is a multiple of 90°.
+std::pair<double, double> axis_aligned_alpha(double alpha_x, double alpha_y, double phi);
 
 }  // namespace spax

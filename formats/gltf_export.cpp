@@ -31,7 +31,7 @@ struct Textures {
 
 }  // namespace
 
-GltfExportReport export_gltf(const std::filesystem::path& dir, const Material& material, const GltfExportOptions& options) {
+ExportReport export_gltf(const std::filesystem::path& dir, const Material& material, const ExportOptions& options) {
   const SvbrdfWard* s = &exportable_svbrdf(material, dir, "glTF");
   const Heightfield& hf = material.heightfield;
   const std::size_t w = s->width(), h = s->height(), n = w * h;
@@ -79,14 +79,14 @@ GltfExportReport export_gltf(const std::filesystem::path& dir, const Material& m
     lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
   }
   const std::vector<std::uint32_t>& indices = mesh.indices;
+  const char* images[5] = {"base_colour.png", "metallic_roughness.png", "normal.png", "specular.png", "anisotropy.png"};
   std::string bin;
   const std::size_t offsets[5] = {0, 12 * n, 24 * n, 40 * n, 48 * n};
   append(bin, mesh.positions), append(bin, mesh.normals), append(bin, mesh.tangents), append(bin, mesh.uvs), append(bin, indices);
 
-  GltfExportReport report;
-  report.vertices = n, report.triangles = indices.size() / 3, report.texels = n, report.lobe_fits = maps.fits;
-  report.lobe_rel_rmse_mean = maps.lobe_error_mean, report.lobe_rel_rmse_max = maps.lobe_error_max;
-  report.identity_rel_rmse_mean = maps.identity_error_mean, report.specular_clamped = maps.over_limit;
+  ExportReport report = lobe_report(maps);
+  report.vertices = n, report.triangles = indices.size() / 3;
+  report.files = {"material.gltf", "material.bin", images[0], images[1], images[2], images[3], images[4]};
 
   Json j;
   j.begin_object();
@@ -98,7 +98,7 @@ GltfExportReport export_gltf(const std::filesystem::path& dir, const Material& m
   j.key("lobe").value("each Ward lobe as the GGX lobe of a numerical fit of its cosine-weighted reflectance, with an energy scale in the specular");
   j.key("ward_to_ggx_rel_rmse_mean").value(report.lobe_rel_rmse_mean).key("ward_to_ggx_rel_rmse_max").value(report.lobe_rel_rmse_max);
   j.key("alpha_equal_rel_rmse_mean").value(report.identity_rel_rmse_mean);
-  j.key("specular_clamped_texels").value(static_cast<double>(report.specular_clamped));
+  j.key("specular_over_limit_texels").value(static_cast<double>(report.over_limit));
   j.key("diffuse").value("base colour = kd / (1 − F0): glTF dims the diffuse by its Fresnel term, spax does not (exact at normal incidence)");
   j.end_object().end_object().end_object();
   j.key("extensionsUsed").begin_array().value("KHR_materials_specular").value("KHR_materials_ior").value("KHR_materials_anisotropy").end_array();
@@ -129,7 +129,6 @@ GltfExportReport export_gltf(const std::filesystem::path& dir, const Material& m
     j.end_object();
   }
   j.end_array();
-  const char* images[5] = {"base_colour.png", "metallic_roughness.png", "normal.png", "specular.png", "anisotropy.png"};
   j.key("images").begin_array();
   for (const char* file : images) j.begin_object().key("uri").value(file).end_object();
   j.end_array();

@@ -9,24 +9,12 @@
 #include <filesystem>
 #include <string>
 
-#include "render/material.hpp"
+#include "formats/export_maps.hpp"
 
 namespace spax {
 
-struct GltfExportOptions {
-  std::string illuminant = "D65";  // kd and ks become sRGB as seen under it (white-balanced)
-};
-
-struct GltfExportReport {
-  std::size_t vertices = 0, triangles = 0, texels = 0;
-  double lobe_rel_rmse_mean = 0, lobe_rel_rmse_max = 0;  // Ward → GGX fit error over the texels
-  double identity_rel_rmse_mean = 0;                      // what α_GGX = α_Ward would leave
-  std::size_t specular_clamped = 0;  // texels whose ks exceeds glTF's specular limit of 1 even at scale 1
-  std::size_t lobe_fits = 0;         // distinct Ward → GGX fits made (table nodes)
-};
-
 // Writes DIR (which must not exist yet) through a temporary folder renamed at the end.
 // InputError for a material glTF cannot hold (anything but a Lambert + Ward SVBRDF).
-GltfExportReport export_gltf(const std::filesystem::path& dir, const Material& material, const GltfExportOptions& options = {});
+ExportReport export_gltf(const std::filesystem::path& dir, const Material& material, const ExportOptions& options = {});
 
 }  // namespace spax

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# spax export --to gltf: the Khronos validator finds no error (and does find one in a broken
-# copy), the mesh spans the tile in metres, the textures hold what the material says, and bad
-# input is refused without leaving a folder.
+# spax export: glTF, which the Khronos validator finds no error in (and does find one in a broken
+# copy), whose mesh spans the tile in metres and whose textures hold what the material says;
+# MaterialX, checked against the specification's node definitions; bad input refused without
+# leaving a folder.
 . "$(dirname "$0")/lib.bash"
 VALIDATE="$(dirname "$0")/../tools/validate_gltf.mjs"
 
@@ -37,8 +38,61 @@ PY
 "$PY" -c "import json,sys; g=json.load(open(sys.argv[1])); g['buffers'][0]['byteLength'] -= 4; json.dump(g, open(sys.argv[2], 'w'))" "$T/tile/material.gltf" "$T/tile/broken.gltf"
 node "$VALIDATE" "$T/tile/broken.gltf" >"$T/val2" 2>&1 && fail "gltf-validator passed a broken file: $(cat "$T/val2")"
 
+# MaterialX: every node and input against the names and types of the MaterialX 1.38 node
+# definitions (pbrlib_defs.mtlx, stdlib_defs.mtlx), every connection to a node or graph output
+# of the input's type, every texture an EXR with the channels its type needs.
+"$SPAX" export builtin:tile --resolution 64 --to mtlx -o "$T/mx" >"$T/log" 2>&1 || fail "export mtlx: $(cat "$T/log")"
+"$PY" - "$T/mx" <<'PY' || fail "MaterialX document"
+import sys, os, xml.etree.ElementTree as ET, OpenImageIO as oiio
+d = sys.argv[1]
+IMAGE = {"file": "filename", "layer": "string", "default": None, "texcoord": "vector2", "uaddressmode": "string", "vaddressmode": "string",
+         "filtertype": "string", "framerange": "string", "frameoffset": "integer", "frameendaction": "string"}
+DEFS = {  # node → (output type or None for "as the node's type", {input: type or None for "as the node's type"})
+  "image": (None, IMAGE),
+  "normalmap": ("vector3", {"in": "vector3", "space": "string", "scale": "float", "normal": "vector3", "tangent": "vector3"}),
+  "oren_nayar_diffuse_bsdf": ("BSDF", {"weight": "float", "color": "color3", "roughness": "float", "normal": "vector3"}),
+  "generalized_schlick_bsdf": ("BSDF", {"weight": "float", "color0": "color3", "color90": "color3", "exponent": "float", "roughness": "vector2",
+                                        "normal": "vector3", "tangent": "vector3", "distribution": "string", "scatter_mode": "string"}),
+  "layer": ("BSDF", {"top": "BSDF", "base": "BSDF"}),
+  "surface": ("surfaceshader", {"bsdf": "BSDF", "edf": "EDF", "opacity": "float"}),
+  "displacement": ("displacementshader", {"displacement": "float", "scale": "float"}),
+  "surfacematerial": ("material", {"surfaceshader": "surfaceshader", "displacementshader": "displacementshader"}),
+}
+root = ET.parse(d + "/material.mtlx").getroot()
+assert root.tag == "materialx" and root.get("version") == "1.38", root.attrib
+graphs = {g.get("name"): g for g in root.findall("nodegraph")}
+def check_nodes(scope):
+    nodes = {e.get("name"): e for e in scope if e.tag not in ("nodegraph", "output")}
+    for name, e in nodes.items():
+        assert e.tag in DEFS, f"unknown node {e.tag}"
+        out, inputs = DEFS[e.tag]
+        assert out is None or e.get("type") == out, (name, e.get("type"), out)
+        for i in e.findall("input"):
+            n, t = i.get("name"), i.get("type")
+            assert n in inputs, f"{e.tag} has no input '{n}'"
+            assert inputs[n] in (None, t), f"{e.tag}.{n} is {inputs[n]}, not {t}"
+            if i.get("nodename"):
+                assert nodes[i.get("nodename")].get("type") == t, (name, n)
+            elif i.get("nodegraph"):
+                o = [o for o in graphs[i.get("nodegraph")].findall("output") if o.get("name") == i.get("output")]
+                assert len(o) == 1 and o[0].get("type") == t, (name, n, i.attrib)
+            else:
+                assert i.get("value") is not None, (name, n)
+            if e.tag == "image" and n == "file":
+                channels = oiio.ImageInput.open(os.path.join(d, i.get("value"))).spec().nchannels
+                need = {"float": 1, "vector2": 2, "color3": 3, "vector3": 3}[e.get("type")]
+                assert channels >= need, (i.get("value"), channels)
+    return nodes
+top = check_nodes(root)
+for g in graphs.values():
+    inner = check_nodes(g)
+    for o in g.findall("output"):
+        assert inner[o.get("nodename")].get("type") == o.get("type"), o.attrib
+assert [e.tag for e in root if e.tag == "surfacematerial"] == ["surfacematerial"]
+PY
+
 expect_error 2 "already exists" -- "$SPAX" export builtin:tile --resolution 64 --to gltf -o "$T/tile"
-expect_error 2 "--to 'fbx': spax exports gltf so far" -- "$SPAX" export builtin:tile --to fbx -o "$T/x"
+expect_error 2 "--to 'fbx': spax exports gltf and mtlx so far" -- "$SPAX" export builtin:tile --to fbx -o "$T/x"
 expect_error 2 "illuminant" -- "$SPAX" export builtin:tile --to gltf --illuminant D99 -o "$T/x"
 expect_error 2 "spax export: give one material" -- "$SPAX" export --to gltf -o "$T/x"
 [ -e "$T/x" ] && fail "a refused export left $T/x"
