@@ -8,7 +8,9 @@
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
 #include "formats/gltf_export.hpp"
+#include "formats/mitsuba_export.hpp"
 #include "formats/mtlx_export.hpp"
+#include "formats/pbrt_export.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 
@@ -16,15 +18,21 @@ namespace spax::cli {
 namespace {
 
 const char* kExportHelp =
-    "usage: spax export MATERIAL.spax --to gltf|mtlx -o DIR [--illuminant NAME] [--quiet]\n\n"
+    "usage: spax export MATERIAL.spax --to gltf|mtlx|mitsuba|mitsuba3|pbrt -o DIR [--illuminant NAME] [--quiet]\n\n"
     "Writes the material for another renderer into DIR (which must not exist). Colours are kd and ks\n"
     "as seen under the illuminant (default D65) in linear or sRGB-encoded Rec.709; Ward lobes become\n"
     "the GGX lobes of a numerical fit, whose error is printed. What each target holds exactly and what\n"
-    "approximately is written into its files (glTF: asset.extras.spax; MaterialX: the header comment).\n"
+    "approximately is written into its files (glTF: asset.extras.spax; the others: a header comment).\n"
     "  gltf  material.gltf + material.bin + PNG textures: the heightfield as a displaced grid mesh (m),\n"
     "        KHR_materials_anisotropy, KHR_materials_specular, KHR_materials_ior\n"
     "  mtlx  material.mtlx (MaterialX 1.38) + linear EXR textures: oren_nayar_diffuse_bsdf under\n"
     "        generalized_schlick_bsdf, normal and tangent maps, displacement from the heightfield\n"
+    "  mitsuba   scene.xml (Mitsuba 0.6) + mesh.ply + EXR: the ward plugin (variant balanced for GM2010:\n"
+    "            the lobe exact), diffuseReflectance, alphaU/alphaV per texel\n"
+    "  mitsuba3  scene.xml (Mitsuba 3) + mesh.ply + EXR: normalmap over blendbsdf of diffuse and\n"
+    "            roughconductor (Beckmann, Ward's own alpha)\n"
+    "  pbrt      material.pbrt (pbrt-v4) + mesh.ply + EXR: mix of coateddiffuse and conductor (by F0),\n"
+    "            Trowbridge-Reitz u/v roughness from the fit, normal map\n"
     "Only Lambert + Ward SVBRDFs can be exported.\n";
 
 using Exporter = std::function<ExportReport(const std::filesystem::path&, const Material&, const ExportOptions&)>;
@@ -38,10 +46,11 @@ int run_export(const std::vector<std::string>& argv) {
   if (args.help()) return std::cout << kExportHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax export: give one material (spax export MATERIAL.spax --to gltf -o DIR)");
   const std::string target = args.required("--to"), out = args.required("-o");
-  const std::map<std::string, Exporter> exporters = {{"gltf", export_gltf}, {"mtlx", export_mtlx}};
+  const std::map<std::string, Exporter> exporters = {
+      {"gltf", export_gltf}, {"mtlx", export_mtlx}, {"mitsuba", export_mitsuba}, {"mitsuba3", export_mitsuba3}, {"pbrt", export_pbrt}};
   const auto exporter = exporters.find(target);
   if (exporter == exporters.end())
-    throw InputError("--to '" + target + "': spax exports gltf and mtlx so far (mitsuba, mitsuba3 and pbrt are not built yet)");
+    throw InputError("--to '" + target + "': use gltf, mtlx, mitsuba, mitsuba3 or pbrt");
   ExportOptions options;
   options.illuminant = args.get_or("--illuminant", "D65");
   illuminant_by_name(options.illuminant);  // an unknown name fails here, before the material is read

@@ -24,7 +24,7 @@ const SvbrdfWard& exportable_svbrdf(const Material& material, const std::filesys
   return *s;
 }
 
-ExportMaps export_maps(const SvbrdfWard& s, const std::string& illuminant, double specular_limit) {
+ExportMaps export_maps(const SvbrdfWard& s, const std::string& illuminant, double specular_limit, LobeFit fit) {
   const std::size_t n = s.width() * s.height();
   const ReflectanceToRgb to_rgb =
       ReflectanceToRgb::make(RgbSpace::by_name("srgb"), TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name(illuminant), s.grid()));
@@ -44,13 +44,17 @@ ExportMaps export_maps(const SvbrdfWard& s, const std::string& illuminant, doubl
     for (std::size_t t = begin; t < end; ++t) {
       const std::size_t x = t % s.width(), y = t / s.width();
       m.kd[t] = rgb_of(s.basis(x, y, 0)), m.ks[t] = rgb_of(s.basis(x, y, 1));
-      GgxFit g = table(s.alpha_x[t], s.alpha_y[t]);
-      if (specular_limit > 0 && g.scale * m.ks[t].maxCoeff() > specular_limit) {
-        g = table(s.alpha_x[t], s.alpha_y[t], true);
-        over[t] = m.ks[t].maxCoeff() > specular_limit * (1 + 1e-3);
+      if (fit == LobeFit::Ggx) {
+        GgxFit g = table(s.alpha_x[t], s.alpha_y[t]);
+        if (specular_limit > 0 && g.scale * m.ks[t].maxCoeff() > specular_limit) {
+          g = table(s.alpha_x[t], s.alpha_y[t], true);
+          over[t] = m.ks[t].maxCoeff() > specular_limit * (1 + 1e-3);
+        }
+        m.ggx_x[t] = static_cast<float>(g.alpha_x), m.ggx_y[t] = static_cast<float>(g.alpha_y), m.scale[t] = static_cast<float>(g.scale);
+        m.lobe_error[t] = static_cast<float>(g.rel_rmse), identity[t] = static_cast<float>(g.identity_rel_rmse);
+      } else {
+        m.ggx_x[t] = m.ggx_y[t] = 0, m.scale[t] = 1;
       }
-      m.ggx_x[t] = static_cast<float>(g.alpha_x), m.ggx_y[t] = static_cast<float>(g.alpha_y), m.scale[t] = static_cast<float>(g.scale);
-      m.lobe_error[t] = static_cast<float>(g.rel_rmse), identity[t] = static_cast<float>(g.identity_rel_rmse);
       m.f0[t] = s.fresnel() ? s.f0[t] : 1.0f, m.phi[t] = s.phi[t];
       const LocalFrame frame = LocalFrame::from_normal(s.normal[t].cast<double>()).rotated(s.phi[t]);
       m.normal[t] = frame.normal.cast<float>(), m.tangent[t] = frame.tangent.cast<float>();

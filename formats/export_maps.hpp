@@ -18,7 +18,7 @@ namespace spax {
 struct ExportMaps {
   std::size_t width = 0, height = 0;
   std::vector<Eigen::Vector3f> kd, ks;     // linear sRGB under the illuminant, white-balanced to it, ≥ 0
-  std::vector<float> ggx_x, ggx_y;         // GGX α along the Ward frame's tangent and bitangent
+  std::vector<float> ggx_x, ggx_y;         // GGX α along the Ward frame's tangent and bitangent (0 with LobeFit::None)
   std::vector<float> scale;                // GGX lobe × scale ≈ Ward lobe
   std::vector<float> f0;                   // Schlick F0 (1 without Fresnel: F = 1)
   std::vector<float> phi;                  // the Ward frame's turn from the surface tangent
@@ -50,9 +50,10 @@ struct ExportReport {
 // naming what would be lost otherwise (and if maps and heightfield differ in size).
 const SvbrdfWard& exportable_svbrdf(const Material& material, const std::filesystem::path& out, const std::string& target);
 
+enum class LobeFit { Ggx, None };  // None: targets that take Ward's own α (the GGX maps stay empty)
 // With specular_limit > 0 (glTF's F90 ≤ 1), texels whose ks · scale would pass it take the fit
 // with the scale held at 1.
-ExportMaps export_maps(const SvbrdfWard& svbrdf, const std::string& illuminant, double specular_limit = 0);
+ExportMaps export_maps(const SvbrdfWard& svbrdf, const std::string& illuminant, double specular_limit = 0, LobeFit fit = LobeFit::Ggx);
 // The report's lobe figures from the maps.
 ExportReport lobe_report(const ExportMaps& maps);
 
