@@ -55,6 +55,58 @@ LightSample sample_light(const Light& light, const Vec3& p) {
 
 }  // namespace
 
+std::vector<Eigen::Vector3f> texel_triples(const Representation& rep, const std::vector<SampledSpectrum>& lights, const RenderOptions& options) {
+  const Observer& observer = options.observer ? *options.observer : Observer::cie1931();
+  const RgbSpace& space = options.rgb_space ? *options.rgb_space : RgbSpace::by_name("srgb");
+  const WavelengthGrid& grid = rep.grid();
+  const std::size_t bands = grid.count, nb = rep.basis_count(), texels = rep.width() * rep.height();
+  std::vector<SpdWeights> spds;
+  for (const SampledSpectrum& l : lights) spds.push_back(spd_weights(l, grid, observer));
+  std::vector<Eigen::Vector3f> triples(spds.size() * texels * nb);
+  // Each triple is a 3 × bands matrix times the basis spectrum: as float matrices, Eigen
+  // vectorises the products. RGB mode: the material's RGB per basis spectrum, then (material ⊙
+  // light) back to XYZ, the same linear map an RGB pipeline applies at the end.
+  using Weights = Eigen::Matrix<float, 3, Eigen::Dynamic>;
+  std::vector<Weights> spectral(spds.size(), Weights(3, static_cast<Eigen::Index>(bands)));
+  for (std::size_t s = 0; s < spds.size(); ++s)
+    for (std::size_t k = 0; k < bands; ++k) spectral[s].col(static_cast<Eigen::Index>(k)) = spds[s].band_xyz[k].cast<float>();
+  std::vector<Eigen::Vector3d> light_rgb;
+  for (const auto& sw : spds) light_rgb.push_back(space.from_xyz * sw.white);
+  Weights material_rgb(3, static_cast<Eigen::Index>(bands));
+  if (options.mode == RenderMode::Rgb) {
+    if (options.rgb_method == RgbMethod::Naive) {
+      const ReflectanceToRgb to_rgb = ReflectanceToRgb::make(space, TristimulusWeights::for_reflectance(observer, illuminant_by_name("D65"), grid));
+      for (std::size_t k = 0; k < bands; ++k)
+        material_rgb.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3f(float(to_rgb.r[k]), float(to_rgb.g[k]), float(to_rgb.b[k]));
+    } else {  // prefiltered by the first light: RGB(ρ E) / RGB(E)
+      material_rgb = (light_rgb[0].cwiseInverse().asDiagonal() * space.from_xyz).cast<float>() * spectral[0];
+    }
+  }
+  std::vector<Eigen::Matrix3f> rgb_to_xyz;  // to_xyz · diag(light RGB), per SPD
+  for (const auto& l : light_rgb) rgb_to_xyz.push_back((space.to_xyz * l.asDiagonal()).cast<float>());
+  parallel_for(
+      texels,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t t = begin; t < end; ++t)
+          for (std::size_t j = 0; j < nb; ++j) {
+            const auto values = rep.basis(t % rep.width(), t / rep.width(), j);
+            const Eigen::Map<const Eigen::VectorXf> b(values.data(), static_cast<Eigen::Index>(bands));
+            if (options.mode == RenderMode::Rgb) {
+              const Eigen::Vector3f rgb = material_rgb * b;
+              for (std::size_t sp = 0; sp < spds.size(); ++sp) triples[(sp * texels + t) * nb + j] = rgb_to_xyz[sp] * rgb;
+            } else {
+              for (std::size_t sp = 0; sp < spds.size(); ++sp) triples[(sp * texels + t) * nb + j] = spectral[sp] * b;
+            }
+          }
+      },
+      options.threads ? options.threads : default_thread_count());
+  return triples;
+}
+
+Eigen::Vector3d light_white(const SampledSpectrum& spd, const WavelengthGrid& grid, const Observer& observer) {
+  return spd_weights(spd, grid, observer).white;
+}
+
 RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights,
                     const RenderOptions& options) {
   const Heightfield& hf = material.heightfield;
@@ -65,66 +117,23 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
                      std::to_string(rep.height()) + " but the heightfield is " + std::to_string(hf.width()) + "x" +
                      std::to_string(hf.height()));
   const Observer& observer = options.observer ? *options.observer : Observer::cie1931();
-  const RgbSpace& space = options.rgb_space ? *options.rgb_space : RgbSpace::by_name("srgb");
   const WavelengthGrid& grid = rep.grid();
   const std::size_t bands = grid.count, nb = rep.basis_count(), texels = rep.width() * rep.height();
 
   // Distinct SPDs, and which one each light uses.
   std::vector<SpdWeights> spds;
+  std::vector<SampledSpectrum> distinct;
   std::vector<std::size_t> light_spd;
   for (const Light& l : lights) {
     SpdWeights w = spd_weights(l.spd, grid, observer);
     std::size_t s = 0;
     while (s < spds.size() && spds[s].spd != w.spd) ++s;
-    if (s == spds.size()) spds.push_back(std::move(w));
+    if (s == spds.size()) spds.push_back(std::move(w)), distinct.push_back(l.spd);
     light_spd.push_back(s);
   }
 
-  // Per (SPD, texel, basis) XYZ triples. The pixel loop below is the same for every mode but
-  // brute force: RGB mode's per-texel triples are its RGB products taken back to XYZ, which is
-  // the same linear map an RGB pipeline applies at the end.
-  std::vector<Eigen::Vector3f> triples;
-  if (options.mode != RenderMode::SpectralBruteForce) {
-    triples.resize(spds.size() * texels * nb);
-    // Each triple is a 3 × bands matrix times the basis spectrum: as float matrices, Eigen
-    // vectorises the products.
-    using Weights = Eigen::Matrix<float, 3, Eigen::Dynamic>;
-    std::vector<Weights> spectral(spds.size(), Weights(3, static_cast<Eigen::Index>(bands)));
-    for (std::size_t s = 0; s < spds.size(); ++s)
-      for (std::size_t k = 0; k < bands; ++k) spectral[s].col(static_cast<Eigen::Index>(k)) = spds[s].band_xyz[k].cast<float>();
-    std::vector<Eigen::Vector3d> light_rgb;
-    for (const auto& sw : spds) light_rgb.push_back(space.from_xyz * sw.white);
-    // RGB mode: the material's RGB per basis spectrum, then (material ⊙ light) back to XYZ.
-    Weights material_rgb(3, static_cast<Eigen::Index>(bands));
-    if (options.mode == RenderMode::Rgb) {
-      if (options.rgb_method == RgbMethod::Naive) {
-        const ReflectanceToRgb to_rgb =
-            ReflectanceToRgb::make(space, TristimulusWeights::for_reflectance(observer, illuminant_by_name("D65"), grid));
-        for (std::size_t k = 0; k < bands; ++k)
-          material_rgb.col(static_cast<Eigen::Index>(k)) = Eigen::Vector3f(float(to_rgb.r[k]), float(to_rgb.g[k]), float(to_rgb.b[k]));
-      } else {  // prefiltered by the first light: RGB(ρ E) / RGB(E)
-        material_rgb = (light_rgb[0].cwiseInverse().asDiagonal() * space.from_xyz).cast<float>() * spectral[0];
-      }
-    }
-    std::vector<Eigen::Matrix3f> rgb_to_xyz;  // to_xyz · diag(light RGB), per SPD
-    for (const auto& l : light_rgb) rgb_to_xyz.push_back((space.to_xyz * l.asDiagonal()).cast<float>());
-    parallel_for(
-        texels,
-        [&](std::size_t begin, std::size_t end) {
-          for (std::size_t t = begin; t < end; ++t)
-            for (std::size_t j = 0; j < nb; ++j) {
-              const auto values = rep.basis(t % rep.width(), t / rep.width(), j);
-              const Eigen::Map<const Eigen::VectorXf> b(values.data(), static_cast<Eigen::Index>(bands));
-              if (options.mode == RenderMode::Rgb) {
-                const Eigen::Vector3f rgb = material_rgb * b;
-                for (std::size_t sp = 0; sp < spds.size(); ++sp) triples[(sp * texels + t) * nb + j] = rgb_to_xyz[sp] * rgb;
-              } else {
-                for (std::size_t sp = 0; sp < spds.size(); ++sp) triples[(sp * texels + t) * nb + j] = spectral[sp] * b;
-              }
-            }
-        },
-        options.threads ? options.threads : default_thread_count());
-  }
+  // Per (SPD, texel, basis) XYZ triples (not for brute force, which integrates every band).
+  const std::vector<Eigen::Vector3f> triples = options.mode == RenderMode::SpectralBruteForce ? std::vector<Eigen::Vector3f>{} : texel_triples(rep, distinct, options);
 
   RenderResult result;
   result.width = camera.width, result.height = camera.height;

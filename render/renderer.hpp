@@ -49,4 +49,12 @@ struct RenderResult {
 RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights,
                     const RenderOptions& options = {});
 
+// The fast path's per-texel triples: for each light SPD (normalised to Y = 1 over the material's
+// grid) and texel, the XYZ of each basis spectrum under it; in RGB mode the RGB pipeline's
+// product taken back to XYZ (prefiltered: by the first SPD). Index (spd · texels + t) · bases + j.
+// A pixel's XYZ is Σ_j π E cos θi c_j(ωi, ωo) triple_j.
+std::vector<Eigen::Vector3f> texel_triples(const Representation& rep, const std::vector<SampledSpectrum>& spds, const RenderOptions& options = {});
+// XYZ of a white diffuser's triple under the SPD (Y = 1): the scene white's colour.
+Eigen::Vector3d light_white(const SampledSpectrum& spd, const WavelengthGrid& grid, const Observer& observer);
+
 }  // namespace spax
