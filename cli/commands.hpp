@@ -25,6 +25,7 @@ int run_scan(const std::vector<std::string>& argv);
 int run_demo(const std::vector<std::string>& argv);
 int run_fit_images(const std::vector<std::string>& argv);
 int run_export(const std::vector<std::string>& argv);
+int run_view(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);

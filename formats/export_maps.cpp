@@ -16,7 +16,7 @@ namespace spax {
 const SvbrdfWard& exportable_svbrdf(const Material& material, const std::filesystem::path& out, const std::string& target) {
   const auto* s = dynamic_cast<const SvbrdfWard*>(&material.primary());
   if (!s)
-    throw InputError(out.string() + ": " + target + " holds a Lambert + Ward SVBRDF (as GGX) only; this material's '" + material.primary().type() +
+    throw InputError(out.string() + ": " + target + " takes Lambert + Ward SVBRDFs only; this material's '" + material.primary().type() +
                      "' representation would be lost");
   if (material.heightfield.width() != s->width() || material.heightfield.height() != s->height())
     throw InputError(out.string() + ": the material's maps and heightfield differ in size");

@@ -58,8 +58,9 @@ ax, ay = px[:, :, names.index("alpha_x")][inside], px[:, :, names.index("alpha_y
 assert abs(np.median(ax) / 0.15 - 1) < 0.05 and abs(np.median(ay) / 0.15 - 1) < 0.05, (np.median(ax), np.median(ay))
 PY
 "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" --model blinn-phong -o "$T/bp.spax" --quiet || fail "fit-images blinn-phong"
-expect_error 2 "glTF holds a Lambert \+ Ward SVBRDF \(as GGX\) only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" export "$T/bp.spax" --to gltf -o "$T/bp-gltf"
+expect_error 2 "glTF takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" export "$T/bp.spax" --to gltf -o "$T/bp-gltf"
 [ -e "$T/bp-gltf" ] && fail "a refused export left $T/bp-gltf"
+expect_error 2 "the viewer takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" view "$T/bp.spax" -o "$T/bp-view"
 
 # Refused input.
 head -n 5 "$T/dirs.txt" >"$T/short.txt"

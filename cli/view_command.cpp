@@ -1,0 +1,52 @@
+// `spax view`: the browser viewer (formats/viewer_export.hpp).
+#include <cstdlib>
+#include <iostream>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/material_source.hpp"
+#include "formats/viewer_export.hpp"
+#include "spectral/error.hpp"
+
+namespace spax::cli {
+namespace {
+
+const char* kViewHelp =
+    "usage: spax view MATERIAL.spax -o DIR [--illuminants NAME,NAME,...] [--quiet]\n\n"
+    "Writes a self-contained static page (open DIR/index.html; no network) that draws the material\n"
+    "with WebGL: the displaced heightfield, Lambert + Ward + Schlick as spax renders them, the light\n"
+    "dragged with the mouse, an illuminant menu (default D65,A,FL4,HP1,LED-B3) carrying the renderer's\n"
+    "exact per-texel XYZ triples for each, so switching light is exact spectral relighting; and the RGB\n"
+    "pipeline's result with a ΔE00 map beside it. URL parameters fix a view for links and tests:\n"
+    "?illuminant=A&light=THETA,PHI&view=THETA,PHI&size=WxH&mode=spectral|rgb|compare (degrees).\n"
+    "three.js comes from scripts/setup's npm install, or SPAX_THREE_JS.\n";
+
+}  // namespace
+
+int run_view(const std::vector<std::string>& argv) {
+  std::vector<OptionSpec> specs = {{"-o", true}, {"--illuminants", true}, {"--quiet", false}};
+  for (const auto& s : material_options()) specs.push_back(s);
+  const Args args(argv, 2, specs, "spax view");
+  if (args.help()) return std::cout << kViewHelp, 0;
+  if (args.positional().size() != 1) throw InputError("spax view: give one material (spax view MATERIAL.spax -o DIR)");
+  const std::string out = args.required("-o");
+  ViewerOptions options;
+  if (auto list = args.get("--illuminants")) {
+    options.illuminants.clear();
+    std::size_t start = 0;
+    while (start <= list->size()) {
+      const std::size_t comma = std::min(list->find(',', start), list->size());
+      if (comma == start) throw InputError("--illuminants '" + *list + "': an empty name");
+      options.illuminants.push_back(list->substr(start, comma - start));
+      start = comma + 1;
+    }
+  }
+  const char* env = std::getenv("SPAX_THREE_JS");
+  options.three_js = env && *env ? env : SPAX_THREE_JS_DEFAULT;
+  const Material material = load_material(args.positional()[0], args);
+  write_viewer(out, material, options);
+  if (!args.flag("--quiet")) std::cout << out << "/index.html: " << material.name << " under " << options.illuminants.size() << " illuminants\n";
+  return 0;
+}
+
+}  // namespace spax::cli

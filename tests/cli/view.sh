@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# spax view: the page loads in headless Chromium (no network) without a console error, and its
+# canvas for a fixed view and light matches spax render of the same (mean CIEDE2000 < 1, computed
+# here in numpy from the two PNGs), spectral and RGB pipeline alike; bad input is refused.
+. "$(dirname "$0")/lib.bash"
+SHOT="$(dirname "$0")/../tools/view_screenshot.mjs"
+
+"$SPAX" view builtin:tile --resolution 64 -o "$T/v" >"$T/log" 2>&1 || fail "spax view: $(cat "$T/log")"
+for f in index.html viewer.js material.js three.min.js; do [ -s "$T/v/$f" ] || fail "spax view wrote no $f"; done
+while read -r ill light view mode; do
+  name="$ill-${light/,/_}-${view/,/_}-$mode"
+  node "$SHOT" "$T/v/index.html" "illuminant=$ill&light=$light&view=$view&size=192x192&mode=$mode" "$T/page-$name.png" >"$T/console" 2>&1 ||
+    fail "page ($name): $(cat "$T/console")"
+  "$SPAX" render builtin:tile --resolution 64 --illuminant "$ill" --light "dir:$light" --view "$view" --size 192x192 --mode "$mode" \
+    -o "$T/render-$name.png" --quiet || fail "spax render ($name)"
+done <<'LIST'
+D65 35,60 20,0 spectral
+A 50,200 0,0 spectral
+FL4 30,120 10,45 rgb
+LIST
+"$PY" - "$T" <<'PY' || fail "page against spax render"
+import sys, glob, os, numpy as np, OpenImageIO as oiio
+def lab(path):
+    c = oiio.ImageBuf(path).get_pixels(oiio.FLOAT)[:, :, :3].astype(np.float64)
+    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    m = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]])
+    xyz = lin @ m.T / np.array([0.95047, 1.0, 1.08883])
+    f = np.where(xyz > (6 / 29) ** 3, np.cbrt(xyz), xyz / (3 * (6 / 29) ** 2) + 4 / 29)
+    return np.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]), 200 * (f[..., 1] - f[..., 2])], -1), c
+def de00(a, b):  # CIEDE2000 (Sharma, Wu, Dalal 2005)
+    L1, a1, b1 = a[..., 0], a[..., 1], a[..., 2]; L2, a2, b2 = b[..., 0], b[..., 1], b[..., 2]
+    C1, C2 = np.hypot(a1, b1), np.hypot(a2, b2); Cm = (C1 + C2) / 2
+    G = 0.5 * (1 - np.sqrt(Cm ** 7 / (Cm ** 7 + 25.0 ** 7)))
+    a1p, a2p = (1 + G) * a1, (1 + G) * a2
+    C1p, C2p = np.hypot(a1p, b1), np.hypot(a2p, b2)
+    h1p, h2p = np.degrees(np.arctan2(b1, a1p)) % 360, np.degrees(np.arctan2(b2, a2p)) % 360
+    dLp, dCp = L2 - L1, C2p - C1p
+    dh = h2p - h1p; dh = np.where(dh > 180, dh - 360, np.where(dh < -180, dh + 360, dh)); dh = np.where(C1p * C2p == 0, 0, dh)
+    dHp = 2 * np.sqrt(C1p * C2p) * np.sin(np.radians(dh / 2))
+    Lm, Cmp = (L1 + L2) / 2, (C1p + C2p) / 2
+    hs = h1p + h2p
+    hm = np.where(C1p * C2p == 0, hs, np.where(np.abs(h1p - h2p) <= 180, hs / 2, np.where(hs < 360, (hs + 360) / 2, (hs - 360) / 2)))
+    T = 1 - 0.17 * np.cos(np.radians(hm - 30)) + 0.24 * np.cos(np.radians(2 * hm)) + 0.32 * np.cos(np.radians(3 * hm + 6)) - 0.20 * np.cos(np.radians(4 * hm - 63))
+    dth = 30 * np.exp(-((hm - 275) / 25) ** 2); Rc = 2 * np.sqrt(Cmp ** 7 / (Cmp ** 7 + 25.0 ** 7))
+    Sl = 1 + 0.015 * (Lm - 50) ** 2 / np.sqrt(20 + (Lm - 50) ** 2); Sc = 1 + 0.045 * Cmp; Sh = 1 + 0.015 * Cmp * T
+    Rt = -np.sin(np.radians(2 * dth)) * Rc
+    return np.sqrt((dLp / Sl) ** 2 + (dCp / Sc) ** 2 + (dHp / Sh) ** 2 + Rt * (dCp / Sc) * (dHp / Sh))
+assert abs(de00(np.array([50.0, 2.6772, -79.7751]), np.array([50.0, 0.0, -82.7485])) - 2.0425) < 1e-4  # Sharma's pair 1
+d = sys.argv[1]
+for render in sorted(glob.glob(d + "/render-*.png")):
+    page = render.replace("/render-", "/page-")
+    (la, ca), (lb, cb) = lab(page), lab(render)
+    surface = np.any(np.abs(cb - 32 / 255) > 1e-3, -1)  # spax render's background is grey 32
+    e = de00(la, lb)[surface]
+    print(f"{os.path.basename(page)}: mean ΔE00 {e.mean():.3f}, p99 {np.percentile(e, 99):.2f} over {surface.sum()} pixels")
+    assert surface.sum() > 10000 and e.mean() < 1.0, (page, e.mean())
+PY
+node "$SHOT" "$T/v/index.html" "illuminant=HP1&mode=compare&size=128x96" "$T/compare.png" >"$T/console" 2>&1 || fail "compare mode: $(cat "$T/console")"
+"$PY" -c "import sys, OpenImageIO as oiio; s = oiio.ImageInput.open(sys.argv[1]).spec(); assert (s.width, s.height) == (256, 96), (s.width, s.height)" "$T/compare.png" ||
+  fail "compare mode is not two panels"
+
+expect_error 2 "already exists" -- "$SPAX" view builtin:tile --resolution 16 -o "$T/v"
+expect_error 2 "illuminant" -- "$SPAX" view builtin:tile --resolution 16 --illuminants D65,NOPE -o "$T/x"
+expect_error 2 "--illuminants 'D65,': an empty name" -- "$SPAX" view builtin:tile --resolution 16 --illuminants D65, -o "$T/x"
+SPAX_THREE_JS=/nonexistent/three.min.js expect_error 2 "/nonexistent/three.min.js: three.js .three.min.js. not found" -- "$SPAX" view builtin:tile --resolution 16 -o "$T/x"
+[ -e "$T/x" ] && fail "a refused view left $T/x"
+finish
