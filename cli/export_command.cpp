@@ -11,6 +11,7 @@
 #include "formats/mitsuba_export.hpp"
 #include "formats/mtlx_export.hpp"
 #include "formats/pbrt_export.hpp"
+#include "render/nearest_svbrdf.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 
@@ -18,7 +19,7 @@ namespace spax::cli {
 namespace {
 
 const char* kExportHelp =
-    "usage: spax export MATERIAL.spax --to gltf|mtlx|mitsuba|mitsuba3|pbrt -o DIR [--illuminant NAME] [--quiet]\n\n"
+    "usage: spax export MATERIAL.spax --to gltf|mtlx|mitsuba|mitsuba3|pbrt -o DIR [--illuminant NAME] [--approximate] [--quiet]\n\n"
     "Writes the material for another renderer into DIR (which must not exist). Colours are kd and ks\n"
     "as seen under the illuminant (default D65) in linear or sRGB-encoded Rec.709; Ward lobes become\n"
     "the GGX lobes of a numerical fit, whose error is printed. What each target holds exactly and what\n"
@@ -33,14 +34,15 @@ const char* kExportHelp =
     "            roughconductor (Beckmann, Ward's own alpha)\n"
     "  pbrt      material.pbrt (pbrt-v4) + mesh.ply + EXR: mix of coateddiffuse and conductor (by F0),\n"
     "            Trowbridge-Reitz u/v roughness from the fit, normal map\n"
-    "Only Lambert + Ward SVBRDFs can be exported.\n";
+    "Only Lambert + Ward SVBRDFs can be exported; --approximate turns a dichromatic (Blinn-Phong) material\n"
+    "into the nearest one (Ward alpha = sqrt(2 / (Ke + 2)), the same peak), and says so in the files.\n";
 
 using Exporter = std::function<ExportReport(const std::filesystem::path&, const Material&, const ExportOptions&)>;
 
 }  // namespace
 
 int run_export(const std::vector<std::string>& argv) {
-  std::vector<OptionSpec> specs = {{"--to", true}, {"-o", true}, {"--illuminant", true}, {"--quiet", false}};
+  std::vector<OptionSpec> specs = {{"--to", true}, {"-o", true}, {"--illuminant", true}, {"--approximate", false}, {"--quiet", false}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax export");
   if (args.help()) return std::cout << kExportHelp, 0;
@@ -54,7 +56,8 @@ int run_export(const std::vector<std::string>& argv) {
   ExportOptions options;
   options.illuminant = args.get_or("--illuminant", "D65");
   illuminant_by_name(options.illuminant);  // an unknown name fails here, before the material is read
-  const Material material = load_material(args.positional()[0], args);
+  Material material = load_material(args.positional()[0], args);
+  if (args.flag("--approximate")) material = nearest_svbrdf(material);
   const ExportReport r = exporter->second(out, material, options);
   if (!args.flag("--quiet")) {
     std::printf("%s (%s): %zu texels", out.c_str(), target.c_str(), r.texels);

@@ -6,25 +6,27 @@
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
 #include "formats/viewer_export.hpp"
+#include "render/nearest_svbrdf.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {
 namespace {
 
 const char* kViewHelp =
-    "usage: spax view MATERIAL.spax -o DIR [--illuminants NAME,NAME,...] [--quiet]\n\n"
+    "usage: spax view MATERIAL.spax -o DIR [--illuminants NAME,NAME,...] [--approximate] [--quiet]\n\n"
     "Writes a self-contained static page (open DIR/index.html; no network) that draws the material\n"
     "with WebGL: the displaced heightfield, Lambert + Ward + Schlick as spax renders them, the light\n"
     "dragged with the mouse, an illuminant menu (default D65,A,FL4,HP1,LED-B3) carrying the renderer's\n"
     "exact per-texel XYZ triples for each, so switching light is exact spectral relighting; and the RGB\n"
     "pipeline's result with a ΔE00 map beside it. URL parameters fix a view for links and tests:\n"
     "?illuminant=A&light=THETA,PHI&view=THETA,PHI&size=WxH&mode=spectral|rgb|compare (degrees).\n"
-    "three.js comes from scripts/setup's npm install, or SPAX_THREE_JS.\n";
+    "three.js comes from scripts/setup's npm install, or SPAX_THREE_JS. Lambert + Ward SVBRDFs only;\n"
+    "--approximate shows a dichromatic material as its nearest one (see spax export --help).\n";
 
 }  // namespace
 
 int run_view(const std::vector<std::string>& argv) {
-  std::vector<OptionSpec> specs = {{"-o", true}, {"--illuminants", true}, {"--quiet", false}};
+  std::vector<OptionSpec> specs = {{"-o", true}, {"--illuminants", true}, {"--approximate", false}, {"--quiet", false}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax view");
   if (args.help()) return std::cout << kViewHelp, 0;
@@ -43,7 +45,8 @@ int run_view(const std::vector<std::string>& argv) {
   }
   const char* env = std::getenv("SPAX_THREE_JS");
   options.three_js = env && *env ? env : SPAX_THREE_JS_DEFAULT;
-  const Material material = load_material(args.positional()[0], args);
+  Material material = load_material(args.positional()[0], args);
+  if (args.flag("--approximate")) material = nearest_svbrdf(material);
   write_viewer(out, material, options);
   if (!args.flag("--quiet")) std::cout << out << "/index.html: " << material.name << " under " << options.illuminants.size() << " illuminants\n";
   return 0;

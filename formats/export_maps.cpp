@@ -89,4 +89,9 @@ std::pair<double, double> axis_aligned_alpha(double ax, double ay, double phi) {
   return {std::sqrt(ax * ax * c * c + ay * ay * s * s), std::sqrt(ax * ax * s * s + ay * ay * c * c)};
 }
 
+std::string approximation_note(const Material& material) {
+  const auto it = material.metadata.find("approximated_from");
+  return it == material.metadata.end() ? "" : " The material itself is approximated from " + it->second + ".";
+}
+
 }  // namespace spax

@@ -57,6 +57,9 @@ ExportMaps export_maps(const SvbrdfWard& svbrdf, const std::string& illuminant, 
 // The report's lobe figures from the maps.
 ExportReport lobe_report(const ExportMaps& maps);
 
+// " The material is approximated from …" when spax export --approximate made it (render/nearest_svbrdf.hpp), else "".
+std::string approximation_note(const Material& material);
+
 // An EXR texture (rows as ExportMaps::pixel) of the named channels; value(texel, out) fills them.
 void write_texture_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::vector<std::string>& channels,
                        const std::function<void(std::size_t texel, float* out)>& value);

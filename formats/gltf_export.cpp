@@ -94,6 +94,7 @@ ExportReport export_gltf(const std::filesystem::path& dir, const Material& mater
   j.key("extras").begin_object().key("spax").begin_object();
   j.key("material").value(material.name).key("representation").value(s->type()).key("ward_variant").value(ward_variant_name(s->variant()));
   j.key("illuminant").value(options.illuminant);
+  if (material.metadata.count("approximated_from")) j.key("approximated_from").value(material.metadata.at("approximated_from"));
   j.key("colour").value("kd and ks as seen under the illuminant, white-balanced to it, in sRGB: the spectra are not in this file");
   j.key("lobe").value("each Ward lobe as the GGX lobe of a numerical fit of its cosine-weighted reflectance, with an energy scale in the specular");
   j.key("ward_to_ggx_rel_rmse_mean").value(report.lobe_rel_rmse_mean).key("ward_to_ggx_rel_rmse_max").value(report.lobe_rel_rmse_max);

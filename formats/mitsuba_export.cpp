@@ -60,7 +60,7 @@ ExportReport export_mitsuba(const std::filesystem::path& dir, const Material& ma
                           "Approximate: colours are kd and ks under " + options.illuminant + " in linear sRGB (bitmaps are RGB; the spectra are not here); " +
                           "the ward plugin has no Fresnel, so specularReflectance is ks times F0 (exact at normal incidence" + (s.fresnel() ? "" : ", and everywhere for this material") +
                           "); its lobe axes follow the mesh's u and v, so a lobe turned by phi becomes the one with its widths along u and v; the fitted shading " +
-                          "normals are not applied (mesh normals only). ");
+                          "normals are not applied (mesh normals only)." + approximation_note(material) + " ");
   const auto shape = x.element(x.root(), "shape", {{"type", "ply"}});
   x.element(shape, "string", {{"name", "filename"}, {"value", "mesh.ply"}});
   const auto bsdf = x.element(shape, "bsdf", {{"type", "ward"}});
@@ -105,7 +105,8 @@ ExportReport export_mitsuba3(const std::filesystem::path& dir, const Material& m
                           "under " + options.illuminant + " in linear sRGB (RGB bitmaps, upsampled by spectral variants; the spectra are not here); the Fresnel " +
                           "term is ks times F0 (material none), exact at normal incidence" + (s.fresnel() ? "" : " and everywhere for this material") +
                           "; blendbsdf mixes where spax adds, so each part is divided by its weight (" + std::to_string(over) +
-                          " texels clamped at 1); lobe axes follow the mesh's u and v, so a lobe turned by phi becomes the one with its widths along u and v. ");
+                          " texels clamped at 1); lobe axes follow the mesh's u and v, so a lobe turned by phi becomes the one with its widths along u and v." +
+                          approximation_note(material) + " ");
   const auto shape = x.element(x.root(), "shape", {{"type", "ply"}});
   x.element(shape, "string", {{"name", "filename"}, {"value", "mesh.ply"}});
   const auto normalmap = x.element(shape, "bsdf", {{"type", "normalmap"}});

@@ -41,7 +41,7 @@ ExportReport export_mtlx(const std::filesystem::path& dir, const Material& mater
                       "color0 and color90 (relative RMSE " + std::to_string(maps.lobe_error_mean) + " mean, " + std::to_string(maps.lobe_error_max) +
                       " max); layer dims the diffuse by the specular's albedo where spax adds the two. Displacement: height.exr in mm, scale 0.001 " +
                       "to metres, on a plane of " + std::to_string(hf.extent_x()) + " x " + std::to_string(hf.extent_y()) + " mm with UVs (0,0) at its " +
-                      "lower-left corner. ");
+                      "lower-left corner." + approximation_note(material) + " ");
   const auto graph = x.element(root, "nodegraph", {{"name", "NG_spax_maps"}});
   auto image = [&](const std::string& name, const std::string& type, const std::string& file) {
     const auto node = x.element(graph, "image", {{"name", name}, {"type", type}});

@@ -55,6 +55,7 @@ ExportReport export_pbrt(const std::filesystem::path& dir, const Material& mater
     << "#   texels with F0 >= " << kMetallicF0 << " are conductors with reflectance ks * F0 (pbrt derives its Fresnel from it), the rest coateddiffuse\n"
     << "#   with the coating's eta from F0 (eta.exr), which scatters inside the coating where spax adds the two lobes, and has no ks;\n"
     << "#   colours are kd and ks under " << options.illuminant << " in linear sRGB (RGB image textures; the spectra are not here).\n";
+  if (const std::string note = approximation_note(material); !note.empty()) p << "#" << note << "\n";
   for (const char* name : {"kd", "conductor"})
     p << "Texture \"spax_" << name << "\" \"spectrum\" \"imagemap\" \"string filename\" \"" << name << ".exr\" \"string wrap\" \"clamp\"\n";
   for (const char* name : {"metal", "eta", "alpha_u", "alpha_v"})

@@ -60,6 +60,9 @@ PY
 "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" --model blinn-phong -o "$T/bp.spax" --quiet || fail "fit-images blinn-phong"
 expect_error 2 "glTF takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" export "$T/bp.spax" --to gltf -o "$T/bp-gltf"
 [ -e "$T/bp-gltf" ] && fail "a refused export left $T/bp-gltf"
+"$SPAX" export "$T/bp.spax" --to gltf --approximate -o "$T/bp-gltf" --quiet || fail "export --approximate of the blinn-phong fit"
+json_check "$T/bp-gltf/material.gltf" 'j["asset"]["extras"]["spax"]["approximated_from"].startswith("dichromatic-blinn-phong (Ward alpha = sqrt(2 / (Ke + 2))")'
+"$SPAX" view "$T/bp.spax" --approximate -o "$T/bp-view" --quiet || fail "view --approximate of the blinn-phong fit"
 expect_error 2 "the viewer takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" view "$T/bp.spax" -o "$T/bp-view"
 
 # Refused input.
