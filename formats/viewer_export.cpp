@@ -1,8 +1,5 @@
 #include "formats/viewer_export.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "formats/atomic_file.hpp"
 #include "formats/export_maps.hpp"
 #include "formats/json.hpp"
