@@ -26,8 +26,8 @@ const char* kConvertHelp =
     "usage: spax convert IN OUT [--half] [--level N]\n\n"
     "IN: a .spax file, a folder of EXR maps, or builtin:tile / builtin:chart. OUT: a .spax file\n"
     "(re-encoded: --half for f16 maps, --level for Zstandard), or a new folder of EXR maps (kd.exr and\n"
-    "ks.exr as spectral EXR with RGB previews, alpha, phi, f0, normal, height in mm, regions, and\n"
-    "material.xml describing them).\n";
+    "ks.exr as spectral EXR with RGB previews, alpha, phi, f0, normal, height in mm, regions, a scan's\n"
+    "auxiliary maps, and material.xml describing them).\n";
 
 SpaxWriteOptions write_options(const Args& args) {
   SpaxWriteOptions o;

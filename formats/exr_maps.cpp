@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 
 #include "formats/atomic_file.hpp"
 #include "formats/spax_material.hpp"
@@ -61,6 +62,16 @@ void export_exr_maps(const std::filesystem::path& dir, const Material& material,
       for (std::size_t t = 0; t < n; ++t) regions.values[t] = material.regions[t];  // exact in f32 below 2^24
       write_channel_exr(work / "regions.exr", regions, false, compression);
     }
+    if (!material.auxiliary.empty()) {  // a fit's residual, iterations, flags and clusters: one channel each
+      ChannelImage aux{w, h, {}, std::vector<float>(n * material.auxiliary.size())};
+      for (std::size_t a = 0; a < material.auxiliary.size(); ++a) {
+        const AuxiliaryMap& map = material.auxiliary[a];
+        if (map.values.size() != n) throw std::invalid_argument("export_exr_maps: auxiliary map '" + map.name + "' has the wrong size");
+        aux.channels.push_back(map.name);
+        for (std::size_t t = 0; t < n; ++t) aux.values[t * material.auxiliary.size() + a] = map.values[t];
+      }
+      write_channel_exr(work / "auxiliary.exr", aux, false, compression);
+    }
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<spax-exr-maps version=\"1\">\n";
     x += "  <material name=\"" + xml_escape(material.name) + "\" pitch_mm=\"" + detail::shortest_number(material.heightfield.pitch()) + "\" width=\"" +
          std::to_string(w) + "\" height=\"" + std::to_string(h) + "\"/>\n";
@@ -75,6 +86,8 @@ void export_exr_maps(const std::filesystem::path& dir, const Material& material,
       for (std::size_t r = 0; r < material.region_names.size(); ++r)
         x += "  <region index=\"" + std::to_string(r) + "\" name=\"" + xml_escape(material.region_names[r]) + "\"/>\n";
     }
+    for (const AuxiliaryMap& map : material.auxiliary)
+      x += "  <auxiliary file=\"auxiliary.exr\" channel=\"" + xml_escape(map.name) + "\" meaning=\"" + xml_escape(map.meaning) + "\"/>\n";
     for (const auto& [k, v] : material.metadata) x += "  <provenance key=\"" + xml_escape(k) + "\" value=\"" + xml_escape(v) + "\"/>\n";
     x += "</spax-exr-maps>\n";
     write_file_atomically(work / "material.xml", x);
@@ -150,6 +163,17 @@ Material import_exr_maps(const std::filesystem::path& dir) {
       if (!(r >= 0 && r < static_cast<float>(m.region_names.size())) || r != std::floor(r))
         throw InputError((dir / "regions.exr").string() + ": region index " + format_number(r) + " is not one of the listed regions");
       m.regions.push_back(static_cast<std::uint16_t>(r));
+    }
+  }
+  std::vector<std::string> aux_names;
+  for (const XmlNode* a : root.children_named("auxiliary")) aux_names.push_back(attr(a, "channel"));
+  if (!aux_names.empty()) {
+    const std::vector<float> aux = channels("auxiliary.exr", aux_names);
+    for (const XmlNode* a : root.children_named("auxiliary")) {
+      AuxiliaryMap map{attr(a, "channel"), attr(a, "meaning"), std::vector<float>(n)};
+      const std::size_t c = m.auxiliary.size();
+      for (std::size_t t = 0; t < n; ++t) map.values[t] = aux[t * aux_names.size() + c];
+      m.auxiliary.push_back(std::move(map));
     }
   }
   for (const XmlNode* p : root.children_named("provenance")) m.metadata[attr(p, "key")] = attr(p, "value");

@@ -64,11 +64,19 @@ TEST_CASE("spectral EXR round trip, emissive and reflective, and other writers' 
   CHECK_THROWS_AS(read_spectral_exr(dir / "not.exr"), InputError);
 }
 
-TEST_CASE("a material as EXR maps: lossless in f32, refused over an existing folder") {
+TEST_CASE("a material as EXR maps: lossless in f32 with its auxiliary maps, refused over an existing folder") {
   test::TempDir dir;
-  const Material tile = builtin_material("tile", {24, 3, nullptr});
+  Material tile = builtin_material("tile", {24, 3, nullptr});
+  std::vector<float> residual(24 * 24), flag(24 * 24);
+  for (std::size_t t = 0; t < residual.size(); ++t) residual[t] = 0.001f * static_cast<float>(t), flag[t] = static_cast<float>(t % 3);
+  tile.auxiliary = {{"fit_residual", "RMS relative residual", residual}, {"fit_flag", "0 fitted, 1 filled, 2 unseen", flag}};
   export_exr_maps(dir / "maps", tile);
   const Material back = import_exr_maps(dir / "maps");
+  REQUIRE(back.auxiliary.size() == 2);
+  CHECK(back.auxiliary[0].name == "fit_residual");
+  CHECK(back.auxiliary[0].meaning == "RMS relative residual");
+  CHECK(back.auxiliary[0].values == residual);
+  CHECK(back.auxiliary[1].values == flag);
   test::check_same_svbrdf(dynamic_cast<const SvbrdfWard&>(tile.primary()), dynamic_cast<const SvbrdfWard&>(back.primary()));
   CHECK(back.heightfield.heights() == tile.heightfield.heights());
   CHECK(back.regions == tile.regions);

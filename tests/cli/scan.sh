@@ -12,6 +12,9 @@ json_check "$T/fit.json" 'j["fit"]["fitted"] + j["fit"]["filled"] + j["fit"]["un
 json_check "$T/fit.json" 'set(j["seconds"]) == {"calibration", "geometry", "samples", "fit", "material"} and {s["cluster"] for s in j["fit"]["seeds"]} == set(range(8))'
 "$SPAX" info "$T/m.spax" >"$T/info" || fail "spax info"
 for map in fit_residual fit_iterations fit_flag fit_cluster kd ks alpha phi f0 normal; do grep -q "$map" "$T/info" || fail "no $map map: $(cat "$T/info")"; done
+# Through EXR maps and back, the fit maps included, byte for byte.
+"$SPAX" convert "$T/m.spax" "$T/maps" && "$SPAX" convert "$T/maps" "$T/back.spax" || fail "convert the scan to EXR maps and back"
+cmp -s "$T/m.spax" "$T/back.spax" || fail "the scan's .spax → EXR maps → .spax is not the same file"
 # The scanned material renders (and is finite: the reader validates every map).
 "$SPAX" render "$T/m.spax" --illuminant D65 --size 64x64 -o "$T/r.png" --quiet || fail "render of the scan"
 
