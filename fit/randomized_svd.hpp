@@ -1,0 +1,41 @@
+// Truncated SVD of a wide matrix A (rows × cols, e.g. directions × texels) that is read in
+// blocks of columns and never held whole: the randomized range finder of Halko, Martinsson and
+// Tropp (2011) with oversampling and power iterations, in the row space (rows ≪ cols), so
+// memory is O(rows × (k + oversampling)) plus one block. The result is what DFMF stores:
+// A ≈ U · SxVᵀ, U orthonormal (rows × k), SxV = V·S (cols × k).
+#pragma once
+#include <cstdint>
+#include <functional>
+
+#include <Eigen/Core>
+
+namespace spax {
+
+struct ColumnBlocks {
+  std::size_t rows = 0, cols = 0, block = 4096;  // block: columns per read
+  // Fills out (rows × count) with columns first … first + count − 1.
+  std::function<void(std::size_t first, std::size_t count, Eigen::MatrixXf& out)> read;
+};
+
+struct TruncatedSvd {
+  Eigen::MatrixXf U;    // rows × k, orthonormal columns
+  Eigen::VectorXf S;    // k, descending
+  Eigen::MatrixXf SxV;  // cols × k
+  double rel_error = 0;  // ‖A − U SxVᵀ‖_F / ‖A‖_F
+};
+
+struct RandomizedSvdOptions {
+  // Extra columns of the sketch: max(oversampling, k · oversampling_ratio). Where the spectrum
+  // flattens (noise), a sketch of 2k with 3 power iterations stays within 1 % of the exact error.
+  std::size_t oversampling = 10;
+  double oversampling_ratio = 1.0;
+  int power_iterations = 3;
+  std::uint64_t seed = 1;  // the same seed, the same result, for any block size
+};
+
+TruncatedSvd randomized_svd(const ColumnBlocks& a, std::size_t k, const RandomizedSvdOptions& options = {});
+
+// The exact truncated SVD (Eigen's BDCSVD) of a matrix held in memory: the baseline.
+TruncatedSvd exact_svd(const Eigen::MatrixXf& a, std::size_t k);
+
+}  // namespace spax
