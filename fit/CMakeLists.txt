@@ -1,4 +1,4 @@
 # Inverse problems on captures: calibration, structured-light geometry, the sample store and photometric stereo (the SVBRDF fit follows).
-add_library(spax_fit capture_calibration.cpp delaunay.cpp gray_code_decode.cpp triangulation.cpp height_from_points.cpp geometry_pipeline.cpp height_comparison.cpp sample_store.cpp photometric_stereo.cpp texel_clustering.cpp dichromatic_fit.cpp ward_texel_fit.cpp synthetic_texels.cpp svbrdf_fit.cpp svbrdf_material.cpp texel_maps.cpp dichromatic_material.cpp single_view.cpp scan_pipeline.cpp svbrdf_comparison.cpp randomized_svd.cpp)
+add_library(spax_fit capture_calibration.cpp delaunay.cpp gray_code_decode.cpp triangulation.cpp height_from_points.cpp geometry_pipeline.cpp height_comparison.cpp sample_store.cpp photometric_stereo.cpp texel_clustering.cpp dichromatic_fit.cpp ward_texel_fit.cpp synthetic_texels.cpp svbrdf_fit.cpp svbrdf_material.cpp texel_maps.cpp dichromatic_material.cpp single_view.cpp scan_pipeline.cpp svbrdf_comparison.cpp randomized_svd.cpp dfmf_compress.cpp)
 target_include_directories(spax_fit PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(spax_fit PUBLIC spax_render spax_spectral)

@@ -1,0 +1,56 @@
+#include "fit/dfmf_compress.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "spectral/error.hpp"
+
+namespace spax {
+
+DfmfCompression compress_dfmf(const BtfSource& src, const DfmfOptions& options) {
+  const std::size_t rows = src.views.size() * src.lights.size(), n = src.channel_names.size(), texels = src.width * src.height;
+  if (rows == 0 || n == 0 || texels == 0) throw InputError("DFMF: the BTF has no directions, channels or texels");
+  DfmfCompression out;
+  out.btf.width = src.width, out.btf.height = src.height, out.btf.views = src.views, out.btf.lights = src.lights;
+  out.btf.colour_model = src.colour_model, out.btf.channel_names = src.channel_names;
+  std::vector<float> raw, channels(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    ColumnBlocks a;
+    a.rows = rows, a.cols = texels, a.block = src.block;
+    a.read = [&](std::size_t first, std::size_t count, Eigen::MatrixXf& block) {
+      src.read(first, count, raw);
+      if (raw.size() != count * rows * n) throw InputError("DFMF: a block of " + std::to_string(count) + " texels read " + std::to_string(raw.size()) + " values");
+      for (std::size_t t = 0; t < count; ++t)
+        for (std::size_t r = 0; r < rows; ++r) {
+          const float* v = &raw[(t * rows + r) * n];
+          for (std::size_t i = 0; i < n; ++i)
+            if (!std::isfinite(v[i])) throw InputError("DFMF: texel " + std::to_string(first + t) + ", direction pair " + std::to_string(r) + " is not finite");
+          decorrelate(src.colour_model, v, n, channels.data());
+          block(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = channels[c];
+        }
+    };
+    TruncatedSvd svd = randomized_svd(a, options.components, options.svd);
+    std::size_t k = static_cast<std::size_t>(svd.S.size());
+    double error = svd.rel_error;
+    if (options.error_target > 0) {
+      // err(j)² = 1 − Σ_{i<j} σ_i² / ‖A‖², with ‖A‖² from the error at the full sketch.
+      const double kept = svd.S.cast<double>().squaredNorm(), total = kept / std::max(1 - svd.rel_error * svd.rel_error, 1e-300);
+      double sum = 0;
+      for (std::size_t j = 0; j < k; ++j) {
+        sum += static_cast<double>(svd.S(static_cast<Eigen::Index>(j))) * svd.S(static_cast<Eigen::Index>(j));
+        const double e = std::sqrt(std::max(0.0, 1 - sum / total));
+        if (e <= options.error_target) {
+          k = j + 1, error = e;
+          break;
+        }
+      }
+    }
+    DfmfChannel f;
+    f.S = svd.S.head(static_cast<Eigen::Index>(k)), f.U = svd.U.leftCols(static_cast<Eigen::Index>(k)), f.SxV = svd.SxV.leftCols(static_cast<Eigen::Index>(k));
+    out.btf.channels.push_back(std::move(f));
+    out.channel_error.push_back(error);
+  }
+  return out;
+}
+
+}  // namespace spax

@@ -1,0 +1,76 @@
+#include "render/btf_dfmf.hpp"
+
+#include <cmath>
+
+#include "spectral/error.hpp"
+
+namespace spax {
+
+std::vector<BtfDirection> dome1_directions() {
+  const double inclination[10] = {0, 11, 23.5, 30, 37.5, 45, 52.5, 60, 67.5, 75};
+  const int count[10] = {1, 6, 12, 12, 12, 18, 18, 24, 24, 24};
+  const double offset[10] = {0, 15, 0, 15, 0, 0, 7.5, 0, 7.5, 0};
+  std::vector<BtfDirection> d;
+  for (int r = 0; r < 10; ++r)
+    for (int k = 0; k < count[r]; ++k)
+      d.push_back({static_cast<float>(inclination[r] * M_PI / 180), static_cast<float>((offset[r] + 360.0 * k / count[r]) * M_PI / 180)});
+  return d;
+}
+
+void decorrelate(int model, const float* v, std::size_t n, float* c) {
+  if (model == kColourModelLogYuv) {
+    if (n != 3) throw InputError("colour model 11 (YUV) needs 3 channels, not " + std::to_string(n));
+    const double y = 0.299 * v[0] + 0.587 * v[1] + 0.114 * v[2];
+    const double u = -0.14713 * v[0] - 0.28886 * v[1] + 0.436 * v[2], w = 0.615 * v[0] - 0.51499 * v[1] - 0.10001 * v[2];
+    const double d = std::max(y, 0.0) + kBtfEpsilon;
+    c[0] = static_cast<float>(std::log(d)), c[1] = static_cast<float>(u / d), c[2] = static_cast<float>(w / d);
+    return;
+  }
+  if (model != spectral_colour_model(n)) throw InputError("colour model " + std::to_string(model) + " does not take " + std::to_string(n) + " channels");
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += v[i];
+  const double d = std::max(sum, 0.0) + kBtfEpsilon;
+  c[0] = static_cast<float>(std::log(d));
+  for (std::size_t i = 0; i + 1 < n; ++i) c[i + 1] = static_cast<float>(v[i] / d);
+}
+
+void recorrelate(int model, const float* c, std::size_t n, float* v) {
+  if (model == kColourModelLogYuv) {
+    const double d = std::exp(static_cast<double>(c[0])), y = d - kBtfEpsilon, u = c[1] * d, w = c[2] * d;
+    v[0] = static_cast<float>(y + 1.13983 * w), v[1] = static_cast<float>(y - 0.39465 * u - 0.58060 * w), v[2] = static_cast<float>(y + 2.03211 * u);
+    return;
+  }
+  const double d = std::exp(static_cast<double>(c[0]));
+  double rest = d - kBtfEpsilon;
+  for (std::size_t i = 0; i + 1 < n; ++i) v[i] = static_cast<float>(c[i + 1] * d), rest -= v[i];
+  v[n - 1] = static_cast<float>(rest);
+}
+
+void DfmfBtf::decode(std::size_t t, std::size_t v, std::size_t l, float* out) const {
+  const std::size_t row = v * lights.size() + l, n = channels.size();
+  float c[64];
+  std::vector<float> big;
+  float* ch = c;
+  if (n > 64) big.resize(n), ch = big.data();
+  for (std::size_t i = 0; i < n; ++i) ch[i] = channels[i].U.row(static_cast<Eigen::Index>(row)).dot(channels[i].SxV.row(static_cast<Eigen::Index>(t)));
+  recorrelate(colour_model, ch, n, out);
+}
+
+void DfmfBtf::validate(const std::string& where) const {
+  if (width == 0 || height == 0 || views.empty() || lights.empty()) throw InputError(where + ": a BTF needs texels, views and lights");
+  if (channels.size() != channel_names.size() || channels.empty()) throw InputError(where + ": " + std::to_string(channels.size()) + " factorised channels for " +
+                                                                                    std::to_string(channel_names.size()) + " channel names");
+  if (colour_model != kColourModelLogYuv && colour_model != spectral_colour_model(channels.size()))
+    throw InputError(where + ": colour model " + std::to_string(colour_model) + " for " + std::to_string(channels.size()) + " channels is not one spax reads");
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    const DfmfChannel& f = channels[c];
+    const auto k = f.S.size();
+    if (f.U.rows() != static_cast<Eigen::Index>(rows()) || f.U.cols() != k || f.SxV.rows() != static_cast<Eigen::Index>(texels()) || f.SxV.cols() != k)
+      throw InputError(where + ": channel " + std::to_string(c) + "'s factors are " + std::to_string(f.U.rows()) + "×" + std::to_string(f.U.cols()) + " and " +
+                       std::to_string(f.SxV.rows()) + "×" + std::to_string(f.SxV.cols()) + ", not " + std::to_string(rows()) + "×k and " +
+                       std::to_string(texels()) + "×k (k = " + std::to_string(k) + ")");
+    if (!f.S.allFinite() || !f.U.allFinite() || !f.SxV.allFinite()) throw InputError(where + ": channel " + std::to_string(c) + " has values that are not finite");
+  }
+}
+
+}  // namespace spax

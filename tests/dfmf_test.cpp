@@ -1,0 +1,103 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "fit/dfmf_compress.hpp"
+#include "render/local_frame.hpp"
+#include "render/ward.hpp"
+#include "spectral/error.hpp"
+
+using namespace spax;
+
+namespace {
+
+Vec3 direction(const BtfDirection& d) { return spherical_direction(d.theta, d.phi); }
+
+// A small analytic BTF: Lambert + isotropic Ward, colour and roughness varying over the texels.
+BtfSource analytic_btf(std::size_t bands, std::vector<float>& all) {
+  BtfSource s;
+  s.width = 20, s.height = 16, s.block = 37;
+  const std::vector<BtfDirection> dome = dome1_directions();
+  s.views.assign(dome.begin(), dome.begin() + 19), s.lights.assign(dome.begin(), dome.begin() + 19);
+  s.colour_model = bands == 3 ? kColourModelLogYuv : spectral_colour_model(bands);
+  for (std::size_t b = 0; b < bands; ++b) s.channel_names.push_back(bands == 3 ? std::string(1, "RGB"[b]) : std::to_string(400 + 50 * b));
+  const std::size_t rows = 19 * 19, texels = s.width * s.height;
+  all.resize(texels * rows * bands);
+  for (std::size_t t = 0; t < texels; ++t) {
+    const double x = static_cast<double>(t % s.width) / static_cast<double>(s.width), y = static_cast<double>(t / s.width) / static_cast<double>(s.height);
+    const WardLobe lobe{0.1 + 0.2 * x, 0.1 + 0.2 * x};
+    for (std::size_t v = 0; v < 19; ++v)
+      for (std::size_t l = 0; l < 19; ++l) {
+        const Vec3 o = direction(s.views[v]), i = direction(s.lights[l]);
+        for (std::size_t b = 0; b < bands; ++b) {
+          const double kd = 0.2 + 0.5 * (b % 2 ? x : y) + 0.1 * static_cast<double>(b) / static_cast<double>(bands);
+          all[(t * rows + v * 19 + l) * bands + b] = static_cast<float>(i.z() * (kd + 0.3 * M_PI * lobe.eval(i, o)));
+        }
+      }
+  }
+  s.read = [&all, rows, bands](std::size_t first, std::size_t count, std::vector<float>& out) {
+    out.assign(all.begin() + static_cast<std::ptrdiff_t>(first * rows * bands), all.begin() + static_cast<std::ptrdiff_t>((first + count) * rows * bands));
+  };
+  return s;
+}
+
+double decoded_rel_rmse(const DfmfBtf& btf, const std::vector<float>& all) {
+  const std::size_t n = btf.channel_names.size(), rows = btf.rows();
+  double e2 = 0, t2 = 0;
+  std::vector<float> v(n);
+  for (std::size_t t = 0; t < btf.texels(); ++t)
+    for (std::size_t r = 0; r < rows; ++r) {
+      btf.decode(t, r / btf.lights.size(), r % btf.lights.size(), v.data());
+      for (std::size_t c = 0; c < n; ++c) {
+        const double truth = all[(t * rows + r) * n + c];
+        e2 += (v[c] - truth) * (v[c] - truth), t2 += truth * truth;
+      }
+    }
+  return std::sqrt(e2 / t2);
+}
+
+}  // namespace
+
+TEST_CASE("Dome 1 sampling: 151 directions on ten rings up to 75°") {
+  const auto d = dome1_directions();
+  REQUIRE(d.size() == 151);
+  CHECK(d[0].theta == 0);
+  CHECK(d[1].theta == Approx(11 * M_PI / 180));
+  CHECK(d[1].phi == Approx(15 * M_PI / 180));
+  CHECK(d.back().theta == Approx(75 * M_PI / 180));
+  CHECK(d.back().phi == Approx(345 * M_PI / 180));
+}
+
+TEST_CASE("DFMF decorrelation is exact both ways, and compression error falls with the components") {
+  const float rgb[3] = {0.3f, 0.5f, 0.2f}, bands[5] = {0.1f, 0.4f, 0.35f, 0.2f, 0.05f};
+  float c[5], back[5];
+  decorrelate(kColourModelLogYuv, rgb, 3, c), recorrelate(kColourModelLogYuv, c, 3, back);
+  for (int i = 0; i < 3; ++i) CHECK(back[i] == Approx(rgb[i]).margin(1e-5));
+  decorrelate(spectral_colour_model(5), bands, 5, c), recorrelate(spectral_colour_model(5), c, 5, back);
+  for (int i = 0; i < 5; ++i) CHECK(back[i] == Approx(bands[i]).margin(1e-6));
+  CHECK_THROWS_AS(decorrelate(kColourModelLogYuv, bands, 5, c), InputError);
+
+  for (std::size_t nb : {std::size_t(3), std::size_t(5)}) {
+    std::vector<float> all;
+    const BtfSource src = analytic_btf(nb, all);
+    double previous = 1;
+    for (std::size_t k : {1, 4, 16}) {
+      DfmfOptions o;
+      o.components = k;
+      const DfmfCompression z = compress_dfmf(src, o);
+      z.btf.validate("test");
+      const double e = decoded_rel_rmse(z.btf, all);
+      WARN(nb << " channels, " << k << " components: decoded relative RMSE " << e);
+      CHECK(e < previous);
+      previous = e;
+    }
+    CHECK(previous < 0.01);
+    DfmfOptions o;
+    o.components = 32, o.error_target = 0.01;
+    const DfmfCompression z = compress_dfmf(src, o);
+    for (std::size_t c = 0; c < nb; ++c) {
+      CHECK(z.channel_error[c] <= 0.01);
+      CHECK(z.btf.channels[c].S.size() < 32);
+    }
+  }
+}
