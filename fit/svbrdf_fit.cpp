@@ -138,13 +138,13 @@ ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
   std::vector<double> residuals;
   for (const SeedFit& c : fits) residuals.push_back(c.rel_rms);
   const double cut = median(residuals, 0.0);
-  std::vector<double> lax, lay, f0, kept;
+  std::vector<double> lax, lay, f0;
   std::vector<std::vector<double>> ks(bands);
   double c2 = 0, s2 = 0;
   for (const SeedFit& c : fits) {
     if (c.rel_rms > cut) continue;
     for (std::size_t b = 0; b < bands; ++b) ks[b].push_back(c.ks[b]);
-    lax.push_back(std::log(c.shape.alpha_x)), lay.push_back(std::log(c.shape.alpha_y)), f0.push_back(c.shape.f0), kept.push_back(c.rel_rms);
+    lax.push_back(std::log(c.shape.alpha_x)), lay.push_back(std::log(c.shape.alpha_y)), f0.push_back(c.shape.f0);
     const double phi = ward_shape_phi(c.shape);
     c2 += std::cos(2 * phi), s2 += std::sin(2 * phi);
   }
@@ -156,14 +156,14 @@ ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
   for (double v : lax) d_alpha.push_back(std::abs(v - std::log(seed.shape.alpha_x)));
   for (double v : lay) d_alpha.push_back(std::abs(v - std::log(seed.shape.alpha_y)));
   for (double v : f0) d_f0.push_back(std::abs(logit_of(v) - logit_of(seed.shape.f0)));
-  for (const auto& k : ks)
-    for (double v : k) d_ks.push_back(std::abs(v - median(k, 0.0)));
+  for (auto& k : ks) seed.ks.push_back(median(k, 0.0));
+  for (std::size_t b = 0; b < bands; ++b)
+    for (double v : ks[b]) d_ks.push_back(std::abs(v - seed.ks[b]));
   constexpr double kMadToSigma = 1.4826;
   seed.alpha_spread = kMadToSigma * median(d_alpha, INFINITY), seed.ks_spread = kMadToSigma * median(d_ks, INFINITY);
   seed.f0_spread = kMadToSigma * median(d_f0, INFINITY);
   seed.phi = 0.5 * std::atan2(s2, c2);
   seed.anisotropic = seed.shape.alpha_y > kAnisotropic * seed.shape.alpha_x;
-  for (auto& k : ks) seed.ks.push_back(median(k, 0.0));
   seed.rel_rms = median(residuals, 0.0);
   return seed;
 }
@@ -239,6 +239,8 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
   r.width = store.width, r.height = store.height, r.bands = bands;
   r.shape.assign(n, WardShape{}), r.kd.assign(n * bands, 0.0f), r.ks.assign(n * bands, 0.0f);
   r.rel_rms.assign(n, 0.0f), r.iterations.assign(n, 0), r.flag.assign(n, kTexelUnseen), r.cluster.assign(n, -1);
+  std::vector<WardFitSettings> settings;  // per seed, once (they hold the seed's ks prior per band)
+  for (const ClusterSeed& seed : seeds) settings.push_back(prior_settings(seed, options));
   const std::size_t batch = 4096;  // progress between batches
   for (std::size_t begin = 0; begin < n; begin += batch) {
     const std::size_t end = std::min(n, begin + batch);
@@ -253,11 +255,11 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
         f.cost = INFINITY;
         std::size_t chosen = seeds_of_cluster[static_cast<std::size_t>(label[t])].front();
         for (std::size_t index : seeds_of_cluster[static_cast<std::size_t>(label[t])]) {
-          WardTexelFit g = fitter.fit_from_best_starts(starts_of(seeds[index], normal), prior_settings(seeds[index], options));
+          WardTexelFit g = fitter.fit_from_best_starts(starts_of(seeds[index], normal), settings[index]);
           if (g.cost < f.cost || !std::isfinite(f.cost)) f = std::move(g), chosen = index;
         }
         const ClusterSeed& seed = seeds[chosen];
-        f = fitter.without_unseen_shadows(std::move(f), prior_settings(seed, options));
+        f = fitter.without_unseen_shadows(std::move(f), settings[chosen]);
         r.flag[i] = kTexelFitted, r.cluster[i] = static_cast<std::int32_t>(chosen);
         if (!plausible(f, normal) || f.rel_rms > 4 * seed.rel_rms + 0.02) {
           fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
