@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "formats/atomic_file.hpp"
+#include "formats/grid_mesh.hpp"
 #include "formats/spectral_exr.hpp"
 #include "render/ward_ggx_fit.hpp"
 #include "spectral/error.hpp"
@@ -82,6 +84,25 @@ void write_texture_exr(const std::filesystem::path& path, const ExportMaps& maps
   ChannelImage image{maps.width, maps.height, channels, std::vector<float>(n * c)};
   for (std::size_t t = 0; t < n; ++t) value(t, &image.values[maps.pixel(t % maps.width, t / maps.width) * c]);
   write_channel_exr(path, image);
+}
+
+void write_colour_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::function<Eigen::Vector3f(std::size_t)>& colour) {
+  write_texture_exr(path, maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
+    const Eigen::Vector3f c = colour(t);
+    o[0] = c[0], o[1] = c[1], o[2] = c[2];
+  });
+}
+
+void write_scalar_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::function<float(std::size_t)>& value) {
+  write_texture_exr(path, maps, {"Y"}, [&](std::size_t t, float* o) { o[0] = value(t); });
+}
+
+void write_normal_map_exr(const std::filesystem::path& path, const ExportMaps& maps) {
+  write_colour_exr(path, maps, [&](std::size_t t) { return Eigen::Vector3f(0.5f * maps.normal[t].array() + 0.5f); });
+}
+
+void write_mesh_ply(const std::filesystem::path& folder, const Material& material) {
+  write_file_atomically(folder / "mesh.ply", grid_mesh_ply(grid_mesh(material.heightfield, false), "spax " SPAX_VERSION " heightfield of " + material.name + ", metres, z up"));
 }
 
 std::pair<double, double> axis_aligned_alpha(double ax, double ay, double phi) {

@@ -64,6 +64,14 @@ std::string approximation_note(const Material& material);
 void write_texture_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::vector<std::string>& channels,
                        const std::function<void(std::size_t texel, float* out)>& value);
 
+// The same for three colour channels (R, G, B), one channel (Y), and the shading normals encoded
+// as tangent-space normal maps are (n/2 + 1/2).
+void write_colour_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::function<Eigen::Vector3f(std::size_t texel)>& colour);
+void write_scalar_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::function<float(std::size_t texel)>& value);
+void write_normal_map_exr(const std::filesystem::path& path, const ExportMaps& maps);
+// The heightfield as mesh.ply (render/grid_mesh.hpp, UV v up the tile) in `folder`.
+void write_mesh_ply(const std::filesystem::path& folder, const Material& material);
+
 // For targets whose lobe axes follow the mesh's u and v: the widths of a lobe with αx along φ
 // and αy across it, along u and v (√ of its second moments): exact when φ is a multiple of 90°.
 std::pair<double, double> axis_aligned_alpha(double alpha_x, double alpha_y, double phi);

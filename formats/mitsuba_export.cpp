@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "formats/atomic_file.hpp"
-#include "formats/grid_mesh.hpp"
 #include "formats/xml_writer.hpp"
 
 namespace spax {
@@ -20,9 +19,9 @@ const char* mitsuba_variant(WardVariant v) {
 
 // The textures both scenes use: the lobe widths along the mesh's u and v, and the mesh.
 void write_common(const std::filesystem::path& work, const Material& material, const ExportMaps& maps, const SvbrdfWard& s) {
-  write_texture_exr(work / "alpha_u.exr", maps, {"Y"}, [&](std::size_t t, float* o) { o[0] = static_cast<float>(axis_aligned_alpha(s.alpha_x[t], s.alpha_y[t], s.phi[t]).first); });
-  write_texture_exr(work / "alpha_v.exr", maps, {"Y"}, [&](std::size_t t, float* o) { o[0] = static_cast<float>(axis_aligned_alpha(s.alpha_x[t], s.alpha_y[t], s.phi[t]).second); });
-  write_file_atomically(work / "mesh.ply", grid_mesh_ply(grid_mesh(material.heightfield, false), "spax " SPAX_VERSION " heightfield of " + material.name + ", metres, z up"));
+  write_scalar_exr(work / "alpha_u.exr", maps, [&](std::size_t t) { return static_cast<float>(axis_aligned_alpha(s.alpha_x[t], s.alpha_y[t], s.phi[t]).first); });
+  write_scalar_exr(work / "alpha_v.exr", maps, [&](std::size_t t) { return static_cast<float>(axis_aligned_alpha(s.alpha_x[t], s.alpha_y[t], s.phi[t]).second); });
+  write_mesh_ply(work, material);
 }
 
 XmlWriter::Node bitmap(XmlWriter& x, XmlWriter::Node parent, const std::string& name, const std::string& file, bool raw) {
@@ -47,12 +46,8 @@ ExportReport export_mitsuba(const std::filesystem::path& dir, const Material& ma
   const std::filesystem::path& work = folder.path();
   const ExportMaps maps = export_maps(s, options.illuminant, 0, LobeFit::None);
   write_common(work, material, maps, s);
-  write_texture_exr(work / "diffuse.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = maps.kd[t][c];
-  });
-  write_texture_exr(work / "specular.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = maps.ks[t][c] * maps.f0[t];
-  });
+  write_colour_exr(work / "diffuse.exr", maps, [&](std::size_t t) { return maps.kd[t]; });
+  write_colour_exr(work / "specular.exr", maps, [&](std::size_t t) { return Eigen::Vector3f(maps.f0[t] * maps.ks[t]); });
 
   XmlWriter x("scene", {{"version", "0.6.0"}});
   x.comment(x.root(), " spax " SPAX_VERSION " export of '" + material.name + "'. Exact: the Ward lobe (" + ward_variant_name(s.variant()) + " as the ward plugin's '" +
@@ -87,16 +82,14 @@ ExportReport export_mitsuba3(const std::filesystem::path& dir, const Material& m
     weight[t] = a + b > 0 ? static_cast<float>(b / (a + b)) : 0.0f;
     over += a + b > 1 + 1e-3;
   }
-  write_texture_exr(work / "weight.exr", maps, {"Y"}, [&](std::size_t t, float* o) { o[0] = weight[t]; });
-  write_texture_exr(work / "diffuse.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = weight[t] < 1 ? std::min(1.0f, maps.kd[t][c] / (1 - weight[t])) : 0.0f;
+  write_scalar_exr(work / "weight.exr", maps, [&](std::size_t t) { return weight[t]; });
+  write_colour_exr(work / "diffuse.exr", maps, [&](std::size_t t) {
+    return weight[t] < 1 ? Eigen::Vector3f((maps.kd[t] / (1 - weight[t])).cwiseMin(1.0f)) : Eigen::Vector3f::Zero();
   });
-  write_texture_exr(work / "specular.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = weight[t] > 0 ? std::min(1.0f, maps.ks[t][c] * maps.f0[t] / weight[t]) : 0.0f;
+  write_colour_exr(work / "specular.exr", maps, [&](std::size_t t) {
+    return weight[t] > 0 ? Eigen::Vector3f((maps.f0[t] / weight[t] * maps.ks[t]).cwiseMin(1.0f)) : Eigen::Vector3f::Zero();
   });
-  write_texture_exr(work / "normal.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = 0.5f * maps.normal[t][c] + 0.5f;
-  });
+  write_normal_map_exr(work / "normal.exr", maps);
 
   XmlWriter x("scene", {{"version", "3.0.0"}});
   x.comment(x.root(), " spax " SPAX_VERSION " export of '" + material.name + "'. Exact: the Beckmann distribution inside Ward's lobe (alpha_u, alpha_v per texel), " +

@@ -10,27 +10,16 @@ ExportReport export_mtlx(const std::filesystem::path& dir, const Material& mater
   AtomicFolder folder(dir);
   const std::filesystem::path& work = folder.path();
   const ExportMaps maps = export_maps(s, options.illuminant);
-  const std::size_t w = s.width(), h = s.height();
 
   // Textures: colours linear Rec.709; vectors encoded as MaterialX's normalmap expects (v/2 + 1/2).
-  write_texture_exr(work / "kd.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = maps.kd[t][c];
-  });
-  write_texture_exr(work / "color0.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = maps.scale[t] * maps.ks[t][c] * maps.f0[t];
-  });
-  write_texture_exr(work / "color90.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = maps.scale[t] * maps.ks[t][c];
-  });
+  write_colour_exr(work / "kd.exr", maps, [&](std::size_t t) { return maps.kd[t]; });
+  write_colour_exr(work / "color0.exr", maps, [&](std::size_t t) { return Eigen::Vector3f(maps.scale[t] * maps.f0[t] * maps.ks[t]); });
+  write_colour_exr(work / "color90.exr", maps, [&](std::size_t t) { return Eigen::Vector3f(maps.scale[t] * maps.ks[t]); });
   write_texture_exr(work / "roughness.exr", maps, {"R", "G"}, [&](std::size_t t, float* o) { o[0] = maps.ggx_x[t], o[1] = maps.ggx_y[t]; });
-  write_texture_exr(work / "normal.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = 0.5f * maps.normal[t][c] + 0.5f;
-  });
-  write_texture_exr(work / "tangent.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = 0.5f * maps.tangent[t][c] + 0.5f;
-  });
+  write_normal_map_exr(work / "normal.exr", maps);
+  write_colour_exr(work / "tangent.exr", maps, [&](std::size_t t) { return Eigen::Vector3f(0.5f * maps.tangent[t].array() + 0.5f); });
   const Heightfield& hf = material.heightfield;
-  write_texture_exr(work / "height.exr", maps, {"Y"}, [&](std::size_t t, float* o) { o[0] = hf.heights()[t]; });
+  write_scalar_exr(work / "height.exr", maps, [&](std::size_t t) { return hf.heights()[t]; });
 
   XmlWriter x("materialx", {{"version", "1.38"}, {"colorspace", "lin_rec709"}});
   const auto root = x.root();
@@ -89,7 +78,6 @@ ExportReport export_mtlx(const std::filesystem::path& dir, const Material& mater
   folder.commit();
 
   ExportReport report = lobe_report(maps);
-  report.texels = w * h;
   report.files = {"material.mtlx", "kd.exr", "color0.exr", "color90.exr", "roughness.exr", "normal.exr", "tangent.exr", "height.exr"};
   return report;
 }

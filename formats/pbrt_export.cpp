@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "formats/atomic_file.hpp"
-#include "formats/grid_mesh.hpp"
 
 namespace spax {
 namespace {
@@ -22,28 +21,18 @@ ExportReport export_pbrt(const std::filesystem::path& dir, const Material& mater
   const std::size_t n = maps.kd.size();
   std::vector<float> metal(n);
   for (std::size_t t = 0; t < n; ++t) metal[t] = maps.f0[t] >= kMetallicF0 ? 1.0f : 0.0f;
-  write_texture_exr(work / "kd.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = std::min(1.0f, maps.kd[t][c]);
-  });
-  write_texture_exr(work / "conductor.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = std::min(1.0f, maps.scale[t] * maps.ks[t][c] * maps.f0[t]);
-  });
-  write_texture_exr(work / "metal.exr", maps, {"Y"}, [&](std::size_t t, float* o) { o[0] = metal[t]; });
+  write_colour_exr(work / "kd.exr", maps, [&](std::size_t t) { return Eigen::Vector3f(maps.kd[t].cwiseMin(1.0f)); });
+  write_colour_exr(work / "conductor.exr", maps, [&](std::size_t t) { return Eigen::Vector3f((maps.scale[t] * maps.f0[t] * maps.ks[t]).cwiseMin(1.0f)); });
+  write_scalar_exr(work / "metal.exr", maps, [&](std::size_t t) { return metal[t]; });
   // The coating's IOR from F0 = ((η − 1)/(η + 1))² (dielectric texels; the conductors' is unused).
-  write_texture_exr(work / "eta.exr", maps, {"Y"}, [&](std::size_t t, float* o) {
+  write_scalar_exr(work / "eta.exr", maps, [&](std::size_t t) {
     const double r = std::sqrt(std::clamp<double>(maps.f0[t], 1e-4, kMetallicF0));
-    o[0] = static_cast<float>((1 + r) / (1 - r));
+    return static_cast<float>((1 + r) / (1 - r));
   });
-  write_texture_exr(work / "alpha_u.exr", maps, {"Y"}, [&](std::size_t t, float* o) {
-    o[0] = static_cast<float>(axis_aligned_alpha(maps.ggx_x[t], maps.ggx_y[t], maps.phi[t]).first);
-  });
-  write_texture_exr(work / "alpha_v.exr", maps, {"Y"}, [&](std::size_t t, float* o) {
-    o[0] = static_cast<float>(axis_aligned_alpha(maps.ggx_x[t], maps.ggx_y[t], maps.phi[t]).second);
-  });
-  write_texture_exr(work / "normal.exr", maps, {"R", "G", "B"}, [&](std::size_t t, float* o) {
-    for (int c = 0; c < 3; ++c) o[c] = 0.5f * maps.normal[t][c] + 0.5f;
-  });
-  write_file_atomically(work / "mesh.ply", grid_mesh_ply(grid_mesh(material.heightfield, false), "spax " SPAX_VERSION " heightfield of " + material.name + ", metres, z up"));
+  write_scalar_exr(work / "alpha_u.exr", maps, [&](std::size_t t) { return static_cast<float>(axis_aligned_alpha(maps.ggx_x[t], maps.ggx_y[t], maps.phi[t]).first); });
+  write_scalar_exr(work / "alpha_v.exr", maps, [&](std::size_t t) { return static_cast<float>(axis_aligned_alpha(maps.ggx_x[t], maps.ggx_y[t], maps.phi[t]).second); });
+  write_normal_map_exr(work / "normal.exr", maps);
+  write_mesh_ply(work, material);
 
   std::ostringstream p;
   p.precision(6);
