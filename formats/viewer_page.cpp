@@ -47,14 +47,15 @@ const char* viewer_script() {
     return new Float32Array(bytes.buffer);
   };
   const W = D.width, H = D.height;
-  const texture = (b64) => {
-    const t = new THREE.DataTexture(floats(b64), W, H, THREE.RGBAFormat, THREE.FloatType);
+  const texture = (data) => {
+    const t = new THREE.DataTexture(typeof data === 'string' ? floats(data) : data, W, H, THREE.RGBAFormat, THREE.FloatType);
     t.minFilter = t.magFilter = THREE.NearestFilter;
     t.generateMipmaps = false;
     t.needsUpdate = true;
     return t;
   };
-  const geomTex = texture(D.geom), shadingTex = texture(D.shading), lobeTex = texture(D.lobe);
+  const geom = floats(D.geom);  // the mesh's heights too
+  const geomTex = texture(geom), shadingTex = texture(D.shading), lobeTex = texture(D.lobe);
   const ills = D.illuminants.map((l) => ({name: l.name, display: l.display, white: l.white,
     spectral: [texture(l.spectral.kd), texture(l.spectral.ks)], rgb: [texture(l.rgb.kd), texture(l.rgb.ks)]}));
 
@@ -66,7 +67,6 @@ const char* viewer_script() {
   const spherical = (t, p) => new THREE.Vector3(Math.sin(t) * Math.cos(p), Math.sin(t) * Math.sin(p), Math.cos(t));
 
   // The mesh: a vertex per heightfield sample, in mm, spax's frame (z up).
-  const geom = floats(D.geom);
   const pos = new Float32Array(W * H * 3);
   for (let j = 0; j < H; ++j) for (let i = 0; i < W; ++i) {
     const t = j * W + i;
