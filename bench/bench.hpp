@@ -12,6 +12,7 @@ int simulate(int argc, char** argv);
 int hdr(int argc, char** argv);
 int geometry(int argc, char** argv);
 int fit(int argc, char** argv);
+int btf(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

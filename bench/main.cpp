@@ -21,6 +21,8 @@ const Entry kBenches[] = {
     {"geometry", "Gray-code decoding (Mpixel/s) and triangulation (points/s) of one 2048² view of builtin:tac7", spax::bench::geometry},
     {"fit", "per-texel Lambert + anisotropic Ward fit (96 mono observations) in texels/s, against one Ceres Problem per texel; the dichromatic backend",
      spax::bench::fit},
+    {"btf", "BTF resampling onto Dome 1, hole filling and DFMF compression in texel·direction pairs/s per core (synthetic TAC7-like capture), against Bonn's published pipeline",
+     spax::bench::btf},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace

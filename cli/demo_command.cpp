@@ -9,6 +9,7 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/demo_btf.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/scan_report.hpp"
 #include "fit/svbrdf_comparison.hpp"
@@ -51,7 +52,7 @@ std::string html_escape(const std::string& s) {
 }  // namespace
 
 int run_demo(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {{"-o", true}, {"--size", true}, {"--model", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
+  const Args args(argv, 2, {{"-o", true}, {"--size", true}, {"--model", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
   if (args.help()) return std::cout << kDemoHelp, 0;
   const std::filesystem::path out = args.get_or("-o", "spax-demo");
   const std::string size = args.get_or("--size", "small");
@@ -79,6 +80,12 @@ int run_demo(const std::vector<std::string>& argv) {
   std::size_t white = 0;
   for (const CaptureLight& l : capture.lights)
     if (l.kind == "white" && white++ % 6 == 3) held_out.insert(l.id);
+  if (options.btf) {
+    run_btf_demo({work, capture, held_out, size, simulate_s, quiet}, options);
+    folder.commit();
+    std::printf("%s: report.json, index.html, material.spax, capture/\n", out.string().c_str());
+    return 0;
+  }
   options.fit.ward.fresnel = true;  // the tile's glaze and metal have Fresnel
   options.hold_out = [&](const CalibratedFrame& f) { return held_out.count(f.light) > 0; };
   const ScanResult scan = scan_folder(work / "capture", options, quiet);

@@ -9,6 +9,8 @@
 #include "formats/exr_maps.hpp"
 #include "formats/json.hpp"
 #include "formats/spax_container.hpp"
+#include "formats/bonn_btf.hpp"
+#include "formats/bonn_btf_material.hpp"
 #include "formats/spax_material.hpp"
 #include "spectral/error.hpp"
 
@@ -24,10 +26,12 @@ const char* kInfoHelp =
     "Representations, grid, maps (shape, dtype, compressed size), checksum status of every chunk, provenance.\n";
 const char* kConvertHelp =
     "usage: spax convert IN OUT [--half] [--level N]\n\n"
-    "IN: a .spax file, a folder of EXR maps, or builtin:tile / builtin:chart. OUT: a .spax file\n"
-    "(re-encoded: --half for f16 maps, --level for Zstandard), or a new folder of EXR maps (kd.exr and\n"
-    "ks.exr as spectral EXR with RGB previews, alpha, phi, f0, normal, height in mm, regions, a scan's\n"
-    "auxiliary maps, and material.xml describing them).\n";
+    "IN: a .spax file, a folder of EXR maps, a Bonn BTF file (.btf: DFMF !DFMF08FCR or FMF !FMF12FCER),\n"
+    "or builtin:tile / builtin:chart. OUT: a .spax file (re-encoded: --half for f16 maps, --level for\n"
+    "Zstandard), a Bonn DFMF .btf (of a BTF material; --half for half factors; spax keeps the grid,\n"
+    "the channels' spectra and the heightfield in its header XML), or a new folder of EXR maps (kd.exr\n"
+    "and ks.exr as spectral EXR with RGB previews, alpha, phi, f0, normal, height in mm, regions, a\n"
+    "scan's auxiliary maps, and material.xml describing them).\n";
 
 SpaxWriteOptions write_options(const Args& args) {
   SpaxWriteOptions o;
@@ -67,6 +71,7 @@ int run_convert(const std::vector<std::string>& argv) {
   const SpaxWriteOptions options = write_options(args);
   const Material material = load_material(args.positional()[0], args);
   if (out.ends_with(".spax")) write_spax(out, material, options);
+  else if (out.ends_with(".btf")) write_bonn_dfmf(out, bonn_from_material(material, out), options.half);
   else export_exr_maps(out, material, options.half);
   return 0;
 }
@@ -110,8 +115,9 @@ int run_info(const std::vector<std::string>& argv) {
                      " nm + " + attr(grid, "step_nm") + " nm x " + attr(grid, "count") + "\n";
   for (const XmlNode* rep : material.children_named("representation")) {
     text += "  representation " + attr(rep, "type") + ":";
+    if (!attr(rep, "colour_model").empty()) text += " colour_model=" + attr(rep, "colour_model") + " cosine=" + attr(rep, "cosine");
     for (const auto& part : rep->children) {
-      text.append(" ").append(part.name).append("=").append(attr(&part, "model"));
+      text.append(" ").append(part.name).append("=").append(attr(&part, part.name == "channel" ? "name" : "model"));
       if (!attr(&part, "variant").empty()) text.append("/").append(attr(&part, "variant"));
       for (const char* key : {"fresnel", "anisotropic"})
         if (!attr(&part, key).empty()) text.append(" ").append(key).append("=").append(attr(&part, key));

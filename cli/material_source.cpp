@@ -1,6 +1,8 @@
 #include "cli/material_source.hpp"
 
 #include "cli/number_arguments.hpp"
+#include "formats/bonn_btf.hpp"
+#include "formats/bonn_btf_material.hpp"
 #include "formats/exr_maps.hpp"
 #include "formats/spax_material.hpp"
 #include "formats/spectra_file.hpp"
@@ -17,6 +19,7 @@ Material load_material(const std::string& argument, const Args& args) {
       if (args.get(option)) throw InputError(std::string(option) + " applies to built-in materials, not to " + argument);
     std::error_code ec;
     if (std::filesystem::is_directory(argument, ec)) return import_exr_maps(argument);
+    if (argument.ends_with(".btf")) return material_from_bonn(read_bonn_btf(argument), argument);
     return read_spax(argument);
   }
   BuiltinOptions options;

@@ -57,4 +57,25 @@ std::pair<std::size_t, std::size_t> parse_size(const std::string& text, const st
   return {parse_count(parts[0], option), parse_count(parts[1], option)};
 }
 
+std::vector<DirectionRing> parse_ring_sampling(const std::string& text, const std::string& option) {
+  if (text == "dome1") return dome1_rings();
+  std::vector<DirectionRing> rings;
+  for (const std::string& item : split_list(text)) {
+    const std::vector<std::string> parts = split_list(item, ':');
+    if (parts.size() != 2 && parts.size() != 3)
+      throw InputError(option + " '" + text + "': ring '" + item + "' is not inclination:count or inclination:count:offset (degrees)");
+    DirectionRing r;
+    r.theta_deg = parse_real(parts[0], option);
+    const std::size_t count = parse_count(parts[1], option);
+    if (parts.size() == 3) r.offset_deg = parse_real(parts[2], option);
+    if (!(r.theta_deg >= 0 && r.theta_deg < 90)) throw InputError(option + " '" + text + "': inclination " + parts[0] + " is not in [0, 90)");
+    if (count < 1 || count > 360) throw InputError(option + " '" + text + "': ring '" + item + "' needs 1 to 360 directions");
+    if (!rings.empty() && r.theta_deg <= rings.back().theta_deg) throw InputError(option + " '" + text + "': inclinations must ascend");
+    r.count = static_cast<std::uint32_t>(count);
+    rings.push_back(r);
+  }
+  if (rings.empty()) throw InputError(option + ": no rings given");
+  return rings;
+}
+
 }  // namespace spax::cli

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "render/btf_sampling.hpp"
+
 namespace spax::cli {
 
 double parse_real(const std::string& text, const std::string& option);
@@ -14,6 +16,9 @@ std::vector<double> parse_reals(const std::string& text, std::size_t count, cons
 // "WxH" → {W, H}.
 std::pair<std::size_t, std::size_t> parse_size(const std::string& text, const std::string& option);
 std::vector<std::string> split_list(const std::string& text, char separator = ',');
+// "dome1" (Bonn's 151 directions) or rings "θ:count[:offset],…" in degrees, e.g.
+// "0:1,30:8,60:12:15"; inclinations ascending in [0, 90), counts 1..360.
+std::vector<DirectionRing> parse_ring_sampling(const std::string& text, const std::string& option);
 // A number with a fixed count of decimals, for tables people read ("5.67").
 std::string format_fixed(double value, int decimals = 2);
 

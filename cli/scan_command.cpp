@@ -44,10 +44,21 @@ const char* kScanHelp =
 
 void parse_model(const Args& args, ScanOptions& options) {
   const std::string model = args.get_or("--model", "ward-gm");
-  if (model != "ward-gm" && model != "ward-duer" && model != "ward" && model != "blinn-phong")
-    throw InputError("--model '" + model + "': use ward-gm, ward-duer, ward or blinn-phong");
+  if (model != "ward-gm" && model != "ward-duer" && model != "ward" && model != "blinn-phong" && model != "btf")
+    throw InputError("--model '" + model + "': use ward-gm, ward-duer, ward, blinn-phong or btf");
   options.dichromatic = model == "blinn-phong";
-  if (!options.dichromatic) options.fit.ward.variant = ward_variant_by_name(model);
+  options.btf = model == "btf";
+  if (!options.dichromatic && !options.btf) options.fit.ward.variant = ward_variant_by_name(model);
+  if (options.btf && args.get("--fresnel")) throw InputError("--fresnel applies to the Ward models, not btf");
+  if (auto v = args.get("--btf-components")) {
+    if (!options.btf) throw InputError("--btf-components applies to --model btf");
+    options.btf_options.dfmf.components = parse_count(*v, "--btf-components");
+    if (options.btf_options.dfmf.components < 1 || options.btf_options.dfmf.components > 1024) throw InputError("--btf-components " + *v + ": give 1 to 1024");
+  }
+  if (auto v = args.get("--btf-sampling")) {
+    if (!options.btf) throw InputError("--btf-sampling applies to --model btf");
+    options.btf_options.sampling = parse_ring_sampling(*v, "--btf-sampling");
+  }
   const std::string fresnel = args.get_or("--fresnel", "none");
   if (fresnel != "none" && fresnel != "schlick") throw InputError("--fresnel '" + fresnel + "': use none or schlick");
   if (options.dichromatic && fresnel == "schlick") throw InputError("--fresnel schlick applies to the Ward models, not blinn-phong");
@@ -75,7 +86,7 @@ ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, boo
 
 int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
-                  {{"-o", true}, {"--model", true}, {"--fresnel", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
+                  {{"-o", true}, {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
                    {"--report", true}, {"--tile-texels", true}, {"--quiet", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
@@ -95,7 +106,7 @@ int run_scan(const std::vector<std::string>& argv) {
   if (options.tile_texels == 0) throw InputError("--tile-texels 0: give at least 1");
   // Finished tiles survive an interruption beside the output, keyed by the capture and the options.
   std::string key = spax_version_string() + "\n" + detail::read_text_file(in / "manifest.xml") + "\n";
-  for (const char* option : {"--model", "--fresnel", "--clusters", "--pitch", "--tile-texels"}) key += std::string(option) + "=" + args.get_or(option, "") + ";";
+  for (const char* option : {"--model", "--fresnel", "--clusters", "--pitch", "--tile-texels", "--btf-components", "--btf-sampling"}) key += std::string(option) + "=" + args.get_or(option, "") + ";";
   Sha256 hash;
   hash.update(std::span(reinterpret_cast<const std::uint8_t*>(key.data()), key.size()));
   const Sha256Digest digest = hash.finish();

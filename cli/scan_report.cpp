@@ -49,6 +49,25 @@ Json scan_report_json(const ScanResult& scan) {
         .key("anisotropic").value(s.anisotropic).key("median_rel_residual").value(s.rel_rms)
         .key("alpha_spread").value(s.alpha_spread).key("ks_spread").value(s.ks_spread).key("f0_spread").value(s.f0_spread).end_object();
   j.end_array().end_object();
+  if (!scan.btf.compression.btf.channels.empty()) {
+    const DfmfCompression& d = scan.btf.compression;
+    j.key("btf").begin_object().key("directions").value(static_cast<double>(d.btf.views.size()));
+    j.key("channels").begin_array();
+    for (const std::string& n : d.btf.channel_names) j.value(n);
+    j.end_array().key("components").begin_array();
+    for (const DfmfChannel& c : d.btf.channels) j.value(static_cast<double>(c.S.size()));
+    j.end_array().key("channel_error").begin_array();
+    for (double e : d.channel_error) j.value(e);
+    j.end_array().key("error_by_components").begin_array();
+    for (const std::vector<double>& errors : d.error_by_components) {
+      j.begin_array();
+      for (double e : errors) j.value(e);
+      j.end_array();
+    }
+    j.end_array().key("passes").value(static_cast<double>(d.passes)).key("mean_confidence").value(scan.btf.mean_confidence);
+    j.key("fill_training_error").value(scan.btf.fill_training_error).key("texel_direction_pairs").value(static_cast<double>(scan.btf.texel_directions));
+    j.key("resample_seconds").value(scan.btf.resample_seconds).end_object();
+  }
   std::size_t points = scan.geometry.points.size();
   j.key("geometry").begin_object().key("points").value(static_cast<double>(points)).key("outliers").value(static_cast<double>(scan.geometry.outliers)).end_object();
   j.key("seconds").begin_object();
@@ -65,7 +84,12 @@ void print_scan_summary(const ScanResult& scan, const std::filesystem::path& out
   for (const auto& [stage, s] : scan.seconds) total += s;
   std::printf("%s: %zux%zu texels at %s mm, %zu bands, %zu samples from %zu lit frames\n", out.string().c_str(), r.width, r.height,
               format_fixed(r.pitch_mm, 3).c_str(), scan.bands.size(), scan.samples, scan.frames);
-  if (scan.fit.seeds.empty())  // the dichromatic backend: closed-form per texel, no residual map
+  if (!scan.btf.compression.btf.channels.empty())
+    std::printf("btf: %zu × %zu direction pairs, %zu channels, up to %zu components, luminance error %s; %zu texels seen, %zu unseen; %s s\n",
+                scan.btf.compression.btf.views.size(), scan.btf.compression.btf.lights.size(), scan.btf.compression.btf.channels.size(),
+                static_cast<std::size_t>(scan.btf.compression.btf.channels.front().S.size()), format_fixed(scan.btf.compression.channel_error.front(), 4).c_str(),
+                c.fitted, c.unseen, format_fixed(total, 1).c_str());
+  else if (scan.fit.seeds.empty())  // the dichromatic backend: closed-form per texel, no residual map
     std::printf("fit (dichromatic): %zu texels fitted, %zu unseen; %s s\n", c.fitted, c.unseen, format_fixed(total, 1).c_str());
   else
     std::printf("fit: %zu texels fitted, %zu filled from their cluster, %zu unseen; median relative residual %s, median %g iterations; %s s\n",

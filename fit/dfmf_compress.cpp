@@ -14,41 +14,39 @@ DfmfCompression compress_dfmf(const BtfSource& src, const DfmfOptions& options) 
   out.btf.width = src.width, out.btf.height = src.height, out.btf.views = src.views, out.btf.lights = src.lights;
   out.btf.colour_model = src.colour_model, out.btf.channel_names = src.channel_names;
   std::vector<float> raw, channels(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    ColumnBlocks a;
-    a.rows = rows, a.cols = texels, a.block = src.block;
-    a.read = [&](std::size_t first, std::size_t count, Eigen::MatrixXf& block) {
-      src.read(first, count, raw);
-      if (raw.size() != count * rows * n) throw InputError("DFMF: a block of " + std::to_string(count) + " texels read " + std::to_string(raw.size()) + " values");
-      for (std::size_t t = 0; t < count; ++t)
-        for (std::size_t r = 0; r < rows; ++r) {
-          const float* v = &raw[(t * rows + r) * n];
-          for (std::size_t i = 0; i < n; ++i)
-            if (!std::isfinite(v[i])) throw InputError("DFMF: texel " + std::to_string(first + t) + ", direction pair " + std::to_string(r) + " is not finite");
-          decorrelate(src.colour_model, v, n, channels.data());
-          block(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = channels[c];
-        }
-    };
-    TruncatedSvd svd = randomized_svd(a, options.components, options.svd);
+  ColumnBlocks a;
+  a.rows = rows, a.cols = texels, a.block = src.block, a.matrices = n;
+  a.read = [&](std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& blocks) {
+    ++out.passes;
+    src.read(first, count, raw);
+    if (raw.size() != count * rows * n) throw InputError("DFMF: a block of " + std::to_string(count) + " texels read " + std::to_string(raw.size()) + " values");
+    for (Eigen::MatrixXf& b : blocks) b.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(count));
+    for (std::size_t t = 0; t < count; ++t)
+      for (std::size_t r = 0; r < rows; ++r) {
+        const float* v = &raw[(t * rows + r) * n];
+        for (std::size_t i = 0; i < n; ++i)
+          if (!std::isfinite(v[i])) throw InputError("DFMF: texel " + std::to_string(first + t) + ", direction pair " + std::to_string(r) + " is not finite");
+        decorrelate(src.colour_model, v, n, channels.data());
+        for (std::size_t c = 0; c < n; ++c) blocks[c](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = channels[c];
+      }
+  };
+  std::vector<TruncatedSvd> svds = randomized_svd(a, options.components, options.svd);
+  const std::size_t blocks_per_pass = (texels + src.block - 1) / src.block;
+  out.passes /= blocks_per_pass;
+  for (TruncatedSvd& svd : svds) {
     std::size_t k = static_cast<std::size_t>(svd.S.size());
     double error = svd.rel_error;
-    if (options.error_target > 0) {
-      // err(j)² = 1 − Σ_{i<j} σ_i² / ‖A‖², with ‖A‖² from the error at the full sketch.
-      const double kept = svd.S.cast<double>().squaredNorm(), total = kept / std::max(1 - svd.rel_error * svd.rel_error, 1e-300);
-      double sum = 0;
-      for (std::size_t j = 0; j < k; ++j) {
-        sum += static_cast<double>(svd.S(static_cast<Eigen::Index>(j))) * svd.S(static_cast<Eigen::Index>(j));
-        const double e = std::sqrt(std::max(0.0, 1 - sum / total));
-        if (e <= options.error_target) {
-          k = j + 1, error = e;
+    if (options.error_target > 0)
+      for (std::size_t j = 0; j < k; ++j)
+        if (svd.error_by_rank[j] <= options.error_target) {
+          k = j + 1, error = svd.error_by_rank[j];
           break;
         }
-      }
-    }
     DfmfChannel f;
     f.S = svd.S.head(static_cast<Eigen::Index>(k)), f.U = svd.U.leftCols(static_cast<Eigen::Index>(k)), f.SxV = svd.SxV.leftCols(static_cast<Eigen::Index>(k));
     out.btf.channels.push_back(std::move(f));
     out.channel_error.push_back(error);
+    out.error_by_components.push_back(std::move(svd.error_by_rank));
   }
   return out;
 }

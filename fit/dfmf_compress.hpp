@@ -1,7 +1,8 @@
 // DFMF compression of a BTF that is read in blocks of texels and never held whole: each sample
 // decorrelated by the colour model (render/btf_dfmf.hpp), then each channel's (view·light) ×
-// texel matrix factorised by the streamed randomized SVD (fit/randomized_svd.hpp), with a fixed
-// number of components or the fewest that reach an error target.
+// texel matrix factorised by the streamed randomized SVD (fit/randomized_svd.hpp), all channels in
+// lockstep (each pass reads the source once), with a fixed number of components or the fewest
+// that reach an error target.
 #pragma once
 #include <functional>
 #include <string>
@@ -30,6 +31,9 @@ struct DfmfOptions {
 struct DfmfCompression {
   DfmfBtf btf;
   std::vector<double> channel_error;  // relative Frobenius error of each decorrelated channel
+  // Per channel, the error with 1, 2, … components (up to the components asked for).
+  std::vector<std::vector<double>> error_by_components;
+  std::size_t passes = 0;  // reads of the whole source
 };
 
 DfmfCompression compress_dfmf(const BtfSource& source, const DfmfOptions& options = {});

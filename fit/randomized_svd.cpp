@@ -9,6 +9,8 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "spectral/parallel.hpp"
+
 namespace spax {
 namespace {
 
@@ -24,14 +26,21 @@ Eigen::MatrixXd omega_rows(std::size_t first, std::size_t count, std::size_t l, 
   return o;
 }
 
+// One pass over the columns: visit(m, first, count, block of matrix m), the matrices of a block
+// on all cores. Block products are single precision (each is a sum over one block); they are
+// accumulated across blocks, orthonormalised and decomposed in double.
 template <typename Visit>
 void for_blocks(const ColumnBlocks& a, Visit&& visit) {
-  Eigen::MatrixXf block;
+  std::vector<Eigen::MatrixXf> blocks(a.matrices);
   for (std::size_t first = 0; first < a.cols; first += a.block) {
     const std::size_t count = std::min(a.block, a.cols - first);
-    block.resize(static_cast<Eigen::Index>(a.rows), static_cast<Eigen::Index>(count));
-    a.read(first, count, block);
-    visit(first, count, block.cast<double>().eval());
+    a.read(first, count, blocks);
+    for (const Eigen::MatrixXf& b : blocks)
+      if (b.rows() != static_cast<Eigen::Index>(a.rows) || b.cols() != static_cast<Eigen::Index>(count))
+        throw std::invalid_argument("randomized_svd: a block read has the wrong shape");
+    parallel_for(a.matrices, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t m = begin; m < end; ++m) visit(m, first, count, blocks[m]);
+    });
   }
 }
 
@@ -42,52 +51,59 @@ Eigen::MatrixXd orthonormal(const Eigen::MatrixXd& y) {
 
 }  // namespace
 
-TruncatedSvd randomized_svd(const ColumnBlocks& a, std::size_t k, const RandomizedSvdOptions& options) {
-  if (a.rows == 0 || a.cols == 0 || k == 0 || a.block == 0) throw std::invalid_argument("randomized_svd: empty matrix, block or rank");
+std::vector<TruncatedSvd> randomized_svd(const ColumnBlocks& a, std::size_t k, const RandomizedSvdOptions& options) {
+  if (a.rows == 0 || a.cols == 0 || k == 0 || a.block == 0 || a.matrices == 0) throw std::invalid_argument("randomized_svd: empty matrix, block or rank");
   k = std::min({k, a.rows, a.cols});
   const auto extra = std::max(options.oversampling, static_cast<std::size_t>(std::ceil(options.oversampling_ratio * static_cast<double>(k))));
-  const std::size_t l = std::min({k + extra, a.rows, a.cols});
-  const auto R = static_cast<Eigen::Index>(a.rows);
+  const std::size_t l = std::min({k + extra, a.rows, a.cols}), M = a.matrices;
+  const auto R = static_cast<Eigen::Index>(a.rows), L = static_cast<Eigen::Index>(l);
   // Y = A Ω, then (A Aᵀ)^q Y, orthonormalised between steps.
-  Eigen::MatrixXd y = Eigen::MatrixXd::Zero(R, static_cast<Eigen::Index>(l));
-  double norm2 = 0;
-  for_blocks(a, [&](std::size_t first, std::size_t count, const Eigen::MatrixXd& b) {
-    y.noalias() += b * omega_rows(first, count, l, options.seed);
-    norm2 += b.squaredNorm();
+  std::vector<Eigen::MatrixXd> y(M, Eigen::MatrixXd::Zero(R, L));
+  std::vector<double> norm2(M, 0.0);
+  for_blocks(a, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
+    y[m] += (b * omega_rows(first, count, l, options.seed).cast<float>()).cast<double>();
+    norm2[m] += b.cast<double>().squaredNorm();
   });
+  std::vector<Eigen::MatrixXd> basis(M);
+  std::vector<Eigen::MatrixXf> basis_f(M);
   for (int q = 0; q < options.power_iterations; ++q) {
-    const Eigen::MatrixXd basis = orthonormal(y);
-    y.setZero();
-    for_blocks(a, [&](std::size_t, std::size_t, const Eigen::MatrixXd& b) { y.noalias() += b * (b.transpose() * basis); });
+    for (std::size_t m = 0; m < M; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>(), y[m].setZero();
+    for_blocks(a, [&](std::size_t m, std::size_t, std::size_t, const Eigen::MatrixXf& b) {
+      const Eigen::MatrixXf z = b.transpose() * basis_f[m];
+      y[m] += (b * z).cast<double>();
+    });
   }
-  const Eigen::MatrixXd basis = orthonormal(y);
-  // B = Qᵀ A; B Bᵀ = W Λ Wᵀ gives A's left singular vectors Q W and values √λ.
-  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(l), static_cast<Eigen::Index>(l));
-  for_blocks(a, [&](std::size_t, std::size_t, const Eigen::MatrixXd& b) {
-    const Eigen::MatrixXd p = basis.transpose() * b;
-    gram.noalias() += p * p.transpose();
+  for (std::size_t m = 0; m < M; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>();
+  // P = Qᵀ A (l × cols, kept: it is the size of the result), so one last pass gives both
+  // P Pᵀ = W Λ Wᵀ (A's left singular vectors Q W, values √λ) and SxV = Pᵀ W.
+  std::vector<Eigen::MatrixXf> p(M, Eigen::MatrixXf(L, static_cast<Eigen::Index>(a.cols)));
+  std::vector<Eigen::MatrixXd> gram(M, Eigen::MatrixXd::Zero(L, L));
+  for_blocks(a, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
+    const Eigen::MatrixXf pb = basis_f[m].transpose() * b;
+    gram[m].noalias() += pb.cast<double>() * pb.cast<double>().transpose();
+    p[m].middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count)) = pb;
   });
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram);
+  std::vector<TruncatedSvd> out(M);
   const auto K = static_cast<Eigen::Index>(k);
-  Eigen::MatrixXd w(static_cast<Eigen::Index>(l), K);
-  TruncatedSvd out;
-  out.S.resize(K);
-  for (Eigen::Index j = 0; j < K; ++j) {  // eigenvalues ascend: take them from the top
-    const Eigen::Index src = static_cast<Eigen::Index>(l) - 1 - j;
-    w.col(j) = eig.eigenvectors().col(src);
-    out.S(j) = static_cast<float>(std::sqrt(std::max(eig.eigenvalues()(src), 0.0)));
+  for (std::size_t m = 0; m < M; ++m) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram[m]);
+    Eigen::MatrixXd w(L, K);
+    TruncatedSvd& o = out[m];
+    o.S.resize(K);
+    double kept = 0;
+    for (Eigen::Index j = 0; j < K; ++j) {  // eigenvalues ascend: take them from the top
+      const Eigen::Index src = L - 1 - j;
+      w.col(j) = eig.eigenvectors().col(src);
+      const double lambda = std::max(eig.eigenvalues()(src), 0.0);
+      o.S(j) = static_cast<float>(std::sqrt(lambda));
+      // ‖A − U Uᵀ A‖² = ‖A‖² − Σ λ_j over the kept components.
+      kept += lambda;
+      o.error_by_rank.push_back(norm2[m] > 0 ? std::sqrt(std::max(0.0, 1 - kept / norm2[m])) : 0.0);
+    }
+    o.U = (basis[m] * w).cast<float>();
+    o.SxV = (p[m].transpose().cast<double>() * w).cast<float>();
+    o.rel_error = o.error_by_rank.back();
   }
-  const Eigen::MatrixXd u = basis * w;
-  out.U = u.cast<float>();
-  // SxV = Aᵀ U (= V S), and the error from what the projection keeps: ‖A − U Uᵀ A‖² = ‖A‖² − ‖Uᵀ A‖².
-  out.SxV.resize(static_cast<Eigen::Index>(a.cols), K);
-  double kept = 0;
-  for_blocks(a, [&](std::size_t first, std::size_t count, const Eigen::MatrixXd& b) {
-    const Eigen::MatrixXd sxv = b.transpose() * u;
-    kept += sxv.squaredNorm();
-    out.SxV.middleRows(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count)) = sxv.cast<float>();
-  });
-  out.rel_error = norm2 > 0 ? std::sqrt(std::max(0.0, 1 - kept / norm2)) : 0.0;
   return out;
 }
 
@@ -99,8 +115,13 @@ TruncatedSvd exact_svd(const Eigen::MatrixXf& a, std::size_t k) {
   out.U = svd.matrixU().leftCols(K).cast<float>();
   out.S = svd.singularValues().head(K).cast<float>();
   out.SxV = (svd.matrixV().leftCols(K) * svd.singularValues().head(K).asDiagonal()).cast<float>();
-  const double total = svd.singularValues().squaredNorm(), kept = svd.singularValues().head(K).squaredNorm();
-  out.rel_error = total > 0 ? std::sqrt(std::max(0.0, 1 - kept / total)) : 0.0;
+  const double total = svd.singularValues().squaredNorm();
+  double kept = 0;
+  for (Eigen::Index j = 0; j < K; ++j) {
+    kept += svd.singularValues()(j) * svd.singularValues()(j);
+    out.error_by_rank.push_back(total > 0 ? std::sqrt(std::max(0.0, 1 - kept / total)) : 0.0);
+  }
+  out.rel_error = out.error_by_rank.empty() ? 1.0 : out.error_by_rank.back();
   return out;
 }
 

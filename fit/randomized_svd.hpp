@@ -1,11 +1,14 @@
-// Truncated SVD of a wide matrix A (rows × cols, e.g. directions × texels) that is read in
+// Truncated SVD of wide matrices A (rows × cols, e.g. directions × texels) that are read in
 // blocks of columns and never held whole: the randomized range finder of Halko, Martinsson and
 // Tropp (2011) with oversampling and power iterations, in the row space (rows ≪ cols), so
-// memory is O(rows × (k + oversampling)) plus one block. The result is what DFMF stores:
-// A ≈ U · SxVᵀ, U orthonormal (rows × k), SxV = V·S (cols × k).
+// memory is O(rows × (k + oversampling)) per matrix plus one block. Several matrices of the same
+// shape (a BTF's decorrelated channels) are factorised in lockstep, so each pass reads the
+// source once for all of them: power_iterations + 2 passes in all. The result is what DFMF
+// stores: A ≈ U · SxVᵀ, U orthonormal (rows × k), SxV = V·S (cols × k).
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -13,8 +16,10 @@ namespace spax {
 
 struct ColumnBlocks {
   std::size_t rows = 0, cols = 0, block = 4096;  // block: columns per read
-  // Fills out (rows × count) with columns first … first + count − 1.
-  std::function<void(std::size_t first, std::size_t count, Eigen::MatrixXf& out)> read;
+  std::size_t matrices = 1;                      // factorised in lockstep
+  // Fills out[m] (rows × count) of every matrix m with columns first … first + count − 1
+  // (out has `matrices` entries; resize each).
+  std::function<void(std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& out)> read;
 };
 
 struct TruncatedSvd {
@@ -22,6 +27,8 @@ struct TruncatedSvd {
   Eigen::VectorXf S;    // k, descending
   Eigen::MatrixXf SxV;  // cols × k
   double rel_error = 0;  // ‖A − U SxVᵀ‖_F / ‖A‖_F
+  // The error with the first j + 1 components, j < k (from the kept energy; the last is rel_error).
+  std::vector<double> error_by_rank;
 };
 
 struct RandomizedSvdOptions {
@@ -30,10 +37,11 @@ struct RandomizedSvdOptions {
   std::size_t oversampling = 10;
   double oversampling_ratio = 1.0;
   int power_iterations = 3;
-  std::uint64_t seed = 1;  // the same seed, the same result, for any block size
+  std::uint64_t seed = 1;  // the same seed, the same result (to float rounding) for any block size
 };
 
-TruncatedSvd randomized_svd(const ColumnBlocks& a, std::size_t k, const RandomizedSvdOptions& options = {});
+// One result per matrix.
+std::vector<TruncatedSvd> randomized_svd(const ColumnBlocks& a, std::size_t k, const RandomizedSvdOptions& options = {});
 
 // The exact truncated SVD (Eigen's BDCSVD) of a matrix held in memory: the baseline.
 TruncatedSvd exact_svd(const Eigen::MatrixXf& a, std::size_t k);

@@ -46,7 +46,7 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
   // Tiles of whole rows, built on demand; the last one is kept, so a one-tile fit builds it once.
   TiledSamples tiled;
   tiled.width = raster.width, tiled.height = raster.height;
-  tiled.rows_per_tile = o.dichromatic ? raster.height : std::clamp<std::size_t>(o.tile_texels / std::max<std::size_t>(raster.width, 1), 1, raster.height);
+  tiled.rows_per_tile = o.dichromatic || o.btf ? raster.height : std::clamp<std::size_t>(o.tile_texels / std::max<std::size_t>(raster.width, 1), 1, raster.height);
   std::pair<std::size_t, std::size_t> cached_rows{0, 0};
   std::shared_ptr<const SampleStore> cached;
   std::vector<char> counted(tiled.tiles(), 0);
@@ -67,7 +67,24 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
   tiled.bands = r.bands;
   r.seconds["samples"] = clock.lap();
 
-  if (o.dichromatic) {
+  if (o.btf) {
+    report("btf", 0);
+    std::shared_ptr<const SampleStore> store = tiled.build(0, raster.height);
+    const std::size_t texels = raster.width * raster.height;
+    r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store->bands.size();
+    r.fit.flag.resize(texels);
+    for (std::size_t t = 0; t < texels; ++t) r.fit.flag[t] = store->offsets[t + 1] > store->offsets[t] ? kTexelFitted : kTexelUnseen;
+    r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
+    const Heightfield surface(raster.width, raster.height, raster.pitch_mm, raster.height_mm);
+    if (o.keep_store) r.store = store;
+    if (o.btf_options.drop_fraction > 0) store = std::make_shared<const SampleStore>(thin_samples(*store, o.btf_options.drop_fraction));
+    cached.reset();
+    r.btf = scan_btf(*store, surface, o.btf_options, [&](double f) { report("btf", f); });
+    store.reset();
+    r.seconds["btf"] = clock.lap();
+    r.material = btf_material(r.btf.compression.btf, raster, band_sensitivities(capture, r.bands, o.grid), o.grid);
+    r.material.metadata["model"] = "btf-dfmf";
+  } else if (o.dichromatic) {
     report("fit", 0);
     const SampleStore& store = *tiled.build(0, raster.height);
     r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store.bands.size();

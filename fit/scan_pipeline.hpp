@@ -3,8 +3,10 @@
 #pragma once
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 
+#include "fit/btf_scan.hpp"
 #include "fit/capture_calibration.hpp"
 #include "fit/geometry_pipeline.hpp"
 #include "fit/sample_store.hpp"
@@ -17,6 +19,9 @@ struct ScanOptions {
   GeometryOptions geometry;
   SvbrdfFitOptions fit;
   bool dichromatic = false;  // the dichromatic (Blinn-Phong) backend instead of the Ward fit
+  bool btf = false;          // the BTF backend (resampling, hole filling, DFMF) instead of a fit
+  BtfScanOptions btf_options;
+  bool keep_store = false;   // BTF backend: keep the whole sample store in ScanResult::store
   // The Ward fit streams the sample store in tiles of about this many texels (whole rows).
   std::size_t tile_texels = 65536;
   FitCheckpoint checkpoint;  // finished tiles of an interrupted fit (Ward models)
@@ -29,7 +34,9 @@ struct ScanOptions {
 struct ScanResult {
   Material material;
   GeometryResult geometry;
-  SvbrdfFitResult fit;  // for the dichromatic backend, only the flags (the rest zero)
+  SvbrdfFitResult fit;  // for the dichromatic and BTF backends, only the flags (the rest zero)
+  BtfScanResult btf;    // the BTF backend's measurements
+  std::shared_ptr<const SampleStore> store;  // with ScanOptions::keep_store
   SampleStore held_out;                  // empty without ScanOptions::hold_out
   std::vector<SampleBand> bands;         // of the fit's store
   std::size_t samples = 0, frames = 0;   // in the fit's store; calibrated lit frames used

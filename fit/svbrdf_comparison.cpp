@@ -6,6 +6,7 @@
 
 #include "fit/height_comparison.hpp"
 #include "fit/svbrdf_material.hpp"
+#include "render/btf_representation.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/colorimetry.hpp"
 #include "spectral/color_spaces.hpp"
@@ -25,7 +26,8 @@ double degrees(double cosine) { return std::acos(std::clamp(cosine, -1.0, 1.0)) 
 SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture, double smooth_deg) {
   const auto* true_rep = dynamic_cast<const SvbrdfWard*>(&truth.primary());
   const auto* fit_rep = dynamic_cast<const SvbrdfWard*>(&scan.material.primary());
-  if (!true_rep || !fit_rep) throw InputError("comparison: both materials must be Lambert + Ward SVBRDFs");
+  const auto* btf_rep = dynamic_cast<const BtfDfmfRepresentation*>(&scan.material.primary());
+  if (!true_rep || (!fit_rep && !btf_rep)) throw InputError("comparison: the truth must be a Lambert + Ward SVBRDF, the scan one or a BTF");
   const HeightRaster& r = scan.geometry.raster;
   const Heightfield& hf = truth.heightfield;
   const SvbrdfFitResult& fit = scan.fit;
@@ -36,7 +38,7 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
   const double height_rmse = compare_heights(r, hf).rmse_mm;
   const double epsilon = 1e-3 * hf.pitch();
   const auto d65 = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), true_rep->grid());
-  const auto d65_fit = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), fit_rep->grid());
+  const auto d65_fit = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), scan.material.primary().grid());
   // Band responses on the truth's grid, normalised, to give the truth's value in each fitted band.
   const Eigen::MatrixXd response = band_sensitivities(capture, scan.bands, true_rep->grid());
   std::map<std::pair<std::string, std::string>, std::size_t> band_index;
@@ -47,9 +49,9 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     std::vector<double> normal_err, alpha_err, phi_err, kd_err, rerender_rel;
     double diff2 = 0, truth2 = 0, measured2 = 0;
   } sums[2];  // smooth, all
-  std::vector<double> c(2);
+  std::vector<double> c(2), btf_values(btf_rep ? btf_rep->basis_count() : 0);
   WardFitSettings model;
-  model.variant = fit_rep->variant(), model.fresnel = fit_rep->fresnel();
+  if (fit_rep) model.variant = fit_rep->variant(), model.fresnel = fit_rep->fresnel();
   for (std::size_t t = 0; t < r.width * r.height; ++t) {
     if (fit.flag[t] != kTexelFitted || r.confidence[t] < 0.5) continue;
     const double u = (r.origin_x_mm + static_cast<double>(t % r.width) * r.pitch_mm + 0.5 * hf.extent_x()) / hf.pitch();
@@ -60,7 +62,7 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     const Vec3 point(u * hf.pitch(), v * hf.pitch(), hf.height_at(u, v));
     const Eigen::Vector3f& nl = true_rep->normal[tt];
     const Vec3 true_normal = surface.to_world(Vec3(nl.x(), nl.y(), nl.z()).normalized());
-    const WardShape& shape = fit.shape[t];
+    const WardShape& shape = fit_rep ? fit.shape[t] : WardShape{};
     // Smooth: the geometric normal half a raster cell away on either axis stays within smooth_deg.
     const double half = 0.5 * r.pitch_mm / hf.pitch();
     double turn = 0;
@@ -70,24 +72,26 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     Sums& S = sums[set];
     SvbrdfRecovery& out = S.out;
     ++out.texels;
-    S.normal_err.push_back(degrees(shape.frame.col(2).dot(true_normal)));
+    if (fit_rep) {  // the SVBRDF's parameters against the truth's
+      S.normal_err.push_back(degrees(shape.frame.col(2).dot(true_normal)));
 
-    double ax = true_rep->alpha_x[tt], ay = true_rep->alpha_y[tt];
-    const LocalFrame shading = LocalFrame::from_normal(surface.to_local(true_normal)).rotated(true_rep->phi[tt]);
-    Vec3 axis = surface.to_world(shading.tangent);
-    if (ax > ay) std::swap(ax, ay), axis = surface.to_world(shading.bitangent);
-    double ks_mean = 0;
-    for (float k : true_rep->basis(tx, ty, 1)) ks_mean += k;
-    if (ks_mean / static_cast<double>(true_rep->grid().count) > 0.05) {
-      ++out.specular_texels;
-      S.alpha_err.push_back(std::abs(shape.alpha_x / ax - 1)), S.alpha_err.push_back(std::abs(shape.alpha_y / ay - 1));
-      if (ay > 1.5 * ax) ++out.anisotropic_texels, S.phi_err.push_back(degrees(std::abs(shape.frame.col(0).dot(axis))));
+      double ax = true_rep->alpha_x[tt], ay = true_rep->alpha_y[tt];
+      const LocalFrame shading = LocalFrame::from_normal(surface.to_local(true_normal)).rotated(true_rep->phi[tt]);
+      Vec3 axis = surface.to_world(shading.tangent);
+      if (ax > ay) std::swap(ax, ay), axis = surface.to_world(shading.bitangent);
+      double ks_mean = 0;
+      for (float k : true_rep->basis(tx, ty, 1)) ks_mean += k;
+      if (ks_mean / static_cast<double>(true_rep->grid().count) > 0.05) {
+        ++out.specular_texels;
+        S.alpha_err.push_back(std::abs(shape.alpha_x / ax - 1)), S.alpha_err.push_back(std::abs(shape.alpha_y / ay - 1));
+        if (ay > 1.5 * ax) ++out.anisotropic_texels, S.phi_err.push_back(degrees(std::abs(shape.frame.col(0).dot(axis))));
+      }
+      const auto true_kd = true_rep->basis(tx, ty, 0);
+      const auto fit_kd = fit_rep->basis(t % r.width, t / r.width, 0);
+      const Eigen::Vector3d lab_true = xyz_to_lab(d65.xyz(std::vector<double>(true_kd.begin(), true_kd.end())), d65.white);
+      const Eigen::Vector3d lab_fit = xyz_to_lab(d65_fit.xyz(std::vector<double>(fit_kd.begin(), fit_kd.end())), d65_fit.white);
+      S.kd_err.push_back(delta_e_2000(lab_true, lab_fit));
     }
-    const auto true_kd = true_rep->basis(tx, ty, 0);
-    const auto fit_kd = fit_rep->basis(t % r.width, t / r.width, 0);
-    const Eigen::Vector3d lab_true = xyz_to_lab(d65.xyz(std::vector<double>(true_kd.begin(), true_kd.end())), d65.white);
-    const Eigen::Vector3d lab_fit = xyz_to_lab(d65_fit.xyz(std::vector<double>(fit_kd.begin(), fit_kd.end())), d65_fit.white);
-    S.kd_err.push_back(delta_e_2000(lab_true, lab_fit));
 
     // Held-out samples of this texel: the fit's prediction against the truth's noise-free value.
     if (scan.held_out.texels() != r.width * r.height) continue;
@@ -110,7 +114,15 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
         f += w * (c[0] * kd[k] + c[1] * ks[k]), norm += w;
       }
       const double true_value = M_PI * f / norm * cos_i;
-      const double predicted = ward_model_value(shape, fit.kd[t * nb + b], fit.ks[t * nb + b], model, wi, wo);
+      double predicted;
+      if (fit_rep) {
+        predicted = ward_model_value(shape, fit.kd[t * nb + b], fit.ks[t * nb + b], model, wi, wo);
+      } else {  // the BTF in the scanned heightfield's frame at the texel; channel b is band b
+        const LocalFrame frame = LocalFrame::from_normal(scan.material.heightfield.normal_at(static_cast<double>(t % r.width), static_cast<double>(t / r.width)));
+        const Vec3 li = frame.to_local(wi);
+        btf_rep->values(t, li, frame.to_local(wo), btf_values);
+        predicted = std::max(btf_values[b], 0.0) * std::max(li.z(), 0.0);
+      }
       S.diff2 += (predicted - true_value) * (predicted - true_value), S.truth2 += true_value * true_value;
       S.measured2 += (s.value - true_value) * (s.value - true_value);
       S.rerender_rel.push_back(std::abs(predicted - true_value) / (true_value + 0.01));

@@ -12,6 +12,7 @@ namespace spax {
 namespace {
 
 constexpr char kSignature[] = "!DFMF08FCR";
+constexpr char kFmfSignature[] = "!FMF12FCER";
 constexpr std::size_t kSignatureSize = 10;
 
 template <typename T>
@@ -60,18 +61,60 @@ private:
   std::size_t pos_ = 0;
 };
 
+// An FMF body (one factorisation of all channels: U's row (view · nL + light) · channels + c),
+// into one DFMF channel per colour channel sharing SxV, colour model none, or per-channel
+// logarithms where the file's dynamic range was reduced.
+void read_fmf_body(Reader& in, DfmfBtf& b, std::size_t channels) {
+  const auto header_version = in.get<std::uint8_t>("the FMF header version");
+  if (header_version >= 3) in.fail("FMF header version " + std::to_string(header_version) + " (spax reads up to 2)");
+  std::uint32_t reduction = 0;
+  if (header_version >= 1) reduction = in.get<std::uint32_t>("the dynamic-range reduction method");
+  if (header_version >= 2) {
+    const auto hw = in.get<std::uint32_t>("the height map width"), hh = in.get<std::uint32_t>("the height map height");
+    if (static_cast<double>(hw) * hh * 2 > static_cast<double>(in.left())) in.fail("a height map of " + std::to_string(hw) + " × " + std::to_string(hh) + " cannot fit in the file");
+    in.text(std::size_t(hw) * hh * 2, "the height map");
+  }
+  in.get<std::uint32_t>("the component count");
+  const auto size = in.get<std::uint8_t>("the scalar size");
+  if (size != 2 && size != 4) in.fail("scalar size " + std::to_string(size) + " (spax reads 2, half, and 4, float)");
+  const auto k = in.get<std::uint32_t>("the component count"), rows = in.get<std::uint32_t>("the rows"), cols = in.get<std::uint32_t>("the columns");
+  const std::size_t expected_rows = b.views.size() * b.lights.size() * channels;
+  if (rows != expected_rows || cols != b.width * b.height)
+    in.fail("the FMF matrix is " + std::to_string(rows) + " × " + std::to_string(cols) + ", not views × lights × channels = " + std::to_string(expected_rows) +
+            " by width × height = " + std::to_string(b.width * b.height));
+  if (static_cast<double>(k) * (1.0 + rows + cols) * size > static_cast<double>(in.left()))
+    in.fail(std::to_string(k) + " components of " + std::to_string(rows) + " + " + std::to_string(cols) + " values cannot fit in the " + std::to_string(in.left()) + " bytes left");
+  Eigen::VectorXf S(k);
+  Eigen::MatrixXf U(rows, k), SxV(cols, k);
+  for (std::uint32_t j = 0; j < k; ++j) S(j) = in.factor(size, "S");
+  for (std::uint32_t r = 0; r < rows; ++r)
+    for (std::uint32_t j = 0; j < k; ++j) U(r, j) = in.factor(size, "U");
+  for (std::uint32_t r = 0; r < cols; ++r)
+    for (std::uint32_t j = 0; j < k; ++j) SxV(r, j) = in.factor(size, "SxV");
+  if (in.left() != 0) in.fail(std::to_string(in.left()) + " bytes follow the factors");
+  b.colour_model = reduction != 0 ? kColourModelLogChannels : kColourModelNone;
+  for (std::size_t c = 0; c < channels; ++c) {
+    DfmfChannel f;
+    f.S = S, f.SxV = SxV, f.U.resize(static_cast<Eigen::Index>(b.rows()), k);
+    for (std::size_t r = 0; r < b.rows(); ++r) f.U.row(static_cast<Eigen::Index>(r)) = U.row(static_cast<Eigen::Index>(r * channels + c));
+    b.channels.push_back(std::move(f));
+  }
+}
+
 }  // namespace
 
 void write_bonn_dfmf(const std::filesystem::path& path, const DfmfBtf& btf, bool half) {
   btf.validate(path.string());
+  if (btf.colour_model == kColourModelLogChannels)
+    throw InputError(path.string() + ": this BTF came from an FMF file with logarithmic values, which DFMF files cannot hold as they are; convert it to .spax");
   std::string out(kSignature, kSignatureSize);
   std::string h;  // the header after its size field
   put(h, std::uint32_t{4});
   put_text(h, "spax " SPAX_VERSION, 80), put_text(h, "", 80), put_text(h, "", 80);
   put(h, btf.ppmm);
   for (int c = 0; c < 3; ++c) put(h, 1.0f);
-  put(h, std::uint32_t{1});  // the values include cos θi (radiance over irradiance at normal incidence)
-  put(h, std::uint32_t{0});  // no XML
+  put(h, std::uint32_t{btf.cosine_in_data ? 1u : 0u});
+  put(h, static_cast<std::uint32_t>(btf.xml.size())), h += btf.xml;
   put(h, static_cast<std::uint32_t>(btf.channel_names.size()));
   for (const std::string& n : btf.channel_names) put(h, static_cast<std::uint32_t>(n.size())), h += n;
   put(out, static_cast<std::uint32_t>(h.size() + 4));
@@ -103,8 +146,9 @@ void write_bonn_dfmf(const std::filesystem::path& path, const DfmfBtf& btf, bool
 DfmfBtf read_bonn_btf(const std::filesystem::path& path) {
   Reader in(detail::read_text_file(path, std::size_t(1) << 40), path.string());
   const std::string signature = in.text(kSignatureSize, "the signature");
-  if (signature != std::string(kSignature, kSignatureSize))
-    in.fail("signature '" + signature.substr(0, signature.find('\0')) + "': spax reads " + kSignature + " (DFMF) BTF files");
+  const bool fmf = signature == std::string(kFmfSignature, kSignatureSize);
+  if (signature != std::string(kSignature, kSignatureSize) && !fmf)
+    in.fail("signature '" + signature.substr(0, signature.find('\0')) + "': spax reads " + kSignature + " (DFMF) and " + kFmfSignature + " (FMF) BTF files");
   const std::size_t header_start = in.pos();
   const auto header_size = in.get<std::uint32_t>("the header size");
   const auto version = in.get<std::uint32_t>("the version");
@@ -112,8 +156,8 @@ DfmfBtf read_bonn_btf(const std::filesystem::path& path) {
   DfmfBtf b;
   b.ppmm = in.get<float>("ppmm");
   for (int c = 0; c < 3; ++c) in.get<float>("the RGB scale");
-  if (version > 1) in.get<std::uint32_t>("the cosine flag");
-  if (version > 2) in.text(in.get<std::uint32_t>("the XML size"), "the XML");
+  if (version > 1) b.cosine_in_data = in.get<std::uint32_t>("the cosine flag") != 0;
+  if (version > 2) b.xml = in.text(in.get<std::uint32_t>("the XML size"), "the XML");
   std::size_t channels = 3;
   if (version > 3) {
     channels = in.get<std::uint32_t>("the channel count");
@@ -144,6 +188,11 @@ DfmfBtf read_bonn_btf(const std::filesystem::path& path) {
   const auto rotations = in.get<std::uint32_t>("the rotation count");
   if (rotations > in.left() / 36) in.fail(std::to_string(rotations) + " rotations cannot fit in the file");
   in.text(static_cast<std::size_t>(rotations) * 36, "the rotations");
+  if (fmf) {
+    read_fmf_body(in, b, channels);
+    b.validate(path.string());
+    return b;
+  }
   in.get<std::uint32_t>("the component count");
   b.colour_model = in.get<std::int32_t>("the colour model");
   in.text(48, "the colour mean and matrix");

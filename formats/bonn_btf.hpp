@@ -1,6 +1,8 @@
-// Bonn University's BTF files (UBO2014), DFMF flavour `!DFMF08FCR` (REFERENCE.md §6): written
-// as version 4 (channel names; numeric names are wavelengths), factors as half or single floats;
-// read with every size checked against the file.
+// Bonn University's BTF files (UBO2014), REFERENCE.md §6: DFMF (`!DFMF08FCR`) written as version
+// 4 (channel names; numeric names are wavelengths; the cosine flag and XML as the BTF has them),
+// factors as half or single floats; DFMF and FMF (`!FMF12FCER`) read with every size checked
+// against the file. An FMF's single factorisation becomes one DFMF channel per colour channel
+// (sharing SxV), so it decodes exactly.
 #pragma once
 #include <filesystem>
 

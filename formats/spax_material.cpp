@@ -8,6 +8,7 @@
 
 #include "formats/spax_container.hpp"
 #include "formats/text_lines.hpp"
+#include "render/btf_representation.hpp"
 #include "render/dichromatic.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
@@ -64,6 +65,67 @@ BigBuffer<float> read_floats(const SpaxReader& reader, const MapInfo& m) {
   return out;
 }
 
+// A map that must have this shape, as floats.
+BigBuffer<float> read_array(const SpaxReader& reader, const std::string& name, std::uint32_t width, std::uint32_t height, std::uint32_t channels,
+                            const std::string& source) {
+  const MapInfo& m = reader.map(name);
+  if (m.width != width || m.height != height || m.channels != channels || (m.dtype != Dtype::F32 && m.dtype != Dtype::F16))
+    throw InputError(source + ": map '" + name + "' is " + std::to_string(m.width) + "x" + std::to_string(m.height) + "x" + std::to_string(m.channels) + " " +
+                     dtype_name(m.dtype) + "; expected " + std::to_string(width) + "x" + std::to_string(height) + "x" + std::to_string(channels) +
+                     " f32 or f16");
+  return read_floats(reader, m);
+}
+
+std::shared_ptr<const Representation> read_btf_representation(const SpaxReader& reader, const XmlNode& rep, const WavelengthGrid& grid, std::uint32_t w,
+                                                              std::uint32_t h, const std::string& source) {
+  auto fail = [&](const XmlNode& node, const std::string& problem) {
+    return InputError(source + ": manifest line " + std::to_string(node.line) + ": <" + node.name + ">: " + problem);
+  };
+  auto required = [&](const XmlNode& node, const char* key) -> const std::string& {
+    if (const std::string* v = node.attribute(key)) return *v;
+    throw fail(node, std::string("missing attribute '") + key + "'");
+  };
+  DfmfBtf b;
+  b.width = w, b.height = h;
+  const std::string& model = required(rep, "colour_model");
+  int parsed = 0;
+  auto [end, ec] = std::from_chars(model.data(), model.data() + model.size(), parsed);
+  if (ec != std::errc() || end != model.data() + model.size()) throw fail(rep, "colour_model '" + model + "' is not an integer");
+  b.colour_model = parsed;
+  const std::string& cosine = required(rep, "cosine");
+  if (cosine != "yes" && cosine != "no") throw fail(rep, "cosine must be yes or no");
+  b.cosine_in_data = cosine == "yes";
+  auto directions = [&](const char* key) {
+    const MapInfo& m = reader.map(required(rep, key));
+    const BigBuffer<float> d = read_array(reader, m.name, m.width, 1, 2, source);
+    std::vector<BtfDirection> out(m.width);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {d[2 * i], d[2 * i + 1]};
+    return out;
+  };
+  b.views = directions("views"), b.lights = directions("lights");
+  const std::vector<const XmlNode*> channels = rep.children_named("channel");
+  if (channels.empty()) throw fail(rep, "no <channel>");
+  const auto n = static_cast<std::uint32_t>(channels.size()), rows = static_cast<std::uint32_t>(b.views.size() * b.lights.size());
+  const BigBuffer<float> basis = read_array(reader, required(rep, "basis"), static_cast<std::uint32_t>(grid.count), n, 1, source);
+  for (const XmlNode* c : channels) {
+    b.channel_names.push_back(required(*c, "name"));
+    const MapInfo& s = reader.map(required(*c, "s"));
+    const std::uint32_t k = s.width;
+    const BigBuffer<float> sv = read_array(reader, s.name, k, 1, 1, source), u = read_array(reader, required(*c, "u"), k, rows, 1, source),
+                           sxv = read_array(reader, required(*c, "sxv"), w, h, k, source);
+    DfmfChannel f;
+    f.S = Eigen::Map<const Eigen::VectorXf>(sv.data(), k);
+    f.U = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(u.data(), rows, k);
+    f.SxV = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(sxv.data(), std::size_t(w) * h, k);
+    b.channels.push_back(std::move(f));
+  }
+  try {
+    return std::make_shared<BtfDfmfRepresentation>(std::move(b), grid, Eigen::Map<const Eigen::MatrixXf>(basis.data(), grid.count, n));
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 std::string spax_version_string() { return "spax " SPAX_VERSION; }
@@ -71,16 +133,21 @@ std::string spax_version_string() { return "spax " SPAX_VERSION; }
 void write_spax(const std::filesystem::path& path, const Material& material, const SpaxWriteOptions& options) {
   const auto* svbrdf = dynamic_cast<const SvbrdfWard*>(&material.primary());
   const auto* dichromatic = dynamic_cast<const DichromaticBlinnPhong*>(&material.primary());
-  if (!svbrdf && !dichromatic) throw InputError(path.string() + ": only SVBRDF (Lambert + Ward) and dichromatic (Blinn-Phong) materials can be written so far");
+  const auto* btf = dynamic_cast<const BtfDfmfRepresentation*>(&material.primary());
+  if (!svbrdf && !dichromatic && !btf) throw InputError(path.string() + ": only SVBRDF (Lambert + Ward), dichromatic (Blinn-Phong) and BTF (DFMF) materials can be written");
   const Heightfield& hf = material.heightfield;
   const std::uint32_t w = static_cast<std::uint32_t>(hf.width()), h = static_cast<std::uint32_t>(hf.height());
   const std::size_t bands = material.primary().grid().count;
   const Dtype appearance = options.half ? Dtype::F16 : Dtype::F32;
 
   SpaxWriter writer(path, options.level);
+  auto add_array = [&](const std::string& name, const float* data, std::uint32_t width, std::uint32_t height, std::uint32_t channels, Dtype dtype,
+                       const std::string& meaning) {
+    MapInfo m{name, meaning, dtype, width, height, channels, options.tile, {}};
+    writer.add_map(m, [&](std::uint32_t tx, std::uint32_t ty) { return float_tile(data, width, channels, m, tx, ty); });
+  };
   auto add_floats = [&](const std::string& name, const float* data, std::uint32_t channels, Dtype dtype, const std::string& meaning) {
-    MapInfo m{name, meaning, dtype, w, h, channels, options.tile, {}};
-    writer.add_map(m, [&](std::uint32_t tx, std::uint32_t ty) { return float_tile(data, w, channels, m, tx, ty); });
+    add_array(name, data, w, h, channels, dtype, meaning);
   };
   add_floats("height", hf.heights().data(), 1, Dtype::F32, "height above the reference plane, mm");
   if (!material.regions.empty()) {
@@ -105,6 +172,26 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
     add_floats("phi", svbrdf->phi.data(), 1, appearance, "anisotropy rotation about the normal, rad");
     add_floats("f0", svbrdf->f0.data(), 1, appearance, "Schlick F0");
     add_floats("normal", svbrdf->normal.front().data(), 3, appearance, "shading normal x, y, z in the surface frame");
+  } else if (btf) {
+    const DfmfBtf& b = btf->btf();
+    auto directions = [&](const std::string& name, const std::vector<BtfDirection>& d, const char* meaning) {
+      add_array(name, &d.front().theta, static_cast<std::uint32_t>(d.size()), 1, 2, Dtype::F32, meaning);
+    };
+    directions("btf_views", b.views, "sampled view directions theta, phi (rad) in the surface frame");
+    directions("btf_lights", b.lights, "sampled light directions theta, phi (rad) in the surface frame");
+    const Eigen::MatrixXf basis = btf->spectral_basis();
+    add_array("btf_basis", basis.data(), static_cast<std::uint32_t>(bands), static_cast<std::uint32_t>(b.channels.size()), 1, Dtype::F32,
+              "one spectrum per channel at the grid wavelengths: a texel's spectrum is the channels' values times these");
+    for (std::size_t c = 0; c < b.channels.size(); ++c) {
+      using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+      const DfmfChannel& f = b.channels[c];
+      const std::string id = std::to_string(c);
+      const auto k = static_cast<std::uint32_t>(f.S.size());
+      const RowMajor u = f.U, sxv = f.SxV;
+      add_array("btf_s_" + id, f.S.data(), k, 1, 1, Dtype::F32, "DFMF singular values of channel " + id);
+      add_array("btf_u_" + id, u.data(), k, static_cast<std::uint32_t>(u.rows()), 1, appearance, "DFMF U of channel " + id + ": row view * lights + light, one column per component");
+      add_floats("btf_sxv_" + id, sxv.data(), k, appearance, "DFMF S x V of channel " + id + ": one value per component per texel");
+    }
   } else {
     add_floats("kd", dichromatic->kd.data(), static_cast<std::uint32_t>(bands), appearance, "diffuse reflectance kd at the grid wavelengths");
     add_floats("ks", dichromatic->ks.data(), static_cast<std::uint32_t>(bands), appearance, "Blinn-Phong Ks at the grid wavelengths, sr^-1");
@@ -131,6 +218,15 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
     x += "      <specular model=\"ward\" variant=\"" + ward_variant_name(svbrdf->variant()) + "\" fresnel=\"" +
          (svbrdf->fresnel() ? "schlick" : "none") + "\" anisotropic=\"" + (anisotropic ? "yes" : "no") +
          "\" color=\"ks\" lobes=\"alpha\" rotation=\"phi\" f0=\"f0\" normal=\"normal\"/>\n    </representation>\n";
+  } else if (btf) {
+    const DfmfBtf& b = btf->btf();
+    x += "    <representation type=\"btf-dfmf\" colour_model=\"" + std::to_string(b.colour_model) + "\" cosine=\"" + (b.cosine_in_data ? "yes" : "no") +
+         "\" views=\"btf_views\" lights=\"btf_lights\" basis=\"btf_basis\" units=\"pi f (reflectance factor)\">\n";
+    for (std::size_t c = 0; c < b.channels.size(); ++c) {
+      const std::string id = std::to_string(c);
+      x += "      <channel name=\"" + xml_escape(b.channel_names[c]) + "\" s=\"btf_s_" + id + "\" u=\"btf_u_" + id + "\" sxv=\"btf_sxv_" + id + "\"/>\n";
+    }
+    x += "    </representation>\n";
   } else {
     x += "    <representation type=\"dichromatic\">\n      <diffuse model=\"lambert\" color=\"kd\"/>\n";
     x += "      <specular model=\"blinn-phong\" color=\"ks\" exponent=\"exponent\" normal=\"normal\"/>\n    </representation>\n";
@@ -202,10 +298,7 @@ Material read_spax(const std::filesystem::path& path) {
 
   const XmlNode& rep = child(material_node, "representation");
   const std::string& type = required(rep, "type");
-  if (type != "svbrdf" && type != "dichromatic") throw fail(rep, "representation type '" + type + "' is not supported by this spax");
-  const XmlNode& diffuse = child(rep, "diffuse");
-  const XmlNode& specular = child(rep, "specular");
-  if (required(diffuse, "model") != "lambert") throw fail(diffuse, "diffuse model must be lambert");
+  if (type != "svbrdf" && type != "dichromatic" && type != "btf-dfmf") throw fail(rep, "representation type '" + type + "' is not supported by this spax");
   auto load = [&](const std::string& name, std::uint32_t channels) {
     const MapInfo& m = reader.map(name);
     if (m.width != w || m.height != h || m.channels != channels || (m.dtype != Dtype::F32 && m.dtype != Dtype::F16))
@@ -222,7 +315,12 @@ Material read_spax(const std::filesystem::path& path) {
     return out;
   };
   std::shared_ptr<const Representation> representation;
-  if (type == "dichromatic") {
+  if (type == "btf-dfmf") {
+    representation = read_btf_representation(reader, rep, grid, w, h, source);
+  } else if (type == "dichromatic") {
+    const XmlNode& diffuse = child(rep, "diffuse");
+    const XmlNode& specular = child(rep, "specular");
+    if (required(diffuse, "model") != "lambert") throw fail(diffuse, "diffuse model must be lambert");
     if (required(specular, "model") != "blinn-phong") throw fail(specular, "the dichromatic specular model must be blinn-phong");
     auto d = std::make_shared<DichromaticBlinnPhong>(w, h, grid);
     d->kd = load(required(diffuse, "color"), static_cast<std::uint32_t>(grid.count));
@@ -236,6 +334,9 @@ Material read_spax(const std::filesystem::path& path) {
     }
     representation = d;
   } else {
+    const XmlNode& diffuse = child(rep, "diffuse");
+    const XmlNode& specular = child(rep, "specular");
+    if (required(diffuse, "model") != "lambert") throw fail(diffuse, "diffuse model must be lambert");
     if (required(specular, "model") != "ward") throw fail(specular, "specular model must be ward");
     WardVariant variant;
     try {

@@ -1,23 +1,18 @@
 #include "render/btf_dfmf.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "spectral/error.hpp"
 
 namespace spax {
 
-std::vector<BtfDirection> dome1_directions() {
-  const double inclination[10] = {0, 11, 23.5, 30, 37.5, 45, 52.5, 60, 67.5, 75};
-  const int count[10] = {1, 6, 12, 12, 12, 18, 18, 24, 24, 24};
-  const double offset[10] = {0, 15, 0, 15, 0, 0, 7.5, 0, 7.5, 0};
-  std::vector<BtfDirection> d;
-  for (int r = 0; r < 10; ++r)
-    for (int k = 0; k < count[r]; ++k)
-      d.push_back({static_cast<float>(inclination[r] * M_PI / 180), static_cast<float>((offset[r] + 360.0 * k / count[r]) * M_PI / 180)});
-  return d;
-}
-
 void decorrelate(int model, const float* v, std::size_t n, float* c) {
+  if (model == kColourModelNone) return static_cast<void>(std::copy(v, v + n, c));
+  if (model == kColourModelLogChannels) {
+    for (std::size_t i = 0; i < n; ++i) c[i] = static_cast<float>(std::log(std::max(static_cast<double>(v[i]), 0.0) + kBtfEpsilon));
+    return;
+  }
   if (model == kColourModelLogYuv) {
     if (n != 3) throw InputError("colour model 11 (YUV) needs 3 channels, not " + std::to_string(n));
     const double y = 0.299 * v[0] + 0.587 * v[1] + 0.114 * v[2];
@@ -35,6 +30,11 @@ void decorrelate(int model, const float* v, std::size_t n, float* c) {
 }
 
 void recorrelate(int model, const float* c, std::size_t n, float* v) {
+  if (model == kColourModelNone) return static_cast<void>(std::copy(c, c + n, v));
+  if (model == kColourModelLogChannels) {
+    for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<float>(std::exp(static_cast<double>(c[i])) - kBtfEpsilon);
+    return;
+  }
   if (model == kColourModelLogYuv) {
     const double d = std::exp(static_cast<double>(c[0])), y = d - kBtfEpsilon, u = c[1] * d, w = c[2] * d;
     v[0] = static_cast<float>(y + 1.13983 * w), v[1] = static_cast<float>(y - 0.39465 * u - 0.58060 * w), v[2] = static_cast<float>(y + 2.03211 * u);
@@ -60,7 +60,8 @@ void DfmfBtf::validate(const std::string& where) const {
   if (width == 0 || height == 0 || views.empty() || lights.empty()) throw InputError(where + ": a BTF needs texels, views and lights");
   if (channels.size() != channel_names.size() || channels.empty()) throw InputError(where + ": " + std::to_string(channels.size()) + " factorised channels for " +
                                                                                     std::to_string(channel_names.size()) + " channel names");
-  if (colour_model != kColourModelLogYuv && colour_model != spectral_colour_model(channels.size()))
+  if ((colour_model == kColourModelLogYuv && channels.size() != 3) ||
+      (colour_model != kColourModelLogYuv && colour_model != kColourModelNone && colour_model != kColourModelLogChannels && colour_model != spectral_colour_model(channels.size())))
     throw InputError(where + ": colour model " + std::to_string(colour_model) + " for " + std::to_string(channels.size()) + " channels is not one spax reads");
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const DfmfChannel& f = channels[c];

@@ -5,20 +5,15 @@
 // spax's 1000 + N: ln(Σ + ε) and band_i / (Σ + ε) for the first N − 1 bands, the last band being
 // what the sum leaves. ε = 1e-5 (REFERENCE.md §6).
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "render/btf_sampling.hpp"
+
 namespace spax {
-
-// Directions as Bonn stores them: (θ, φ) in radians, θ from the normal.
-struct BtfDirection {
-  float theta = 0, phi = 0;
-};
-
-// Bonn's "Dome 1" sampling: 151 directions on ten rings (REFERENCE.md §6).
-std::vector<BtfDirection> dome1_directions();
 
 struct DfmfChannel {
   Eigen::VectorXf S;    // k
@@ -26,7 +21,10 @@ struct DfmfChannel {
   Eigen::MatrixXf SxV;  // (width · height) × k
 };
 
+constexpr int kColourModelNone = 0;    // the channels are the values
 constexpr int kColourModelLogYuv = 11;
+// spax-internal, never written: per channel exp(c) − ε (Bonn FMF files with dynamic-range reduction).
+constexpr int kColourModelLogChannels = -1;
 constexpr double kBtfEpsilon = 1e-5;
 inline int spectral_colour_model(std::size_t bands) { return 1000 + static_cast<int>(bands); }
 
@@ -37,6 +35,8 @@ struct DfmfBtf {
   std::vector<std::string> channel_names;   // R, G, B, or wavelengths in nm
   std::vector<DfmfChannel> channels;        // decorrelated, one per name
   float ppmm = 1;                           // texels per mm
+  bool cosine_in_data = false;              // values include cos θ of the light direction
+  std::string xml;                          // the file's XML metadata (spax keeps its spectral basis there)
 
   std::size_t rows() const { return views.size() * lights.size(); }
   std::size_t texels() const { return width * height; }

@@ -176,7 +176,7 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
               const double cos_i = ls.direction.dot(n);
               if (cos_i <= 0) continue;
               if (options.shadows && hf.occluded({hit->position + epsilon * n, ls.direction}, epsilon, ls.distance)) continue;
-              rep.weights(tx, ty, frame.to_local(ls.direction), wo, c);
+              rep.weights_at(hit->u, hit->v, frame.to_local(ls.direction), wo, c);
               const double g = M_PI * ls.irradiance * cos_i;  // π: a white diffuser at normal incidence has Y = intensity
               if (options.mode == RenderMode::SpectralBruteForce) {
                 const std::vector<double>& s = spds[light_spd[l]].spd;

@@ -1,7 +1,7 @@
 add_library(spax_spectral
   wavelength_grid.cpp spectrum.cpp embedded_data.cpp ${CMAKE_BINARY_DIR}/generated/embedded_data.cpp
   observer.cpp illuminant.cpp colorimetry.cpp color_spaces.cpp rgb_space.cpp reflectance_rgb.cpp
-  chromatic_adaptation.cpp delta_e.cpp cct.cpp upsampling.cpp sensor.cpp hdr_merge.cpp camera_response.cpp spectral_reconstruction.cpp photon_transfer.cpp colour_correction.cpp)
+  chromatic_adaptation.cpp delta_e.cpp cct.cpp upsampling.cpp linear_basis.cpp sensor.cpp hdr_merge.cpp camera_response.cpp spectral_reconstruction.cpp photon_transfer.cpp colour_correction.cpp)
 target_include_directories(spax_spectral PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(spax_spectral PUBLIC Eigen3::Eigen)
 # The merge kernel's branch-free loops need the compiler to evaluate both sides of a select

@@ -33,6 +33,10 @@ public:
   // the given σ per band: diag(R Σ Rᵀ)^½ with R the linear reconstruction operator.
   Eigen::VectorXd expected_error(const Eigen::VectorXd& band_sigma) const;
 
+  // The unconstrained reconstruction as a matrix (grid × bands): its columns are spectra whose
+  // combination by the band values is the reconstruction without bounds or PCA pull.
+  const Eigen::MatrixXd& linear_operator() const { return operator_; }
+
   const WavelengthGrid& grid() const { return grid_; }
   std::size_t bands() const { return static_cast<std::size_t>(sensitivity_.rows()); }
 

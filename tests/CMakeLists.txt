@@ -11,7 +11,7 @@ add_executable(spax_tests
   main.cpp test_support.cpp spax_test_files.cpp virtual_scan.cpp
   spectrum_test.cpp observer_test.cpp illuminant_test.cpp color_spaces_test.cpp rgb_space_test.cpp
   chromatic_adaptation_test.cpp delta_e_test.cpp cct_test.cpp upsampling_test.cpp
-  spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp sensor_test.cpp gray_code_test.cpp capture_manifest_test.cpp frame_tiff_test.cpp tac7_test.cpp virtual_scanner_test.cpp hdr_merge_test.cpp camera_response_test.cpp spectral_reconstruction_test.cpp capture_calibration_test.cpp photon_transfer_test.cpp colour_correction_test.cpp delaunay_test.cpp geometry_test.cpp ply_test.cpp gdal_grid_test.cpp opencv_gray_code_test.cpp sample_store_test.cpp texel_clustering_test.cpp dichromatic_fit_test.cpp ward_texel_fit_test.cpp svbrdf_fit_test.cpp ward_ggx_fit_test.cpp nearest_svbrdf_test.cpp randomized_svd_test.cpp dfmf_test.cpp bonn_btf_test.cpp)
+  spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp sensor_test.cpp gray_code_test.cpp capture_manifest_test.cpp frame_tiff_test.cpp tac7_test.cpp virtual_scanner_test.cpp hdr_merge_test.cpp camera_response_test.cpp spectral_reconstruction_test.cpp capture_calibration_test.cpp photon_transfer_test.cpp colour_correction_test.cpp delaunay_test.cpp geometry_test.cpp ply_test.cpp gdal_grid_test.cpp opencv_gray_code_test.cpp sample_store_test.cpp texel_clustering_test.cpp dichromatic_fit_test.cpp ward_texel_fit_test.cpp svbrdf_fit_test.cpp ward_ggx_fit_test.cpp nearest_svbrdf_test.cpp randomized_svd_test.cpp dfmf_test.cpp bonn_btf_test.cpp btf_backend_test.cpp)
 target_link_libraries(spax_tests PRIVATE spax_fit spax_formats spax_render spax_spectral OpenEXR::OpenEXR Catch2::Catch2 ${OPENCV_STRUCTURED_LIGHT} ${OPENCV_CORE})
 target_include_directories(spax_tests SYSTEM PRIVATE ${OPENCV_INCLUDE})
 target_compile_definitions(spax_tests PRIVATE SPAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -23,3 +23,8 @@ foreach(script IN LISTS cli_tests)
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:spax>)
 endforeach()
+
+# A process of its own: its peak resident memory is the BTF compression's alone.
+add_executable(spax_btf_memory_check btf_memory_check.cpp)
+target_link_libraries(spax_btf_memory_check PRIVATE spax_fit spax_render spax_spectral)
+add_test(NAME btf.memory COMMAND spax_btf_memory_check)

@@ -31,8 +31,8 @@ Eigen::MatrixXf decaying(std::size_t rows, std::size_t cols) {
 ColumnBlocks blocks_of(const Eigen::MatrixXf& a, std::size_t block) {
   ColumnBlocks b;
   b.rows = static_cast<std::size_t>(a.rows()), b.cols = static_cast<std::size_t>(a.cols()), b.block = block;
-  b.read = [&a](std::size_t first, std::size_t count, Eigen::MatrixXf& out) {
-    out = a.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count));
+  b.read = [&a](std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& out) {
+    out[0] = a.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count));
   };
   return b;
 }
@@ -43,7 +43,7 @@ TEST_CASE("randomized SVD streamed in column blocks: within 1 % of the exact SVD
   const Eigen::MatrixXf a = decaying(120, 2500);
   std::printf("rank   exact error   randomized error\n");
   for (std::size_t k : {1, 2, 4, 8, 16, 32, 64}) {
-    const TruncatedSvd exact = exact_svd(a, k), fast = randomized_svd(blocks_of(a, 333), k);
+    const TruncatedSvd exact = exact_svd(a, k), fast = randomized_svd(blocks_of(a, 333), k).front();
     std::printf("%4zu   %11.6f   %16.6f\n", k, exact.rel_error, fast.rel_error);
     CHECK(fast.rel_error <= exact.rel_error * 1.01 + 1e-6);
     CHECK(fast.rel_error >= exact.rel_error * (1 - 1e-6) - 1e-7);  // no truncation beats the exact one
@@ -53,7 +53,28 @@ TEST_CASE("randomized SVD streamed in column blocks: within 1 % of the exact SVD
     CHECK((fast.U.transpose() * fast.U - Eigen::MatrixXf::Identity(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k))).cwiseAbs().maxCoeff() < 1e-4f);
     CHECK(fast.S(0) == Approx(exact.S(0)).epsilon(1e-4));
   }
-  const TruncatedSvd one = randomized_svd(blocks_of(a, 100), 8), other = randomized_svd(blocks_of(a, 2500), 8);
-  CHECK(one.rel_error == Approx(other.rel_error).epsilon(1e-9));
+  const TruncatedSvd one = randomized_svd(blocks_of(a, 100), 8).front(), other = randomized_svd(blocks_of(a, 2500), 8).front();
+  CHECK(one.rel_error == Approx(other.rel_error).epsilon(1e-6));  // block products are single precision
   CHECK((one.U * one.SxV.transpose() - other.U * other.SxV.transpose()).cwiseAbs().maxCoeff() < 1e-5f);
+}
+
+TEST_CASE("randomized SVD of several matrices in lockstep: each as if alone, one read per pass") {
+  const Eigen::MatrixXf a = decaying(120, 900), b = 2.0f * decaying(120, 900).cwiseAbs();
+  ColumnBlocks both;
+  both.rows = 120, both.cols = 900, both.block = 250, both.matrices = 2;
+  std::size_t reads = 0;
+  both.read = [&](std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& out) {
+    ++reads;
+    out[0] = a.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count));
+    out[1] = b.middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count));
+  };
+  RandomizedSvdOptions o;
+  const std::vector<TruncatedSvd> lockstep = randomized_svd(both, 8, o);
+  CHECK(reads == 4 * static_cast<std::size_t>(o.power_iterations + 2));  // 4 blocks per pass
+  const TruncatedSvd alone_a = randomized_svd(blocks_of(a, 250), 8).front(), alone_b = randomized_svd(blocks_of(b, 250), 8).front();
+  CHECK(lockstep[0].rel_error == Approx(alone_a.rel_error).epsilon(1e-6));
+  CHECK(lockstep[1].rel_error == Approx(alone_b.rel_error).epsilon(1e-6));
+  CHECK(lockstep[1].error_by_rank.size() == 8);
+  CHECK(lockstep[1].error_by_rank.back() == lockstep[1].rel_error);
+  for (std::size_t j = 1; j < 8; ++j) CHECK(lockstep[1].error_by_rank[j] <= lockstep[1].error_by_rank[j - 1]);
 }

@@ -1,0 +1,189 @@
+#include "fit/btf_resample.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "spectral/parallel.hpp"
+
+namespace spax {
+namespace {
+
+using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Samples of one band seen from one view, as arrays.
+struct SampleSet {
+  std::vector<Eigen::Vector3f> directions;
+  std::vector<float> values, confidence;
+  bool empty() const { return values.empty(); }
+};
+
+// Shepard's estimates at every query direction (rows of `queries`, unit vectors) from `samples`:
+// the value, its kernel weight, and its confidence (the mean sample confidence under the
+// kernel times the coverage by the nearest sample).
+struct Estimates {
+  Eigen::VectorXf value, weight, confidence;
+};
+
+Estimates shepard(const SampleSet& samples, const RowMatrix& queries, const BtfResampleOptions& o, std::vector<float>& scratch) {
+  const auto Q = queries.rows(), S = static_cast<Eigen::Index>(samples.values.size());
+  Estimates e;
+  e.value = e.weight = e.confidence = Eigen::VectorXf::Zero(Q);
+  if (S == 0) return e;
+  RowMatrix dirs(S, 3);
+  for (Eigen::Index s = 0; s < S; ++s) dirs.row(s) = samples.directions[static_cast<std::size_t>(s)].transpose();
+  // Squared chordal distances of unit vectors: 2 − 2 cos.
+  Eigen::ArrayXXf d2 = (2.0f - 2.0f * (queries * dirs.transpose()).array()).max(0.0f);
+  const Eigen::Map<const Eigen::ArrayXf> value(samples.values.data(), S), conf(samples.confidence.data(), S);
+  const std::size_t k = std::min<std::size_t>(o.neighbours, static_cast<std::size_t>(S)) - 1;
+  const float coverage = static_cast<float>(-0.5 / (o.coverage_scale * o.coverage_scale));
+  Eigen::ArrayXf scale(Q), nearest(Q);
+  for (Eigen::Index q = 0; q < Q; ++q) {
+    scratch.resize(static_cast<std::size_t>(S));
+    for (Eigen::Index s = 0; s < S; ++s) scratch[static_cast<std::size_t>(s)] = d2(q, s);
+    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
+    const double sigma = std::max(o.min_bandwidth, o.bandwidth_scale * std::sqrt(static_cast<double>(scratch[k])));
+    scale(q) = static_cast<float>(-0.5 / (sigma * sigma));
+    nearest(q) = *std::min_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+  }
+  const Eigen::ArrayXXf w = (d2.colwise() * scale).exp();
+  const Eigen::ArrayXXf wc = w.rowwise() * conf.transpose();
+  const Eigen::ArrayXf w_sum = w.rowwise().sum(), wc_sum = wc.rowwise().sum();
+  const Eigen::ArrayXf v = (wc.matrix() * value.matrix()).array();
+  for (Eigen::Index q = 0; q < Q; ++q) {
+    if (!(wc_sum(q) > 0)) continue;
+    e.value(q) = v(q) / wc_sum(q);
+    e.weight(q) = wc_sum(q);
+    e.confidence(q) = wc_sum(q) / w_sum(q) * std::exp(coverage * nearest(q));
+  }
+  return e;
+}
+
+float grazing(double cosine, const BtfResampleOptions& o) {
+  return static_cast<float>(std::clamp((cosine - o.grazing_zero) / (o.grazing_full - o.grazing_zero), 0.0, 1.0));
+}
+
+}  // namespace
+
+BtfResampler::BtfResampler(const SampleStore& store, const Heightfield& surface, std::size_t store_row, std::vector<BtfDirection> views,
+                           std::vector<BtfDirection> lights, const BtfResampleOptions& options)
+    : store_(store), surface_(surface), store_row_(store_row), options_(options), white_(white_band(store.bands)) {
+  for (const BtfDirection& d : views) views_.push_back(direction_vector(d));
+  for (const BtfDirection& d : lights) lights_.push_back(direction_vector(d));
+}
+
+void BtfResampler::resample(std::size_t first, std::size_t count, ResampledBlock& out) const {
+  const std::size_t rows = this->rows(), nb = store_.bands.size();
+  out.texels = count, out.rows = rows, out.bands = nb;
+  out.values.resize(count * rows * nb), out.confidence.resize(count * rows);
+  parallel_for_dynamic(count, 4, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) resample_texel(first + i, &out.values[i * rows * nb], &out.confidence[i * rows]);
+  });
+}
+
+void BtfResampler::resample_texel(std::size_t t, float* values, float* confidence) const {
+  const std::size_t nb = store_.bands.size(), nV = views_.size(), nL = lights_.size();
+  const std::size_t x = t % store_.width, y = store_row_ + t / store_.width;
+  const LocalFrame frame = LocalFrame::from_normal(surface_.normal_at(static_cast<double>(x), static_cast<double>(y)));
+
+  // The texel's samples grouped by view (the same ωo within 1e-3), per band.
+  struct View {
+    Eigen::Vector3f wo;
+    std::vector<SampleSet> bands;
+  };
+  std::vector<View> groups;
+  for (const Sample& s : store_.of(t)) {
+    const Vec3 wi = frame.to_local(s.wi.cast<double>()), wo = frame.to_local(s.wo.cast<double>());
+    const float c = grazing(wi.z(), options_) * grazing(wo.z(), options_);
+    if (c <= 0 || !(s.weight > 0)) continue;
+    const Eigen::Vector3f wof = wo.cast<float>();
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const View& v) { return (v.wo - wof).squaredNorm() < 1e-6f; });
+    if (g == groups.end()) groups.push_back({wof, std::vector<SampleSet>(nb)}), g = groups.end() - 1;
+    SampleSet& set = g->bands[s.band];
+    set.directions.push_back(wi.cast<float>()), set.values.push_back(static_cast<float>(s.value / wi.z())), set.confidence.push_back(c);
+  }
+  std::fill(values, values + nV * nL * nb, 0.0f);
+  std::fill(confidence, confidence + nV * nL, 0.0f);
+  const auto G = static_cast<Eigen::Index>(groups.size());
+  if (G == 0) return;
+
+  RowMatrix lights(static_cast<Eigen::Index>(nL), 3);
+  for (std::size_t l = 0; l < nL; ++l) lights.row(static_cast<Eigen::Index>(l)) = lights_[l].cast<float>().transpose();
+  // Within each view, over its lights, for every sampled light: the reference band's estimate
+  // and confidence, and each other band's ratio to it (and whether it has one). Per light l, the
+  // columns are [C·V, C, C·ratio_b…, C·has_b…] of every view, so the pass over views is one
+  // product per light.
+  const Eigen::Index cols = 2 + 2 * static_cast<Eigen::Index>(nb);
+  std::vector<RowMatrix> per_light(nL, RowMatrix::Zero(G, cols));
+  std::vector<float> scratch;
+  std::vector<double> ratio_sum(nb, 0.0), ratio_count(nb, 0.0);
+  for (Eigen::Index g = 0; g < G; ++g) {
+    const SampleSet& ref = groups[static_cast<std::size_t>(g)].bands[white_];
+    const Estimates white = shepard(ref, lights, options_, scratch);
+    for (std::size_t l = 0; l < nL; ++l) {
+      const auto L = static_cast<Eigen::Index>(l);
+      per_light[l](g, 0) = white.confidence(L) * white.value(L), per_light[l](g, 1) = white.confidence(L);
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      const SampleSet& band = groups[static_cast<std::size_t>(g)].bands[b];
+      if (b == white_ || band.empty()) continue;
+      RowMatrix at(static_cast<Eigen::Index>(band.values.size()), 3);
+      for (std::size_t s = 0; s < band.values.size(); ++s) at.row(static_cast<Eigen::Index>(s)) = band.directions[s].transpose();
+      const Estimates reference = shepard(ref, at, options_, scratch);
+      SampleSet ratios;
+      for (std::size_t s = 0; s < band.values.size(); ++s)
+        if (reference.value(static_cast<Eigen::Index>(s)) > 1e-6f) {
+          const float r = band.values[s] / reference.value(static_cast<Eigen::Index>(s));
+          ratios.directions.push_back(band.directions[s]), ratios.values.push_back(r), ratios.confidence.push_back(band.confidence[s]);
+          ratio_sum[b] += r, ++ratio_count[b];
+        }
+      if (ratios.empty()) continue;
+      const Estimates q = shepard(ratios, lights, options_, scratch);
+      for (std::size_t l = 0; l < nL; ++l) {
+        const auto L = static_cast<Eigen::Index>(l);
+        if (q.weight(L) <= 0) continue;
+        const float c = std::max(white.confidence(L), 1e-6f);
+        per_light[l](g, 2 + static_cast<Eigen::Index>(b)) = c * q.value(L), per_light[l](g, 2 + static_cast<Eigen::Index>(nb + b)) = c;
+      }
+    }
+  }
+
+  // Over the views: Gaussian weights in ωo, their width from the views' density.
+  RowMatrix kernel(static_cast<Eigen::Index>(nV), G);
+  Eigen::VectorXf coverage(static_cast<Eigen::Index>(nV)), kernel_sum(static_cast<Eigen::Index>(nV));
+  std::vector<double> gd2(static_cast<std::size_t>(G));
+  for (std::size_t v = 0; v < nV; ++v) {
+    for (Eigen::Index g = 0; g < G; ++g) gd2[static_cast<std::size_t>(g)] = (groups[static_cast<std::size_t>(g)].wo.cast<double>() - views_[v]).squaredNorm();
+    std::vector<double> sorted(gd2);
+    const std::size_t k = std::min<std::size_t>(options_.neighbours, static_cast<std::size_t>(G)) - 1;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+    const double sigma = std::max(options_.min_bandwidth, options_.bandwidth_scale * std::sqrt(sorted[k]));
+    const double nearest2 = *std::min_element(gd2.begin(), gd2.end());
+    coverage(static_cast<Eigen::Index>(v)) = static_cast<float>(std::exp(-0.5 * nearest2 / (options_.coverage_scale * options_.coverage_scale)));
+    double sum = 0;
+    for (Eigen::Index g = 0; g < G; ++g)
+      sum += kernel(static_cast<Eigen::Index>(v), g) = static_cast<float>(std::exp(-0.5 * gd2[static_cast<std::size_t>(g)] / (sigma * sigma)));
+    kernel_sum(static_cast<Eigen::Index>(v)) = static_cast<float>(sum);
+  }
+  std::vector<float> mean_ratio(nb, 0.0f);
+  for (std::size_t b = 0; b < nb; ++b) mean_ratio[b] = ratio_count[b] > 0 ? static_cast<float>(ratio_sum[b] / ratio_count[b]) : 0.0f;
+  RowMatrix sums(static_cast<Eigen::Index>(nV), cols);
+  for (std::size_t l = 0; l < nL; ++l) {
+    sums.noalias() = kernel * per_light[l];
+    for (std::size_t v = 0; v < nV; ++v) {
+      const auto V = static_cast<Eigen::Index>(v);
+      const std::size_t row = v * nL + l;
+      const float white = sums(V, 1) > 0 ? sums(V, 0) / sums(V, 1) : 0.0f;
+      confidence[row] = kernel_sum(V) > 0 ? sums(V, 1) / kernel_sum(V) * coverage(V) : 0.0f;
+      float* out = values + row * nb;
+      for (std::size_t b = 0; b < nb; ++b) {
+        const auto B = static_cast<Eigen::Index>(b);
+        const float ratio = b == white_ ? 1.0f : sums(V, 2 + static_cast<Eigen::Index>(nb) + B) > 0 ? sums(V, 2 + B) / sums(V, 2 + static_cast<Eigen::Index>(nb) + B) : mean_ratio[b];
+        out[b] = std::max(0.0f, white * ratio);
+      }
+    }
+  }
+}
+
+}  // namespace spax

@@ -1,0 +1,114 @@
+#include "fit/btf_scan.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
+#include "spectral/spectral_reconstruction.hpp"
+
+namespace spax {
+namespace {
+
+std::string band_channel_name(const SampleBand& b) {
+  if (b.filter.empty()) return b.light_kind;
+  return std::to_string(static_cast<int>(std::lround(b.centre_nm)));
+}
+
+}  // namespace
+
+BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, const BtfScanOptions& o, const std::function<void(double)>& progress) {
+  const std::size_t texels = store.texels();
+  if (texels == 0 || store.bands.empty()) throw InputError("BTF: the sample store has no texels or bands");
+  const std::vector<BtfDirection> directions = ring_directions(o.sampling);
+  const BtfResampler resampler(store, surface, 0, directions, directions, o.resample);
+  BtfScanResult result;
+  const std::size_t rows = resampler.rows();
+  result.texel_directions = texels * rows;
+
+  // The hole-filling basis from the best-covered of 2 × training_texels texels spread over the raster.
+  std::optional<BtfHoleFiller> filler;
+  if (o.hole_fill) {
+    std::vector<std::size_t> seen;
+    for (std::size_t t = 0; t < texels; ++t)
+      if (store.offsets[t + 1] > store.offsets[t]) seen.push_back(t);
+    if (seen.empty()) throw InputError("BTF: no texel has samples");
+    const std::size_t candidates = std::min(seen.size(), 2 * o.training_texels);
+    ResampledBlock cand;
+    cand.texels = candidates, cand.rows = rows, cand.bands = store.bands.size();
+    cand.values.resize(candidates * rows * cand.bands), cand.confidence.resize(candidates * rows);
+    parallel_for_dynamic(candidates, 4, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        resampler.resample_texel(seen[i * seen.size() / candidates], &cand.values[i * rows * cand.bands], &cand.confidence[i * rows]);
+    });
+    std::vector<std::pair<double, std::size_t>> coverage;
+    for (std::size_t i = 0; i < candidates; ++i)
+      coverage.emplace_back(-std::accumulate(&cand.confidence[i * rows], &cand.confidence[(i + 1) * rows], 0.0), i);
+    std::sort(coverage.begin(), coverage.end());
+    ResampledBlock training;
+    training.texels = std::max<std::size_t>(1, candidates / 2), training.rows = rows, training.bands = cand.bands;
+    for (std::size_t j = 0; j < training.texels; ++j) {
+      const std::size_t i = coverage[j].second;
+      training.values.insert(training.values.end(), &cand.values[i * rows * cand.bands], &cand.values[(i + 1) * rows * cand.bands]);
+      training.confidence.insert(training.confidence.end(), &cand.confidence[i * rows], &cand.confidence[(i + 1) * rows]);
+    }
+    filler.emplace(training, white_band(store.bands), o.fill);
+    result.fill_training_error = filler->training_error();
+  }
+
+  BtfSource source;
+  source.width = store.width, source.height = store.height, source.block = o.block_texels;
+  source.views = source.lights = directions;
+  for (const SampleBand& b : store.bands) source.channel_names.push_back(band_channel_name(b));
+  source.colour_model = spectral_colour_model(store.bands.size());
+  ResampledBlock block;
+  double confidence_sum = 0;
+  std::size_t confidence_texels = 0, reads = 0;
+  const std::size_t blocks_per_pass = (texels + o.block_texels - 1) / o.block_texels;
+  const double total_reads = static_cast<double>(blocks_per_pass) * (o.dfmf.svd.power_iterations + 2);
+  source.read = [&](std::size_t first, std::size_t count, std::vector<float>& values) {
+    const auto start = std::chrono::steady_clock::now();
+    resampler.resample(first, count, block);
+    if (reads < blocks_per_pass)  // the first pass: the confidence before filling
+      for (std::size_t i = 0; i < count; ++i)
+        if (store.offsets[first + i + 1] > store.offsets[first + i])
+          confidence_sum += std::accumulate(&block.confidence[i * rows], &block.confidence[(i + 1) * rows], 0.0) / static_cast<double>(rows), ++confidence_texels;
+    if (filler) filler->fill(block);
+    values.swap(block.values);
+    result.resample_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (progress) progress(std::min(1.0, static_cast<double>(++reads) / total_reads));
+  };
+  result.compression = compress_dfmf(source, o.dfmf);
+  result.mean_confidence = confidence_texels ? confidence_sum / static_cast<double>(confidence_texels) : 0.0;
+  return result;
+}
+
+Material btf_material(DfmfBtf btf, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WavelengthGrid& grid) {
+  if (btf.width != raster.width || btf.height != raster.height || static_cast<std::size_t>(sensitivities.rows()) != btf.channels.size())
+    throw std::invalid_argument("btf_material: the BTF does not match the raster or the bands");
+  const SpectralReconstruction reconstruction(grid, sensitivities);
+  btf.ppmm = static_cast<float>(1 / raster.pitch_mm);
+  Material m;
+  m.heightfield = Heightfield(raster.width, raster.height, raster.pitch_mm, raster.height_mm);
+  m.representations.push_back(std::make_shared<BtfDfmfRepresentation>(std::move(btf), grid, reconstruction.linear_operator().cast<float>()));
+  return m;
+}
+
+SampleStore thin_samples(const SampleStore& store, double fraction, std::uint64_t seed) {
+  SampleStore out;
+  out.width = store.width, out.height = store.height, out.bands = store.bands;
+  out.offsets.push_back(0);
+  for (std::size_t t = 0; t < store.texels(); ++t) {
+    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + t);
+    std::uniform_real_distribution<double> u;
+    for (const Sample& s : store.of(t))
+      if (u(rng) >= fraction) out.samples.push_back(s);
+    out.offsets.push_back(out.samples.size());
+  }
+  return out;
+}
+
+}  // namespace spax

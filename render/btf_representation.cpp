@@ -1,0 +1,62 @@
+#include "render/btf_representation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "spectral/error.hpp"
+
+namespace spax {
+
+BtfDfmfRepresentation::BtfDfmfRepresentation(DfmfBtf btf, const WavelengthGrid& grid, Eigen::MatrixXf basis)
+    : btf_(std::move(btf)), grid_(grid), basis_(std::move(basis)), views_(btf_.views), lights_(btf_.lights) {
+  btf_.validate("btf-dfmf");
+  if (basis_.rows() != static_cast<Eigen::Index>(grid_.count) || basis_.cols() != static_cast<Eigen::Index>(btf_.channels.size()))
+    throw InputError("btf-dfmf: the spectral basis is " + std::to_string(basis_.rows()) + " × " + std::to_string(basis_.cols()) + ", not " +
+                     std::to_string(grid_.count) + " wavelengths × " + std::to_string(btf_.channels.size()) + " channels");
+  if (!basis_.allFinite()) throw InputError("btf-dfmf: the spectral basis has values that are not finite");
+  for (const BtfDirection& l : btf_.lights)
+    light_cosine_.push_back(btf_.cosine_in_data ? static_cast<float>(1 / std::max(std::cos(static_cast<double>(l.theta)), 0.05)) : 1.0f);
+}
+
+void BtfDfmfRepresentation::accumulate(std::size_t t, double weight, const DirectionWeights& view, const DirectionWeights& light,
+                                       std::span<double> out) const {
+  const std::size_t n = btf_.channels.size();
+  float decoded[64];
+  std::vector<float> big;
+  float* d = decoded;
+  if (n > 64) big.resize(n), d = big.data();
+  for (int a = 0; a < view.count; ++a)
+    for (int b = 0; b < light.count; ++b) {
+      const double w = weight * view.weight[a] * light.weight[b];
+      if (w == 0) continue;
+      btf_.decode(t, view.index[a], light.index[b], d);
+      const double scale = w * light_cosine_[light.index[b]];
+      for (std::size_t i = 0; i < n; ++i) out[i] += scale * d[i];
+    }
+}
+
+void BtfDfmfRepresentation::values(std::size_t t, const Vec3& wi, const Vec3& wo, std::span<double> out) const {
+  std::fill(out.begin(), out.end(), 0.0);
+  accumulate(t, 1, views_.weights(wo), lights_.weights(wi), out);
+}
+
+void BtfDfmfRepresentation::weights(std::size_t x, std::size_t y, const Vec3& wi, const Vec3& wo, std::span<double> c) const {
+  values(y * btf_.width + x, wi, wo, c);
+  for (double& v : c) v = std::max(v, 0.0) / M_PI;
+}
+
+void BtfDfmfRepresentation::weights_at(double u, double v, const Vec3& wi, const Vec3& wo, std::span<double> c) const {
+  std::fill(c.begin(), c.end(), 0.0);
+  const DirectionWeights view = views_.weights(wo), light = lights_.weights(wi);
+  const double x = std::clamp(u, 0.0, static_cast<double>(btf_.width - 1)), y = std::clamp(v, 0.0, static_cast<double>(btf_.height - 1));
+  const std::size_t x0 = static_cast<std::size_t>(x), y0 = static_cast<std::size_t>(y);
+  const std::size_t x1 = std::min(x0 + 1, btf_.width - 1), y1 = std::min(y0 + 1, btf_.height - 1);
+  const double fx = x - static_cast<double>(x0), fy = y - static_cast<double>(y0);
+  accumulate(y0 * btf_.width + x0, (1 - fx) * (1 - fy), view, light, c);
+  if (fx > 0) accumulate(y0 * btf_.width + x1, fx * (1 - fy), view, light, c);
+  if (fy > 0) accumulate(y1 * btf_.width + x0, (1 - fx) * fy, view, light, c);
+  if (fx > 0 && fy > 0) accumulate(y1 * btf_.width + x1, fx * fy, view, light, c);
+  for (double& w : c) w = std::max(w, 0.0) / M_PI;
+}
+
+}  // namespace spax
