@@ -47,7 +47,7 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
   struct Sums {
     SvbrdfRecovery out;
     std::vector<double> normal_err, alpha_err, phi_err, kd_err, rerender_rel;
-    double diff2 = 0, truth2 = 0, measured2 = 0;
+    double diff2 = 0, truth2 = 0, measured2 = 0, floor2 = 0;
   } sums[2];  // smooth, all
   std::vector<double> c(2), btf_values(btf_rep ? btf_rep->basis_count() : 0);
   WardFitSettings model;
@@ -106,14 +106,18 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
       // Only where the true surface is lit and seen: a shadowed sample is the heightfield's
       // business (the renderer shadows with it), not the BRDF's.
       if (hf.occluded({point + epsilon * surface.normal, wi}, epsilon, 1e4) || hf.occluded({point + epsilon * surface.normal, wo}, epsilon, 1e4)) continue;
-      true_rep->weights(tx, ty, surface.to_local(wi), surface.to_local(wo), c);
-      double f = 0, norm = 0;
-      const auto kd = true_rep->basis(tx, ty, 0), ks = true_rep->basis(tx, ty, 1);
-      for (std::size_t k = 0; k < kd.size(); ++k) {
-        const double w = response(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(k));
-        f += w * (c[0] * kd[k] + c[1] * ks[k]), norm += w;
-      }
-      const double true_value = M_PI * f / norm * cos_i;
+      // π f of the truth in band b (its value per cos θi).
+      auto true_pi_f = [&](const Vec3& in, const Vec3& out_dir) {
+        true_rep->weights(tx, ty, surface.to_local(in), surface.to_local(out_dir), c);
+        double f = 0, norm = 0;
+        const auto kd = true_rep->basis(tx, ty, 0), ks = true_rep->basis(tx, ty, 1);
+        for (std::size_t k = 0; k < kd.size(); ++k) {
+          const double w = response(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(k));
+          f += w * (c[0] * kd[k] + c[1] * ks[k]), norm += w;
+        }
+        return M_PI * f / norm;
+      };
+      const double true_value = true_pi_f(wi, wo) * cos_i;
       double predicted;
       if (fit_rep) {
         predicted = ward_model_value(shape, fit.kd[t * nb + b], fit.ks[t * nb + b], model, wi, wo);
@@ -122,6 +126,15 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
         const Vec3 li = frame.to_local(wi);
         btf_rep->values(t, li, frame.to_local(wo), btf_values);
         predicted = std::max(btf_values[b], 0.0) * std::max(li.z(), 0.0);
+        // The truth itself tabulated on the BTF's sampling and interpolated the same way.
+        const DirectionWeights vw = btf_rep->view_sampling().weights(frame.to_local(wo)), lw = btf_rep->light_sampling().weights(li);
+        double floor = 0;
+        for (int p = 0; p < vw.count; ++p)
+          for (int q = 0; q < lw.count; ++q)
+            floor += vw.weight[p] * lw.weight[q] *
+                     true_pi_f(frame.to_world(direction_vector(btf_rep->btf().lights[lw.index[q]])), frame.to_world(direction_vector(btf_rep->btf().views[vw.index[p]])));
+        floor *= std::max(li.z(), 0.0);
+        S.floor2 += (floor - true_value) * (floor - true_value);
       }
       S.diff2 += (predicted - true_value) * (predicted - true_value), S.truth2 += true_value * true_value;
       S.measured2 += (s.value - true_value) * (s.value - true_value);
@@ -143,6 +156,7 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     out.kd_dE00_mean = S.kd_err.empty() ? NAN : sum / static_cast<double>(S.kd_err.size());
     out.rerender_rel_rmse = S.truth2 > 0 ? std::sqrt(S.diff2 / S.truth2) : NAN;
     out.measured_rel_rmse = S.truth2 > 0 ? std::sqrt(S.measured2 / S.truth2) : NAN;
+    out.sampling_floor_rel_rmse = btf_rep && S.truth2 > 0 ? std::sqrt(S.floor2 / S.truth2) : NAN;
     out.rerender_rel_median = median(S.rerender_rel, NAN);
   }
   result.smooth = sums[0].out, result.all = sums[1].out;

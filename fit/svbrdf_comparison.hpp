@@ -1,4 +1,4 @@
-// A scanned SVBRDF against the material that was simulated: normal, roughness, anisotropy axis
+// A scanned SVBRDF (or BTF) against the material that was simulated: normal, roughness, anisotropy axis
 // and diffuse colour per texel, heights, and the fit's predictions of samples held out of it
 // against the true material's values for the same directions (noise-free).
 #pragma once
@@ -19,6 +19,9 @@ struct SvbrdfRecovery {
   double rerender_rel_rmse = 0;   // ‖fit − truth‖ / ‖truth‖ over the held-out samples
   double rerender_rel_median = 0; // median |fit − truth| / (truth + 0.01) over them
   double measured_rel_rmse = 0;   // ‖measured − truth‖ / ‖truth‖: how far the held-out samples themselves are from the truth
+  // A BTF only: the same for the truth itself tabulated on the BTF's direction sampling and
+  // interpolated as the BTF is (no measurement, no compression): what the sampling can hold.
+  double sampling_floor_rel_rmse = 0;
   std::size_t texels = 0, specular_texels = 0, anisotropic_texels = 0, held_out_samples = 0;
 };
 

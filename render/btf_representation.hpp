@@ -30,6 +30,8 @@ public:
   void weights_at(double u, double v, const Vec3& wi, const Vec3& wo, std::span<double> c) const override;
 
   const DfmfBtf& btf() const { return btf_; }
+  const DirectionInterpolation& view_sampling() const { return views_; }
+  const DirectionInterpolation& light_sampling() const { return lights_; }
   // grid.count × channels
   const Eigen::MatrixXf& spectral_basis() const { return basis_; }
   // The decoded channel values at texel t for directions in the local frame (π f, not yet / π).

@@ -121,3 +121,76 @@ TEST_CASE("Bonn DFMF files: write then read is exact for f32 and for half, an in
   CHECK_THROWS_WITH(write_bonn_dfmf(dir / "nan.btf", bad), Catch::Matchers::Contains("not finite"));
   CHECK(!std::filesystem::exists(dir / "nan.btf"));
 }
+
+namespace {
+
+template <typename T>
+void put(std::string& s, T v) { s.append(reinterpret_cast<const char*>(&v), sizeof v); }
+
+// An FMF file written byte by byte from btflib's layout (write_ubo_fmf): the common header
+// (version 1: no cosine flag, XML or channel names, so RGB), the sampling, the size, no
+// rotations, header version 2, the reduction method, a 2 × 1 height map, then one factorisation
+// whose rows are (view · nL + light) · 3 + channel.
+std::string fmf_file(std::uint32_t reduction, const Eigen::MatrixXf& U, const Eigen::MatrixXf& SxV, std::uint32_t nv, std::uint32_t nl, std::uint32_t w, std::uint32_t h) {
+  std::string s = "!FMF12FCER", head;
+  put(head, std::uint32_t{1});
+  head += std::string(240, '\0');
+  put(head, 1.0f);
+  for (int i = 0; i < 3; ++i) put(head, 1.0f);
+  put(s, static_cast<std::uint32_t>(head.size() + 4));
+  s += head;
+  put(s, nv);
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    put(s, 0.1f * v), put(s, 0.0f), put(s, nl);
+    for (std::uint32_t l = 0; l < nl; ++l) put(s, 0.2f * l), put(s, 1.0f);
+  }
+  put(s, w), put(s, h), put(s, std::uint32_t{0});
+  put(s, std::uint8_t{2}), put(s, reduction), put(s, std::uint32_t{2}), put(s, std::uint32_t{1}), put(s, std::uint16_t{0}), put(s, std::uint16_t{0});
+  const auto k = static_cast<std::uint32_t>(U.cols());
+  put(s, k), put(s, std::uint8_t{4}), put(s, k), put(s, static_cast<std::uint32_t>(U.rows())), put(s, static_cast<std::uint32_t>(SxV.rows()));
+  for (std::uint32_t j = 0; j < k; ++j) put(s, 1.0f);
+  for (Eigen::Index r = 0; r < U.rows(); ++r)
+    for (Eigen::Index j = 0; j < k; ++j) put(s, U(r, j));
+  for (Eigen::Index r = 0; r < SxV.rows(); ++r)
+    for (Eigen::Index j = 0; j < k; ++j) put(s, SxV(r, j));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Bonn FMF files decode exactly as their single factorisation, with and without log dynamic range") {
+  test::TempDir dir;
+  const std::uint32_t nv = 3, nl = 4, w = 3, h = 2, k = 2;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.1f, 1.0f);
+  const Eigen::MatrixXf U = Eigen::MatrixXf::NullaryExpr(nv * nl * 3, k, [&] { return u(rng); });
+  const Eigen::MatrixXf SxV = Eigen::MatrixXf::NullaryExpr(w * h, k, [&] { return u(rng); });
+  for (std::uint32_t reduction : {0u, 1u}) {
+    const auto path = dir.path() / ("f" + std::to_string(reduction) + ".btf");
+    std::ofstream(path, std::ios::binary) << fmf_file(reduction, U, SxV, nv, nl, w, h);
+    const DfmfBtf b = read_bonn_btf(path);
+    REQUIRE(b.channels.size() == 3);
+    CHECK(b.channel_names == std::vector<std::string>{"R", "G", "B"});
+    CHECK(b.views.size() == nv);
+    CHECK(b.lights.size() == nl);
+    float out[3];
+    for (std::uint32_t t = 0; t < w * h; ++t)
+      for (std::uint32_t v = 0; v < nv; ++v)
+        for (std::uint32_t l = 0; l < nl; ++l) {
+          b.decode(t, v, l, out);
+          for (std::uint32_t c = 0; c < 3; ++c) {
+            const float direct = U.row((v * nl + l) * 3 + c).dot(SxV.row(t));
+            CHECK(out[c] == Approx(reduction ? std::exp(direct) - 1e-5f : direct).epsilon(1e-5));
+          }
+        }
+    // Truncated anywhere past the header: an error naming the file and the byte.
+    const std::string bytes = fmf_file(reduction, U, SxV, nv, nl, w, h);
+    for (std::size_t cut : {bytes.size() - 1, bytes.size() - 40, std::size_t{400}}) {
+      std::ofstream(dir.path() / "cut.btf", std::ios::binary) << bytes.substr(0, cut);
+      CHECK_THROWS_WITH(read_bonn_btf(dir.path() / "cut.btf"), Catch::Contains("cut.btf: at byte"));
+    }
+  }
+  // A DFMF file cannot hold the log channels as they are.
+  std::ofstream(dir.path() / "log.btf", std::ios::binary) << fmf_file(1, U, SxV, nv, nl, w, h);
+  CHECK_THROWS_WITH(write_bonn_dfmf(dir.path() / "out.btf", read_bonn_btf(dir.path() / "log.btf")), Catch::Contains("logarithmic"));
+}
