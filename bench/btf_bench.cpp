@@ -33,41 +33,45 @@ int btf(int argc, char** argv) {
   std::printf("synthetic capture: %zu × %zu texels, %zu bands, %zu samples per texel; Dome 1: %zu direction pairs; %u cores\n", side, side, bands + 1,
               capture.store.samples.size() / texels, pairs, cores);
 
-  ResampledBlock block;
-  Stopwatch resample_clock;
-  resampler.resample(0, texels, block);
-  const double resample_s = resample_clock.seconds();
-
-  Stopwatch fill_clock;
-  ResampledBlock training = block;  // learn from every texel here
+  // One pass in blocks of 128 texels, as the scan reads them (one buffer, reused).
+  const std::size_t block_texels = 128;
+  ResampledBlock block, training;
+  resampler.resample(0, std::min(texels, 2 * block_texels), training);
+  Stopwatch learn_clock;
   const BtfHoleFiller filler(training, 0);
-  filler.fill(block);
-  const double fill_s = fill_clock.seconds();
+  const double learn_s = learn_clock.seconds();
+  double resample_s = 0, project_s = 0;
+  for (std::size_t first = 0; first < texels; first += block_texels) {
+    Stopwatch resample_clock;
+    resampler.resample(first, std::min(block_texels, texels - first), block);
+    resample_s += resample_clock.seconds();
+    Stopwatch project_clock;
+    filler.fill(block);
+    project_s += project_clock.seconds();
+  }
+  block = {}, training = {};
 
-  BtfSource source;
-  source.width = source.height = side, source.block = 128, source.views = source.lights = dome;
-  for (std::size_t b = 0; b <= bands; ++b) source.channel_names.push_back(std::to_string(b));
-  source.colour_model = spectral_colour_model(bands + 1);
-  source.read = [&](std::size_t first, std::size_t count, std::vector<float>& values) {
-    const std::size_t n = pairs * (bands + 1);
-    values.assign(block.values.begin() + static_cast<std::ptrdiff_t>(first * n), block.values.begin() + static_cast<std::ptrdiff_t>((first + count) * n));
-  };
-  DfmfOptions options;
-  options.components = 16;
-  Stopwatch compress_clock;
-  const DfmfCompression dfmf = compress_dfmf(source, options);
-  const double compress_s = compress_clock.seconds();
+  // The whole backend as spax scan runs it: the basis from the best-covered 128 of 256 texels,
+  // then every pass of the lockstep DFMF (16 components, 1 power iteration) resampling and
+  // filling its blocks again.
+  BtfScanOptions options;
+  Stopwatch scan_clock;
+  const BtfScanResult scan = scan_btf(capture.store, flat, options);
+  const double scan_s = scan_clock.seconds();
+  const double compress_s = scan_s - scan.resample_seconds;
 
   const double bonn = 4.2e6 * 22801 / ((25.0 + 8.0) * 3600 * 8);
   auto rate = [&](double s) { return texel_pairs / s / cores; };
-  const double total = rate(resample_s + fill_s + compress_s);
-  std::printf("resampling     %8.2f s  %10.3g texel·pairs/s/core\n", resample_s, rate(resample_s));
-  std::printf("hole filling   %8.2f s  %10.3g texel·pairs/s/core (basis from all %zu texels, then every texel projected)\n", fill_s, rate(fill_s), texels);
-  std::printf("compression    %8.2f s  %10.3g texel·pairs/s/core (%zu channels × 16 components, %zu passes)\n", compress_s, rate(compress_s), bands + 1, dfmf.passes);
-  std::printf("all three      %8.2f s  %10.3g texel·pairs/s/core; Bonn 2011: %.3g, so %.1f× (goal ≥ 20×)\n", resample_s + fill_s + compress_s, total, bonn, total / bonn);
-  std::printf("{\"bench\":\"btf\",\"texels\":%zu,\"pairs\":%zu,\"bands\":%zu,\"cores\":%u,\"resample_per_core\":%.4g,\"fill_per_core\":%.4g,\"compress_per_core\":%.4g,"
-              "\"total_per_core\":%.4g,\"bonn_per_core\":%.4g,\"ratio\":%.3g,\"luminance_error\":%.4g}\n",
-              texels, pairs, bands + 1, cores, rate(resample_s), rate(fill_s), rate(compress_s), total, bonn, total / bonn, dfmf.channel_error[0]);
+  std::printf("one resampling pass      %8.2f s  %10.3g texel·pairs/s/core\n", resample_s, rate(resample_s));
+  std::printf("hole-filling basis       %8.2f s  (NMF of %zu texels, as the scan's 128 best of 256)\n", learn_s, std::min(texels, 2 * block_texels));
+  std::printf("one hole-filling pass    %8.2f s  %10.3g texel·pairs/s/core\n", project_s, rate(project_s));
+  std::printf("the backend end to end   %8.2f s  %10.3g texel·pairs/s/core: %zu passes of resampling + filling (%.2f s), SVD and the rest (%.2f s)\n", scan_s,
+              rate(scan_s), scan.compression.passes, scan.resample_seconds, compress_s);
+  std::printf("Bonn 2011 (resampling + compression): %.3g texel·pairs/s/core; spax end to end: %.1f× (goal ≥ 20×)\n", bonn, rate(scan_s) / bonn);
+  std::printf("{\"bench\":\"btf\",\"texels\":%zu,\"pairs\":%zu,\"bands\":%zu,\"cores\":%u,\"resample_per_core\":%.4g,\"fill_per_core\":%.4g,\"end_to_end_per_core\":%.4g,"
+              "\"passes\":%zu,\"bonn_per_core\":%.4g,\"ratio\":%.3g,\"luminance_error\":%.4g}\n",
+              texels, pairs, bands + 1, cores, rate(resample_s), rate(project_s), rate(scan_s), scan.compression.passes, bonn, rate(scan_s) / bonn,
+              scan.compression.channel_error[0]);
   return 0;
 }
 

@@ -88,7 +88,8 @@ void BtfHoleFiller::fill_texel(float* values, const float* confidence, std::size
     }
   for (double& m : mean_ratio) m = counted > 0 ? m / counted : 0.0;
   for (Eigen::Index r = 0; r < R; ++r) {
-    const float filled = c(r) * x(r) + (1 - c(r)) * std::max(0.0f, projection(r));
+    const float keep = std::min(1.0f, c(r) / static_cast<float>(options_.trusted));
+    const float filled = keep * x(r) + (1 - keep) * std::max(0.0f, projection(r));
     float* v = values + static_cast<std::size_t>(r) * bands;
     for (std::size_t b = 0; b < bands; ++b) {
       const double ratio = x(r) > 1e-8f ? v[b] / x(r) : mean_ratio[b];

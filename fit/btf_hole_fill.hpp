@@ -2,8 +2,8 @@
 // the confidence as the weight) learned from the best-covered texels' ABRDFs in the reference
 // band; every texel's ABRDF projected onto it by confidence-weighted non-negative least squares
 // with a prior toward the mean ABRDF (scaled to the texel) whose weight grows as confidence
-// falls; the projection blended with the interpolant by confidence. Other bands keep their ratio
-// to the reference band.
+// falls; the projection blended with the interpolant by confidence (rows measured well enough
+// keep the interpolant). Other bands keep their ratio to the reference band.
 #pragma once
 #include <cstddef>
 
@@ -17,6 +17,9 @@ struct HoleFillOptions {
   std::size_t components = 8;
   int iterations = 40;
   double prior = 0.1;  // the mean-ABRDF prior's weight at confidence 0 (relative to a measured row's 1)
+  // Rows at least this confident keep their interpolant; below, the projection blends in
+  // linearly (all of it at confidence 0). A low-rank basis cannot beat the measurement itself.
+  double trusted = 0.5;
 };
 
 class BtfHoleFiller {

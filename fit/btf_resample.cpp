@@ -103,19 +103,21 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
     SampleSet& set = g->bands[s.band];
     set.directions.push_back(wi.cast<float>()), set.values.push_back(static_cast<float>(s.value / wi.z())), set.confidence.push_back(c);
   }
-  std::fill(values, values + nV * nL * nb, 0.0f);
-  std::fill(confidence, confidence + nV * nL, 0.0f);
   const auto G = static_cast<Eigen::Index>(groups.size());
-  if (G == 0) return;
+  if (G == 0) {  // never seen: nothing known, nothing trusted (every pair is written below otherwise)
+    std::fill(values, values + nV * nL * nb, 0.0f);
+    std::fill(confidence, confidence + nV * nL, 0.0f);
+    return;
+  }
 
   RowMatrix lights(static_cast<Eigen::Index>(nL), 3);
   for (std::size_t l = 0; l < nL; ++l) lights.row(static_cast<Eigen::Index>(l)) = lights_[l].cast<float>().transpose();
   // Within each view, over its lights, for every sampled light: the reference band's estimate
-  // and confidence, and each other band's ratio to it (and whether it has one). Per light l, the
-  // columns are [C·V, C, C·ratio_b…, C·has_b…] of every view, so the pass over views is one
-  // product per light.
-  const Eigen::Index cols = 2 + 2 * static_cast<Eigen::Index>(nb);
-  std::vector<RowMatrix> per_light(nL, RowMatrix::Zero(G, cols));
+  // and confidence, and each other band's ratio to it (and whether it has one), stored per light
+  // and view as the columns [C·V, C, C·ratio_b…, C·has_b…] that the pass over views sums.
+  const std::size_t cols = 2 + 2 * nb;
+  std::vector<float> per_light(nL * static_cast<std::size_t>(G) * cols, 0.0f);
+  auto column = [&](std::size_t l, Eigen::Index g) { return &per_light[(l * static_cast<std::size_t>(G) + static_cast<std::size_t>(g)) * cols]; };
   std::vector<float> scratch;
   std::vector<double> ratio_sum(nb, 0.0), ratio_count(nb, 0.0);
   for (Eigen::Index g = 0; g < G; ++g) {
@@ -123,7 +125,7 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
     const Estimates white = shepard(ref, lights, options_, scratch);
     for (std::size_t l = 0; l < nL; ++l) {
       const auto L = static_cast<Eigen::Index>(l);
-      per_light[l](g, 0) = white.confidence(L) * white.value(L), per_light[l](g, 1) = white.confidence(L);
+      column(l, g)[0] = white.confidence(L) * white.value(L), column(l, g)[1] = white.confidence(L);
     }
     for (std::size_t b = 0; b < nb; ++b) {
       const SampleSet& band = groups[static_cast<std::size_t>(g)].bands[b];
@@ -144,42 +146,45 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
         const auto L = static_cast<Eigen::Index>(l);
         if (q.weight(L) <= 0) continue;
         const float c = std::max(white.confidence(L), 1e-6f);
-        per_light[l](g, 2 + static_cast<Eigen::Index>(b)) = c * q.value(L), per_light[l](g, 2 + static_cast<Eigen::Index>(nb + b)) = c;
+        column(l, g)[2 + b] = c * q.value(L), column(l, g)[2 + nb + b] = c;
       }
     }
   }
+  std::vector<float> mean_ratio(nb, 0.0f);
+  for (std::size_t b = 0; b < nb; ++b) mean_ratio[b] = ratio_count[b] > 0 ? static_cast<float>(ratio_sum[b] / ratio_count[b]) : 0.0f;
 
-  // Over the views: Gaussian weights in ωo, their width from the views' density.
-  RowMatrix kernel(static_cast<Eigen::Index>(nV), G);
-  Eigen::VectorXf coverage(static_cast<Eigen::Index>(nV)), kernel_sum(static_cast<Eigen::Index>(nV));
-  std::vector<double> gd2(static_cast<std::size_t>(G));
+  // Over the views: Gaussian weights in ωo, their width from the views' density, truncated where
+  // a view's weight is below 1e-4 of the largest (beyond about 4σ).
+  std::vector<double> gd2(static_cast<std::size_t>(G)), sorted;
+  std::vector<std::pair<std::size_t, float>> contributors;
+  std::vector<float> sums(cols);
   for (std::size_t v = 0; v < nV; ++v) {
     for (Eigen::Index g = 0; g < G; ++g) gd2[static_cast<std::size_t>(g)] = (groups[static_cast<std::size_t>(g)].wo.cast<double>() - views_[v]).squaredNorm();
-    std::vector<double> sorted(gd2);
+    sorted.assign(gd2.begin(), gd2.end());
     const std::size_t k = std::min<std::size_t>(options_.neighbours, static_cast<std::size_t>(G)) - 1;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
     const double sigma = std::max(options_.min_bandwidth, options_.bandwidth_scale * std::sqrt(sorted[k]));
     const double nearest2 = *std::min_element(gd2.begin(), gd2.end());
-    coverage(static_cast<Eigen::Index>(v)) = static_cast<float>(std::exp(-0.5 * nearest2 / (options_.coverage_scale * options_.coverage_scale)));
-    double sum = 0;
-    for (Eigen::Index g = 0; g < G; ++g)
-      sum += kernel(static_cast<Eigen::Index>(v), g) = static_cast<float>(std::exp(-0.5 * gd2[static_cast<std::size_t>(g)] / (sigma * sigma)));
-    kernel_sum(static_cast<Eigen::Index>(v)) = static_cast<float>(sum);
-  }
-  std::vector<float> mean_ratio(nb, 0.0f);
-  for (std::size_t b = 0; b < nb; ++b) mean_ratio[b] = ratio_count[b] > 0 ? static_cast<float>(ratio_sum[b] / ratio_count[b]) : 0.0f;
-  RowMatrix sums(static_cast<Eigen::Index>(nV), cols);
-  for (std::size_t l = 0; l < nL; ++l) {
-    sums.noalias() = kernel * per_light[l];
-    for (std::size_t v = 0; v < nV; ++v) {
-      const auto V = static_cast<Eigen::Index>(v);
+    const float coverage = static_cast<float>(std::exp(-0.5 * nearest2 / (options_.coverage_scale * options_.coverage_scale)));
+    double kernel_sum = 0;
+    contributors.clear();
+    for (std::size_t g = 0; g < static_cast<std::size_t>(G); ++g) {
+      const double w = std::exp(-0.5 * (gd2[g] - nearest2) / (sigma * sigma));  // relative to the nearest view's
+      kernel_sum += w;
+      if (w > 1e-4) contributors.emplace_back(g, static_cast<float>(w));
+    }
+    for (std::size_t l = 0; l < nL; ++l) {
+      std::fill(sums.begin(), sums.end(), 0.0f);
+      for (const auto& [g, w] : contributors) {
+        const float* p = &per_light[(l * static_cast<std::size_t>(G) + g) * cols];
+        for (std::size_t c = 0; c < cols; ++c) sums[c] += w * p[c];
+      }
       const std::size_t row = v * nL + l;
-      const float white = sums(V, 1) > 0 ? sums(V, 0) / sums(V, 1) : 0.0f;
-      confidence[row] = kernel_sum(V) > 0 ? sums(V, 1) / kernel_sum(V) * coverage(V) : 0.0f;
+      const float white = sums[1] > 0 ? sums[0] / sums[1] : 0.0f;
+      confidence[row] = static_cast<float>(sums[1] / kernel_sum) * coverage;
       float* out = values + row * nb;
       for (std::size_t b = 0; b < nb; ++b) {
-        const auto B = static_cast<Eigen::Index>(b);
-        const float ratio = b == white_ ? 1.0f : sums(V, 2 + static_cast<Eigen::Index>(nb) + B) > 0 ? sums(V, 2 + B) / sums(V, 2 + static_cast<Eigen::Index>(nb) + B) : mean_ratio[b];
+        const float ratio = b == white_ ? 1.0f : sums[2 + nb + b] > 0 ? sums[2 + b] / sums[2 + nb + b] : mean_ratio[b];
         out[b] = std::max(0.0f, white * ratio);
       }
     }

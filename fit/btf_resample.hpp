@@ -21,8 +21,10 @@ namespace spax {
 struct BtfResampleOptions {
   // Gaussian σ = bandwidth_scale × the distance (chordal, on the unit sphere) to the
   // `neighbours`-th nearest sample: wide where samples are sparse, narrow where dense.
-  std::size_t neighbours = 3;
-  double bandwidth_scale = 0.6;
+  // k = 2, scale 0.5: where one sample is much nearer than the next, it dominates (a Dome
+  // direction 1° from a captured view takes that view, not a blend with views 20° away).
+  std::size_t neighbours = 2;
+  double bandwidth_scale = 0.5;
   double min_bandwidth = 0.02;  // rad
   // Confidence falls with the distance to the nearest sample, over this scale (rad).
   double coverage_scale = 0.15;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <map>
 
 #include "fit/height_comparison.hpp"
@@ -48,6 +49,7 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     SvbrdfRecovery out;
     std::vector<double> normal_err, alpha_err, phi_err, kd_err, rerender_rel;
     double diff2 = 0, truth2 = 0, measured2 = 0, floor2 = 0;
+    std::map<std::uint16_t, std::array<double, 3>> region;  // per truth region: diff², truth², floor²
   } sums[2];  // smooth, all
   std::vector<double> c(2), btf_values(btf_rep ? btf_rep->basis_count() : 0);
   WardFitSettings model;
@@ -135,8 +137,13 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
                      true_pi_f(frame.to_world(direction_vector(btf_rep->btf().lights[lw.index[q]])), frame.to_world(direction_vector(btf_rep->btf().views[vw.index[p]])));
         floor *= std::max(li.z(), 0.0);
         S.floor2 += (floor - true_value) * (floor - true_value);
+        if (!truth.regions.empty()) S.region[truth.regions[tt]][2] += (floor - true_value) * (floor - true_value);
       }
       S.diff2 += (predicted - true_value) * (predicted - true_value), S.truth2 += true_value * true_value;
+      if (!truth.regions.empty()) {
+        std::array<double, 3>& region = S.region[truth.regions[tt]];
+        region[0] += (predicted - true_value) * (predicted - true_value), region[1] += true_value * true_value;
+      }
       S.measured2 += (s.value - true_value) * (s.value - true_value);
       S.rerender_rel.push_back(std::abs(predicted - true_value) / (true_value + 0.01));
       ++out.held_out_samples;
@@ -157,6 +164,9 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     out.rerender_rel_rmse = S.truth2 > 0 ? std::sqrt(S.diff2 / S.truth2) : NAN;
     out.measured_rel_rmse = S.truth2 > 0 ? std::sqrt(S.measured2 / S.truth2) : NAN;
     out.sampling_floor_rel_rmse = btf_rep && S.truth2 > 0 ? std::sqrt(S.floor2 / S.truth2) : NAN;
+    for (const auto& [index, sums] : S.region)
+      if (sums[1] > 0 && index < truth.region_names.size())
+        out.regions.push_back({truth.region_names[index], std::sqrt(sums[0] / sums[1]), btf_rep ? std::sqrt(sums[2] / sums[1]) : NAN});
     out.rerender_rel_median = median(S.rerender_rel, NAN);
   }
   result.smooth = sums[0].out, result.all = sums[1].out;

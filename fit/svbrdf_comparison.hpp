@@ -3,6 +3,8 @@
 // against the true material's values for the same directions (noise-free).
 #pragma once
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "fit/scan_pipeline.hpp"
 #include "render/capture.hpp"
@@ -22,6 +24,11 @@ struct SvbrdfRecovery {
   // A BTF only: the same for the truth itself tabulated on the BTF's direction sampling and
   // interpolated as the BTF is (no measurement, no compression): what the sampling can hold.
   double sampling_floor_rel_rmse = 0;
+  struct Region {
+    std::string name;
+    double rerender_rel_rmse = 0, sampling_floor_rel_rmse = 0;  // the floor: a BTF only
+  };
+  std::vector<Region> regions;  // the held-out relative RMSE per region of the truth
   std::size_t texels = 0, specular_texels = 0, anisotropic_texels = 0, held_out_samples = 0;
 };
 

@@ -32,7 +32,7 @@ expect_error 2 "standard" -- "$SPAX" scan "$T/nostd" -o "$T/x.spax"
 "$SPAX" simulate --material builtin:tile --material-resolution 32 --resolution 16 --turntable-steps 1 --white-leds 1 --filtered-leds 0 \
   --projector off -o "$T/noproj" --quiet
 expect_error 2 "has no projector" -- "$SPAX" scan "$T/noproj" -o "$T/x.spax"
-expect_error 2 "--model 'phong': use ward-gm, ward-duer, ward or blinn-phong" -- "$SPAX" scan "$T/cap" -o "$T/x.spax" --model phong
+expect_error 2 "--model 'phong': use ward-gm, ward-duer, ward, blinn-phong or btf" -- "$SPAX" scan "$T/cap" -o "$T/x.spax" --model phong
 expect_error 2 "--threads 0: give 1 to 4096" -- "$SPAX" scan "$T/cap" -o "$T/x.spax" --threads 0
 expect_error 2 "manifest.xml" -- "$SPAX" scan "$T/none" -o "$T/x.spax"
 expect_error 2 "--size 'large': use small or medium" -- "$SPAX" demo --size large -o "$T/d"
