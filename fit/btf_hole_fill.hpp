@@ -19,7 +19,7 @@ struct HoleFillOptions {
   double prior = 0.1;  // the mean-ABRDF prior's weight at confidence 0 (relative to a measured row's 1)
   // Rows at least this confident keep their interpolant; below, the projection blends in
   // linearly (all of it at confidence 0). A low-rank basis cannot beat the measurement itself.
-  double trusted = 0.5;
+  double trusted = 0.25;
 };
 
 class BtfHoleFiller {

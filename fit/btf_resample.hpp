@@ -26,8 +26,11 @@ struct BtfResampleOptions {
   std::size_t neighbours = 2;
   double bandwidth_scale = 0.5;
   double min_bandwidth = 0.02;  // rad
-  // Confidence falls with the distance to the nearest sample, over this scale (rad).
-  double coverage_scale = 0.15;
+  // Confidence falls with the distance to the nearest sample, over this scale (rad): about the
+  // LED spacing of a TAC7 dome (20°), so a pair between two captured lights counts as measured
+  // and one far from every captured view does not. (At 0.15 rad most measured pairs fell below
+  // the hole-filling threshold and the filled BTF was worse: terracotta 18.6 % off the truth.)
+  double coverage_scale = 0.35;
   // Samples at grazing angles count less: confidence 1 above cos θ = 0.5, 0 at cos θ = 0.087 (85°).
   double grazing_full = 0.5, grazing_zero = 0.087;
 };
