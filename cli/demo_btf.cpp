@@ -162,7 +162,9 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
     j.begin_object().key("variant").value(v.name).key("removed_fraction").value(v.drop).key("hole_filling").value(v.fill);
     j.key("rerender_rel_rmse").value(v.comparison.smooth.rerender_rel_rmse).key("rerender_rel_median").value(v.comparison.smooth.rerender_rel_median);
     j.key("rerender_rel_rmse_all_texels").value(v.comparison.all.rerender_rel_rmse).key("sampling_floor_rel_rmse").value(v.comparison.smooth.sampling_floor_rel_rmse);
-    j.key("measured_rel_rmse").value(v.comparison.smooth.measured_rel_rmse).key("seconds").value(v.seconds).end_object();
+    j.key("measured_rel_rmse").value(v.comparison.smooth.measured_rel_rmse).key("seconds").value(v.seconds).key("regions").begin_object();
+    for (const SvbrdfRecovery::Region& r : v.comparison.smooth.regions) j.key(r.name).value(r.rerender_rel_rmse);
+    j.end_object().end_object();
   }
   j.end_array().key("regions").begin_array();
   for (const SvbrdfRecovery::Region& r : main.regions)
@@ -195,9 +197,14 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
          << "</td><td>" << format_fixed(v.comparison.smooth.rerender_rel_median, 4) << "</td><td>" << format_fixed(v.seconds, 0) << "</td></tr>\n";
   html << "<tr><td>sampling floor (the truth on the same directions)</td><td>" << format_fixed(main.sampling_floor_rel_rmse, 4) << "</td><td>"
        << format_fixed(variants[0].comparison.all.sampling_floor_rel_rmse, 4) << "</td><td></td><td></td></tr>\n</table>\n";
-  html << "<p>Per region of the tile (all samples, hole filling; smooth texels):</p>\n<table><tr><th>region</th><th>relative RMSE</th><th>sampling floor</th></tr>\n";
-  for (const SvbrdfRecovery::Region& r : main.regions)
-    html << "<tr><td>" << r.name << "</td><td>" << format_fixed(r.rerender_rel_rmse, 4) << "</td><td>" << format_fixed(r.sampling_floor_rel_rmse, 4) << "</td></tr>\n";
+  html << "<p>Per region of the tile (smooth texels): each variant, and the sampling floor.</p>\n<table><tr><th>region</th>";
+  for (const Variant& v : variants) html << "<th>" << v.name << "</th>";
+  html << "<th>sampling floor</th></tr>\n";
+  for (std::size_t i = 0; i < main.regions.size(); ++i) {
+    html << "<tr><td>" << main.regions[i].name << "</td>";
+    for (const Variant& v : variants) html << "<td>" << (i < v.comparison.smooth.regions.size() ? format_fixed(v.comparison.smooth.regions[i].rerender_rel_rmse, 4) : "") << "</td>";
+    html << "<td>" << format_fixed(main.regions[i].sampling_floor_rel_rmse, 4) << "</td></tr>\n";
+  }
   html << "</table>\n";
   html << "<h2>Error against component count</h2>\n<p>The luminance channel (ln Σ bands) of the central " << table.texels << " texels, " << table.rows
        << " direction pairs: the streamed randomized SVD against the exact SVD (worst ratio " << format_fixed(worst_ratio, 4) << ").</p>\n" << error_plot(table);
@@ -214,8 +221,12 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
 
   if (!demo.quiet) {
     std::printf("sampling floor (the truth on the same directions): %s over smooth texels\n", format_fixed(main.sampling_floor_rel_rmse, 4).c_str());
-    for (const SvbrdfRecovery::Region& r : main.regions)
-      std::printf("  %-22s held-out relative RMSE %s, sampling floor %s\n", r.name.c_str(), format_fixed(r.rerender_rel_rmse, 4).c_str(), format_fixed(r.sampling_floor_rel_rmse, 4).c_str());
+    std::printf("per region (smooth texels): the four variants above in order, then the sampling floor\n");
+    for (std::size_t i = 0; i < main.regions.size(); ++i) {
+      std::printf("  %-22s", main.regions[i].name.c_str());
+      for (const Variant& v : variants) std::printf(" %8s", i < v.comparison.smooth.regions.size() ? format_fixed(v.comparison.smooth.regions[i].rerender_rel_rmse, 4).c_str() : "");
+      std::printf(" %8s\n", format_fixed(main.regions[i].sampling_floor_rel_rmse, 4).c_str());
+    }
     std::printf("error against components (luminance, %zu texels): randomized / exact worst ratio %s over 1..%zu\n", table.texels, format_fixed(worst_ratio, 4).c_str(), max_k);
     for (std::size_t k : {1, 2, 4, 8, 16, 32, 64})
       std::printf("  %2zu components: randomized %s, exact %s\n", k, format_fixed(table.randomized[k - 1], 5).c_str(), format_fixed(table.exact[k - 1], 5).c_str());

@@ -128,13 +128,16 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
         const Vec3 li = frame.to_local(wi);
         btf_rep->values(t, li, frame.to_local(wo), btf_values);
         predicted = std::max(btf_values[b], 0.0) * std::max(li.z(), 0.0);
-        // The truth itself tabulated on the BTF's sampling and interpolated the same way.
+        // The truth itself tabulated on the BTF's sampling as a perfect measurement would give it
+        // (its sample value over the scanned frame's cos θi), interpolated the same way.
         const DirectionWeights vw = btf_rep->view_sampling().weights(frame.to_local(wo)), lw = btf_rep->light_sampling().weights(li);
         double floor = 0;
         for (int p = 0; p < vw.count; ++p)
-          for (int q = 0; q < lw.count; ++q)
-            floor += vw.weight[p] * lw.weight[q] *
-                     true_pi_f(frame.to_world(direction_vector(btf_rep->btf().lights[lw.index[q]])), frame.to_world(direction_vector(btf_rep->btf().views[vw.index[p]])));
+          for (int q = 0; q < lw.count; ++q) {
+            const Vec3 dl = direction_vector(btf_rep->btf().lights[lw.index[q]]), in = frame.to_world(dl);
+            const double measured = true_pi_f(in, frame.to_world(direction_vector(btf_rep->btf().views[vw.index[p]]))) * std::max(in.dot(surface.normal), 0.0);
+            floor += vw.weight[p] * lw.weight[q] * measured / std::max(dl.z(), 1e-3);
+          }
         floor *= std::max(li.z(), 0.0);
         S.floor2 += (floor - true_value) * (floor - true_value);
         if (!truth.regions.empty()) S.region[truth.regions[tt]][2] += (floor - true_value) * (floor - true_value);
