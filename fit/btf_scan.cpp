@@ -18,6 +18,33 @@ std::string band_channel_name(const SampleBand& b) {
   return std::to_string(static_cast<int>(std::lround(b.centre_nm)));
 }
 
+// The hole-filling basis's training set: the best-covered `count` of 2 × count seen texels spread
+// over the raster, resampled.
+ResampledBlock best_covered(const BtfResampler& resampler, const SampleStore& store, std::size_t count) {
+  std::vector<std::size_t> seen;
+  for (std::size_t t = 0; t < store.texels(); ++t)
+    if (store.offsets[t + 1] > store.offsets[t]) seen.push_back(t);
+  if (seen.empty()) throw InputError("BTF: no texel has samples");
+  const std::size_t rows = resampler.rows(), nb = store.bands.size(), candidates = std::min(seen.size(), 2 * count);
+  ResampledBlock cand;
+  cand.texels = candidates, cand.rows = rows, cand.bands = nb;
+  cand.values.resize(candidates * rows * nb), cand.confidence.resize(candidates * rows);
+  parallel_for_dynamic(candidates, 4, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) resampler.resample_texel(seen[i * seen.size() / candidates], &cand.values[i * rows * nb], &cand.confidence[i * rows]);
+  });
+  std::vector<std::pair<double, std::size_t>> coverage;
+  for (std::size_t i = 0; i < candidates; ++i) coverage.emplace_back(-std::accumulate(&cand.confidence[i * rows], &cand.confidence[(i + 1) * rows], 0.0), i);
+  std::sort(coverage.begin(), coverage.end());
+  ResampledBlock best;
+  best.texels = std::max<std::size_t>(1, candidates / 2), best.rows = rows, best.bands = nb;
+  for (std::size_t j = 0; j < best.texels; ++j) {
+    const std::size_t i = coverage[j].second;
+    best.values.insert(best.values.end(), &cand.values[i * rows * nb], &cand.values[(i + 1) * rows * nb]);
+    best.confidence.insert(best.confidence.end(), &cand.confidence[i * rows], &cand.confidence[(i + 1) * rows]);
+  }
+  return best;
+}
+
 }  // namespace
 
 BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, const BtfScanOptions& o, const std::function<void(double)>& progress) {
@@ -29,33 +56,9 @@ BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, con
   const std::size_t rows = resampler.rows();
   result.texel_directions = texels * rows;
 
-  // The hole-filling basis from the best-covered of 2 × training_texels texels spread over the raster.
   std::optional<BtfHoleFiller> filler;
   if (o.hole_fill) {
-    std::vector<std::size_t> seen;
-    for (std::size_t t = 0; t < texels; ++t)
-      if (store.offsets[t + 1] > store.offsets[t]) seen.push_back(t);
-    if (seen.empty()) throw InputError("BTF: no texel has samples");
-    const std::size_t candidates = std::min(seen.size(), 2 * o.training_texels);
-    ResampledBlock cand;
-    cand.texels = candidates, cand.rows = rows, cand.bands = store.bands.size();
-    cand.values.resize(candidates * rows * cand.bands), cand.confidence.resize(candidates * rows);
-    parallel_for_dynamic(candidates, 4, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        resampler.resample_texel(seen[i * seen.size() / candidates], &cand.values[i * rows * cand.bands], &cand.confidence[i * rows]);
-    });
-    std::vector<std::pair<double, std::size_t>> coverage;
-    for (std::size_t i = 0; i < candidates; ++i)
-      coverage.emplace_back(-std::accumulate(&cand.confidence[i * rows], &cand.confidence[(i + 1) * rows], 0.0), i);
-    std::sort(coverage.begin(), coverage.end());
-    ResampledBlock training;
-    training.texels = std::max<std::size_t>(1, candidates / 2), training.rows = rows, training.bands = cand.bands;
-    for (std::size_t j = 0; j < training.texels; ++j) {
-      const std::size_t i = coverage[j].second;
-      training.values.insert(training.values.end(), &cand.values[i * rows * cand.bands], &cand.values[(i + 1) * rows * cand.bands]);
-      training.confidence.insert(training.confidence.end(), &cand.confidence[i * rows], &cand.confidence[(i + 1) * rows]);
-    }
-    filler.emplace(training, white_band(store.bands), o.fill);
+    filler.emplace(best_covered(resampler, store, o.training_texels), white_band(store.bands), o.fill);
     result.fill_training_error = filler->training_error();
   }
 

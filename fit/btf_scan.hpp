@@ -26,8 +26,6 @@ struct BtfScanOptions {
   HoleFillOptions fill;
   std::size_t training_texels = 128;  // for the hole-filling basis: the best-covered of twice as many
   std::size_t block_texels = 128;     // resampled at a time
-  // Experiments only: this fraction of each texel's samples is dropped before resampling.
-  double drop_fraction = 0;
 };
 
 struct BtfScanResult {

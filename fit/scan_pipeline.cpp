@@ -77,7 +77,6 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
     r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
     const Heightfield surface(raster.width, raster.height, raster.pitch_mm, raster.height_mm);
     if (o.keep_store) r.store = store;
-    if (o.btf_options.drop_fraction > 0) store = std::make_shared<const SampleStore>(thin_samples(*store, o.btf_options.drop_fraction));
     cached.reset();
     r.btf = scan_btf(*store, surface, o.btf_options, [&](double f) { report("btf", f); });
     store.reset();
