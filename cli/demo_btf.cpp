@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/demo_page.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/scan_report.hpp"
 #include "fit/randomized_svd.hpp"
@@ -18,10 +19,6 @@
 
 namespace spax::cli {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 struct Variant {
   std::string name;
@@ -150,10 +147,7 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
   double worst_ratio = 0;
   for (std::size_t k = 0; k < max_k; ++k) worst_ratio = std::max(worst_ratio, table.randomized[k] / std::max(table.exact[k], 1e-12));
 
-  for (const char* illuminant : {"D65", "A"})
-    for (const auto& [name, file] : {std::pair{"truth", work / "capture" / "truth.spax"}, std::pair{"btf", work / "material.spax"}})
-      run_render({"spax", "render", file.string(), "--illuminant", illuminant, "--light", "dir:35,60", "--view", "20,0", "--size", "384x384", "--quiet", "-o",
-                  (work / (std::string("render_") + name + "_" + illuminant + ".png")).string()});
+  const std::string renders = render_truth_beside(work, "btf", "the BTF");
 
   Json j;
   j.begin_object().key("size").value(demo.size).key("model").value("btf");
@@ -182,8 +176,7 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
   write_file_atomically(work / "report.json", j.str() + "\n");
 
   std::ostringstream html;
-  html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>spax demo: BTF</title><style>body{font-family:sans-serif;max-width:62em;margin:2em auto}"
-          "td,th{padding:.2em .8em;text-align:left}</style></head><body>\n<h1>spax demo: builtin:tile as a BTF</h1>\n";
+  html << demo_page_head("spax demo: BTF") << "<h1>spax demo: builtin:tile as a BTF</h1>\n";
   html << "<p>The virtual tac7 capture (" << demo.capture.frames.size() << " frames, " << demo.held_out.size() << " white LEDs held out), resampled onto "
        << scan.btf.compression.btf.views.size() << " × " << scan.btf.compression.btf.lights.size() << " view and light directions per texel ("
        << scan.btf.compression.btf.channels.size() << " spectral channels), holes filled, and compressed as DFMF with up to "
@@ -213,9 +206,7 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
     html << "<tr><td>" << k << "</td><td>" << format_fixed(table.randomized[k - 1], 5) << "</td><td>" << format_fixed(table.exact[k - 1], 5) << "</td><td>"
          << format_fixed(table.randomized[k - 1] / std::max(table.exact[k - 1], 1e-12), 4) << "</td></tr>\n";
   html << "</table>\n";
-  for (const char* illuminant : {"D65", "A"})
-    html << "<p>Under " << illuminant << ", light from 35° at azimuth 60°, viewed from 20°: the truth, then the BTF.<br><img src=\"render_truth_" << illuminant
-         << ".png\"> <img src=\"render_btf_" << illuminant << ".png\"></p>\n";
+  html << renders;
   html << "</body></html>\n";
   write_file_atomically(work / "index.html", html.str());
 

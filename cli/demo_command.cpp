@@ -10,6 +10,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/demo_btf.hpp"
+#include "cli/demo_page.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/scan_report.hpp"
 #include "fit/svbrdf_comparison.hpp"
@@ -24,30 +25,24 @@ namespace spax::cli {
 namespace {
 
 const char* kDemoHelp =
-    "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward] [--threads N] [--quiet]\n\n"
+    "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward|btf] [--btf-components K]\n"
+    "                 [--btf-sampling dome1|RINGS] [--threads N] [--quiet]\n\n"
     "The main job on built-in data: builtin:tile (a glazed relief tile with a brushed-metal band)\n"
     "captured by the virtual builtin:tac7 with sensor noise (small: 192² cameras, 2 turntable steps,\n"
     "exposures of 0.25, 1 and 4 ms, 30 white LEDs, 4 LEDs behind 10 filters; medium: 320², 3 steps), scanned with every\n"
     "sixth white LED held out, audited, and compared with the truth: median normal, roughness and\n"
     "anisotropy-axis errors, kd ΔE00 under D65, height RMSE, and the held-out samples' relative\n"
     "RMSE. Writes DIR (default spax-demo; must not exist) with capture/, material.spax, audit/,\n"
-    "report.json and index.html, and prints the table.\n";
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
+    "report.json and index.html, and prints the table.\n\n"
+    "--model btf scans it with the BTF backend instead (--btf-components, --btf-sampling as spax scan) and\n"
+    "reports the held-out error with and without hole filling, with all samples and 30 % removed, per\n"
+    "region and against the sampling floor, and the error against component count (about 9 minutes).\n";
 
 struct Goal {
   const char* key;
   const char* what;
   double value, limit;  // limit ≤ 0: no goal
 };
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
-}
 
 }  // namespace
 
@@ -98,10 +93,7 @@ int run_demo(const std::vector<std::string>& argv) {
   const double audit_s = seconds_since(t);
 
   // Renders of the truth and the scan side by side, for the page.
-  for (const char* illuminant : {"D65", "A"})
-    for (const auto& [name, file] : {std::pair{"truth", work / "capture" / "truth.spax"}, std::pair{"scan", work / "material.spax"}})
-      run_render({"spax", "render", file.string(), "--illuminant", illuminant, "--light", "dir:35,60", "--view", "20,0", "--size", "384x384", "--quiet", "-o",
-                  (work / (std::string("render_") + name + "_" + illuminant + ".png")).string()});
+  const std::string renders = render_truth_beside(work, "scan", "the scan");
 
   // 4. Against the truth.
   const Material truth = read_spax(work / "capture" / "truth.spax");
@@ -139,8 +131,7 @@ int run_demo(const std::vector<std::string>& argv) {
   write_file_atomically(work / "report.json", j.str() + "\n");
 
   std::ostringstream html;
-  html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>spax demo</title><style>body{font-family:sans-serif;max-width:60em;margin:2em auto}"
-          "td,th{padding:.2em .8em;text-align:left}.ok{color:#070}.miss{color:#a00}</style></head><body>\n";
+  html << demo_page_head("spax demo", ".ok{color:#070}.miss{color:#a00}");
   html << "<h1>spax demo: builtin:tile through the virtual tac7</h1>\n<p>" << html_escape(size) << " capture: " << capture.frames.size()
        << " frames; " << scan.samples << " samples on " << scan.geometry.raster.width << "×" << scan.geometry.raster.height
        << " texels; " << held_out.size() << " white LEDs held out of the fit.</p>\n<p>Recovery over the " << rec.texels << " texels where the tile is smooth at the texel's scale (its normal turns by less than "
@@ -152,9 +143,7 @@ int run_demo(const std::vector<std::string>& argv) {
   html << "</table>\n<p>Timing: simulate " << format_fixed(simulate_s, 1) << " s, scan " << format_fixed(scan_s, 1) << " s, audit "
        << format_fixed(audit_s, 1) << " s.</p>\n<p>The scanned material's audit (spectral against RGB relighting): <a href=\"audit/index.html\">audit/index.html</a>. "
        << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n";
-  for (const char* illuminant : {"D65", "A"})
-    html << "<p>Under " << illuminant << ", light from 35° at azimuth 60°, viewed from 20°: the truth, then the scan.<br><img src=\"render_truth_" << illuminant
-         << ".png\"> <img src=\"render_scan_" << illuminant << ".png\"></p>\n";
+  html << renders;
   html << "</body></html>\n";
   write_file_atomically(work / "index.html", html.str());
   folder.commit();

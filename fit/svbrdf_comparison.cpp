@@ -64,7 +64,10 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
     const Vec3 point(u * hf.pitch(), v * hf.pitch(), hf.height_at(u, v));
     const Eigen::Vector3f& nl = true_rep->normal[tt];
     const Vec3 true_normal = surface.to_world(Vec3(nl.x(), nl.y(), nl.z()).normalized());
-    const WardShape& shape = fit_rep ? fit.shape[t] : WardShape{};
+    static const WardShape no_shape;  // a BTF has none
+    const WardShape& shape = fit_rep ? fit.shape[t] : no_shape;
+    // The scanned heightfield's frame at the texel, in which a BTF is given.
+    const LocalFrame scanned = LocalFrame::from_normal(scan.material.heightfield.normal_at(static_cast<double>(t % r.width), static_cast<double>(t / r.width)));
     // Smooth: the geometric normal half a raster cell away on either axis stays within smooth_deg.
     const double half = 0.5 * r.pitch_mm / hf.pitch();
     double turn = 0;
@@ -124,7 +127,7 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
       if (fit_rep) {
         predicted = ward_model_value(shape, fit.kd[t * nb + b], fit.ks[t * nb + b], model, wi, wo);
       } else {  // the BTF in the scanned heightfield's frame at the texel; channel b is band b
-        const LocalFrame frame = LocalFrame::from_normal(scan.material.heightfield.normal_at(static_cast<double>(t % r.width), static_cast<double>(t / r.width)));
+        const LocalFrame& frame = scanned;
         const Vec3 li = frame.to_local(wi);
         btf_rep->values(t, li, frame.to_local(wo), btf_values);
         predicted = std::max(btf_values[b], 0.0) * std::max(li.z(), 0.0);

@@ -65,6 +65,15 @@ BigBuffer<float> read_floats(const SpaxReader& reader, const MapInfo& m) {
   return out;
 }
 
+// The manifest's errors name the file, the line and the element.
+InputError manifest_error(const std::string& source, const XmlNode& node, const std::string& problem) {
+  return InputError(source + ": manifest line " + std::to_string(node.line) + ": <" + node.name + ">: " + problem);
+}
+const std::string& required_attribute(const std::string& source, const XmlNode& node, const char* key) {
+  if (const std::string* v = node.attribute(key)) return *v;
+  throw manifest_error(source, node, std::string("missing attribute '") + key + "'");
+}
+
 // A map that must have this shape, as floats.
 BigBuffer<float> read_array(const SpaxReader& reader, const std::string& name, std::uint32_t width, std::uint32_t height, std::uint32_t channels,
                             const std::string& source) {
@@ -78,13 +87,8 @@ BigBuffer<float> read_array(const SpaxReader& reader, const std::string& name, s
 
 std::shared_ptr<const Representation> read_btf_representation(const SpaxReader& reader, const XmlNode& rep, const WavelengthGrid& grid, std::uint32_t w,
                                                               std::uint32_t h, const std::string& source) {
-  auto fail = [&](const XmlNode& node, const std::string& problem) {
-    return InputError(source + ": manifest line " + std::to_string(node.line) + ": <" + node.name + ">: " + problem);
-  };
-  auto required = [&](const XmlNode& node, const char* key) -> const std::string& {
-    if (const std::string* v = node.attribute(key)) return *v;
-    throw fail(node, std::string("missing attribute '") + key + "'");
-  };
+  auto fail = [&](const XmlNode& node, const std::string& problem) { return manifest_error(source, node, problem); };
+  auto required = [&](const XmlNode& node, const char* key) -> const std::string& { return required_attribute(source, node, key); };
   DfmfBtf b;
   b.width = w, b.height = h;
   const std::string& model = required(rep, "colour_model");
@@ -256,13 +260,8 @@ Material read_spax(const std::filesystem::path& path) {
   const std::string source = path.string();
   const SpaxReader reader(path);
   const XmlNode& material_node = *reader.manifest().child("material");
-  auto fail = [&](const XmlNode& node, const std::string& problem) {
-    return InputError(source + ": manifest line " + std::to_string(node.line) + ": <" + node.name + ">: " + problem);
-  };
-  auto required = [&](const XmlNode& node, const char* key) -> const std::string& {
-    if (const std::string* v = node.attribute(key)) return *v;
-    throw fail(node, std::string("missing attribute '") + key + "'");
-  };
+  auto fail = [&](const XmlNode& node, const std::string& problem) { return manifest_error(source, node, problem); };
+  auto required = [&](const XmlNode& node, const char* key) -> const std::string& { return required_attribute(source, node, key); };
   auto real = [&](const XmlNode& node, const char* key) {
     const std::string& text = required(node, key);
     double v = 0;
@@ -299,14 +298,7 @@ Material read_spax(const std::filesystem::path& path) {
   const XmlNode& rep = child(material_node, "representation");
   const std::string& type = required(rep, "type");
   if (type != "svbrdf" && type != "dichromatic" && type != "btf-dfmf") throw fail(rep, "representation type '" + type + "' is not supported by this spax");
-  auto load = [&](const std::string& name, std::uint32_t channels) {
-    const MapInfo& m = reader.map(name);
-    if (m.width != w || m.height != h || m.channels != channels || (m.dtype != Dtype::F32 && m.dtype != Dtype::F16))
-      throw InputError(source + ": map '" + name + "' is " + std::to_string(m.width) + "x" + std::to_string(m.height) + "x" +
-                       std::to_string(m.channels) + " " + dtype_name(m.dtype) + "; expected " + std::to_string(w) + "x" +
-                       std::to_string(h) + "x" + std::to_string(channels) + " f32 or f16");
-    return read_floats(reader, m);
-  };
+  auto load = [&](const std::string& name, std::uint32_t channels) { return read_array(reader, name, w, h, channels, source); };
   const std::size_t texels = std::size_t(w) * h;
   auto load_normals = [&](const std::string& name) {
     const BigBuffer<float> normal = load(name, 3);
