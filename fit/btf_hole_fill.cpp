@@ -64,7 +64,10 @@ void BtfHoleFiller::fill_texel(float* values, const float* confidence, std::size
   const Eigen::VectorXf a = c + prior_weight;
   const Eigen::VectorXf target = (c.cwiseProduct(x) + prior_weight.cwiseProduct(scale * mean_)).cwiseQuotient(a.cwiseMax(1e-12f));
   // min Σ a (target − W h)², h ≥ 0: the K × K normal equations by projected coordinate descent.
-  const Eigen::MatrixXf aw = basis_.array().colwise() * a.array();
+  // The rows × K product goes through a buffer per thread: a temporary this size per texel would
+  // be mapped and faulted in each time.
+  thread_local Eigen::MatrixXf aw;
+  aw = basis_.array().colwise() * a.array();
   const Eigen::MatrixXd gram = (basis_.transpose() * aw).cast<double>();
   const Eigen::VectorXd rhs = (aw.transpose() * target).cast<double>();
   Eigen::VectorXd h = Eigen::VectorXd::Zero(K);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -26,6 +27,27 @@ struct Estimates {
   Eigen::VectorXf value, weight, confidence;
 };
 
+// The smallest and the (k + 1)-th smallest of d[0 … n), k < n: a running insertion for the
+// few neighbours a bandwidth takes (one pass, no copy), nth_element beyond.
+std::pair<float, float> nearest_and_kth(const float* d, std::size_t n, std::size_t k, std::vector<float>& scratch) {
+  constexpr std::size_t kFew = 8;
+  if (k >= kFew) {
+    scratch.assign(d, d + n);
+    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
+    return {*std::min_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k) + 1), scratch[k]};
+  }
+  float best[kFew];
+  std::fill(best, best + k + 1, std::numeric_limits<float>::infinity());
+  for (std::size_t s = 0; s < n; ++s) {
+    float x = d[s];
+    if (!(x < best[k])) continue;
+    std::size_t i = k;
+    for (; i > 0 && best[i - 1] > x; --i) best[i] = best[i - 1];
+    best[i] = x;
+  }
+  return {best[0], best[k]};
+}
+
 Estimates shepard(const SampleSet& samples, const RowMatrix& queries, const BtfResampleOptions& o, std::vector<float>& scratch) {
   const auto Q = queries.rows(), S = static_cast<Eigen::Index>(samples.values.size());
   Estimates e;
@@ -33,29 +55,23 @@ Estimates shepard(const SampleSet& samples, const RowMatrix& queries, const BtfR
   if (S == 0) return e;
   RowMatrix dirs(S, 3);
   for (Eigen::Index s = 0; s < S; ++s) dirs.row(s) = samples.directions[static_cast<std::size_t>(s)].transpose();
-  // Squared chordal distances of unit vectors: 2 − 2 cos.
-  Eigen::ArrayXXf d2 = (2.0f - 2.0f * (queries * dirs.transpose()).array()).max(0.0f);
+  // Squared chordal distances of unit vectors: 2 − 2 cos; a query's distances side by side.
+  const RowMatrix d2 = (2.0f - 2.0f * (queries * dirs.transpose()).array()).max(0.0f).matrix();
   const Eigen::Map<const Eigen::ArrayXf> value(samples.values.data(), S), conf(samples.confidence.data(), S);
   const std::size_t k = std::min<std::size_t>(o.neighbours, static_cast<std::size_t>(S)) - 1;
   const float coverage = static_cast<float>(-0.5 / (o.coverage_scale * o.coverage_scale));
-  Eigen::ArrayXf scale(Q), nearest(Q);
+  Eigen::ArrayXf w(S);
   for (Eigen::Index q = 0; q < Q; ++q) {
-    scratch.resize(static_cast<std::size_t>(S));
-    for (Eigen::Index s = 0; s < S; ++s) scratch[static_cast<std::size_t>(s)] = d2(q, s);
-    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
-    const double sigma = std::max(o.min_bandwidth, o.bandwidth_scale * std::sqrt(static_cast<double>(scratch[k])));
-    scale(q) = static_cast<float>(-0.5 / (sigma * sigma));
-    nearest(q) = *std::min_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k) + 1);
-  }
-  const Eigen::ArrayXXf w = (d2.colwise() * scale).exp();
-  const Eigen::ArrayXXf wc = w.rowwise() * conf.transpose();
-  const Eigen::ArrayXf w_sum = w.rowwise().sum(), wc_sum = wc.rowwise().sum();
-  const Eigen::ArrayXf v = (wc.matrix() * value.matrix()).array();
-  for (Eigen::Index q = 0; q < Q; ++q) {
-    if (!(wc_sum(q) > 0)) continue;
-    e.value(q) = v(q) / wc_sum(q);
-    e.weight(q) = wc_sum(q);
-    e.confidence(q) = wc_sum(q) / w_sum(q) * std::exp(coverage * nearest(q));
+    const auto [nearest, kth] = nearest_and_kth(d2.row(q).data(), static_cast<std::size_t>(S), k, scratch);
+    const double sigma = std::max(o.min_bandwidth, o.bandwidth_scale * std::sqrt(static_cast<double>(kth)));
+    w = (Eigen::Map<const Eigen::ArrayXf>(d2.row(q).data(), S) * static_cast<float>(-0.5 / (sigma * sigma))).exp();
+    const float w_sum = w.sum();
+    w *= conf;
+    const float wc_sum = w.sum();
+    if (!(wc_sum > 0)) continue;
+    e.value(q) = (w * value).sum() / wc_sum;
+    e.weight(q) = wc_sum;
+    e.confidence(q) = wc_sum / w_sum * std::exp(coverage * nearest);
   }
   return e;
 }
@@ -113,11 +129,12 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
   RowMatrix lights(static_cast<Eigen::Index>(nL), 3);
   for (std::size_t l = 0; l < nL; ++l) lights.row(static_cast<Eigen::Index>(l)) = lights_[l].cast<float>().transpose();
   // Within each view, over its lights, for every sampled light: the reference band's estimate
-  // and confidence, and each other band's ratio to it (and whether it has one), stored per light
-  // and view as the columns [C·V, C, C·ratio_b…, C·has_b…] that the pass over views sums.
+  // and confidence, and each other band's ratio to it (and whether it has one), stored per view
+  // as the columns [C·V, C, C·ratio_b…, C·has_b…] that the pass over views sums. A column holds
+  // all lights side by side, so that pass is one long SIMD loop per contributing view.
   const std::size_t cols = 2 + 2 * nb;
-  std::vector<float> per_light(nL * static_cast<std::size_t>(G) * cols, 0.0f);
-  auto column = [&](std::size_t l, Eigen::Index g) { return &per_light[(l * static_cast<std::size_t>(G) + static_cast<std::size_t>(g)) * cols]; };
+  std::vector<float> per_light(static_cast<std::size_t>(G) * cols * nL, 0.0f);
+  auto column = [&](Eigen::Index g, std::size_t c) { return &per_light[(static_cast<std::size_t>(g) * cols + c) * nL]; };
   std::vector<float> scratch;
   std::vector<double> ratio_sum(nb, 0.0), ratio_count(nb, 0.0);
   for (Eigen::Index g = 0; g < G; ++g) {
@@ -125,7 +142,7 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
     const Estimates white = shepard(ref, lights, options_, scratch);
     for (std::size_t l = 0; l < nL; ++l) {
       const auto L = static_cast<Eigen::Index>(l);
-      column(l, g)[0] = white.confidence(L) * white.value(L), column(l, g)[1] = white.confidence(L);
+      column(g, 0)[l] = white.confidence(L) * white.value(L), column(g, 1)[l] = white.confidence(L);
     }
     for (std::size_t b = 0; b < nb; ++b) {
       const SampleSet& band = groups[static_cast<std::size_t>(g)].bands[b];
@@ -146,7 +163,7 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
         const auto L = static_cast<Eigen::Index>(l);
         if (q.weight(L) <= 0) continue;
         const float c = std::max(white.confidence(L), 1e-6f);
-        column(l, g)[2 + b] = c * q.value(L), column(l, g)[2 + nb + b] = c;
+        column(g, 2 + b)[l] = c * q.value(L), column(g, 2 + nb + b)[l] = c;
       }
     }
   }
@@ -157,7 +174,7 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
   // a view's weight is below 1e-4 of the largest (beyond about 4σ).
   std::vector<double> gd2(static_cast<std::size_t>(G)), sorted;
   std::vector<std::pair<std::size_t, float>> contributors;
-  std::vector<float> sums(cols);
+  std::vector<float> sums(cols * nL);
   for (std::size_t v = 0; v < nV; ++v) {
     for (Eigen::Index g = 0; g < G; ++g) gd2[static_cast<std::size_t>(g)] = (groups[static_cast<std::size_t>(g)].wo.cast<double>() - views_[v]).squaredNorm();
     sorted.assign(gd2.begin(), gd2.end());
@@ -173,18 +190,21 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
       kernel_sum += w;
       if (w > 1e-4) contributors.emplace_back(g, static_cast<float>(w));
     }
+    std::fill(sums.begin(), sums.end(), 0.0f);
+    for (const auto& [g, w] : contributors) {
+      const float* p = &per_light[g * cols * nL];
+      for (std::size_t i = 0; i < cols * nL; ++i) sums[i] += w * p[i];
+    }
+    const float* s_value = &sums[0];
+    const float* s_weight = &sums[nL];
     for (std::size_t l = 0; l < nL; ++l) {
-      std::fill(sums.begin(), sums.end(), 0.0f);
-      for (const auto& [g, w] : contributors) {
-        const float* p = &per_light[(l * static_cast<std::size_t>(G) + g) * cols];
-        for (std::size_t c = 0; c < cols; ++c) sums[c] += w * p[c];
-      }
       const std::size_t row = v * nL + l;
-      const float white = sums[1] > 0 ? sums[0] / sums[1] : 0.0f;
-      confidence[row] = static_cast<float>(sums[1] / kernel_sum) * coverage;
+      const float white = s_weight[l] > 0 ? s_value[l] / s_weight[l] : 0.0f;
+      confidence[row] = static_cast<float>(s_weight[l] / kernel_sum) * coverage;
       float* out = values + row * nb;
       for (std::size_t b = 0; b < nb; ++b) {
-        const float ratio = b == white_ ? 1.0f : sums[2 + nb + b] > 0 ? sums[2 + b] / sums[2 + nb + b] : mean_ratio[b];
+        const float ratio_weight = sums[(2 + nb + b) * nL + l];
+        const float ratio = b == white_ ? 1.0f : ratio_weight > 0 ? sums[(2 + b) * nL + l] / ratio_weight : mean_ratio[b];
         out[b] = std::max(0.0f, white * ratio);
       }
     }

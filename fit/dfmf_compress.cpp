@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
 
 namespace spax {
 
@@ -13,7 +14,7 @@ DfmfCompression compress_dfmf(const BtfSource& src, const DfmfOptions& options) 
   DfmfCompression out;
   out.btf.width = src.width, out.btf.height = src.height, out.btf.views = src.views, out.btf.lights = src.lights;
   out.btf.colour_model = src.colour_model, out.btf.channel_names = src.channel_names;
-  std::vector<float> raw, channels(n);
+  std::vector<float> raw;
   ColumnBlocks a;
   a.rows = rows, a.cols = texels, a.block = src.block, a.matrices = n;
   a.read = [&](std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& blocks) {
@@ -21,14 +22,17 @@ DfmfCompression compress_dfmf(const BtfSource& src, const DfmfOptions& options) 
     src.read(first, count, raw);
     if (raw.size() != count * rows * n) throw InputError("DFMF: a block of " + std::to_string(count) + " texels read " + std::to_string(raw.size()) + " values");
     for (Eigen::MatrixXf& b : blocks) b.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(count));
-    for (std::size_t t = 0; t < count; ++t)
-      for (std::size_t r = 0; r < rows; ++r) {
-        const float* v = &raw[(t * rows + r) * n];
-        for (std::size_t i = 0; i < n; ++i)
-          if (!std::isfinite(v[i])) throw InputError("DFMF: texel " + std::to_string(first + t) + ", direction pair " + std::to_string(r) + " is not finite");
-        decorrelate(src.colour_model, v, n, channels.data());
-        for (std::size_t c = 0; c < n; ++c) blocks[c](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = channels[c];
-      }
+    parallel_for(count, [&](std::size_t begin, std::size_t end) {
+      std::vector<float> channels(n);
+      for (std::size_t t = begin; t < end; ++t)
+        for (std::size_t r = 0; r < rows; ++r) {
+          const float* v = &raw[(t * rows + r) * n];
+          for (std::size_t i = 0; i < n; ++i)
+            if (!std::isfinite(v[i])) throw InputError("DFMF: texel " + std::to_string(first + t) + ", direction pair " + std::to_string(r) + " is not finite");
+          decorrelate(src.colour_model, v, n, channels.data());
+          for (std::size_t c = 0; c < n; ++c) blocks[c](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = channels[c];
+        }
+    });
   };
   std::vector<TruncatedSvd> svds = randomized_svd(a, options.components, options.svd);
   const std::size_t blocks_per_pass = (texels + src.block - 1) / src.block;

@@ -28,10 +28,11 @@ Eigen::MatrixXd omega_rows(std::size_t first, std::size_t count, std::size_t l, 
 
 // One pass over the columns: visit(m, first, count, block of matrix m), the matrices of a block
 // on all cores. Block products are single precision (each is a sum over one block); they are
-// accumulated across blocks, orthonormalised and decomposed in double.
+// accumulated across blocks, orthonormalised and decomposed in double. `blocks` is kept across
+// passes: blocks this large, allocated per pass, would be faulted in again each time.
 template <typename Visit>
-void for_blocks(const ColumnBlocks& a, Visit&& visit) {
-  std::vector<Eigen::MatrixXf> blocks(a.matrices);
+void for_blocks(const ColumnBlocks& a, std::vector<Eigen::MatrixXf>& blocks, Visit&& visit) {
+  blocks.resize(a.matrices);
   for (std::size_t first = 0; first < a.cols; first += a.block) {
     const std::size_t count = std::min(a.block, a.cols - first);
     a.read(first, count, blocks);
@@ -58,19 +59,25 @@ std::vector<TruncatedSvd> randomized_svd(const ColumnBlocks& a, std::size_t k, c
   const std::size_t l = std::min({k + extra, a.rows, a.cols}), M = a.matrices;
   const auto R = static_cast<Eigen::Index>(a.rows), L = static_cast<Eigen::Index>(l);
   // Y = A Ω, then (A Aᵀ)^q Y, orthonormalised between steps.
+  // A block's product goes through its matrix's float buffer `yb`: a temporary of this size per
+  // block would be mapped and faulted in each time.
+  std::vector<Eigen::MatrixXf> blocks;
   std::vector<Eigen::MatrixXd> y(M, Eigen::MatrixXd::Zero(R, L));
+  std::vector<Eigen::MatrixXf> yb(M, Eigen::MatrixXf(R, L));
   std::vector<double> norm2(M, 0.0);
-  for_blocks(a, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
-    y[m] += (b * omega_rows(first, count, l, options.seed).cast<float>()).cast<double>();
+  for_blocks(a, blocks, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
+    yb[m].noalias() = b * omega_rows(first, count, l, options.seed).cast<float>();
+    y[m] += yb[m].cast<double>();
     norm2[m] += b.cast<double>().squaredNorm();
   });
   std::vector<Eigen::MatrixXd> basis(M);
   std::vector<Eigen::MatrixXf> basis_f(M);
   for (int q = 0; q < options.power_iterations; ++q) {
     for (std::size_t m = 0; m < M; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>(), y[m].setZero();
-    for_blocks(a, [&](std::size_t m, std::size_t, std::size_t, const Eigen::MatrixXf& b) {
+    for_blocks(a, blocks, [&](std::size_t m, std::size_t, std::size_t, const Eigen::MatrixXf& b) {
       const Eigen::MatrixXf z = b.transpose() * basis_f[m];
-      y[m] += (b * z).cast<double>();
+      yb[m].noalias() = b * z;
+      y[m] += yb[m].cast<double>();
     });
   }
   for (std::size_t m = 0; m < M; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>();
@@ -78,7 +85,7 @@ std::vector<TruncatedSvd> randomized_svd(const ColumnBlocks& a, std::size_t k, c
   // P Pᵀ = W Λ Wᵀ (A's left singular vectors Q W, values √λ) and SxV = Pᵀ W.
   std::vector<Eigen::MatrixXf> p(M, Eigen::MatrixXf(L, static_cast<Eigen::Index>(a.cols)));
   std::vector<Eigen::MatrixXd> gram(M, Eigen::MatrixXd::Zero(L, L));
-  for_blocks(a, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
+  for_blocks(a, blocks, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
     const Eigen::MatrixXf pb = basis_f[m].transpose() * b;
     gram[m].noalias() += pb.cast<double>() * pb.cast<double>().transpose();
     p[m].middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count)) = pb;

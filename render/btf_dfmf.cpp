@@ -22,11 +22,12 @@ void decorrelate(int model, const float* v, std::size_t n, float* c) {
     return;
   }
   if (model != spectral_colour_model(n)) throw InputError("colour model " + std::to_string(model) + " does not take " + std::to_string(n) + " channels");
-  double sum = 0;
+  // In single precision, one division: this runs for every sample of every pass of a scan.
+  float sum = 0;
   for (std::size_t i = 0; i < n; ++i) sum += v[i];
-  const double d = std::max(sum, 0.0) + kBtfEpsilon;
-  c[0] = static_cast<float>(std::log(d));
-  for (std::size_t i = 0; i + 1 < n; ++i) c[i + 1] = static_cast<float>(v[i] / d);
+  const float d = std::max(sum, 0.0f) + static_cast<float>(kBtfEpsilon), inverse = 1.0f / d;
+  c[0] = std::log(d);
+  for (std::size_t i = 0; i + 1 < n; ++i) c[i + 1] = v[i] * inverse;
 }
 
 void recorrelate(int model, const float* c, std::size_t n, float* v) {
