@@ -20,9 +20,16 @@ struct SampleSet {
   bool empty() const { return values.empty(); }
 };
 
-// Shepard's estimates at every query direction (rows of `queries`, unit vectors) from `samples`:
-// the value, its kernel weight, and its confidence (the mean sample confidence under the
-// kernel times the coverage by the nearest sample).
+// Shepard's method at every query direction (rows of `queries`, unit vectors) from samples at
+// `directions`: each query's normalised weights over the samples, its kernel weight, and its
+// confidence (the mean sample confidence under the kernel times the coverage by the nearest
+// sample). It depends on the directions and confidences only, so bands sampled alike share it.
+struct ShepardKernel {
+  RowMatrix weights;  // queries × samples; a row sums to 1, or is 0 where no sample reaches
+  Eigen::VectorXf weight, confidence;
+};
+
+// Estimates from one kernel and the samples' values.
 struct Estimates {
   Eigen::VectorXf value, weight, confidence;
 };
@@ -48,16 +55,18 @@ std::pair<float, float> nearest_and_kth(const float* d, std::size_t n, std::size
   return {best[0], best[k]};
 }
 
-Estimates shepard(const SampleSet& samples, const RowMatrix& queries, const BtfResampleOptions& o, std::vector<float>& scratch) {
-  const auto Q = queries.rows(), S = static_cast<Eigen::Index>(samples.values.size());
-  Estimates e;
-  e.value = e.weight = e.confidence = Eigen::VectorXf::Zero(Q);
-  if (S == 0) return e;
+ShepardKernel shepard_kernel(const std::vector<Eigen::Vector3f>& directions, const std::vector<float>& confidence, const RowMatrix& queries,
+                             const BtfResampleOptions& o, std::vector<float>& scratch) {
+  const auto Q = queries.rows(), S = static_cast<Eigen::Index>(directions.size());
+  ShepardKernel kernel;
+  kernel.weights = RowMatrix::Zero(Q, S);
+  kernel.weight = kernel.confidence = Eigen::VectorXf::Zero(Q);
+  if (S == 0) return kernel;
   RowMatrix dirs(S, 3);
-  for (Eigen::Index s = 0; s < S; ++s) dirs.row(s) = samples.directions[static_cast<std::size_t>(s)].transpose();
+  for (Eigen::Index s = 0; s < S; ++s) dirs.row(s) = directions[static_cast<std::size_t>(s)].transpose();
   // Squared chordal distances of unit vectors: 2 − 2 cos; a query's distances side by side.
   const RowMatrix d2 = (2.0f - 2.0f * (queries * dirs.transpose()).array()).max(0.0f).matrix();
-  const Eigen::Map<const Eigen::ArrayXf> value(samples.values.data(), S), conf(samples.confidence.data(), S);
+  const Eigen::Map<const Eigen::ArrayXf> conf(confidence.data(), S);
   const std::size_t k = std::min<std::size_t>(o.neighbours, static_cast<std::size_t>(S)) - 1;
   const float coverage = static_cast<float>(-0.5 / (o.coverage_scale * o.coverage_scale));
   Eigen::ArrayXf w(S);
@@ -69,11 +78,19 @@ Estimates shepard(const SampleSet& samples, const RowMatrix& queries, const BtfR
     w *= conf;
     const float wc_sum = w.sum();
     if (!(wc_sum > 0)) continue;
-    e.value(q) = (w * value).sum() / wc_sum;
-    e.weight(q) = wc_sum;
-    e.confidence(q) = wc_sum / w_sum * std::exp(coverage * nearest);
+    kernel.weights.row(q) = (w / wc_sum).matrix().transpose();
+    kernel.weight(q) = wc_sum;
+    kernel.confidence(q) = wc_sum / w_sum * std::exp(coverage * nearest);
   }
-  return e;
+  return kernel;
+}
+
+Estimates estimate(const ShepardKernel& kernel, const std::vector<float>& values) {
+  return {kernel.weights * Eigen::Map<const Eigen::VectorXf>(values.data(), static_cast<Eigen::Index>(values.size())), kernel.weight, kernel.confidence};
+}
+
+Estimates shepard(const SampleSet& samples, const RowMatrix& queries, const BtfResampleOptions& o, std::vector<float>& scratch) {
+  return estimate(shepard_kernel(samples.directions, samples.confidence, queries, o, scratch), samples.values);
 }
 
 float grazing(double cosine, const BtfResampleOptions& o) {
@@ -144,21 +161,39 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
       const auto L = static_cast<Eigen::Index>(l);
       column(g, 0)[l] = white.confidence(L) * white.value(L), column(g, 1)[l] = white.confidence(L);
     }
+    // The filter bands of a view are usually lit alike (the same LEDs through every filter): the
+    // reference at their samples and the ratio kernel are computed once per such set.
+    struct SharedKernel {
+      const SampleSet* set;
+      Eigen::VectorXf reference;          // the reference band's estimate at the set's samples
+      std::vector<std::size_t> kept;      // samples where the reference is positive
+      ShepardKernel ratio;                // over the kept samples, at every light
+    };
+    std::vector<SharedKernel> shared;
+    std::vector<float> ratios;
     for (std::size_t b = 0; b < nb; ++b) {
       const SampleSet& band = groups[static_cast<std::size_t>(g)].bands[b];
       if (b == white_ || band.empty()) continue;
-      RowMatrix at(static_cast<Eigen::Index>(band.values.size()), 3);
-      for (std::size_t s = 0; s < band.values.size(); ++s) at.row(static_cast<Eigen::Index>(s)) = band.directions[s].transpose();
-      const Estimates reference = shepard(ref, at, options_, scratch);
-      SampleSet ratios;
-      for (std::size_t s = 0; s < band.values.size(); ++s)
-        if (reference.value(static_cast<Eigen::Index>(s)) > 1e-6f) {
-          const float r = band.values[s] / reference.value(static_cast<Eigen::Index>(s));
-          ratios.directions.push_back(band.directions[s]), ratios.values.push_back(r), ratios.confidence.push_back(band.confidence[s]);
-          ratio_sum[b] += r, ++ratio_count[b];
-        }
-      if (ratios.empty()) continue;
-      const Estimates q = shepard(ratios, lights, options_, scratch);
+      auto kernel = std::find_if(shared.begin(), shared.end(),
+                                 [&](const SharedKernel& k) { return k.set->directions == band.directions && k.set->confidence == band.confidence; });
+      if (kernel == shared.end()) {
+        RowMatrix at(static_cast<Eigen::Index>(band.values.size()), 3);
+        for (std::size_t s = 0; s < band.values.size(); ++s) at.row(static_cast<Eigen::Index>(s)) = band.directions[s].transpose();
+        SharedKernel k{&band, shepard(ref, at, options_, scratch).value, {}, {}};
+        std::vector<Eigen::Vector3f> directions;
+        std::vector<float> confidences;
+        for (std::size_t s = 0; s < band.values.size(); ++s)
+          if (k.reference(static_cast<Eigen::Index>(s)) > 1e-6f) k.kept.push_back(s), directions.push_back(band.directions[s]), confidences.push_back(band.confidence[s]);
+        k.ratio = shepard_kernel(directions, confidences, lights, options_, scratch);
+        shared.push_back(std::move(k)), kernel = shared.end() - 1;
+      }
+      if (kernel->kept.empty()) continue;
+      ratios.clear();
+      for (std::size_t s : kernel->kept) {
+        const float r = band.values[s] / kernel->reference(static_cast<Eigen::Index>(s));
+        ratios.push_back(r), ratio_sum[b] += r, ++ratio_count[b];
+      }
+      const Estimates q = estimate(kernel->ratio, ratios);
       for (std::size_t l = 0; l < nL; ++l) {
         const auto L = static_cast<Eigen::Index>(l);
         if (q.weight(L) <= 0) continue;
@@ -190,10 +225,25 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
       kernel_sum += w;
       if (w > 1e-4) contributors.emplace_back(g, static_cast<float>(w));
     }
-    std::fill(sums.begin(), sums.end(), 0.0f);
-    for (const auto& [g, w] : contributors) {
-      const float* p = &per_light[g * cols * nL];
-      for (std::size_t i = 0; i < cols * nL; ++i) sums[i] += w * p[i];
+    // Two contributing views per sweep over the columns (the nearest always contributes): half
+    // the loads and stores of sums of one view at a time.
+    const std::size_t n = cols * nL;
+    auto view_columns = [&](std::size_t i) { return &per_light[contributors[i].first * n]; };
+    {
+      const float* p = view_columns(0);
+      const float w = contributors[0].second;
+      for (std::size_t i = 0; i < n; ++i) sums[i] = w * p[i];
+    }
+    for (std::size_t c = 1; c < contributors.size(); c += 2) {
+      const float* p = view_columns(c);
+      const float w = contributors[c].second;
+      if (c + 1 == contributors.size()) {
+        for (std::size_t i = 0; i < n; ++i) sums[i] += w * p[i];
+        break;
+      }
+      const float* p2 = view_columns(c + 1);
+      const float w2 = contributors[c + 1].second;
+      for (std::size_t i = 0; i < n; ++i) sums[i] += w * p[i] + w2 * p2[i];
     }
     const float* s_value = &sums[0];
     const float* s_weight = &sums[nL];

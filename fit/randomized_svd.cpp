@@ -9,6 +9,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "fit/blas_gemm.hpp"
 #include "spectral/parallel.hpp"
 
 namespace spax {
@@ -63,30 +64,35 @@ std::vector<TruncatedSvd> randomized_svd(const ColumnBlocks& a, std::size_t k, c
   // block would be mapped and faulted in each time.
   std::vector<Eigen::MatrixXf> blocks;
   std::vector<Eigen::MatrixXd> y(M, Eigen::MatrixXd::Zero(R, L));
-  std::vector<Eigen::MatrixXf> yb(M, Eigen::MatrixXf(R, L));
+  std::vector<Eigen::MatrixXf> yb(M, Eigen::MatrixXf(R, L)), z(M);
   std::vector<double> norm2(M, 0.0);
   for_blocks(a, blocks, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
-    yb[m].noalias() = b * omega_rows(first, count, l, options.seed).cast<float>();
+    gemm(b, false, omega_rows(first, count, l, options.seed).cast<float>(), false, yb[m]);
     y[m] += yb[m].cast<double>();
     norm2[m] += b.cast<double>().squaredNorm();
   });
   std::vector<Eigen::MatrixXd> basis(M);
   std::vector<Eigen::MatrixXf> basis_f(M);
   for (int q = 0; q < options.power_iterations; ++q) {
-    for (std::size_t m = 0; m < M; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>(), y[m].setZero();
+    parallel_for(M, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t m = begin; m < end; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>(), y[m].setZero();
+    });
     for_blocks(a, blocks, [&](std::size_t m, std::size_t, std::size_t, const Eigen::MatrixXf& b) {
-      const Eigen::MatrixXf z = b.transpose() * basis_f[m];
-      yb[m].noalias() = b * z;
+      gemm(b, true, basis_f[m], false, z[m]);
+      gemm(b, false, z[m], false, yb[m]);
       y[m] += yb[m].cast<double>();
     });
   }
-  for (std::size_t m = 0; m < M; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>();
+  parallel_for(M, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t m = begin; m < end; ++m) basis[m] = orthonormal(y[m]), basis_f[m] = basis[m].cast<float>();
+  });
   // P = Qᵀ A (l × cols, kept: it is the size of the result), so one last pass gives both
   // P Pᵀ = W Λ Wᵀ (A's left singular vectors Q W, values √λ) and SxV = Pᵀ W.
   std::vector<Eigen::MatrixXf> p(M, Eigen::MatrixXf(L, static_cast<Eigen::Index>(a.cols)));
   std::vector<Eigen::MatrixXd> gram(M, Eigen::MatrixXd::Zero(L, L));
   for_blocks(a, blocks, [&](std::size_t m, std::size_t first, std::size_t count, const Eigen::MatrixXf& b) {
-    const Eigen::MatrixXf pb = basis_f[m].transpose() * b;
+    Eigen::MatrixXf& pb = z[m];
+    gemm(basis_f[m], true, b, false, pb);
     gram[m].noalias() += pb.cast<double>() * pb.cast<double>().transpose();
     p[m].middleCols(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count)) = pb;
   });
