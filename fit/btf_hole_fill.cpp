@@ -13,10 +13,11 @@ BtfHoleFiller::BtfHoleFiller(const ResampledBlock& training, std::size_t referen
   const auto R = static_cast<Eigen::Index>(training.rows), N = static_cast<Eigen::Index>(training.texels);
   const auto K = static_cast<Eigen::Index>(std::max<std::size_t>(1, options.components));
   if (N == 0 || R == 0) throw InputError("BTF hole filling: no texels to learn from");
+  const std::size_t band = training.bands == 1 ? 0 : reference_band;
   Eigen::MatrixXf x(R, N), m(R, N);
   for (Eigen::Index t = 0; t < N; ++t)
     for (Eigen::Index r = 0; r < R; ++r) {
-      x(r, t) = training.values[(static_cast<std::size_t>(t) * training.rows + static_cast<std::size_t>(r)) * training.bands + reference_band];
+      x(r, t) = training.values[(static_cast<std::size_t>(t) * training.rows + static_cast<std::size_t>(r)) * training.bands + band];
       m(r, t) = training.confidence[static_cast<std::size_t>(t) * training.rows + static_cast<std::size_t>(r)];
     }
   // The confidence-weighted mean ABRDF.
@@ -31,16 +32,36 @@ BtfHoleFiller::BtfHoleFiller(const ResampledBlock& training, std::size_t referen
   h.setConstant(std::max(scale, 1e-6f));
   const Eigen::MatrixXf mx = m.cwiseProduct(x);
   constexpr float tiny = 1e-12f;
-  Eigen::MatrixXf mwh(R, N), num_h(K, N), den_h(K, N), num_w(R, K), den_w(R, K);  // reused: the matrices are large
+  // On all cores over fixed row ranges (partial sums added in range order, so the basis is the
+  // same for any thread count); mwh = M ∘ (W H) is reused: the matrices are large.
+  constexpr Eigen::Index kRanges = 16;
+  auto rows_of = [&](Eigen::Index c) { return std::pair{R * c / kRanges, R * (c + 1) / kRanges - R * c / kRanges}; };
+  Eigen::MatrixXf mwh(R, N), num_h(K, N), den_h(K, N);
+  std::vector<Eigen::MatrixXf> num_part(kRanges), den_part(kRanges);
   for (int it = 0; it < options.iterations; ++it) {
-    mwh.noalias() = w * h;
-    mwh.array() *= m.array();
-    num_h.noalias() = w.transpose() * mx, den_h.noalias() = w.transpose() * mwh;
+    parallel_for(kRanges, [&](std::size_t begin, std::size_t end) {
+      for (auto c = static_cast<Eigen::Index>(begin); c < static_cast<Eigen::Index>(end); ++c) {
+        const auto [r0, n] = rows_of(c);
+        auto mwh_c = mwh.middleRows(r0, n);
+        mwh_c.noalias() = w.middleRows(r0, n) * h;
+        mwh_c.array() *= m.middleRows(r0, n).array();
+        num_part[c].noalias() = w.middleRows(r0, n).transpose() * mx.middleRows(r0, n);
+        den_part[c].noalias() = w.middleRows(r0, n).transpose() * mwh_c;
+      }
+    });
+    num_h.setZero(), den_h.setZero();
+    for (Eigen::Index c = 0; c < kRanges; ++c) num_h += num_part[c], den_h += den_part[c];
     h.array() *= num_h.array() / den_h.array().max(tiny);
-    mwh.noalias() = w * h;
-    mwh.array() *= m.array();
-    num_w.noalias() = mx * h.transpose(), den_w.noalias() = mwh * h.transpose();
-    w.array() *= num_w.array() / den_w.array().max(tiny);
+    parallel_for(kRanges, [&](std::size_t begin, std::size_t end) {
+      for (auto c = static_cast<Eigen::Index>(begin); c < static_cast<Eigen::Index>(end); ++c) {
+        const auto [r0, n] = rows_of(c);
+        auto mwh_c = mwh.middleRows(r0, n);
+        mwh_c.noalias() = w.middleRows(r0, n) * h;
+        mwh_c.array() *= m.middleRows(r0, n).array();
+        const Eigen::MatrixXf num_w = mx.middleRows(r0, n) * h.transpose(), den_w = mwh_c * h.transpose();
+        w.middleRows(r0, n).array() *= num_w.array() / den_w.array().max(tiny);
+      }
+    });
   }
   const double err = (m.cwiseSqrt().cwiseProduct(x - w * h)).squaredNorm(), total = mx.cwiseProduct(x).sum();
   training_error_ = total > 0 ? std::sqrt(err / total) : 0.0;
@@ -58,6 +79,8 @@ void BtfHoleFiller::fill_texel(float* values, const float* confidence, std::size
   const auto R = basis_.rows(), K = basis_.cols();
   Eigen::VectorXf x(R), c(R);
   for (Eigen::Index r = 0; r < R; ++r) x(r) = values[static_cast<std::size_t>(r) * bands + reference_], c(r) = std::clamp(confidence[r], 0.0f, 1.0f);
+  const auto trusted = static_cast<float>(options_.trusted);
+  if ((c.array() >= trusted).all()) return;  // every pair keeps its interpolant
   // The mean ABRDF scaled to this texel's confident rows: the prior's target.
   const float mm = c.dot(mean_.cwiseProduct(mean_)), scale = mm > 0 ? c.dot(mean_.cwiseProduct(x)) / mm : 0.0f;
   const Eigen::VectorXf prior_weight = static_cast<float>(options_.prior) * (Eigen::VectorXf::Ones(R) - c);
@@ -81,23 +104,31 @@ void BtfHoleFiller::fill_texel(float* values, const float* confidence, std::size
     if (change < 1e-9 * (1 + h.cwiseAbs().maxCoeff())) break;
   }
   const Eigen::VectorXf projection = basis_ * h.cast<float>();
-  // Ratios of the other bands to the reference, kept; where the reference is 0, the texel's mean ratio.
-  std::vector<double> mean_ratio(bands, 0.0);
-  double counted = 0;
-  for (Eigen::Index r = 0; r < R; ++r)
-    if (x(r) > 1e-8f) {
-      for (std::size_t b = 0; b < bands; ++b) mean_ratio[b] += values[static_cast<std::size_t>(r) * bands + b] / x(r);
-      ++counted;
-    }
-  for (double& m : mean_ratio) m = counted > 0 ? m / counted : 0.0;
+  // Ratios of the other bands to the reference, kept; where the reference is 0, the texel's mean
+  // ratio (computed when first needed).
+  std::vector<double> mean_ratio;
+  auto mean_ratios = [&] {
+    mean_ratio.assign(bands, 0.0);
+    double counted = 0;
+    for (Eigen::Index r = 0; r < R; ++r)
+      if (x(r) > 1e-8f) {
+        for (std::size_t b = 0; b < bands; ++b) mean_ratio[b] += values[static_cast<std::size_t>(r) * bands + b] / x(r);
+        ++counted;
+      }
+    for (double& m : mean_ratio) m = counted > 0 ? m / counted : 0.0;
+  };
   for (Eigen::Index r = 0; r < R; ++r) {
-    const float keep = std::min(1.0f, c(r) / static_cast<float>(options_.trusted));
+    if (c(r) >= trusted) continue;  // kept as it is
+    const float keep = c(r) / trusted;
     const float filled = keep * x(r) + (1 - keep) * std::max(0.0f, projection(r));
     float* v = values + static_cast<std::size_t>(r) * bands;
-    for (std::size_t b = 0; b < bands; ++b) {
-      const double ratio = x(r) > 1e-8f ? v[b] / x(r) : mean_ratio[b];
-      v[b] = b == reference_ ? filled : static_cast<float>(filled * ratio);
+    if (x(r) > 1e-8f) {
+      const float scale = filled / x(r);
+      for (std::size_t b = 0; b < bands; ++b) v[b] = b == reference_ ? filled : v[b] * scale;
+      continue;
     }
+    if (mean_ratio.empty()) mean_ratios();
+    for (std::size_t b = 0; b < bands; ++b) v[b] = b == reference_ ? filled : static_cast<float>(filled * mean_ratio[b]);
   }
 }
 

@@ -24,7 +24,8 @@ struct HoleFillOptions {
 
 class BtfHoleFiller {
 public:
-  // `training`: resampled texels to learn the basis from (the caller picks well-covered ones).
+  // `training`: resampled texels to learn the basis from (the caller picks well-covered ones),
+  // with all bands or only the reference band.
   BtfHoleFiller(const ResampledBlock& training, std::size_t reference_band, const HoleFillOptions& options = {});
   // Fills every texel of `block` in place, on all cores.
   void fill(ResampledBlock& block) const;

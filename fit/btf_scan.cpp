@@ -19,28 +19,36 @@ std::string band_channel_name(const SampleBand& b) {
 }
 
 // The hole-filling basis's training set: the best-covered `count` of 2 × count seen texels spread
-// over the raster, resampled.
-ResampledBlock best_covered(const BtfResampler& resampler, const SampleStore& store, std::size_t count) {
+// over the raster, resampled; only the reference band (all the basis learns from) is kept, and
+// candidates are resampled a few at a time, so the whole set of candidates is never held.
+ResampledBlock best_covered(const BtfResampler& resampler, const SampleStore& store, std::size_t reference, std::size_t count) {
   std::vector<std::size_t> seen;
   for (std::size_t t = 0; t < store.texels(); ++t)
     if (store.offsets[t + 1] > store.offsets[t]) seen.push_back(t);
   if (seen.empty()) throw InputError("BTF: no texel has samples");
   const std::size_t rows = resampler.rows(), nb = store.bands.size(), candidates = std::min(seen.size(), 2 * count);
-  ResampledBlock cand;
-  cand.texels = candidates, cand.rows = rows, cand.bands = nb;
-  cand.values.resize(candidates * rows * nb), cand.confidence.resize(candidates * rows);
-  parallel_for_dynamic(candidates, 4, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i) resampler.resample_texel(seen[i * seen.size() / candidates], &cand.values[i * rows * nb], &cand.confidence[i * rows]);
-  });
+  const std::size_t chunk = 16;
+  std::vector<float> values(chunk * rows * nb), reference_values(candidates * rows), confidence(candidates * rows);
   std::vector<std::pair<double, std::size_t>> coverage;
-  for (std::size_t i = 0; i < candidates; ++i) coverage.emplace_back(-std::accumulate(&cand.confidence[i * rows], &cand.confidence[(i + 1) * rows], 0.0), i);
+  for (std::size_t first = 0; first < candidates; first += chunk) {
+    const std::size_t n = std::min(chunk, candidates - first);
+    parallel_for_dynamic(n, 1, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        const std::size_t c = first + i;
+        resampler.resample_texel(seen[c * seen.size() / candidates], &values[i * rows * nb], &confidence[c * rows]);
+        for (std::size_t r = 0; r < rows; ++r) reference_values[c * rows + r] = values[(i * rows + r) * nb + reference];
+      }
+    });
+  }
+  for (std::size_t c = 0; c < candidates; ++c) coverage.emplace_back(-std::accumulate(&confidence[c * rows], &confidence[(c + 1) * rows], 0.0), c);
   std::sort(coverage.begin(), coverage.end());
   ResampledBlock best;
-  best.texels = std::max<std::size_t>(1, candidates / 2), best.rows = rows, best.bands = nb;
+  best.texels = std::max<std::size_t>(1, candidates / 2), best.rows = rows, best.bands = 1;
+  best.values.reserve(best.texels * rows), best.confidence.reserve(best.texels * rows);
   for (std::size_t j = 0; j < best.texels; ++j) {
-    const std::size_t i = coverage[j].second;
-    best.values.insert(best.values.end(), &cand.values[i * rows * nb], &cand.values[(i + 1) * rows * nb]);
-    best.confidence.insert(best.confidence.end(), &cand.confidence[i * rows], &cand.confidence[(i + 1) * rows]);
+    const std::size_t c = coverage[j].second;
+    best.values.insert(best.values.end(), &reference_values[c * rows], &reference_values[(c + 1) * rows]);
+    best.confidence.insert(best.confidence.end(), &confidence[c * rows], &confidence[(c + 1) * rows]);
   }
   return best;
 }
@@ -58,8 +66,11 @@ BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, con
 
   std::optional<BtfHoleFiller> filler;
   if (o.hole_fill) {
-    filler.emplace(best_covered(resampler, store, o.training_texels), white_band(store.bands), o.fill);
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t reference = white_band(store.bands);
+    filler.emplace(best_covered(resampler, store, reference, o.training_texels), reference, o.fill);
     result.fill_training_error = filler->training_error();
+    result.training_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   BtfSource source;
@@ -74,6 +85,7 @@ BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, con
   const double total_reads = static_cast<double>(blocks_per_pass) * (o.dfmf.svd.power_iterations + 2);
   source.read = [&](std::size_t first, std::size_t count, std::vector<float>& values) {
     const auto start = std::chrono::steady_clock::now();
+    block.values.swap(values);  // resampled into the caller's buffer: one buffer of this size, not two
     resampler.resample(first, count, block);
     if (reads < blocks_per_pass)  // the first pass: the confidence before filling
       for (std::size_t i = 0; i < count; ++i)

@@ -32,7 +32,8 @@ struct BtfScanResult {
   DfmfCompression compression;
   double fill_training_error = 0;  // the NMF's own fit on its training texels (0 without filling)
   double mean_confidence = 0;      // of the resampled pairs, over seen texels
-  double resample_seconds = 0;     // summed over the SVD's passes
+  double training_seconds = 0;     // the hole-filling basis: its texels resampled, the NMF
+  double resample_seconds = 0;     // resampling and filling, summed over the SVD's passes
   std::size_t texel_directions = 0;  // texels × direction pairs resampled per pass
 };
 

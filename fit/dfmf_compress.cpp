@@ -23,15 +23,12 @@ DfmfCompression compress_dfmf(const BtfSource& src, const DfmfOptions& options) 
     if (raw.size() != count * rows * n) throw InputError("DFMF: a block of " + std::to_string(count) + " texels read " + std::to_string(raw.size()) + " values");
     for (Eigen::MatrixXf& b : blocks) b.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(count));
     parallel_for(count, [&](std::size_t begin, std::size_t end) {
-      std::vector<float> channels(n);
-      for (std::size_t t = begin; t < end; ++t)
-        for (std::size_t r = 0; r < rows; ++r) {
-          const float* v = &raw[(t * rows + r) * n];
-          for (std::size_t i = 0; i < n; ++i)
-            if (!std::isfinite(v[i])) throw InputError("DFMF: texel " + std::to_string(first + t) + ", direction pair " + std::to_string(r) + " is not finite");
-          decorrelate(src.colour_model, v, n, channels.data());
-          for (std::size_t c = 0; c < n; ++c) blocks[c](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = channels[c];
-        }
+      std::vector<float*> columns(n);
+      for (std::size_t t = begin; t < end; ++t) {
+        for (std::size_t c = 0; c < n; ++c) columns[c] = blocks[c].col(static_cast<Eigen::Index>(t)).data();
+        const std::size_t bad = decorrelate_rows(src.colour_model, &raw[t * rows * n], rows, n, columns.data());
+        if (bad < rows) throw InputError("DFMF: texel " + std::to_string(first + t) + ", direction pair " + std::to_string(bad) + " is not finite");
+      }
     });
   };
   std::vector<TruncatedSvd> svds = randomized_svd(a, options.components, options.svd);

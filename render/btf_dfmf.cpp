@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Core>
+
 #include "spectral/error.hpp"
 
 namespace spax {
@@ -28,6 +30,44 @@ void decorrelate(int model, const float* v, std::size_t n, float* c) {
   const float d = std::max(sum, 0.0f) + static_cast<float>(kBtfEpsilon), inverse = 1.0f / d;
   c[0] = std::log(d);
   for (std::size_t i = 0; i + 1 < n; ++i) c[i + 1] = v[i] * inverse;
+}
+
+std::size_t decorrelate_rows(int model, const float* values, std::size_t rows, std::size_t n, float* const* columns) {
+  auto finite = [n](const float* v) { return std::all_of(v, v + n, [](float x) { return std::isfinite(x); }); };
+  if (model != spectral_colour_model(n) || n < 2) {  // the general path, one sample at a time
+    std::vector<float> c(n);
+    for (std::size_t r = 0; r < rows; ++r) {
+      const float* v = values + r * n;
+      if (!finite(v)) return r;
+      decorrelate(model, v, n, c.data());
+      for (std::size_t i = 0; i < n; ++i) columns[i][r] = c[i];
+    }
+    return rows;
+  }
+  // The spectral model (as decorrelate) in chunks of samples, each step a loop over the chunk
+  // that vectorises: this runs for every sample of every pass of a scan.
+  const float epsilon = static_cast<float>(kBtfEpsilon);
+  constexpr std::size_t kChunk = 256;
+  Eigen::Array<float, kChunk, 1> sum, inverse;
+  for (std::size_t r0 = 0; r0 < rows; r0 += kChunk) {
+    const std::size_t m = std::min(kChunk, rows - r0);
+    const float* v = values + r0 * n;
+    for (std::size_t r = 0; r < m; ++r) {
+      float s = 0;
+      for (std::size_t i = 0; i < n; ++i) s += v[r * n + i];
+      sum(static_cast<Eigen::Index>(r)) = s;
+    }
+    for (std::size_t r = 0; r < m; ++r)
+      if (!std::isfinite(sum(static_cast<Eigen::Index>(r))) && !finite(v + r * n)) return r0 + r;
+    auto d = sum.head(static_cast<Eigen::Index>(m)).max(0.0f) + epsilon;
+    Eigen::Map<Eigen::ArrayXf>(columns[0] + r0, static_cast<Eigen::Index>(m)) = d.log();
+    inverse.head(static_cast<Eigen::Index>(m)) = d.inverse();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      float* out = columns[i + 1] + r0;
+      for (std::size_t r = 0; r < m; ++r) out[r] = v[r * n + i] * inverse(static_cast<Eigen::Index>(r));
+    }
+  }
+  return rows;
 }
 
 void recorrelate(int model, const float* c, std::size_t n, float* v) {

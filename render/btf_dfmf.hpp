@@ -49,5 +49,9 @@ struct DfmfBtf {
 // Decorrelation of one sample (RGB or N bands) into the model's channels, and back.
 void decorrelate(int colour_model, const float* values, std::size_t n, float* channels);
 void recorrelate(int colour_model, const float* channels, std::size_t n, float* values);
+// `rows` samples (values: rows × n, a sample's n side by side) decorrelated into n channel
+// columns: channel c of sample r goes to columns[c][r]. Returns the first sample with a value that
+// is not finite (rows when there is none); the samples before it are written.
+std::size_t decorrelate_rows(int colour_model, const float* values, std::size_t rows, std::size_t n, float* const* columns);
 
 }  // namespace spax
