@@ -18,7 +18,7 @@
 namespace spax::bench {
 
 int btf(int argc, char** argv) {
-  std::size_t side = 32, bands = 10;
+  std::size_t side = 64, bands = 10;  // 64²: the fixed costs (the basis, first touch of the buffers, small factorisations) weigh less, as in a real raster
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--side") side = std::strtoul(argv[i + 1], nullptr, 10);
