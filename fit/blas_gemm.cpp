@@ -17,8 +17,9 @@ void gemm(const Eigen::MatrixXf& a, bool transpose_a, const Eigen::MatrixXf& b, 
   if (beta == 0.0f) c.resize(m, n);
   else if (c.rows() != m || c.cols() != n) throw std::invalid_argument("gemm: the accumulated product has the wrong shape");
   if (m == 0 || n == 0) return;
-  if (k == 0) {
-    c *= beta;
+  if (k == 0) {  // an empty sum: c keeps beta · c (0 when c was just resized)
+    if (beta == 0.0f) c.setZero();
+    else c *= beta;
     return;
   }
   cblas_sgemm(CblasColMajor, transpose_a ? CblasTrans : CblasNoTrans, transpose_b ? CblasTrans : CblasNoTrans, static_cast<blasint>(m), static_cast<blasint>(n),

@@ -38,13 +38,17 @@ BtfHoleFiller::BtfHoleFiller(const ResampledBlock& training, std::size_t referen
   auto rows_of = [&](Eigen::Index c) { return std::pair{R * c / kRanges, R * (c + 1) / kRanges - R * c / kRanges}; };
   Eigen::MatrixXf mwh(R, N), num_h(K, N), den_h(K, N);
   std::vector<Eigen::MatrixXf> num_part(kRanges), den_part(kRanges);
+  auto weighted_product = [&](Eigen::Index r0, Eigen::Index n) {  // M ∘ (W H) on rows r0 … r0 + n − 1
+    auto mwh_c = mwh.middleRows(r0, n);
+    mwh_c.noalias() = w.middleRows(r0, n) * h;
+    mwh_c.array() *= m.middleRows(r0, n).array();
+    return mwh_c;
+  };
   for (int it = 0; it < options.iterations; ++it) {
     parallel_for(kRanges, [&](std::size_t begin, std::size_t end) {
       for (auto c = static_cast<Eigen::Index>(begin); c < static_cast<Eigen::Index>(end); ++c) {
         const auto [r0, n] = rows_of(c);
-        auto mwh_c = mwh.middleRows(r0, n);
-        mwh_c.noalias() = w.middleRows(r0, n) * h;
-        mwh_c.array() *= m.middleRows(r0, n).array();
+        const auto mwh_c = weighted_product(r0, n);
         num_part[c].noalias() = w.middleRows(r0, n).transpose() * mx.middleRows(r0, n);
         den_part[c].noalias() = w.middleRows(r0, n).transpose() * mwh_c;
       }
@@ -55,9 +59,7 @@ BtfHoleFiller::BtfHoleFiller(const ResampledBlock& training, std::size_t referen
     parallel_for(kRanges, [&](std::size_t begin, std::size_t end) {
       for (auto c = static_cast<Eigen::Index>(begin); c < static_cast<Eigen::Index>(end); ++c) {
         const auto [r0, n] = rows_of(c);
-        auto mwh_c = mwh.middleRows(r0, n);
-        mwh_c.noalias() = w.middleRows(r0, n) * h;
-        mwh_c.array() *= m.middleRows(r0, n).array();
+        const auto mwh_c = weighted_product(r0, n);
         const Eigen::MatrixXf num_w = mx.middleRows(r0, n) * h.transpose(), den_w = mwh_c * h.transpose();
         w.middleRows(r0, n).array() *= num_w.array() / den_w.array().max(tiny);
       }

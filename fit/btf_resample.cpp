@@ -36,17 +36,18 @@ struct Estimates {
 
 // The smallest and the (k + 1)-th smallest of d[0 … n), k < n: a running insertion for the
 // few neighbours a bandwidth takes (one pass, no copy), nth_element beyond.
-std::pair<float, float> nearest_and_kth(const float* d, std::size_t n, std::size_t k, std::vector<float>& scratch) {
+template <typename T>
+std::pair<T, T> nearest_and_kth(const T* d, std::size_t n, std::size_t k, std::vector<T>& scratch) {
   constexpr std::size_t kFew = 8;
   if (k >= kFew) {
     scratch.assign(d, d + n);
     std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), scratch.end());
     return {*std::min_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k) + 1), scratch[k]};
   }
-  float best[kFew];
-  std::fill(best, best + k + 1, std::numeric_limits<float>::infinity());
+  T best[kFew];
+  std::fill(best, best + k + 1, std::numeric_limits<T>::infinity());
   for (std::size_t s = 0; s < n; ++s) {
-    float x = d[s];
+    const T x = d[s];
     if (!(x < best[k])) continue;
     std::size_t i = k;
     for (; i > 0 && best[i - 1] > x; --i) best[i] = best[i - 1];
@@ -207,16 +208,14 @@ void BtfResampler::resample_texel(std::size_t t, float* values, float* confidenc
 
   // Over the views: Gaussian weights in ωo, their width from the views' density, truncated where
   // a view's weight is below 1e-4 of the largest (beyond about 4σ).
-  std::vector<double> gd2(static_cast<std::size_t>(G)), sorted;
+  std::vector<double> gd2(static_cast<std::size_t>(G)), view_scratch;
   std::vector<std::pair<std::size_t, float>> contributors;
   std::vector<float> sums(cols * nL);
   for (std::size_t v = 0; v < nV; ++v) {
     for (Eigen::Index g = 0; g < G; ++g) gd2[static_cast<std::size_t>(g)] = (groups[static_cast<std::size_t>(g)].wo.cast<double>() - views_[v]).squaredNorm();
-    sorted.assign(gd2.begin(), gd2.end());
     const std::size_t k = std::min<std::size_t>(options_.neighbours, static_cast<std::size_t>(G)) - 1;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
-    const double sigma = std::max(options_.min_bandwidth, options_.bandwidth_scale * std::sqrt(sorted[k]));
-    const double nearest2 = *std::min_element(gd2.begin(), gd2.end());
+    const auto [nearest2, kth2] = nearest_and_kth(gd2.data(), gd2.size(), k, view_scratch);
+    const double sigma = std::max(options_.min_bandwidth, options_.bandwidth_scale * std::sqrt(kth2));
     const float coverage = static_cast<float>(std::exp(-0.5 * nearest2 / (options_.coverage_scale * options_.coverage_scale)));
     double kernel_sum = 0;
     contributors.clear();

@@ -29,7 +29,6 @@ ResampledBlock best_covered(const BtfResampler& resampler, const SampleStore& st
   const std::size_t rows = resampler.rows(), nb = store.bands.size(), candidates = std::min(seen.size(), 2 * count);
   const std::size_t chunk = 16;
   std::vector<float> values(chunk * rows * nb), reference_values(candidates * rows), confidence(candidates * rows);
-  std::vector<std::pair<double, std::size_t>> coverage;
   for (std::size_t first = 0; first < candidates; first += chunk) {
     const std::size_t n = std::min(chunk, candidates - first);
     parallel_for_dynamic(n, 1, [&](std::size_t b, std::size_t e) {
@@ -40,6 +39,7 @@ ResampledBlock best_covered(const BtfResampler& resampler, const SampleStore& st
       }
     });
   }
+  std::vector<std::pair<double, std::size_t>> coverage;
   for (std::size_t c = 0; c < candidates; ++c) coverage.emplace_back(-std::accumulate(&confidence[c * rows], &confidence[(c + 1) * rows], 0.0), c);
   std::sort(coverage.begin(), coverage.end());
   ResampledBlock best;

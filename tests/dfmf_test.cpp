@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "fit/dfmf_compress.hpp"
 #include "render/local_frame.hpp"
@@ -66,6 +67,36 @@ TEST_CASE("Dome 1 sampling: 151 directions on ten rings up to 75°") {
   CHECK(d[1].phi == Approx(15 * M_PI / 180));
   CHECK(d.back().theta == Approx(75 * M_PI / 180));
   CHECK(d.back().phi == Approx(345 * M_PI / 180));
+}
+
+TEST_CASE("DFMF decorrelation of many samples into channel columns equals one at a time, and names the first that is not finite") {
+  for (const std::size_t n : {std::size_t(3), std::size_t(11)}) {
+    const int model = n == 3 ? kColourModelLogYuv : spectral_colour_model(n);
+    const std::size_t rows = 600;  // more than one of the spectral path's chunks
+    std::vector<float> values(rows * n);
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(0.01 + 0.9 * std::fmod(0.618 * static_cast<double>(i), 1.0));
+    values[5 * n] = 0, values[5 * n + 1] = 0;  // a dark sample
+    std::vector<std::vector<float>> columns(n, std::vector<float>(rows));
+    std::vector<float*> out;
+    for (auto& c : columns) out.push_back(c.data());
+    CHECK(decorrelate_rows(model, values.data(), rows, n, out.data()) == rows);
+    std::vector<float> one(n);
+    float worst = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      decorrelate(model, &values[r * n], n, one.data());
+      for (std::size_t c = 0; c < n; ++c) worst = std::max(worst, std::abs(columns[c][r] - one[c]) / std::max(1.0f, std::abs(one[c])));
+    }
+    CHECK(worst < 1e-6f);
+    values[417 * n + n - 1] = std::nanf("");
+    CHECK(decorrelate_rows(model, values.data(), rows, n, out.data()) == 417);
+    values[417 * n + n - 1] = std::numeric_limits<float>::infinity();
+    CHECK(decorrelate_rows(model, values.data(), rows, n, out.data()) == 417);
+  }
+  // compress_dfmf names the texel and the pair.
+  std::vector<float> all;
+  BtfSource src = analytic_btf(5, all);
+  all[(7 * 361 + 200) * 5 + 2] = std::nanf("");
+  CHECK_THROWS_WITH(compress_dfmf(src), Catch::Contains("texel 7, direction pair 200 is not finite"));
 }
 
 TEST_CASE("DFMF decorrelation is exact both ways, and compression error falls with the components") {

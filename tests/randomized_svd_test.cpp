@@ -6,6 +6,7 @@
 
 #include <Eigen/QR>
 
+#include "fit/blas_gemm.hpp"
 #include "fit/randomized_svd.hpp"
 
 using namespace spax;
@@ -77,4 +78,27 @@ TEST_CASE("randomized SVD of several matrices in lockstep: each as if alone, one
   CHECK(lockstep[1].error_by_rank.size() == 8);
   CHECK(lockstep[1].error_by_rank.back() == lockstep[1].rel_error);
   for (std::size_t j = 1; j < 8; ++j) CHECK(lockstep[1].error_by_rank[j] <= lockstep[1].error_by_rank[j - 1]);
+}
+
+TEST_CASE("OpenBLAS products equal Eigen's for every transpose, accumulate with beta, and an empty sum is zero") {
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(37, 19), b = Eigen::MatrixXf::Random(19, 23), bt = b.transpose(), at = a.transpose();
+  const Eigen::MatrixXf expected = a * b;
+  for (const bool ta : {false, true})
+    for (const bool tb : {false, true}) {
+      Eigen::MatrixXf c;
+      gemm(ta ? at : a, ta, tb ? bt : b, tb, c);
+      REQUIRE(c.rows() == 37);
+      REQUIRE(c.cols() == 23);
+      CHECK((c - expected).cwiseAbs().maxCoeff() < 1e-5f);
+    }
+  Eigen::MatrixXf c = Eigen::MatrixXf::Ones(37, 23);
+  gemm(a, false, b, false, c, 2.0f);
+  CHECK((c - (expected + 2 * Eigen::MatrixXf::Ones(37, 23))).cwiseAbs().maxCoeff() < 1e-5f);
+  Eigen::MatrixXf wrong(3, 3);
+  CHECK_THROWS_AS(gemm(a, false, b, false, wrong, 1.0f), std::invalid_argument);
+  CHECK_THROWS_AS(gemm(a, false, a, false, c), std::invalid_argument);
+  Eigen::MatrixXf empty;
+  gemm(Eigen::MatrixXf(4, 0), false, Eigen::MatrixXf(0, 5), false, empty);
+  REQUIRE(empty.rows() == 4);
+  CHECK(empty.isZero(0));
 }
