@@ -1,5 +1,7 @@
 #include "cli/args.hpp"
 
+#include <filesystem>
+
 #include "spectral/error.hpp"
 
 namespace spax::cli {
@@ -45,6 +47,21 @@ Args::Args(const std::vector<std::string>& argv, std::size_t first, const std::v
       ++taken;
     }
     if (taken == 0) throw InputError(command_ + ": option " + token + " needs a value");
+  }
+  if (!help_) check_outputs(specs);
+}
+
+void Args::check_outputs(const std::vector<OptionSpec>& specs) const {
+  std::map<std::filesystem::path, std::pair<std::string, std::string>> seen;  // absolute path → option, value
+  for (const auto& s : specs) {
+    const auto value = s.output ? get(s.name) : std::nullopt;
+    if (!value) continue;
+    check_output(*value, *s.output);
+    auto key = std::filesystem::absolute(*value).lexically_normal();
+    if (!key.has_filename()) key = key.parent_path();  // "out/" and "out" are one folder
+    if (const auto [it, inserted] = seen.emplace(key, std::pair(s.name, *value)); !inserted)
+      throw InputError(command_ + ": " + it->second.first + " " + it->second.second + " and " + s.name + " " + *value +
+                       " name the same file; give each output its own path");
   }
 }
 

@@ -6,17 +6,25 @@
 #include <string>
 #include <vector>
 
+#include "formats/output_path.hpp"
+
 namespace spax::cli {
 
 struct OptionSpec {
   std::string name;  // "--illuminant", or "-o"
   bool takes_value;
   int max_values = 1;  // > 1 for options such as --exposure-times T...
+  std::optional<OutputKind> output = std::nullopt;  // the option names an output of this kind
 };
+
+// An option whose value is where the command writes: Args checks it before the command starts.
+inline OptionSpec output_option(std::string name, OutputKind kind) { return {std::move(name), true, 1, kind}; }
 
 class Args {
 public:
-  // Parses argv[first..]; "--name=value" and "--name value" both work. Throws InputError.
+  // Parses argv[first..]; "--name=value" and "--name value" both work. Then checks every output
+  // option given (check_output; two options naming one path are refused too), so a command
+  // fails on a bad output path before any work. Throws InputError.
   Args(const std::vector<std::string>& argv, std::size_t first, const std::vector<OptionSpec>& specs,
        const std::string& command);
 
@@ -30,6 +38,8 @@ public:
   bool help() const { return help_; }
 
 private:
+  void check_outputs(const std::vector<OptionSpec>& specs) const;
+
   std::string command_;
   std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> positional_;

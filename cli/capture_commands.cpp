@@ -40,14 +40,13 @@ const char* kCheckHelp =
 
 int run_simulate(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
-                  {{"--material", true}, {"--device", true}, {"-o", true}, {"--resolution", true}, {"--turntable-steps", true},
+                  {{"--material", true}, {"--device", true}, output_option("-o", OutputKind::NewFolder), {"--resolution", true}, {"--turntable-steps", true},
                    {"--exposures", true}, {"--shortest-exposure", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
                    {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}, {"--vignetting", true},
                    {"--dark-frames", true}, {"--material-variant", true}},
                   "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
   const std::filesystem::path out = args.required("-o");
-  if (std::error_code ec; std::filesystem::exists(out, ec)) throw InputError(out.string() + ": already exists; choose a new folder");
   const std::string noise = args.get_or("--noise", "on");
   if (noise != "on" && noise != "off") throw InputError("--noise '" + noise + "': use on or off");
 

@@ -34,7 +34,7 @@ const char* kCalibrateHelp =
 }  // namespace
 
 int run_color_calibrate(const std::vector<std::string>& argv) {
-  const Args args(argv, 3, {{"--measured", true}, {"--reference", true}, {"--illuminant", true}, {"-o", true}, {"--report", true}},
+  const Args args(argv, 3, {{"--measured", true}, {"--reference", true}, {"--illuminant", true}, output_option("-o", OutputKind::File), output_option("--report", OutputKind::File)},
                   "spax color calibrate");
   if (args.help()) return std::cout << kCalibrateHelp, 0;
   const std::string measured_path = args.required("--measured"), reference_path = args.required("--reference");

@@ -93,7 +93,7 @@ int color_delta_e(const std::vector<std::string>& argv) {
 }
 
 int color_illuminant(const std::vector<std::string>& argv) {
-  const Args args(argv, 3, {{"--grid", true}, {"--observer", true}, {"-o", true}, {"--json", false}}, "spax color illuminant");
+  const Args args(argv, 3, {{"--grid", true}, {"--observer", true}, output_option("-o", OutputKind::File), {"--json", false}}, "spax color illuminant");
   if (args.help()) return std::cout << kIlluminantHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax color illuminant: give one illuminant NAME or FILE (see --help)");
   const SampledSpectrum spd = illuminant_from_argument(args.positional()[0]);

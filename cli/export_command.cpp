@@ -42,7 +42,7 @@ using Exporter = std::function<ExportReport(const std::filesystem::path&, const 
 }  // namespace
 
 int run_export(const std::vector<std::string>& argv) {
-  std::vector<OptionSpec> specs = {{"--to", true}, {"-o", true}, {"--illuminant", true}, {"--approximate", false}, {"--quiet", false}};
+  std::vector<OptionSpec> specs = {{"--to", true}, output_option("-o", OutputKind::NewFolder), {"--illuminant", true}, {"--approximate", false}, {"--quiet", false}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax export");
   if (args.help()) return std::cout << kExportHelp, 0;

@@ -133,7 +133,7 @@ ImageBands image_bands(std::size_t channels, const WavelengthGrid& grid) {
 int run_fit_images(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {{"--images", true}, {"--lights", true}, {"--intensities", true}, {"--mask", true}, {"--model", true}, {"--fresnel", true},
-                   {"--pitch", true}, {"--normals-out", true}, {"--threads", true}, {"--quiet", false}, {"-o", true}},
+                   {"--pitch", true}, output_option("--normals-out", OutputKind::File), {"--threads", true}, {"--quiet", false}, output_option("-o", OutputKind::File)},
                   "spax fit-images");
   if (args.help()) return std::cout << kFitImagesHelp, 0;
   if (!args.positional().empty()) throw InputError("spax fit-images: unexpected argument '" + args.positional()[0] + "' (see --help)");

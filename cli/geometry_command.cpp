@@ -37,7 +37,7 @@ const char* kGeometryHelp =
 }  // namespace
 
 int run_geometry(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {{"-o", true}, {"--points", true}, {"--pitch", true}, {"--extent", true}, {"--quiet", false}}, "spax geometry");
+  const Args args(argv, 2, {output_option("-o", OutputKind::File), output_option("--points", OutputKind::File), {"--pitch", true}, {"--extent", true}, {"--quiet", false}}, "spax geometry");
   if (args.help()) return std::cout << kGeometryHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax geometry: give one capture folder (spax geometry CAPTURE -o HEIGHT.exr)");
   const std::filesystem::path in = args.positional()[0], out = args.required("-o");

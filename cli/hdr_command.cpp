@@ -42,7 +42,7 @@ std::vector<std::vector<std::uint16_t>> planes(const StoredImage& image) {
 }
 
 int run_merge(const std::vector<std::string>& argv) {
-  const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, {"--response-out", true}, {"-o", true}}, "spax hdr merge");
+  const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, output_option("--response-out", OutputKind::File), output_option("-o", OutputKind::File)}, "spax hdr merge");
   if (args.help()) return std::cout << kMergeHelp, 0;
   const std::vector<std::string>& files = args.positional();
   const std::filesystem::path out = args.required("-o");
@@ -156,11 +156,10 @@ void write_calibration_json(const std::filesystem::path& path, const CaptureCali
 }
 
 int run_capture_hdr(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {{"-o", true}, {"--quiet", false}}, "spax hdr");
+  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--quiet", false}}, "spax hdr");
   if (args.help()) return std::cout << kCaptureHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax hdr: give one capture folder (spax hdr CAPTURE -o DIR)");
   const std::filesystem::path in = args.positional()[0], out = args.required("-o");
-  if (std::error_code ec; std::filesystem::exists(out, ec)) throw InputError(out.string() + ": already exists; choose a new folder");
   const Capture capture = read_capture_manifest(in / "manifest.xml");
   auto read = [&](std::size_t i) { return read_capture_frame(in, capture, i); };
   Progress progress("calibrating " + std::to_string(capture.frames.size()) + " frames", args.flag("--quiet"));

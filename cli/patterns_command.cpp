@@ -11,7 +11,7 @@
 namespace spax::cli {
 
 int run_patterns(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {{"--projector", true}, {"-o", true}}, "spax patterns");
+  const Args args(argv, 2, {{"--projector", true}, output_option("-o", OutputKind::Folder)}, "spax patterns");
   if (args.help()) {
     std::cout << "usage: spax patterns --projector WxH -o DIR\n\n"
                  "Writes the Gray-code structured-light set for a WxH projector as 8-bit PNGs, in projection order:\n"

@@ -77,7 +77,7 @@ int run_render(const std::vector<std::string>& argv) {
   std::vector<OptionSpec> specs = {{"--illuminant", true}, {"--light", true},     {"--intensity", true}, {"--view", true},
                                    {"--camera", true},     {"--mode", true},      {"--rgb-space", true}, {"--rgb-method", true},
                                    {"--size", true},       {"--no-shadows", false}, {"--no-adapt", false}, {"--quiet", false},
-                                   {"-o", true}};
+                                   output_option("-o", OutputKind::File)};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax render");
   if (args.help()) return std::cout << kRenderHelp, 0;

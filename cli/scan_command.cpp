@@ -86,8 +86,8 @@ ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, boo
 
 int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
-                  {{"-o", true}, {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
-                   {"--report", true}, {"--tile-texels", true}, {"--quiet", false}},
+                  {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
+                   output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--quiet", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax scan: give one capture folder (spax scan CAPTURE -o MATERIAL.spax)");
@@ -99,8 +99,6 @@ int run_scan(const std::vector<std::string>& argv) {
   if (auto v = args.get("--pitch")) options.geometry.pitch_mm = parse_real(*v, "--pitch");
   if (!(options.geometry.pitch_mm > 0)) throw InputError("--pitch: must be positive");
   apply_threads(args);
-  std::optional<AtomicOutput> report;
-  if (auto r = args.get("--report")) report.emplace(*r);  // refused early if its folder is missing
 
   if (auto v = args.get("--tile-texels")) options.tile_texels = parse_count(*v, "--tile-texels");
   if (options.tile_texels == 0) throw InputError("--tile-texels 0: give at least 1");
@@ -116,12 +114,7 @@ int run_scan(const std::vector<std::string>& argv) {
   write_spax(out, scan.material);
   checkpoint.remove();
   if (checkpoint.loaded() && !args.flag("--quiet")) std::printf("resumed: %zu of %zu tiles were read from %s.fit-tiles\n", checkpoint.loaded(), scan.tiles, out.string().c_str());
-  if (report) {
-    std::ofstream file(report->temporary());
-    file << scan_report_json(scan).str() << "\n";
-    if (!file.flush()) throw InputError(*args.get("--report") + ": cannot write");
-    report->commit();
-  }
+  if (auto report = args.get("--report")) write_file_atomically(*report, scan_report_json(scan).str() + "\n");
   if (!args.flag("--quiet")) print_scan_summary(scan, out);
   return 0;
 }

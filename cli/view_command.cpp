@@ -26,7 +26,7 @@ const char* kViewHelp =
 }  // namespace
 
 int run_view(const std::vector<std::string>& argv) {
-  std::vector<OptionSpec> specs = {{"-o", true}, {"--illuminants", true}, {"--approximate", false}, {"--quiet", false}};
+  std::vector<OptionSpec> specs = {output_option("-o", OutputKind::NewFolder), {"--illuminants", true}, {"--approximate", false}, {"--quiet", false}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax view");
   if (args.help()) return std::cout << kViewHelp, 0;

@@ -9,11 +9,13 @@
 #include <cstring>
 #include <string>
 
+#include "formats/output_path.hpp"
 #include "spectral/error.hpp"
 
 namespace spax {
 
 AtomicOutput::AtomicOutput(const std::filesystem::path& target) : target_(target) {
+  create_parent_folders(target);
   const std::filesystem::path dir = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
   temporary_ = (dir / std::string(".").append(target.filename().string()).append(".tmp-XXXXXX")).string();
   const int fd = mkstemp(temporary_.data());
@@ -39,6 +41,7 @@ void AtomicOutput::commit() {
 AtomicFolder::AtomicFolder(const std::filesystem::path& target) : target_(target) {
   std::error_code ec;
   if (std::filesystem::exists(target, ec)) throw InputError(target.string() + ": already exists; choose a new folder");
+  create_parent_folders(target);
   const std::filesystem::path dir = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
   std::string name = (dir / std::string(".").append(target.filename().string()).append(".tmp-XXXXXX")).string();
   if (!mkdtemp(name.data())) throw InputError(target.string() + ": cannot create a folder there: " + std::strerror(errno));

@@ -1,5 +1,6 @@
 // Atomic file output: write to a temporary file beside the target, fsync, then rename, so a
-// failure never leaves a partial file under the target's name.
+// failure never leaves a partial file under the target's name. Both classes create the target's
+// missing parent folders first, as `mkdir -p` would.
 #pragma once
 #include <filesystem>
 #include <string>

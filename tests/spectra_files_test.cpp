@@ -101,5 +101,8 @@ TEST_CASE("spectra files round-trip through CSV and CGATS, written atomically") 
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
   CHECK(files == 2);  // no temporaries left behind
-  CHECK_THROWS_AS(write_spectra(dir / "no-such-dir" / "x.csv", t), InputError);
+  // Missing folders are made, as mkdir -p would; a parent that is a file is refused.
+  write_spectra(dir / "new" / "dir" / "x.csv", t);
+  CHECK(read_spectra(dir / "new" / "dir" / "x.csv").names == t.names);
+  CHECK_THROWS_AS(write_spectra(dir / "t.csv" / "x.csv", t), InputError);
 }

@@ -62,6 +62,7 @@ printf 'L1,a1,b1,L2,a2,x\n1,2,3,4,5,6\n' >"$T/pairsx.csv"
 expect_error 2 "pairsx.csv:1: missing column 'b2'" -- "$SPAX" color delta-e --in "$T/pairsx.csv"
 expect_error 2 "unknown delta-E formula" -- "$SPAX" color delta-e --formula 99 --in "$T/p.csv"
 expect_error 2 "expected START:END:STEP" -- "$SPAX" color illuminant A --grid 380-780
-expect_error 2 "cannot create a file there" -- "$SPAX" color illuminant A -o "$T/no/such/dir/x.csv"
+"$SPAX" color illuminant A -o "$T/no/such/dir/x.csv" && [ -s "$T/no/such/dir/x.csv" ] || fail "an output under missing folders (made as mkdir -p would)"
+expect_error 2 "y.csv: cannot be written: .*/x.csv is a file, not a folder" -- "$SPAX" color illuminant A -o "$T/no/such/dir/x.csv/y.csv"
 expect_error 2 "unknown command" -- "$SPAX" colour
 finish

@@ -63,7 +63,8 @@ expect_error 2 "glTF takes Lambert \+ Ward SVBRDFs only; this material.s .dichro
 "$SPAX" export "$T/bp.spax" --to gltf --approximate -o "$T/bp-gltf" --quiet || fail "export --approximate of the blinn-phong fit"
 json_check "$T/bp-gltf/material.gltf" 'j["asset"]["extras"]["spax"]["approximated_from"].startswith("dichromatic-blinn-phong (Ward alpha = sqrt(2 / (Ke + 2))")'
 "$SPAX" view "$T/bp.spax" --approximate -o "$T/bp-view" --quiet || fail "view --approximate of the blinn-phong fit"
-expect_error 2 "the viewer takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" view "$T/bp.spax" -o "$T/bp-view"
+expect_error 2 "the viewer takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" view "$T/bp.spax" -o "$T/bp-view2"
+[ ! -e "$T/bp-view2" ] || fail "a refused view left its folder"
 
 # Refused input.
 head -n 5 "$T/dirs.txt" >"$T/short.txt"
