@@ -20,9 +20,9 @@ const char* kAuditHelp =
     "(renders, ΔE00 maps). Illuminants are names or spectra files (FILE or FILE#NAME).\n";
 }
 
-int run_audit(const std::vector<std::string>& argv) {
+int run_audit(const std::vector<std::string>& argv, const std::string& shown_as) {
   std::vector<OptionSpec> specs = {{"--illuminants", true}, {"--rgb-space", true}, {"--rgb-method", true},
-                                   {"--size", true},        {"--light-theta", true}, {"--quiet", false}, {"-o", true}};
+                                   {"--size", true},        {"--light-theta", true}, {"--quiet", false}, output_option("-o", OutputKind::Folder)};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax audit");
   if (args.help()) return std::cout << kAuditHelp, 0;
@@ -46,7 +46,7 @@ int run_audit(const std::vector<std::string>& argv) {
   const Material material = load_material(args.positional()[0], args);
   Progress progress("auditing", args.flag("--quiet"));
   options.progress = [&](double f) { progress.update(f); };
-  AuditReport report{args.positional()[0], options.rgb_space->name, method, args.positional()[0] == "builtin:chart",
+  AuditReport report{shown_as.empty() ? args.positional()[0] : shown_as, options.rgb_space->name, method, args.positional()[0] == "builtin:chart",
                      options.light_theta * 180 / M_PI, 0.0, audit_material(material, illuminants, options)};
   write_audit_report(out, report);
   if (!args.flag("--quiet"))

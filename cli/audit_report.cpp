@@ -104,6 +104,8 @@ void write_audit_report(const std::filesystem::path& dir, const AuditReport& r) 
     html += "<tr><td><a href=\"#" + file_stem(a.name) + "\">" + html_escape(a.name) + "</a></td><td>" + format_fixed(a.stats.mean) + "</td><td>" +
             format_fixed(a.stats.median) + "</td><td>" + format_fixed(a.stats.p95) + "</td><td>" + format_fixed(a.stats.max) + "</td></tr>";
   html += "</table>";
+  const bool regions = std::any_of(r.illuminants.begin(), r.illuminants.end(), [](const IlluminantAudit& a) { return !a.regions.empty(); });
+  if (!regions) html += "<p>No regions: the material names none (a scanned material has none), so the figures are over the whole image.</p>";
   for (const auto& a : r.illuminants) {
     const std::string stem = file_stem(a.name);
     write_png(dir / (stem + "_spectral.png"), a.spectral.width, a.spectral.height, display_pixels(a.spectral, display));
@@ -115,6 +117,7 @@ void write_audit_report(const std::filesystem::path& dir, const AuditReport& r) 
     html += "<figure><img src=\"" + stem + "_rgb.png\"><figcaption>RGB pipeline</figcaption></figure>";
     html += "<figure><img src=\"" + stem + "_de00.png\"><figcaption>ΔE00, 0–" + format_fixed(kMapMax, 0) + "</figcaption></figure>";
     html += "<figure>" + spd_svg(a.spd) + "<figcaption>SPD of " + html_escape(a.name) + "</figcaption></figure>";
+    if (a.regions.empty()) continue;  // said once, above
     html += std::string("<table><tr><th>") + (r.patches ? "patch" : "region") + "</th><th>mean ΔE00</th><th>median</th><th>p95</th><th>max</th><th>pixels</th></tr>";
     for (const auto& region : a.regions)
       html += "<tr><td>" + html_escape(region.name) + "</td><td>" + format_fixed(region.delta_e.mean) + "</td><td>" + format_fixed(region.delta_e.median) +

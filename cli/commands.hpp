@@ -11,7 +11,9 @@ namespace spax::cli {
 
 int run_color(const std::vector<std::string>& argv);
 int run_render(const std::vector<std::string>& argv);
-int run_audit(const std::vector<std::string>& argv);
+// `shown_as` names the material in the report in place of its path (the demo audits a file in
+// its temporary folder and names the final path).
+int run_audit(const std::vector<std::string>& argv, const std::string& shown_as = "");
 int run_material(const std::vector<std::string>& argv);
 int run_info(const std::vector<std::string>& argv);
 int run_convert(const std::vector<std::string>& argv);

@@ -47,9 +47,10 @@ struct Goal {
 }  // namespace
 
 int run_demo(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {{"-o", true}, {"--size", true}, {"--model", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
+  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
   if (args.help()) return std::cout << kDemoHelp, 0;
   const std::filesystem::path out = args.get_or("-o", "spax-demo");
+  if (!args.get("-o")) check_output(out, OutputKind::NewFolder);  // Args checked a given -o
   const std::string size = args.get_or("--size", "small");
   if (size != "small" && size != "medium") throw InputError("--size '" + size + "': use small or medium");
   ScanOptions options;
@@ -89,7 +90,8 @@ int run_demo(const std::vector<std::string>& argv) {
 
   // 3. The audit of the scanned material.
   t = std::chrono::steady_clock::now();
-  run_audit({"spax", "audit", (work / "material.spax").string(), "--size", "384x384", "--quiet", "-o", (work / "audit").string()});
+  run_audit({"spax", "audit", (work / "material.spax").string(), "--size", "384x384", "--quiet", "-o", (work / "audit").string()},
+            (out / "material.spax").string());
   const double audit_s = seconds_since(t);
 
   // Renders of the truth and the scan side by side, for the page.
