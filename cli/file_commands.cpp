@@ -18,17 +18,18 @@ namespace spax::cli {
 namespace {
 
 const char* kMaterialHelp =
-    "usage: spax material builtin:tile|builtin:chart [--resolution N] [--seed S] [--spectra FILE] [--half] [--level N] -o OUT.spax\n\n"
+    "usage: spax material builtin:tile|builtin:chart [--resolution N] [--seed S] [--spectra FILE] [--half] [--level N] [--tile N] -o OUT.spax\n\n"
     "Writes a built-in material as a .spax file (docs/format.md). --half stores the appearance maps\n"
-    "as f16; --level is the Zstandard level (1..19, default 9).\n";
+    "as f16; --level is the Zstandard level (1..19, default 9); --tile the side of a map's tiles\n"
+    "(16..65536, default 256), each a chunk read on its own.\n";
 const char* kInfoHelp =
     "usage: spax info FILE.spax [--json]\n\n"
     "Representations, grid, maps (shape, dtype, compressed size), checksum status of every chunk, provenance.\n";
 const char* kConvertHelp =
-    "usage: spax convert IN OUT [--half] [--level N]\n\n"
+    "usage: spax convert IN OUT [--half] [--level N] [--tile N]\n\n"
     "IN: a .spax file, a folder of EXR maps, a Bonn BTF file (.btf: DFMF !DFMF08FCR or FMF !FMF12FCER),\n"
     "or builtin:tile / builtin:chart. OUT: a .spax file (re-encoded: --half for f16 maps, --level for\n"
-    "Zstandard), a Bonn DFMF .btf (of a BTF material; --half for half factors; spax keeps the grid,\n"
+    "Zstandard, --tile for the tiles' side), a Bonn DFMF .btf (of a BTF material; --half for half factors; spax keeps the grid,\n"
     "the channels' spectra and the heightfield in its header XML), or a new folder of EXR maps (kd.exr\n"
     "and ks.exr as spectral EXR with RGB previews, alpha, phi, f0, normal, height in mm, regions, a\n"
     "scan's auxiliary maps, and material.xml describing them).\n";
@@ -38,6 +39,11 @@ SpaxWriteOptions write_options(const Args& args) {
   o.half = args.flag("--half");
   if (auto l = args.get("--level")) o.level = static_cast<int>(parse_count(*l, "--level"));
   if (o.level < 1 || o.level > 19) throw InputError("--level " + std::to_string(o.level) + ": Zstandard levels are 1..19");
+  if (auto t = args.get("--tile")) {
+    const std::size_t tile = parse_count(*t, "--tile");
+    if (tile < 16 || tile > 65536) throw InputError("--tile " + *t + ": give 16 to 65536 texels");
+    o.tile = static_cast<std::uint32_t>(tile);
+  }
   return o;
 }
 
@@ -48,7 +54,7 @@ void require_spax_extension(const std::string& path, const std::string& command)
 }  // namespace
 
 int run_material(const std::vector<std::string>& argv) {
-  std::vector<OptionSpec> specs = {{"--half", false}, {"--level", true}, {"-o", true}};
+  std::vector<OptionSpec> specs = {{"--half", false}, {"--level", true}, {"--tile", true}, output_option("-o", OutputKind::File)};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax material");
   if (args.help()) return std::cout << kMaterialHelp, 0;
@@ -62,12 +68,13 @@ int run_material(const std::vector<std::string>& argv) {
 }
 
 int run_convert(const std::vector<std::string>& argv) {
-  std::vector<OptionSpec> specs = {{"--half", false}, {"--level", true}};
+  std::vector<OptionSpec> specs = {{"--half", false}, {"--level", true}, {"--tile", true}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax convert");
   if (args.help()) return std::cout << kConvertHelp, 0;
   if (args.positional().size() != 2) throw InputError("spax convert: give IN and OUT (see --help)");
   const std::string& out = args.positional()[1];
+  check_output(out, out.ends_with(".spax") || out.ends_with(".btf") ? OutputKind::File : OutputKind::NewFolder);
   const SpaxWriteOptions options = write_options(args);
   const Material material = load_material(args.positional()[0], args);
   if (out.ends_with(".spax")) write_spax(out, material, options);

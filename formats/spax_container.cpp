@@ -125,6 +125,9 @@ void SpaxWriter::add_map(MapInfo info, const std::function<std::vector<std::uint
   if (info.width == 0 || info.height == 0 || info.width > kMaxSide || info.height > kMaxSide || info.channels == 0 ||
       info.channels > kMaxChannels || info.tile == 0)
     throw std::invalid_argument("SpaxWriter: map '" + info.name + "' has an unsupported shape");
+  if (info.tile_bytes(0, 0) > kMaxTileBytes)  // a reader would refuse the file
+    throw InputError(path_.string() + ": map '" + info.name + "': a tile of " + std::to_string(info.tile_width(0)) + " x " + std::to_string(info.tile_height(0)) +
+                     " x " + std::to_string(info.channels) + " is over the 256 MiB a tile may hold; choose smaller tiles");
   info.chunks.clear();
   const std::size_t element = dtype_size(info.dtype), tiles = std::size_t(info.tiles_x()) * info.tiles_y();
   const unsigned threads = default_thread_count();

@@ -24,7 +24,13 @@ foreach(script IN LISTS cli_tests)
   add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:spax>)
 endforeach()
 
+# docs/format.md against a reader written from it alone (Python), compared with spax's own reading.
+add_executable(spax_map_dump format_spec/spax_map_dump.cpp)
+target_link_libraries(spax_map_dump PRIVATE spax_formats)
+add_test(NAME format.spec_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_spec/spec_reader_test.sh $<TARGET_FILE:spax> $<TARGET_FILE:spax_map_dump>)
+
 # A process of its own: its peak resident memory is the BTF compression's alone.
 add_executable(spax_btf_memory_check btf_memory_check.cpp)
 target_link_libraries(spax_btf_memory_check PRIVATE spax_fit spax_render spax_spectral)
 add_test(NAME btf.memory COMMAND spax_btf_memory_check)
+set_tests_properties(btf.memory PROPERTIES SKIP_RETURN_CODE 77)
