@@ -17,6 +17,17 @@ target_include_directories(spax_tests SYSTEM PRIVATE ${OPENCV_INCLUDE})
 target_compile_definitions(spax_tests PRIVATE SPAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 catch_discover_tests(spax_tests)
 
+# The unit tests CI runs under ASan + UBSan (scripts/sanitize): the readers, parsers and
+# numerical kernels of spectral, render and formats. Not fit, so the sanitizer build stays
+# short (fit's own tests run there with scripts/sanitize --all). Built only when asked for.
+set(sanitize_tests spectrum observer illuminant color_spaces rgb_space chromatic_adaptation delta_e cct upsampling spectra_files
+  spec2cie spax_format spectral_exr capture_manifest frame_tiff ply bonn_btf sensor hdr_merge camera_response photon_transfer
+  colour_correction spectral_reconstruction brdf heightfield gray_code ward_ggx_fit)
+list(TRANSFORM sanitize_tests APPEND _test.cpp)
+add_executable(spax_sanitize_tests EXCLUDE_FROM_ALL main.cpp test_support.cpp spax_test_files.cpp ${sanitize_tests})
+target_link_libraries(spax_sanitize_tests PRIVATE spax_formats spax_render spax_spectral OpenEXR::OpenEXR Catch2::Catch2)
+target_compile_definitions(spax_sanitize_tests PRIVATE SPAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # End-to-end tests of the command line: each script runs build/bin/spax and checks its output.
 file(GLOB cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script IN LISTS cli_tests)

@@ -9,8 +9,13 @@
 
 #include "fit/btf_scan.hpp"
 #include "fit/synthetic_btf_capture.hpp"
+#include "under_asan.hpp"
 
 int main() {
+#ifdef SPAX_UNDER_ASAN  // exit 77: CTest reports the check as skipped
+  std::printf("skipped: resident memory is not measurable under AddressSanitizer\n");
+  return 77;
+#endif
   using namespace spax;
   const std::size_t side = 46, bands = 3;
   const double limit_mb = 380;

@@ -15,6 +15,7 @@
 #include "spectral/error.hpp"
 #include "spax_test_files.hpp"
 #include "test_support.hpp"
+#include "under_asan.hpp"
 
 using namespace spax;
 using Catch::Matchers::Contains;
@@ -195,7 +196,7 @@ TEST_CASE("SHA-256 with the CPU's extensions equals the portable rounds") {
   }
 }
 
-TEST_CASE("a 2048² × 41-band f16 map streams through writer and reader in bounded memory") {
+TEST_CASE("a 2048² × 41-band f16 map streams through writer and reader in bounded memory", "[slow]") {
   test::TempDir dir;
   auto peak_mb = [] {
     rusage u{};
@@ -234,7 +235,7 @@ TEST_CASE("a 2048² × 41-band f16 map streams through writer and reader in boun
   // The map is 344 MB raw; writing and reading it tile by tile must not hold it all. (CTest runs
   // each test case in its own process, so the peak is this test's own.)
   INFO("peak RSS grew by " << peak_mb() - before << " MB");
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef SPAX_UNDER_ASAN
   WARN("AddressSanitizer keeps freed blocks in quarantine (256 MB), so peak memory is not measured here");
 #else
   CHECK(peak_mb() - before < 150);

@@ -39,7 +39,7 @@ TEST_CASE("GGX lobe: reciprocal, its albedo just under 1 when smooth, falling wi
   CHECK(ggx_lobe(0.1, 0.3, i, o) == Approx(ggx_lobe(0.3, 0.1, Vec3(-i.y(), i.x(), i.z()), Vec3(-o.y(), o.x(), o.z()))).epsilon(1e-12));
 }
 
-TEST_CASE("Ward → GGX: the numerical fit beats α_GGX = α_Ward, keeps the anisotropy's order, and its error table") {
+TEST_CASE("Ward → GGX: the numerical fit beats α_GGX = α_Ward, keeps the anisotropy's order, and its error table", "[slow]") {
   std::printf("Ward GM2010 → GGX fit (cos-weighted lobe, relative RMSE over 21 views)\n");
   std::printf("  ward ax   ward ay    ggx ax    ggx ay    scale   fit err  α=α err\n");
   for (const auto& [ax, ay] : {std::pair{0.02, 0.02}, {0.05, 0.05}, {0.07, 0.07}, {0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}, {0.5, 0.5}, {0.05, 0.3}, {0.1, 0.4}}) {
