@@ -1,7 +1,10 @@
 // `spax hdr merge IMG... --exposure-times T... [--response ...] -o OUT.exr`: brackets of a
 // photograph → one linear HDR image; `spax hdr CAPTURE -o DIR`: a capture → calibrated frames.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <numeric>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -25,7 +28,7 @@ namespace {
 const char* kMergeHelp =
     "usage: spax hdr merge IMG... --exposure-times T... [--response linear|debevec|robertson]\n"
     "                      [--response-out CURVE.csv] -o OUT.exr\n\n"
-    "Merges exposure brackets (8- or 16-bit grey or RGB PNG, in increasing exposure) into one linear\n"
+    "Merges exposure brackets (8- or 16-bit grey or RGB PNG, in any order of exposure) into one linear\n"
     "HDR image: channel Y, or R, G, B. --response linear (default) takes the values as linear;\n"
     "debevec (Debevec & Malik 1997) or robertson (Robertson et al. 2003) recover the camera's\n"
     "response from the brackets first (debevec is the more reliable: with one constant ratio\n"
@@ -44,18 +47,27 @@ std::vector<std::vector<std::uint16_t>> planes(const StoredImage& image) {
 int run_merge(const std::vector<std::string>& argv) {
   const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, output_option("--response-out", OutputKind::File), output_option("-o", OutputKind::File)}, "spax hdr merge");
   if (args.help()) return std::cout << kMergeHelp, 0;
-  const std::vector<std::string>& files = args.positional();
   const std::filesystem::path out = args.required("-o");
-  if (files.size() < 2) throw InputError("spax hdr merge: give at least two bracketed images (see --help)");
+  if (args.positional().size() < 2) throw InputError("spax hdr merge: give at least two bracketed images (see --help)");
+  std::vector<double> given_times;
+  for (const std::string& t : args.values("--exposure-times")) given_times.push_back(parse_real(t, "--exposure-times"));
+  if (given_times.size() != args.positional().size())
+    throw InputError("--exposure-times: " + std::to_string(given_times.size()) + " times for " + std::to_string(args.positional().size()) + " images");
+  // Any order (datasets often list the longest first): sorted by exposure, stably.
+  std::vector<std::size_t> order(given_times.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return given_times[a] < given_times[b]; });
+  std::vector<std::string> files;
   std::vector<double> times;
-  for (const std::string& t : args.values("--exposure-times")) times.push_back(parse_real(t, "--exposure-times"));
-  if (times.size() != files.size())
-    throw InputError("--exposure-times: " + std::to_string(times.size()) + " times for " + std::to_string(files.size()) + " images");
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    if (!(times[i] > 0)) throw InputError(files[i] + ": exposure time " + format_number(times[i]) + " s must be positive");
-    if (i > 0 && !(times[i] > times[i - 1]))
-      throw InputError(files[i] + ": exposure " + format_number(times[i]) + " s is not longer than " + files[i - 1] + "'s " +
-                       format_number(times[i - 1]) + " s; give the images in increasing exposure");
+  std::map<std::filesystem::path, std::string> seen;
+  for (std::size_t i : order) {
+    const std::string& f = args.positional()[i];
+    if (!(given_times[i] > 0)) throw InputError(f + ": exposure time " + format_number(given_times[i]) + " s must be positive");
+    std::error_code ec;
+    const std::filesystem::path key = std::filesystem::weakly_canonical(f, ec);
+    if (const auto [it, inserted] = seen.emplace(ec ? std::filesystem::path(f) : key, f); !inserted)
+      throw InputError(f + ": given twice (also as " + it->second + "); each exposure is a different image");
+    files.push_back(f), times.push_back(given_times[i]);
   }
   const std::string method = args.get_or("--response", "linear");
   if (method != "linear" && method != "debevec" && method != "robertson")

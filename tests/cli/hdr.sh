@@ -35,12 +35,16 @@ PY
 # The linear response runs too and writes Y for grey... here RGB.
 "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 -o "$T/lin.exr" >/dev/null || fail "linear merge"
 
-expect_error 2 "e1.png: exposure 0.01 s is not longer than .*e0.png" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 0.02 0.01 -o "$T/x.exr"
+# Any order: the brackets given longest first merge to the same bytes; the same file twice is refused.
+"$SPAX" hdr merge "$T"/e{4,3,2,1,0}.png --exposure-times 4 1 0.25 0.0625 0.015625 --response debevec -o "$T/reversed.exr" >/dev/null || fail "reversed order"
+cmp -s "$T/m.exr" "$T/reversed.exr" || fail "the brackets in reverse order merge differently"
+expect_error 2 "e0.png: given twice \(also as .*e0.png\)" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png "$T"/../"$(basename "$T")"/e0.png --exposure-times 1 2 3 -o "$T/x.exr"
 expect_error 2 "small.png: 10x10, 3 channel\(s\), 8-bit, but .*e0.png is 64x48" -- "$SPAX" hdr merge "$T"/e0.png "$T"/small.png --exposure-times 1 2 -o "$T/x.exr"
 expect_error 2 "3 times for 2 images" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 3 -o "$T/x.exr"
 expect_error 2 "rgba.png: has an alpha channel" -- "$SPAX" hdr merge "$T"/e0.png "$T"/rgba.png --exposure-times 1 2 -o "$T/x.exr"
-expect_error 2 "every pixel of channel R is clipped" -- "$SPAX" hdr merge "$T"/white.png "$T"/white.png --exposure-times 1 2 -o "$T/x.exr"
-expect_error 2 "no pixel has two usable" -- "$SPAX" hdr merge "$T"/white.png "$T"/white.png --exposure-times 1 2 --response debevec -o "$T/x.exr"
+cp "$T/white.png" "$T/white2.png"
+expect_error 2 "every pixel of channel R is clipped" -- "$SPAX" hdr merge "$T"/white.png "$T"/white2.png --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "no pixel has two usable" -- "$SPAX" hdr merge "$T"/white.png "$T"/white2.png --exposure-times 1 2 --response debevec -o "$T/x.exr"
 expect_error 2 "truth.npy: not a PNG" -- "$SPAX" hdr merge "$T"/e0.png "$T"/truth.npy --exposure-times 1 2 -o "$T/x.exr"
 expect_error 2 "--response 'gamma'" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response gamma -o "$T/x.exr"
 [ ! -e "$T/x.exr" ] || fail "a refused merge left x.exr behind"
