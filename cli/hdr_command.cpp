@@ -26,15 +26,16 @@ namespace spax::cli {
 namespace {
 
 const char* kMergeHelp =
-    "usage: spax hdr merge IMG... --exposure-times T... [--response linear|debevec|robertson]\n"
+    "usage: spax hdr merge IMG... --exposure-times T... [--response linear|debevec]\n"
     "                      [--response-out CURVE.csv] -o OUT.exr\n\n"
     "Merges exposure brackets (8- or 16-bit grey or RGB PNG, in any order of exposure) into one linear\n"
     "HDR image: channel Y, or R, G, B. --response linear (default) takes the values as linear;\n"
-    "debevec (Debevec & Malik 1997) or robertson (Robertson et al. 2003) recover the camera's\n"
-    "response from the brackets first (debevec is the more reliable: with one constant ratio\n"
-    "between exposures Robertson's alternation drifts). Values within 2 % of 0 or of the maximum\n"
-    "never count. CURVE.csv: a header, then one row per pixel value, value,g (grey) or\n"
-    "value,g_r,g_g,g_b, g the natural log of the exposure in OUT.exr's units that gives that value.\n";
+    "debevec recovers the camera's response from the brackets first (Debevec & Malik 1997, with the\n"
+    "curve strictly increasing by constraint and its rows weighted in grey levels). Each pixel's\n"
+    "exposure is the one whose predicted values through the curve are nearest the observed ones\n"
+    "(least squares in grey levels). Values within 1 % of 0 or of the maximum never count.\n"
+    "CURVE.csv: a header, then one row per pixel value, value,g (grey) or value,g_r,g_g,g_b, g the\n"
+    "natural log of the exposure in OUT.exr's units that gives that value.\n";
 
 // The per-channel planes of an interleaved image.
 std::vector<std::vector<std::uint16_t>> planes(const StoredImage& image) {
@@ -70,8 +71,10 @@ int run_merge(const std::vector<std::string>& argv) {
     files.push_back(f), times.push_back(given_times[i]);
   }
   const std::string method = args.get_or("--response", "linear");
-  if (method != "linear" && method != "debevec" && method != "robertson")
-    throw InputError("--response '" + method + "': use linear, debevec or robertson");
+  if (method == "robertson")
+    throw InputError("--response robertson was removed: without a smoothness term its alternation cannot choose among the curves that "
+                     "brackets of one exposure ratio fit equally well, and drifts; use debevec");
+  if (method != "linear" && method != "debevec") throw InputError("--response '" + method + "': use linear or debevec");
 
   std::vector<StoredImage> images;
   for (const std::string& f : files) {
@@ -94,9 +97,7 @@ int run_merge(const std::vector<std::string>& argv) {
   for (std::size_t c = 0; c < channels; ++c) {
     std::vector<ResponseBracket> brackets;
     for (std::size_t i = 0; i < images.size(); ++i) brackets.push_back({split[i][c], times[i]});
-    const CameraResponse curve = method == "linear"   ? linear_response(levels)
-                                 : method == "debevec" ? recover_response_debevec(brackets, levels)
-                                                       : recover_response_robertson(brackets, levels);
+    const CameraResponse curve = method == "linear" ? linear_response(levels) : recover_response_debevec(brackets, levels);
     const ResponseMerge m = merge_with_response(brackets, curve);
     if (m.unusable == pixels)
       throw InputError("spax hdr merge: every pixel of channel " + merged.channels[c] + " is clipped or black in every image (" + files.front() +

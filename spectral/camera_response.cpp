@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
 
 namespace spax {
 namespace {
@@ -25,13 +26,6 @@ void check(std::span<const ResponseBracket> brackets, std::size_t levels, const 
 
 // Hat weight of Debevec & Malik on bins 0..bins−1: zero at both ends.
 double hat(std::size_t z, std::size_t bins) { return static_cast<double>(std::min(z, bins - 1 - z)); }
-
-// The merge's hat is zero within 2 % of either end: values next to clipping are clipped noise as
-// often as not, and the long exposures' t² weight would let them dominate.
-double merge_hat(std::size_t z, std::size_t levels) {
-  const double margin = std::ceil(0.02 * static_cast<double>(levels - 1));
-  return std::max(0.0, hat(z, levels) - margin);
-}
 
 struct Binning {
   std::size_t levels, bins;
@@ -71,153 +65,205 @@ CameraResponse linear_response(std::size_t levels) {
 
 namespace {
 
-// Pixels stratified over the middle exposure's values, each with at least two usable readings.
-std::vector<std::size_t> chosen_pixels(std::span<const ResponseBracket> brackets, const Binning& b, const ResponseOptions& options,
-                                       const char* who) {
-  const std::size_t n_exposures = brackets.size(), pixels = brackets[0].values.size();
-  const ResponseBracket& middle = brackets[n_exposures / 2];
-  std::vector<std::vector<std::size_t>> by_bin(b.bins);
-  for (std::size_t p = 0; p < pixels; ++p) {
-    std::size_t usable = 0;
-    for (const ResponseBracket& e : brackets) usable += hat(b.bin(e.values[p]), b.bins) > 0;
-    if (usable >= 2) by_bin[b.bin(middle.values[p])].push_back(p);
+// min ½ xᵀHx − fᵀx subject to x ≥ 0, by the active-set method of Lawson & Hanson (1974) on the
+// normal equations, started with every variable free at a feasible x0 > 0 (the increments of a
+// response are positive almost everywhere, so few leave the free set).
+Eigen::VectorXd nonnegative_qp(const Eigen::MatrixXd& H, const Eigen::VectorXd& f, Eigen::VectorXd x) {
+  const Eigen::Index n = f.size();
+  std::vector<bool> free(static_cast<std::size_t>(n), true);
+  const double tolerance = 1e-12 * std::max(1.0, f.cwiseAbs().maxCoeff());
+  for (Eigen::Index outer = 0; outer <= 3 * n; ++outer) {
+    while (true) {  // the free variables' unconstrained optimum, stepped back to stay feasible
+      std::vector<Eigen::Index> idx;
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (free[static_cast<std::size_t>(i)]) idx.push_back(i);
+      Eigen::VectorXd s = Eigen::VectorXd::Zero(n);
+      if (!idx.empty()) {
+        const Eigen::Index m = static_cast<Eigen::Index>(idx.size());
+        Eigen::MatrixXd Hf(m, m);
+        Eigen::VectorXd ff(m);
+        for (Eigen::Index a = 0; a < m; ++a) {
+          ff(a) = f(idx[a]);
+          for (Eigen::Index b = 0; b < m; ++b) Hf(a, b) = H(idx[a], idx[b]);
+        }
+        const Eigen::VectorXd sf = Hf.ldlt().solve(ff);
+        for (Eigen::Index a = 0; a < m; ++a) s(idx[a]) = sf(a);
+      }
+      double alpha = 1;
+      for (Eigen::Index i : idx)
+        if (s(i) <= 0) alpha = std::min(alpha, x(i) / (x(i) - s(i)));
+      if (alpha >= 1) {
+        x = s;
+        break;
+      }
+      x += alpha * (s - x);
+      for (Eigen::Index i : idx)
+        if (x(i) <= 0) x(i) = 0, free[static_cast<std::size_t>(i)] = false;
+    }
+    const Eigen::VectorXd gradient = f - H * x;  // Karush–Kuhn–Tucker: no bound variable wants to grow
+    Eigen::Index best = -1;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!free[static_cast<std::size_t>(i)] && gradient(i) > tolerance && (best < 0 || gradient(i) > gradient(best))) best = i;
+    if (best < 0) return x;
+    free[static_cast<std::size_t>(best)] = true;
   }
-  const std::size_t wanted = options.samples ? options.samples : 8 * b.bins / (n_exposures - 1) + 50;
-  std::size_t occupied = 0;
-  for (const auto& v : by_bin) occupied += !v.empty();
-  if (occupied == 0) throw InputError(std::string(who) + ": no pixel has two usable (not clipped) values across the exposures");
-  const std::size_t per_bin = (wanted + occupied - 1) / occupied;
+  return x;
+}
+
+// Pixels at a fixed stride over the whole image with at least two usable values.
+std::vector<std::size_t> chosen_pixels(std::span<const ResponseBracket> brackets, std::size_t levels, const ResponseOptions& options) {
+  const std::size_t pixels = brackets[0].values.size(), margin = clip_margin(levels);
+  const std::size_t limit = options.samples ? options.samples : 65536;
+  const std::size_t stride = std::max<std::size_t>(1, (pixels + limit - 1) / limit);
   std::vector<std::size_t> chosen;
-  for (const auto& v : by_bin)
-    for (std::size_t k = 0; k < std::min(per_bin, v.size()); ++k) chosen.push_back(v[k * v.size() / std::min(per_bin, v.size())]);
+  for (std::size_t p = 0; p < pixels; p += stride) {
+    std::size_t usable = 0;
+    for (const ResponseBracket& e : brackets) usable += e.values[p] >= margin && e.values[p] + margin <= levels - 1;
+    if (usable >= 2) chosen.push_back(p);
+  }
+  if (chosen.empty()) throw InputError("Debevec response: no pixel has two usable (not clipped) values across the exposures");
   return chosen;
 }
 
-// Debevec & Malik's system: least squares in g(0..bins−1) and ln E_i per chosen pixel, rows
-// w(z)·(g(z) − ln E_i) = w(z)·ln t, smoothness rows λ·w(z)·g''(z) = 0 and g(mid) = 0, solved
-// through its normal equations.
-std::vector<double> solve_debevec(std::span<const ResponseBracket> brackets, const Binning& b, const std::vector<std::size_t>& chosen,
-                                  double lambda) {
-  const std::size_t n = chosen.size(), unknowns = b.bins + n;
-  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(unknowns), static_cast<Eigen::Index>(unknowns));
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(unknowns));
-  for (std::size_t i = 0; i < n; ++i)
-    for (const ResponseBracket& e : brackets) {
-      const std::size_t z = b.bin(e.values[chosen[i]]);
-      const double w2 = hat(z, b.bins) * hat(z, b.bins), lt = std::log(e.exposure_s);
-      const Eigen::Index u = static_cast<Eigen::Index>(z), v = static_cast<Eigen::Index>(b.bins + i);
-      normal(u, u) += w2, normal(v, v) += w2, normal(u, v) -= w2, normal(v, u) -= w2;
-      rhs(u) += w2 * lt, rhs(v) -= w2 * lt;
-    }
-  for (std::size_t z = 1; z + 1 < b.bins; ++z) {
-    const double s = lambda * hat(z, b.bins);
-    const Eigen::Index idx[3] = {static_cast<Eigen::Index>(z - 1), static_cast<Eigen::Index>(z), static_cast<Eigen::Index>(z + 1)};
-    const double coef[3] = {s, -2 * s, s};
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) normal(idx[r], idx[c]) += coef[r] * coef[c];
-  }
-  const Eigen::Index mid = static_cast<Eigen::Index>(b.bins / 2);
-  normal(mid, mid) += normal(mid, mid) + 1.0;  // g(mid) = 0 fixes the unknown scale
-  normal.diagonal().array() += 1e-10 * normal.diagonal().maxCoeff();  // bins no pixel reached: smoothness alone
-  const Eigen::VectorXd x = normal.ldlt().solve(rhs);
-  if (!x.allFinite()) throw InputError("Debevec response: the system could not be solved (too few distinct values)");
-  return std::vector<double>(x.data(), x.data() + b.bins);
-}
+// One solve of Debevec & Malik's system with per-bin row weights `weight` (squared below): the
+// pixels' ln E eliminated, g = C d with d ≥ kMinIncrement and g(mid) = 0.
+constexpr double kMinIncrement = 1e-4;  // ln units per bin: strictly increasing
 
-double robertson_weight(std::size_t z, std::size_t bins) {
-  const double centre = 0.5 * static_cast<double>(bins - 1);
-  return (z == 0 || z + 1 == bins) ? 0.0 : std::exp(-4.0 * std::pow((static_cast<double>(z) - centre) / centre, 2));
+std::vector<double> solve_debevec(std::span<const ResponseBracket> brackets, std::size_t levels, const Binning& b,
+                                  const std::vector<std::size_t>& chosen, const std::vector<double>& weight, double lambda) {
+  const Eigen::Index n = static_cast<Eigen::Index>(b.bins);
+  const std::size_t margin = clip_margin(levels);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+  std::vector<Eigen::Index> z;
+  std::vector<double> w, lt;
+  double total = 0;
+  for (std::size_t p : chosen) {
+    z.clear(), w.clear(), lt.clear();
+    for (const ResponseBracket& e : brackets) {
+      const std::uint16_t v = e.values[p];
+      if (v < margin || v + margin > levels - 1) continue;
+      const std::size_t bin = b.bin(v);
+      z.push_back(static_cast<Eigen::Index>(bin)), w.push_back(weight[bin] * weight[bin]), lt.push_back(std::log(e.exposure_s));
+    }
+    double W = 0, a = 0;
+    for (std::size_t j = 0; j < z.size(); ++j) W += w[j], a += w[j] * lt[j];
+    if (!(W > 0)) continue;
+    total += W;
+    // Σ_j w_j (g(z_j) − ln t_j − u)² minimised over u: the weighted centring of the pixel's rows.
+    for (std::size_t j = 0; j < z.size(); ++j) {
+      Q(z[j], z[j]) += w[j];
+      r(z[j]) += w[j] * lt[j] - w[j] * a / W;
+      for (std::size_t k = 0; k < z.size(); ++k) Q(z[j], z[k]) -= w[j] * w[k] / W;
+    }
+  }
+  // λ·w(z)·g''(z) with the paper's hat (at least 1, so the ends extrapolate linearly), relative
+  // to the data's mean weight per bin so that λ does not depend on the number of pixels.
+  const double half = 0.5 * static_cast<double>(b.bins), scale = lambda * total / static_cast<double>(b.bins);
+  for (Eigen::Index k = 1; k + 1 < n; ++k) {
+    const double s = std::max(hat(static_cast<std::size_t>(k), b.bins), 1.0) / half;
+    const double c[3] = {1, -2, 1};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Q(k - 1 + i, k - 1 + j) += scale * s * s * c[i] * c[j];
+  }
+  // g(z) = Σ_{k<z} d_k − Σ_{k<mid} d_k: increments d ≥ kMinIncrement, g(mid) = 0.
+  const Eigen::Index mid = n / 2;
+  Eigen::MatrixXd C(n, n - 1);
+  for (Eigen::Index zz = 0; zz < n; ++zz)
+    for (Eigen::Index k = 0; k + 1 < n; ++k) C(zz, k) = (k < zz ? 1.0 : 0.0) - (k < mid ? 1.0 : 0.0);
+  Eigen::MatrixXd H = C.transpose() * Q * C;
+  H.diagonal().array() += 1e-12 * H.diagonal().maxCoeff();
+  const Eigen::VectorXd floor = Eigen::VectorXd::Constant(n - 1, kMinIncrement);
+  const Eigen::VectorXd f = C.transpose() * r - H * floor;
+  const Eigen::VectorXd d = floor + nonnegative_qp(H, f, Eigen::VectorXd::Constant(n - 1, 0.02));
+  const Eigen::VectorXd g = C * d;
+  if (!g.allFinite()) throw InputError("Debevec response: the system could not be solved (too few distinct values)");
+  return std::vector<double>(g.data(), g.data() + n);
 }
 
 }  // namespace
 
+std::size_t clip_margin(std::size_t levels) { return static_cast<std::size_t>(std::ceil(0.01 * static_cast<double>(levels - 1))); }
+
 CameraResponse recover_response_debevec(std::span<const ResponseBracket> brackets, std::size_t levels, const ResponseOptions& options) {
   check(brackets, levels, "Debevec response");
   const Binning b = binning(levels);
-  const std::vector<std::size_t> chosen = chosen_pixels(brackets, b, options, "Debevec response");
-  const std::vector<double> g = solve_debevec(brackets, b, chosen, options.smoothness * static_cast<double>(b.bins) / 256.0);
+  const std::vector<std::size_t> chosen = chosen_pixels(brackets, levels, options);
+  std::vector<double> weight(b.bins);
+  for (std::size_t z = 0; z < b.bins; ++z) weight[z] = hat(z, b.bins) / (0.5 * static_cast<double>(b.bins));
+  const std::vector<double> g = solve_debevec(brackets, levels, b, chosen, weight, options.smoothness);
   return expand(g, b);
 }
 
-CameraResponse recover_response_robertson(std::span<const ResponseBracket> brackets, std::size_t levels, const ResponseOptions& options) {
-  check(brackets, levels, "Robertson response");
-  const Binning b = binning(levels);
-  const std::size_t pixels = brackets[0].values.size();
-  // At most ~2e5 pixels, taken at a fixed stride: the response has few unknowns.
-  const std::size_t stride = std::max<std::size_t>(1, pixels / 200000);
-  std::vector<std::size_t> used;
-  for (std::size_t p = 0; p < pixels; p += stride) used.push_back(p);
-  const std::size_t mid = b.bins / 2;
-  std::vector<double> inverse(b.bins), x(used.size()), sum(b.bins), count(b.bins);
-  for (std::size_t z = 0; z < b.bins; ++z) inverse[z] = std::max(static_cast<double>(z), 0.5) / static_cast<double>(mid);
-  for (int iteration = 0; iteration < options.robertson_iterations; ++iteration) {
-    for (std::size_t i = 0; i < used.size(); ++i) {  // irradiance given the response
-      double num = 0, den = 0;
-      for (const ResponseBracket& e : brackets) {
-        const std::size_t z = b.bin(e.values[used[i]]);
-        const double w = robertson_weight(z, b.bins);
-        num += w * e.exposure_s * inverse[z], den += w * e.exposure_s * e.exposure_s;
-      }
-      x[i] = den > 0 ? num / den : -1;  // −1: no usable value
-    }
-    std::fill(sum.begin(), sum.end(), 0.0), std::fill(count.begin(), count.end(), 0.0);
-    for (std::size_t i = 0; i < used.size(); ++i) {  // response given the irradiance
-      if (x[i] < 0) continue;
-      for (const ResponseBracket& e : brackets) {
-        const std::size_t z = b.bin(e.values[used[i]]);
-        sum[z] += e.exposure_s * x[i], count[z] += 1;
-      }
-    }
-    for (std::size_t z = 0; z < b.bins; ++z)
-      if (count[z] > 0) inverse[z] = sum[z] / count[z];
-    if (!(inverse[mid] > 0)) throw InputError("Robertson response: no pixel reaches the middle value");
-    const double norm = inverse[mid];
-    for (double& v : inverse) v /= norm;
-  }
-  // Levels no pixel showed: interpolate ln I between neighbours that did (ends: nearest).
-  std::vector<std::size_t> seen;
-  for (std::size_t z = 0; z < b.bins; ++z)
-    if (count[z] > 0 && inverse[z] > 0) seen.push_back(z);
-  if (seen.size() < 2) throw InputError("Robertson response: fewer than two distinct usable values");
-  std::vector<double> g(b.bins);
-  for (std::size_t z = 0; z < b.bins; ++z) {
-    auto hi = std::lower_bound(seen.begin(), seen.end(), z);
-    if (hi == seen.end()) --hi;
-    auto lo = hi == seen.begin() ? hi : std::prev(hi);
-    const double f = (*hi == z || lo == hi) ? 1.0 : static_cast<double>(z - *lo) / static_cast<double>(*hi - *lo);
-    g[z] = std::log(inverse[*lo]) + f * (std::log(inverse[*hi]) - std::log(inverse[*lo]));
-  }
-  for (std::size_t z = 1; z < b.bins; ++z) g[z] = std::max(g[z], g[z - 1]);  // a response never decreases
-  return expand(g, b);
+namespace {
+
+// The value a log exposure y gives through a non-decreasing g, and its derivative dz/dy
+// (linear between levels; constant beyond the ends, with derivative 0).
+struct Predicted {
+  double value, slope;
+};
+Predicted predict(const std::vector<double>& g, double y) {
+  const std::size_t n = g.size();
+  if (y <= g.front()) return {0.0, 0.0};
+  if (y >= g.back()) return {static_cast<double>(n - 1), 0.0};
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(g.begin(), g.end(), y) - g.begin()) - 1;
+  const double step = g[k + 1] - g[k];
+  return step > 0 ? Predicted{static_cast<double>(k) + (y - g[k]) / step, 1 / step} : Predicted{static_cast<double>(k), 0.0};
 }
+
+}  // namespace
 
 ResponseMerge merge_with_response(std::span<const ResponseBracket> brackets, const CameraResponse& response) {
   if (brackets.empty()) throw InputError("HDR merge: no exposures");
-  const std::size_t levels = response.levels(), pixels = brackets[0].values.size();
-  std::vector<double> inverse(levels), weight(levels);
-  for (std::size_t z = 0; z < levels; ++z) inverse[z] = std::exp(response.g[z]), weight[z] = merge_hat(z, levels);
-  ResponseMerge out;
-  out.irradiance.resize(pixels);
+  const std::size_t levels = response.levels(), pixels = brackets[0].values.size(), margin = clip_margin(levels);
+  const std::vector<double>& g = response.g;
+  std::vector<double> weight(levels), log_time(brackets.size());
+  for (std::size_t z = 0; z < levels; ++z) {  // 1/g'(z)²: a log residual's variance is g'² times the grey-level noise's
+    const std::size_t lo = z > 0 ? z - 1 : 0, hi = std::min(z + 1, levels - 1);
+    const double slope = (g[hi] - g[lo]) / static_cast<double>(hi - lo);
+    weight[z] = (z >= margin && z + margin <= levels - 1 && slope > 0) ? 1 / (slope * slope) : 0.0;
+  }
   const ResponseBracket* shortest = &brackets[0];
   const ResponseBracket* longest = &brackets[0];
-  for (const ResponseBracket& e : brackets) {
-    if (e.exposure_s < shortest->exposure_s) shortest = &e;
-    if (e.exposure_s > longest->exposure_s) longest = &e;
+  for (std::size_t i = 0; i < brackets.size(); ++i) {
+    log_time[i] = std::log(brackets[i].exposure_s);
+    if (brackets[i].exposure_s < shortest->exposure_s) shortest = &brackets[i];
+    if (brackets[i].exposure_s > longest->exposure_s) longest = &brackets[i];
   }
-  for (std::size_t p = 0; p < pixels; ++p) {
-    double num = 0, den = 0;
-    for (const ResponseBracket& e : brackets) {
-      const std::uint16_t z = std::min<std::uint16_t>(e.values[p], static_cast<std::uint16_t>(levels - 1));
-      num += weight[z] * e.exposure_s * inverse[z], den += weight[z] * e.exposure_s * e.exposure_s;
+  ResponseMerge out;
+  out.irradiance.resize(pixels);
+  std::vector<std::uint8_t> unusable(pixels, 0);
+  parallel_for(pixels, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      double num = 0, den = 0;
+      for (std::size_t i = 0; i < brackets.size(); ++i) {
+        const std::size_t z = std::min<std::size_t>(brackets[i].values[p], levels - 1);
+        num += weight[z] * (g[z] - log_time[i]), den += weight[z];
+      }
+      if (!(den > 0)) {
+        unusable[p] = 1;
+        const bool clipped = shortest->values[p] + margin > levels - 1;
+        out.irradiance[p] = static_cast<float>(clipped ? std::exp(g[levels - 1]) / shortest->exposure_s : std::exp(g[0]) / longest->exposure_s);
+        continue;
+      }
+      double ln_e = num / den;
+      for (int iteration = 0; iteration < 8; ++iteration) {  // Gauss–Newton in grey levels
+        double jr = 0, jj = 0;
+        for (std::size_t i = 0; i < brackets.size(); ++i) {
+          const std::size_t z = std::min<std::size_t>(brackets[i].values[p], levels - 1);
+          if (weight[z] == 0) continue;
+          const Predicted f = predict(g, ln_e + log_time[i]);
+          jr += f.slope * (static_cast<double>(z) - f.value), jj += f.slope * f.slope;
+        }
+        if (!(jj > 0)) break;
+        const double step = std::clamp(jr / jj, -1.0, 1.0);
+        ln_e += step;
+        if (std::abs(step) < 1e-7) break;
+      }
+      out.irradiance[p] = static_cast<float>(std::exp(ln_e));
     }
-    if (den > 0) {
-      out.irradiance[p] = static_cast<float>(num / den);
-    } else {
-      ++out.unusable;
-      const bool clipped = shortest->values[p] >= levels - 1;
-      out.irradiance[p] = static_cast<float>(clipped ? inverse[levels - 1] / shortest->exposure_s : inverse[0] / longest->exposure_s);
-    }
-  }
+  });
+  for (std::uint8_t u : unusable) out.unusable += u;
   return out;
 }
 

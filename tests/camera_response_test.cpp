@@ -59,24 +59,44 @@ const std::vector<double> kTimes{1 / 64.0, 1 / 16.0, 0.25, 1.0, 4.0};
 
 }  // namespace
 
-TEST_CASE("response recovery: Debevec recovers known curves within 2 % over the used range; Robertson measured") {
+TEST_CASE("response recovery: Debevec recovers known curves within 2 % over the used range, strictly increasing, in any order") {
   for (const Camera& camera : {Camera{gamma_f, gamma_inv}, Camera{s_curve_f, s_curve_inv}}) {
     const Shot s = shoot(camera, kTimes, 4);
     const CameraResponse debevec = recover_response_debevec(s.brackets, 256);
-    // Robertson's alternation needs brackets whose ratios differ (see camera_response.hpp).
-    const Shot varied = shoot(camera, {1 / 50.0, 1 / 13.0, 0.3, 1.0, 2.7}, 4);
-    const CameraResponse robertson = recover_response_robertson(varied.brackets, 256);
     REQUIRE(debevec.levels() == 256);
     // The used range: levels where a quantisation step is < 2 % of the exposure (z ≥ 16 for the
     // gamma curve), up to 10 levels below clipping (above, readings are clipped noise).
-    const double d = worst_relative_error(debevec, camera, 16, 245), r = worst_relative_error(robertson, camera, 16, 245);
-    INFO("worst relative error over 16..245: Debevec " << d << ", Robertson " << r);
+    const double d = worst_relative_error(debevec, camera, 16, 245);
+    INFO("worst relative error over 16..245: Debevec " << d);
     CHECK(d < 0.02);
-    // Robertson's unregularised alternation misses the 2 % goal on this data (0.43 gamma, 0.10
-    // S-curve): a known gap, kept visible here rather than asserted.
-    WARN("Robertson worst relative error " << r);
-    for (std::size_t z = 1; z < 256; ++z) CHECK(robertson.g[z] >= robertson.g[z - 1]);
+    // Strictly increasing everywhere by constraint (the increments are ≥ 1e-4).
+    for (std::size_t z = 1; z < 256; ++z) CHECK(debevec.g[z] - debevec.g[z - 1] >= 1e-4 * 0.999);
+    // The brackets longest first: the same curve (to the sums' rounding).
+    const std::vector<ResponseBracket> reversed(s.brackets.rbegin(), s.brackets.rend());
+    const CameraResponse back = recover_response_debevec(reversed, 256);
+    for (std::size_t z = 0; z < 256; ++z) CHECK(back.g[z] == Approx(debevec.g[z]).margin(1e-9));
   }
+}
+
+TEST_CASE("response recovery: noisy, mostly bright brackets with few dark pixels still give an increasing curve") {
+  // Noise of 3 levels and two exposures only: the dark end is seen by few, noisy values, where an
+  // unconstrained solve bends back (g(0) above g(3) was seen on a real bracket).
+  const Camera camera{gamma_f, gamma_inv};
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0, 3.0);
+  std::uniform_real_distribution<double> log_e(-1.5, 0.5);
+  std::vector<double> e(6000);
+  for (double& v : e) v = std::exp(log_e(rng));
+  std::vector<std::vector<std::uint16_t>> frames;
+  std::vector<ResponseBracket> brackets;
+  for (double t : {0.01, 0.5}) {
+    std::vector<std::uint16_t> f;
+    for (double v : e) f.push_back(static_cast<std::uint16_t>(std::clamp(std::round(255 * camera.f(v * t) + n(rng)), 0.0, 255.0)));
+    frames.push_back(std::move(f));
+  }
+  for (std::size_t i = 0; i < frames.size(); ++i) brackets.push_back({frames[i], i == 0 ? 0.01 : 0.5});
+  const CameraResponse r = recover_response_debevec(brackets, 256);
+  for (std::size_t z = 1; z < 256; ++z) CHECK(r.g[z] > r.g[z - 1]);
 }
 
 TEST_CASE("response merge: irradiance from the recovered curve, clipped values never counted") {
@@ -91,6 +111,20 @@ TEST_CASE("response merge: irradiance from the recovered curve, clipped values n
   INFO("relative rms " << std::sqrt(rel2 / s.irradiance.size()));
   CHECK(std::sqrt(rel2 / s.irradiance.size()) < 0.02);
   CHECK(m.unusable == 0);
+  // Each usable value re-predicted from the merge through the curve: the grey-level noise (0.5)
+  // and the quantisation (1/√12) set the floor, sqrt(0.25 + 0.083) = 0.58, less what the fit absorbs.
+  double sq = 0;
+  std::size_t count = 0;
+  for (const ResponseBracket& b : s.brackets)
+    for (std::size_t p = 0; p < s.irradiance.size(); ++p) {
+      if (b.values[p] < 5 || b.values[p] > 250) continue;
+      const double y = std::log(m.irradiance[p] * b.exposure_s);
+      const std::size_t z = static_cast<std::size_t>(std::lower_bound(r.g.begin(), r.g.end(), y) - r.g.begin());
+      const double predicted = z == 0 ? 0.0 : z >= 256 ? 255.0 : static_cast<double>(z - 1) + (y - r.g[z - 1]) / (r.g[z] - r.g[z - 1]);
+      sq += std::pow(b.values[p] - predicted, 2), ++count;
+    }
+  INFO("re-prediction RMS " << std::sqrt(sq / static_cast<double>(count)) << " grey levels over " << count << " values");
+  CHECK(std::sqrt(sq / static_cast<double>(count)) < 0.62);
 
   // A pixel clipped in every exposure: a lower bound from the shortest exposure.
   std::vector<std::uint16_t> white(4, 255), black(4, 0);
