@@ -46,6 +46,7 @@ cp "$T/white.png" "$T/white2.png"
 expect_error 2 "every pixel of channel R is clipped" -- "$SPAX" hdr merge "$T"/white.png "$T"/white2.png --exposure-times 1 2 -o "$T/x.exr"
 expect_error 2 "no pixel has two usable" -- "$SPAX" hdr merge "$T"/white.png "$T"/white2.png --exposure-times 1 2 --response debevec -o "$T/x.exr"
 expect_error 2 "truth.npy: not a PNG" -- "$SPAX" hdr merge "$T"/e0.png "$T"/truth.npy --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "--response robertson was removed: without a smoothness term" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response robertson -o "$T/x.exr"
 expect_error 2 "--response 'gamma'" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response gamma -o "$T/x.exr"
 [ ! -e "$T/x.exr" ] || fail "a refused merge left x.exr behind"
 
