@@ -16,6 +16,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/frame_tiff.hpp"
 #include "formats/image_input.hpp"
+#include "formats/photo_input.hpp"
 #include "formats/spax_material.hpp"
 #include "formats/spectral_exr.hpp"
 #include "formats/text_lines.hpp"
@@ -37,7 +38,8 @@ const char* kFitImagesHelp =
     "                       [--model lambert|ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
     "                       [--pitch MM] [--normals-out N.exr] [--quiet] -o OUT.spax\n\n"
     "One camera looking down -z, many calibrated lights. LIST.txt names one image per line (paths\n"
-    "relative to LIST.txt; # comments): 8/16-bit grey or RGB PNG, or 16-bit grey TIFF, linear.\n"
+    "relative to LIST.txt; # comments): 8/16-bit grey or RGB, linear: PNG, spax's 16-bit grey TIFF\n"
+    "frames, or any integer format OpenImageIO reads (camera raw and DNG are linear; JPEG is not).\n"
     "DIRS.txt has one 'x y z' row per image, the direction toward the light in the camera frame\n"
     "(x right, y up, z toward the camera); RGB.txt one 'r g b' (or one value) per image, the light's\n"
     "intensity, which divides the image. MASK.png: pixels to fit (non-zero). --model lambert is\n"
@@ -91,13 +93,11 @@ LightImage read_light_image(const std::filesystem::path& path) {
     const Frame16 f = read_frame(path, 0);
     im.width = f.width, im.height = f.height, im.channels = 1;
     for (std::uint16_t v : f.pixels) im.values.push_back(static_cast<float>(v) / 65535.0f);
-  } else if (ext == ".png") {
-    const StoredImage s = read_png(path);
+  } else {  // PNG, and every integer format OpenImageIO reads (JPEG, raw, DNG, …)
+    const StoredImage s = read_photo(path).image;
     im.width = s.width, im.height = s.height, im.channels = s.channels;
     const float scale = s.bits == 16 ? 65535.0f : 255.0f;
     for (std::uint16_t v : s.values) im.values.push_back(static_cast<float>(v) / scale);
-  } else {
-    throw InputError(path.string() + ": images must be .png or .tif");
   }
   return im;
 }
@@ -180,7 +180,7 @@ int run_fit_images(const std::vector<std::string>& argv) {
   }
   std::vector<std::uint8_t> mask;
   if (auto m = args.get("--mask")) {
-    const StoredImage s = read_png(*m);
+    const StoredImage s = read_photo(*m).image;
     if (s.width != images[0].width || s.height != images[0].height)
       throw InputError(*m + ": the mask is " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", the images " +
                        std::to_string(images[0].width) + "x" + std::to_string(images[0].height));

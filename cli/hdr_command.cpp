@@ -15,6 +15,7 @@
 #include "formats/capture_manifest.hpp"
 #include "formats/frame_tiff.hpp"
 #include "formats/image_input.hpp"
+#include "formats/photo_input.hpp"
 #include "formats/json.hpp"
 #include "formats/spectral_exr.hpp"
 #include "formats/text_lines.hpp"
@@ -26,16 +27,20 @@ namespace spax::cli {
 namespace {
 
 const char* kMergeHelp =
-    "usage: spax hdr merge IMG... --exposure-times T... [--response linear|debevec]\n"
+    "usage: spax hdr merge IMG... [--exposure-times T...] [--response linear|debevec]\n"
     "                      [--response-out CURVE.csv] -o OUT.exr\n\n"
-    "Merges exposure brackets (8- or 16-bit grey or RGB PNG, in any order of exposure) into one linear\n"
-    "HDR image: channel Y, or R, G, B. --response linear (default) takes the values as linear;\n"
-    "debevec recovers the camera's response from the brackets first (Debevec & Malik 1997, with the\n"
-    "curve strictly increasing by constraint and its rows weighted in grey levels). Each pixel's\n"
-    "exposure is the one whose predicted values through the curve are nearest the observed ones\n"
-    "(least squares in grey levels). Values within 1 % of 0 or of the maximum never count.\n"
-    "CURVE.csv: a header, then one row per pixel value, value,g (grey) or value,g_r,g_g,g_b, g the\n"
-    "natural log of the exposure in OUT.exr's units that gives that value.\n";
+    "Merges exposure brackets, in any order of exposure, into one linear HDR image: channel Y, or\n"
+    "R, G, B. Photographs: PNG (8/16-bit), and through OpenImageIO JPEG, TIFF, camera raw and DNG\n"
+    "and the other integer formats it reads. Without --exposure-times each image's EXIF exposure\n"
+    "time is read (scaled by aperture and ISO where they differ from the first image's).\n"
+    "--response linear takes the values as linear (the default for raw and 16-bit images); debevec\n"
+    "(the default for 8-bit images) recovers the camera's response from the brackets first\n"
+    "(Debevec & Malik 1997, with the curve strictly increasing by constraint). Each pixel's exposure\n"
+    "is the one whose predicted values through the curve are nearest the observed ones (least\n"
+    "squares in grey levels). Values within 1 % of 0 or of the maximum never count. OUT.exr holds\n"
+    "linear camera values (its header says so, and where the times came from). CURVE.csv: a\n"
+    "header, then one row per pixel value, value,g (grey) or value,g_r,g_g,g_b, g the natural log\n"
+    "of the exposure in OUT.exr's units that gives that value.\n";
 
 // The per-channel planes of an interleaved image.
 std::vector<std::vector<std::uint16_t>> planes(const StoredImage& image) {
@@ -45,46 +50,83 @@ std::vector<std::vector<std::uint16_t>> planes(const StoredImage& image) {
   return out;
 }
 
+// Exposure times from each photograph's metadata (EXIF ExposureTime), scaled by (N₀/N)² and
+// ISO/ISO₀ where the aperture or the sensitivity differ from the first image's; `source` says
+// what was read. InputError naming the first file without an exposure time.
+std::vector<double> exposures_from_metadata(const std::vector<std::string>& files, const std::vector<Photo>& photos, std::string& source) {
+  std::vector<double> t;
+  bool f_differs = false, iso_differs = false;
+  for (std::size_t i = 0; i < photos.size(); ++i) {
+    if (!photos[i].exposure_s)
+      throw InputError(files[i] + ": no exposure time in its metadata (EXIF ExposureTime" + (photos[i].format == "png" ? "; PNG is read without metadata" : "") +
+                       "); give --exposure-times");
+    t.push_back(*photos[i].exposure_s);
+    f_differs = f_differs || (photos[i].f_number && photos[0].f_number && *photos[i].f_number != *photos[0].f_number);
+    iso_differs = iso_differs || (photos[i].iso && photos[0].iso && *photos[i].iso != *photos[0].iso);
+  }
+  for (std::size_t i = 0; i < photos.size(); ++i) {
+    if (f_differs && photos[i].f_number && photos[0].f_number) t[i] *= std::pow(*photos[0].f_number / *photos[i].f_number, 2);
+    if (iso_differs && photos[i].iso && photos[0].iso) t[i] *= *photos[i].iso / *photos[0].iso;
+  }
+  source = "EXIF ExposureTime";
+  if (f_differs) source += ", scaled by the aperture (f-number) relative to " + files[0];
+  if (iso_differs) source += ", scaled by the ISO relative to " + files[0];
+  return t;
+}
+
 int run_merge(const std::vector<std::string>& argv) {
   const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, output_option("--response-out", OutputKind::File), output_option("-o", OutputKind::File)}, "spax hdr merge");
   if (args.help()) return std::cout << kMergeHelp, 0;
   const std::filesystem::path out = args.required("-o");
-  if (args.positional().size() < 2) throw InputError("spax hdr merge: give at least two bracketed images (see --help)");
+  const std::vector<std::string>& given = args.positional();
+  if (given.size() < 2) throw InputError("spax hdr merge: give at least two bracketed images (see --help)");
+  std::map<std::filesystem::path, std::string> seen;
+  for (const std::string& f : given) {
+    std::error_code ec;
+    const std::filesystem::path key = std::filesystem::weakly_canonical(f, ec);
+    if (const auto [it, inserted] = seen.emplace(ec ? std::filesystem::path(f) : key, f); !inserted)
+      throw InputError(f + ": given twice (also as " + it->second + "); each exposure is a different image");
+  }
+  std::string method = args.get_or("--response", "");
+  if (method == "robertson")
+    throw InputError("--response robertson was removed: without a smoothness term its alternation cannot choose among the curves that "
+                     "brackets of one exposure ratio fit equally well, and drifts; use debevec");
+  if (!method.empty() && method != "linear" && method != "debevec") throw InputError("--response '" + method + "': use linear or debevec");
+
+  std::vector<Photo> photos;
+  for (const std::string& f : given) {
+    photos.push_back(read_photo(f));
+    const StoredImage &a = photos.front().image, &b = photos.back().image;
+    if (b.width != a.width || b.height != a.height || b.channels != a.channels || b.bits != a.bits)
+      throw InputError(f + ": " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", " + std::to_string(b.channels) +
+                       " channel(s), " + std::to_string(b.bits) + "-bit, but " + given[0] + " is " + std::to_string(a.width) + "x" +
+                       std::to_string(a.height) + ", " + std::to_string(a.channels) + " channel(s), " + std::to_string(a.bits) + "-bit");
+  }
   std::vector<double> given_times;
-  for (const std::string& t : args.values("--exposure-times")) given_times.push_back(parse_real(t, "--exposure-times"));
-  if (given_times.size() != args.positional().size())
-    throw InputError("--exposure-times: " + std::to_string(given_times.size()) + " times for " + std::to_string(args.positional().size()) + " images");
+  std::string time_source;
+  if (args.get("--exposure-times")) {
+    for (const std::string& t : args.values("--exposure-times")) given_times.push_back(parse_real(t, "--exposure-times"));
+    if (given_times.size() != given.size())
+      throw InputError("--exposure-times: " + std::to_string(given_times.size()) + " times for " + std::to_string(given.size()) + " images");
+    time_source = "--exposure-times";
+  } else {
+    given_times = exposures_from_metadata(given, photos, time_source);
+  }
+  for (std::size_t i = 0; i < given.size(); ++i)
+    if (!(given_times[i] > 0)) throw InputError(given[i] + ": exposure time " + format_number(given_times[i]) + " s must be positive");
   // Any order (datasets often list the longest first): sorted by exposure, stably.
   std::vector<std::size_t> order(given_times.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return given_times[a] < given_times[b]; });
   std::vector<std::string> files;
   std::vector<double> times;
-  std::map<std::filesystem::path, std::string> seen;
-  for (std::size_t i : order) {
-    const std::string& f = args.positional()[i];
-    if (!(given_times[i] > 0)) throw InputError(f + ": exposure time " + format_number(given_times[i]) + " s must be positive");
-    std::error_code ec;
-    const std::filesystem::path key = std::filesystem::weakly_canonical(f, ec);
-    if (const auto [it, inserted] = seen.emplace(ec ? std::filesystem::path(f) : key, f); !inserted)
-      throw InputError(f + ": given twice (also as " + it->second + "); each exposure is a different image");
-    files.push_back(f), times.push_back(given_times[i]);
-  }
-  const std::string method = args.get_or("--response", "linear");
-  if (method == "robertson")
-    throw InputError("--response robertson was removed: without a smoothness term its alternation cannot choose among the curves that "
-                     "brackets of one exposure ratio fit equally well, and drifts; use debevec");
-  if (method != "linear" && method != "debevec") throw InputError("--response '" + method + "': use linear or debevec");
-
   std::vector<StoredImage> images;
-  for (const std::string& f : files) {
-    images.push_back(read_png(f));
-    const StoredImage& a = images.front(), &b = images.back();
-    if (b.width != a.width || b.height != a.height || b.channels != a.channels || b.bits != a.bits)
-      throw InputError(f + ": " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", " + std::to_string(b.channels) +
-                       " channel(s), " + std::to_string(b.bits) + "-bit, but " + files[0] + " is " + std::to_string(a.width) + "x" +
-                       std::to_string(a.height) + ", " + std::to_string(a.channels) + " channel(s), " + std::to_string(a.bits) + "-bit");
-  }
+  for (std::size_t i : order) files.push_back(given[i]), times.push_back(given_times[i]), images.push_back(std::move(photos[i].image));
+  // Raw files are linear; 8-bit images are display-encoded (JPEG, most PNGs): recover their curve.
+  bool raw = false;
+  for (const Photo& p : photos) raw = raw || p.raw;
+  if (method.empty()) method = raw || images[0].bits == 16 ? "linear" : "debevec";
+
   const std::size_t channels = images[0].channels, levels = images[0].bits == 8 ? 256 : 65536;
   const std::size_t pixels = images[0].width * images[0].height;
   std::vector<std::vector<std::vector<std::uint16_t>>> split;  // [image][channel][pixel]
@@ -115,7 +157,14 @@ int run_merge(const std::vector<std::string>& argv) {
     }
     write_file_atomically(*curve_path, csv);
   }
+  merged.attributes = {{"spax:values", std::string(raw ? "linear camera RGB from raw" : "linear camera values") + " (no colour matrix), exposure per unit time"},
+                       {"spax:response", method}, {"spax:exposure_times", time_source}};
   write_channel_exr(out, merged);
+  if (time_source != "--exposure-times") {
+    std::cout << "exposure times from " << time_source << ":";
+    for (std::size_t i = 0; i < files.size(); ++i) std::cout << " " << std::filesystem::path(files[i]).filename().string() << " " << format_number(times[i]);
+    std::cout << "\n";
+  }
   std::cout << "merged " << files.size() << " exposures of " << merged.width << "x" << merged.height << " (" << method << " response) into "
             << out.string();
   if (unusable) std::cout << "; " << unusable << " pixels clipped or black in every image (bounds)";

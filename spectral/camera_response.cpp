@@ -246,17 +246,28 @@ ResponseMerge merge_with_response(std::span<const ResponseBracket> brackets, con
         out.irradiance[p] = static_cast<float>(clipped ? std::exp(g[levels - 1]) / shortest->exposure_s : std::exp(g[0]) / longest->exposure_s);
         continue;
       }
-      double ln_e = num / den;
-      for (int iteration = 0; iteration < 8; ++iteration) {  // Gauss–Newton in grey levels
-        double jr = 0, jj = 0;
+      // Gauss–Newton in grey levels, each step halved until the sum of squares falls (the
+      // residual is flat beyond the curve's ends, so full steps can overshoot).
+      auto fit = [&](double y, double* jr, double* jj) {
+        double sse = 0;
         for (std::size_t i = 0; i < brackets.size(); ++i) {
           const std::size_t z = std::min<std::size_t>(brackets[i].values[p], levels - 1);
           if (weight[z] == 0) continue;
-          const Predicted f = predict(g, ln_e + log_time[i]);
-          jr += f.slope * (static_cast<double>(z) - f.value), jj += f.slope * f.slope;
+          const Predicted f = predict(g, y + log_time[i]);
+          const double r = static_cast<double>(z) - f.value;
+          sse += r * r;
+          if (jr) *jr += f.slope * r, *jj += f.slope * f.slope;
         }
+        return sse;
+      };
+      double ln_e = num / den;
+      for (int iteration = 0; iteration < 30; ++iteration) {
+        double jr = 0, jj = 0;
+        const double sse = fit(ln_e, &jr, &jj);
         if (!(jj > 0)) break;
-        const double step = std::clamp(jr / jj, -1.0, 1.0);
+        double step = std::clamp(jr / jj, -1.0, 1.0);
+        while (std::abs(step) > 1e-9 && fit(ln_e + step, nullptr, nullptr) > sse) step *= 0.5;
+        if (std::abs(step) <= 1e-9) break;
         ln_e += step;
         if (std::abs(step) < 1e-7) break;
       }

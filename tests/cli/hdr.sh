@@ -33,7 +33,7 @@ z = np.arange(24, 241); err = g[z, 1:] - 2.2 * np.log(z / 255.0)[:, None]; err -
 e = np.abs(np.expm1(err)); print("curve error median", np.median(e), "max", e.max()); assert np.median(e) < 0.01 and e.max() < 0.05, e.max()
 PY
 # The linear response runs too and writes Y for grey... here RGB.
-"$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 -o "$T/lin.exr" >/dev/null || fail "linear merge"
+"$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response linear -o "$T/lin.exr" >/dev/null || fail "linear merge"
 
 # Any order: the brackets given longest first merge to the same bytes; the same file twice is refused.
 "$SPAX" hdr merge "$T"/e{4,3,2,1,0}.png --exposure-times 4 1 0.25 0.0625 0.015625 --response debevec -o "$T/reversed.exr" >/dev/null || fail "reversed order"
@@ -43,12 +43,68 @@ expect_error 2 "small.png: 10x10, 3 channel\(s\), 8-bit, but .*e0.png is 64x48" 
 expect_error 2 "3 times for 2 images" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 3 -o "$T/x.exr"
 expect_error 2 "rgba.png: has an alpha channel" -- "$SPAX" hdr merge "$T"/e0.png "$T"/rgba.png --exposure-times 1 2 -o "$T/x.exr"
 cp "$T/white.png" "$T/white2.png"
-expect_error 2 "every pixel of channel R is clipped" -- "$SPAX" hdr merge "$T"/white.png "$T"/white2.png --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "every pixel of channel R is clipped" -- "$SPAX" hdr merge "$T"/white.png "$T"/white2.png --exposure-times 1 2 --response linear -o "$T/x.exr"
 expect_error 2 "no pixel has two usable" -- "$SPAX" hdr merge "$T"/white.png "$T"/white2.png --exposure-times 1 2 --response debevec -o "$T/x.exr"
-expect_error 2 "truth.npy: not a PNG" -- "$SPAX" hdr merge "$T"/e0.png "$T"/truth.npy --exposure-times 1 2 -o "$T/x.exr"
+expect_error 2 "truth.npy: cannot read as a photograph" -- "$SPAX" hdr merge "$T"/e0.png "$T"/truth.npy --exposure-times 1 2 -o "$T/x.exr"
 expect_error 2 "--response robertson was removed: without a smoothness term" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response robertson -o "$T/x.exr"
 expect_error 2 "--response 'gamma'" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response gamma -o "$T/x.exr"
 [ ! -e "$T/x.exr" ] || fail "a refused merge left x.exr behind"
+
+# Photographs through OpenImageIO: JPEGs with EXIF exposure times (no other argument: the times
+# from EXIF, the curve recovered since they are 8-bit), 16-bit TIFFs (linear by default), the
+# aperture's and ISO's scaling, and refused files.
+"$PY" - "$T" <<'PY' || fail "could not write the JPEG and TIFF brackets"
+import sys, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]; rng = np.random.default_rng(4)
+yy, xx = np.mgrid[0:48, 0:64]  # a smooth scene: JPEG keeps it (pixel noise it would not)
+E = np.exp(-4 + 5.5 * (0.7 * xx / 63 + 0.3 * yy / 47))[..., None] * np.array([1.0, 0.8, 0.6]); np.save(f"{d}/jpeg_truth.npy", E)
+def save(name, a, fmt, **exif):
+    spec = oiio.ImageSpec(a.shape[1], a.shape[0], 3, fmt)
+    for k, v in exif.items(): spec.attribute(k.replace("_", ":"), v)
+    b = oiio.ImageBuf(spec); b.set_pixels(oiio.ROI(), a); assert b.write(f"{d}/{name}"), b.geterror()
+# Times as a camera's dial gives them (OpenImageIO 2.4's JPEG writer turns exact binary fractions
+# such as 1/4 into an infinite EXIF rational, which the reader rightly refuses).
+for k, t in enumerate([1 / 250, 1 / 60, 1 / 15, 0.3]):
+    save(f"IMG_{k}.JPG", np.clip(255 * np.clip(E * t * 16, 0, 1) ** (1 / 2.2), 0, 255).astype(np.uint8), oiio.UINT8,
+         ExposureTime=t, FNumber=8.0, Exif_PhotographicSensitivity=100)
+    save(f"lin_{k}.tif", np.clip(65535 * np.clip(E * t * 16, 0, 1), 0, 65535).astype(np.uint16), oiio.UINT16, ExposureTime=t)
+    # The same light through another aperture and ISO: 0.3 s at f/8 ISO 100 = 0.075 s at f/4 = 0.01875 s at f/4 ISO 400.
+    if k == 3:
+        save("ap_0.JPG", np.clip(255 * np.clip(E * t * 16, 0, 1) ** (1 / 2.2), 0, 255).astype(np.uint8), oiio.UINT8, ExposureTime=0.075, FNumber=4.0, Exif_PhotographicSensitivity=100)
+        save("ap_1.JPG", np.clip(255 * np.clip(E * t * 16, 0, 1) ** (1 / 2.2), 0, 255).astype(np.uint8), oiio.UINT8, ExposureTime=0.01875, FNumber=4.0, Exif_PhotographicSensitivity=400)
+save("other_size.JPG", np.zeros((10, 10, 3), np.uint8), oiio.UINT8, ExposureTime=0.01)
+PY
+"$SPAX" hdr merge "$T"/IMG_3.JPG "$T"/IMG_1.JPG "$T"/IMG_0.JPG "$T"/IMG_2.JPG -o "$T/jpeg.exr" >"$T/jpeg.log" 2>&1 || fail "JPEGs with no other argument: $(cat "$T/jpeg.log")"
+grep -q "exposure times from EXIF ExposureTime:" "$T/jpeg.log" && grep -q "(debevec response)" "$T/jpeg.log" || fail "JPEG merge log: $(cat "$T/jpeg.log")"
+"$SPAX" hdr merge "$T"/IMG_{0,1,2,3}.JPG --exposure-times 0.004 0.01666666667 0.06666666667 0.3 -o "$T/jpeg_given.exr" >/dev/null || fail "JPEGs with times"
+"$SPAX" hdr merge "$T"/lin_{0,1,2,3}.tif -o "$T/tif.exr" >"$T/tif.log" 2>&1 || fail "16-bit TIFFs: $(cat "$T/tif.log")"
+grep -q "(linear response)" "$T/tif.log" || fail "16-bit TIFFs are linear by default: $(cat "$T/tif.log")"
+"$PY" - "$T" <<'PY' || fail "JPEG and TIFF merges"
+import sys, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]; E = np.load(f"{d}/jpeg_truth.npy")
+a = oiio.ImageBuf(f"{d}/jpeg.exr"); b = oiio.ImageBuf(f"{d}/jpeg_given.exr")
+assert "linear camera values" in a.spec().getattribute("spax:values") and a.spec().getattribute("spax:exposure_times") == "EXIF ExposureTime"
+ra, rb = a.get_pixels(oiio.FLOAT), b.get_pixels(oiio.FLOAT)
+assert np.abs(ra / rb - 1).max() < 1e-3, np.abs(ra / rb - 1).max()  # EXIF rationals: the same times to 1e-5
+t = oiio.ImageBuf(f"{d}/tif.exr").get_pixels(oiio.FLOAT)
+ok = E * 16 * 0.3 < 1  # unclipped in the longest exposure
+r = t[ok] / E[ok]; r /= np.median(r); assert np.sqrt(np.mean((r - 1) ** 2)) < 0.01, np.sqrt(np.mean((r - 1) ** 2))
+r = ra / E; r /= np.median(r); rms = np.sqrt(np.mean((r - 1) ** 2)); print("JPEG relative rms", rms); assert rms < 0.05, rms
+PY
+"$SPAX" hdr merge "$T"/IMG_3.JPG "$T"/ap_0.JPG "$T"/ap_1.JPG --response linear -o "$T/ap.exr" >"$T/ap.log" 2>&1 || fail "aperture and ISO: $(cat "$T/ap.log")"
+grep -q "scaled by the aperture (f-number) relative to .*IMG_3.JPG, scaled by the ISO" "$T/ap.log" || fail "aperture and ISO log: $(cat "$T/ap.log")"
+"$PY" - "$T/ap.log" <<'PY' || fail "0.075 s at f/4 and 0.01875 s at f/4 ISO 400 equal 0.3 s at f/8: $(cat "$T/ap.log")"
+import re, sys
+t = [float(v) for v in re.findall(r"\.JPG ([0-9.e-]+)", open(sys.argv[1]).readline())]
+assert len(t) == 3 and all(abs(v / 0.3 - 1) < 1e-4 for v in t), t
+PY
+head -c $(( $(stat -c %s "$T/IMG_0.JPG") / 2 )) "$T/IMG_0.JPG" >"$T/cut.JPG"
+expect_error 2 "cut.JPG: cannot read .*Premature end of JPEG" -- "$SPAX" hdr merge "$T"/IMG_0.JPG "$T"/cut.JPG -o "$T/x.exr"
+printf 'not a raw file at all' >"$T/unknown.CR2"
+expect_error 2 "unknown.CR2: cannot read as a photograph" -- "$SPAX" hdr merge "$T"/IMG_0.JPG "$T"/unknown.CR2 -o "$T/x.exr"
+expect_error 2 "other_size.JPG: 10x10, 3 channel\(s\), 8-bit, but .*IMG_0.JPG is 64x48" -- "$SPAX" hdr merge "$T"/IMG_0.JPG "$T"/other_size.JPG -o "$T/x.exr"
+expect_error 2 "e0.png: no exposure time in its metadata \(EXIF ExposureTime; PNG is read without metadata\); give --exposure-times" -- "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png -o "$T/x.exr"
+[ ! -e "$T/x.exr" ] || fail "a refused photograph merge left x.exr behind"
 
 # spax hdr CAPTURE: a small virtual capture to calibrated frames.
 "$SPAX" simulate --material builtin:tile --material-resolution 64 --resolution 64 --turntable-steps 1 --exposures 3 --white-leds 4 \
