@@ -9,6 +9,7 @@
 #include "cli/number_arguments.hpp"
 #include "cli/spectrum_source.hpp"
 #include "formats/atomic_file.hpp"
+#include "formats/colour_matrix.hpp"
 #include "formats/cgats.hpp"
 #include "formats/json.hpp"
 #include "formats/spectra_file.hpp"
@@ -29,7 +30,9 @@ const char* kCalibrateHelp =
     "and with that patch held out of the fit. BANDS.csv: a band column (centre nm, or 1, 2, 3 for RGB)\n"
     "then one column per patch named as in the reference. CHART.cie: CGATS with XYZ_X/Y/Z or\n"
     "LAB_L/A/B (e.g. ArgyllCMS's ref/ColorChecker.cie); L*a*b* is taken back to XYZ with the white of\n"
-    "--illuminant (default D50, the reference's). MATRIX.csv: one row per band, columns X, Y, Z.\n";
+    "--illuminant (default D50, the reference's). MATRIX.csv: a comment naming the white it was fitted\n"
+    "under (# white_xyz X Y Z (NAME)), then one row per band, columns X, Y, Z (spax hdr merge\n"
+    "--colour-matrix reads it).\n";
 
 }  // namespace
 
@@ -64,13 +67,7 @@ int run_color_calibrate(const std::vector<std::string>& argv) {
   std::printf("mean ΔE00 %s (max %s), held out %s; %zu of the reference's %zu patches measured, %ld bands\n", format_fixed(fit.mean()).c_str(),
               format_fixed(fit.max()).c_str(), format_fixed(fit.mean_held_out()).c_str(), measured.size(), chart.names.size(), static_cast<long>(bands));
 
-  if (auto out = args.get("-o")) {
-    std::string csv = "band,X,Y,Z\n";
-    for (Eigen::Index b = 0; b < bands; ++b)
-      csv += detail::shortest_number(measured.wavelengths[static_cast<std::size_t>(b)]) + "," + detail::shortest_number(fit.matrix(0, b)) + "," +
-             detail::shortest_number(fit.matrix(1, b)) + "," + detail::shortest_number(fit.matrix(2, b)) + "\n";
-    write_file_atomically(*out, csv);
-  }
+  if (auto out = args.get("-o")) write_colour_matrix(*out, {measured.wavelengths, fit.matrix, weights.white, illuminant.name});
   if (auto report = args.get("--report")) {
     Json j;
     j.begin_object().key("illuminant").value(illuminant.name).key("white").numbers(weights.white.data(), 3);

@@ -39,7 +39,7 @@ const char* kFitImagesHelp =
     "                       [--pitch MM] [--normals-out N.exr] [--quiet] -o OUT.spax\n\n"
     "One camera looking down -z, many calibrated lights. LIST.txt names one image per line (paths\n"
     "relative to LIST.txt; # comments): 8/16-bit grey or RGB, linear: PNG, spax's 16-bit grey TIFF\n"
-    "frames, or any integer format OpenImageIO reads (camera raw and DNG are linear; JPEG is not).\n"
+    "frames, or any format OpenImageIO reads (camera raw, DNG, EXR and HDR are linear; JPEG is not).\n"
     "DIRS.txt has one 'x y z' row per image, the direction toward the light in the camera frame\n"
     "(x right, y up, z toward the camera); RGB.txt one 'r g b' (or one value) per image, the light's\n"
     "intensity, which divides the image. MASK.png: pixels to fit (non-zero). --model lambert is\n"
@@ -93,11 +93,16 @@ LightImage read_light_image(const std::filesystem::path& path) {
     const Frame16 f = read_frame(path, 0);
     im.width = f.width, im.height = f.height, im.channels = 1;
     for (std::uint16_t v : f.pixels) im.values.push_back(static_cast<float>(v) / 65535.0f);
-  } else {  // PNG, and every integer format OpenImageIO reads (JPEG, raw, DNG, …)
-    const StoredImage s = read_photo(path).image;
+  } else {  // PNG, and every format OpenImageIO reads (JPEG, raw, DNG, EXR, HDR, …)
+    Photo photo = read_photo(path);
+    const StoredImage& s = photo.image;
     im.width = s.width, im.height = s.height, im.channels = s.channels;
-    const float scale = s.bits == 16 ? 65535.0f : 255.0f;
-    for (std::uint16_t v : s.values) im.values.push_back(static_cast<float>(v) / scale);
+    if (!photo.floating.empty()) {
+      im.values = std::move(photo.floating);  // already linear
+    } else {
+      const float scale = s.bits == 16 ? 65535.0f : 255.0f;
+      for (std::uint16_t v : s.values) im.values.push_back(static_cast<float>(v) / scale);
+    }
   }
   return im;
 }
@@ -180,7 +185,7 @@ int run_fit_images(const std::vector<std::string>& argv) {
   }
   std::vector<std::uint8_t> mask;
   if (auto m = args.get("--mask")) {
-    const StoredImage s = read_photo(*m).image;
+    const LightImage s = read_light_image(*m);
     if (s.width != images[0].width || s.height != images[0].height)
       throw InputError(*m + ": the mask is " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", the images " +
                        std::to_string(images[0].width) + "x" + std::to_string(images[0].height));

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <numeric>
+#include <optional>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -16,6 +17,9 @@
 #include "formats/frame_tiff.hpp"
 #include "formats/image_input.hpp"
 #include "formats/photo_input.hpp"
+#include "formats/colour_matrix.hpp"
+#include "spectral/chromatic_adaptation.hpp"
+#include "spectral/rgb_space.hpp"
 #include "formats/json.hpp"
 #include "formats/spectral_exr.hpp"
 #include "formats/text_lines.hpp"
@@ -74,8 +78,28 @@ std::vector<double> exposures_from_metadata(const std::vector<std::string>& file
   return t;
 }
 
+// The merged camera values through a colour matrix: CIE 1931 XYZ (Y = 100 for the chart's
+// white, in the merge's exposure scale), or linear sRGB (XYZ adapted from the matrix's white to
+// D65 by Bradford, white at 1). Returns what the values are, for the EXR header.
+std::string apply_colour_matrix(ChannelImage& image, const ColourMatrix& m, bool srgb) {
+  const std::size_t n = image.width * image.height, c = image.channels.size();
+  Eigen::Matrix3d to_rgb = Eigen::Matrix3d::Identity();
+  const RgbSpace& space = RgbSpace::by_name("srgb");
+  if (srgb) to_rgb = space.from_xyz * adaptation_matrix(AdaptationMethod::Bradford, m.white / 100, space.to_xyz * Eigen::Vector3d::Ones()) / 100;
+  std::vector<float> out(n * 3);
+  for (std::size_t p = 0; p < n; ++p) {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(c));
+    for (std::size_t k = 0; k < c; ++k) v[static_cast<Eigen::Index>(k)] = image.values[p * c + k];
+    const Eigen::Vector3d x = to_rgb * (m.matrix * v);
+    for (int k = 0; k < 3; ++k) out[p * 3 + static_cast<std::size_t>(k)] = static_cast<float>(x[k]);
+  }
+  image.values = std::move(out);
+  image.channels = srgb ? std::vector<std::string>{"R", "G", "B"} : std::vector<std::string>{"X", "Y", "Z"};
+  return srgb ? "linear sRGB (D65 white at 1, Bradford from the matrix's " + m.illuminant + ")" : "CIE 1931 XYZ (white of " + m.illuminant + " at Y = 100)";
+}
+
 int run_merge(const std::vector<std::string>& argv) {
-  const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, output_option("--response-out", OutputKind::File), output_option("-o", OutputKind::File)}, "spax hdr merge");
+  const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, {"--colour-matrix", true}, {"--colour", true}, output_option("--response-out", OutputKind::File), output_option("-o", OutputKind::File)}, "spax hdr merge");
   if (args.help()) return std::cout << kMergeHelp, 0;
   const std::filesystem::path out = args.required("-o");
   const std::vector<std::string>& given = args.positional();
@@ -93,15 +117,26 @@ int run_merge(const std::vector<std::string>& argv) {
                      "brackets of one exposure ratio fit equally well, and drifts; use debevec");
   if (!method.empty() && method != "linear" && method != "debevec") throw InputError("--response '" + method + "': use linear or debevec");
 
+  std::optional<ColourMatrix> colour;
+  const std::string colour_out = args.get_or("--colour", "xyz");
+  if (colour_out != "xyz" && colour_out != "srgb") throw InputError("--colour '" + colour_out + "': use xyz or srgb");
+  if (auto m = args.get("--colour-matrix")) colour = read_colour_matrix(*m);
+  else if (args.get("--colour")) throw InputError("--colour applies with --colour-matrix");
+
   std::vector<Photo> photos;
   for (const std::string& f : given) {
     photos.push_back(read_photo(f));
+    if (!photos.back().floating.empty())
+      throw InputError(f + ": a floating-point image is high dynamic range already; merge the camera's integer exposures");
     const StoredImage &a = photos.front().image, &b = photos.back().image;
     if (b.width != a.width || b.height != a.height || b.channels != a.channels || b.bits != a.bits)
       throw InputError(f + ": " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", " + std::to_string(b.channels) +
                        " channel(s), " + std::to_string(b.bits) + "-bit, but " + given[0] + " is " + std::to_string(a.width) + "x" +
                        std::to_string(a.height) + ", " + std::to_string(a.channels) + " channel(s), " + std::to_string(a.bits) + "-bit");
   }
+  if (colour && static_cast<std::size_t>(colour->matrix.cols()) != photos[0].image.channels)
+    throw InputError(*args.get("--colour-matrix") + ": " + std::to_string(colour->matrix.cols()) + " bands, but the images have " +
+                     std::to_string(photos[0].image.channels) + " channel(s)");
   std::vector<double> given_times;
   std::string time_source;
   if (args.get("--exposure-times")) {
@@ -157,8 +192,11 @@ int run_merge(const std::vector<std::string>& argv) {
     }
     write_file_atomically(*curve_path, csv);
   }
-  merged.attributes = {{"spax:values", std::string(raw ? "linear camera RGB from raw" : "linear camera values") + " (no colour matrix), exposure per unit time"},
-                       {"spax:response", method}, {"spax:exposure_times", time_source}};
+  std::string values = std::string(raw ? "linear camera RGB from raw" : "linear camera values") + " (no colour matrix), exposure per unit time";
+  if (colour) {
+    values = apply_colour_matrix(merged, *colour, colour_out == "srgb") + " through " + *args.get("--colour-matrix") + ", exposure per unit time";
+  }
+  merged.attributes = {{"spax:values", values}, {"spax:response", method}, {"spax:exposure_times", time_source}};
   write_channel_exr(out, merged);
   if (time_source != "--exposure-times") {
     std::cout << "exposure times from " << time_source << ":";

@@ -9,7 +9,7 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_library(spax_formats atomic_file.cpp output_path.cpp text_lines.cpp numeric_csv.cpp spectra_csv.cpp cgats.cpp spectra_file.cpp
   image_output.cpp display_transform.cpp sha256.cpp xml_tree.cpp spax_container.cpp spax_material.cpp
-  spectral_exr.cpp exr_maps.cpp capture_manifest.cpp frame_tiff.cpp image_input.cpp photo_input.cpp ply.cpp json.cpp grid_mesh.cpp export_maps.cpp xml_writer.cpp gltf_export.cpp mtlx_export.cpp mitsuba_export.cpp pbrt_export.cpp viewer_page.cpp viewer_export.cpp bonn_btf.cpp bonn_btf_material.cpp)
+  spectral_exr.cpp exr_maps.cpp capture_manifest.cpp frame_tiff.cpp image_input.cpp photo_input.cpp colour_matrix.cpp ply.cpp json.cpp grid_mesh.cpp export_maps.cpp xml_writer.cpp gltf_export.cpp mtlx_export.cpp mitsuba_export.cpp pbrt_export.cpp viewer_page.cpp viewer_export.cpp bonn_btf.cpp bonn_btf_material.cpp)
 target_compile_definitions(spax_formats PRIVATE SPAX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(spax_formats PUBLIC spax_spectral spax_render PRIVATE ${CMAKE_DL_LIBS} OpenEXR::OpenEXR PNG::PNG TIFF::TIFF PkgConfig::OCIO LibXml2::LibXml2 PkgConfig::ZSTD)
 

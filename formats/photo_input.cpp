@@ -90,7 +90,9 @@ Photo read_photo(const std::filesystem::path& path) {
   char error[1024] = {};
   if (p.read(path.c_str(), &raw, error, sizeof error) != 0) throw InputError(path.string() + ": " + error);
   photo.image.width = raw.width, photo.image.height = raw.height, photo.image.channels = raw.channels, photo.image.bits = raw.bits;
-  photo.image.values.assign(raw.values, raw.values + std::size_t(raw.width) * raw.height * raw.channels);
+  const std::size_t n = std::size_t(raw.width) * raw.height * raw.channels;
+  if (raw.floats) photo.floating.assign(raw.floats, raw.floats + n);
+  else photo.image.values.assign(raw.values, raw.values + n);
   photo.exposure_s = present(raw.exposure_s), photo.f_number = present(raw.f_number), photo.iso = present(raw.iso);
   photo.raw = raw.raw != 0;
   photo.format = raw.format;

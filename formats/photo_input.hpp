@@ -5,20 +5,22 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "formats/image_input.hpp"
 
 namespace spax {
 
 struct Photo {
-  StoredImage image;
+  StoredImage image;             // integer files (image.bits 8 or 16)
+  std::vector<float> floating;   // floating-point files (EXR, HDR, float TIFF), as stored: image.bits 32, image.values empty
   std::optional<double> exposure_s, f_number, iso;  // EXIF ExposureTime, FNumber, ISO where present
   bool raw = false;                                 // camera raw: linear camera RGB
   std::string format;                               // "png", "jpeg", "tiff", "raw", …
 };
 
 // InputError naming the file for anything unreadable: truncated or damaged files, unknown raw
-// cameras, floating-point or alpha-only images, a missing plugin.
+// cameras, images that are neither grey nor RGB, a missing plugin.
 Photo read_photo(const std::filesystem::path& path);
 
 }  // namespace spax

@@ -11,12 +11,13 @@
 extern "C" {
 #endif
 
-#define SPAX_PHOTO_PLUGIN_VERSION 1
+#define SPAX_PHOTO_PLUGIN_VERSION 2
 
 struct SpaxPhoto {
   uint32_t width, height, channels; /* channels 1 (grey) or 3 (RGB); alpha is dropped */
-  int bits;                         /* 8 or 16: the values as the file stores them */
-  uint16_t* values;                 /* interleaved, row 0 at the top; freed by spax_photo_free */
+  int bits;                         /* 8 or 16: the values as the file stores them; 32: floating point */
+  uint16_t* values;                 /* integer files: interleaved, row 0 at the top; freed by spax_photo_free */
+  float* floats;                    /* floating-point files (EXR, Radiance HDR, float TIFF): the same, as stored */
   double exposure_s, f_number, iso; /* from the file's metadata (EXIF), NaN where absent */
   int raw;                          /* 1: camera raw, demosaiced to linear camera RGB */
   char format[32];                  /* OpenImageIO's name of the file's format ("jpeg", "raw", ...) */

@@ -31,7 +31,8 @@ PY
 grep -q "^A01 " "$T/out" || fail "no per-patch table: $(head -3 "$T/out")"
 # Exact linear data: only the white's rounding differs (spax's D50 from the CIE table).
 json_check "$T/r.json" "len(j['patches']) == 24 and j['mean_delta_e00'] < 0.05 and j['max_delta_e00'] < 0.2"
-[ "$(head -n1 "$T/m.csv")" = "band,X,Y,Z" ] && [ "$(grep -c . "$T/m.csv")" = 7 ] || fail "matrix csv: $(cat "$T/m.csv")"
+[ "$(sed -n 2p "$T/m.csv")" = "band,X,Y,Z" ] && [ "$(grep -c . "$T/m.csv")" = 8 ] || fail "matrix csv: $(cat "$T/m.csv")"
+grep -Eq "^# white_xyz 96\.[0-9]+ 100 82\.[0-9]+ \(D50\)$" "$T/m.csv" || fail "the matrix names its white: $(head -n1 "$T/m.csv")"
 expect_error 2 "2 patches cannot fix a matrix on 6 bands" -- "$SPAX" color calibrate --measured "$T/few.csv" --reference "$REF"
 expect_error 2 "stranger.csv: patch 'Z99' is not in" -- "$SPAX" color calibrate --measured "$T/stranger.csv" --reference "$REF"
 expect_error 2 "no XYZ_X/XYZ_Y/XYZ_Z or LAB_L" -- "$SPAX" color calibrate --measured "$T/bands.csv" --reference /usr/share/color/argyll/ref/D50_0.0.sp

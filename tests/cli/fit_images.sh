@@ -47,6 +47,23 @@ for c, kd in zip("RGB", (0.30, 0.20, 0.10)):
     a = px[:, :, names.index("albedo." + c)][inside]
     assert abs(np.median(a) / kd - 1) < 0.01, (c, np.median(a))
 PY
+# The same images as float EXRs (read through OpenImageIO, as stored): the same normals.
+"$PY" - "$T" <<'PY' || fail "writing the EXR images"
+import sys, OpenImageIO as oiio
+d = sys.argv[1]; names = [l.strip() for l in open(f"{d}/list.txt") if l.strip() and not l.startswith("#")]
+for n in names:
+    px = oiio.ImageBuf(f"{d}/{n}").get_pixels(oiio.FLOAT)
+    b = oiio.ImageBuf(oiio.ImageSpec(px.shape[1], px.shape[0], 3, oiio.FLOAT)); b.set_pixels(oiio.ROI(), px); assert b.write(f"{d}/{n}.exr")
+open(f"{d}/list_exr.txt", "w").write("".join(n + ".exr\n" for n in names))
+PY
+"$SPAX" fit-images --images "$T/list_exr.txt" --lights "$T/dirs.txt" --intensities "$T/rgb.txt" --mask "$T/mask.png" --model lambert \
+  -o "$T/lambert_exr.spax" --normals-out "$T/n_exr.exr" --quiet || fail "fit-images of EXR images"
+"$PY" - "$T/n.exr" "$T/n_exr.exr" <<'PY' || fail "EXR images give other normals than the PNGs they hold"
+import sys, numpy as np, OpenImageIO as oiio
+a = oiio.ImageBuf(sys.argv[1]).get_pixels(oiio.FLOAT); b = oiio.ImageBuf(sys.argv[2]).get_pixels(oiio.FLOAT)
+assert a.shape == b.shape and np.abs(a - b).max() < 1e-5, np.abs(a - b).max()
+PY
+expect_error 2 "im00.png.exr: a floating-point image is high dynamic range already" -- "$SPAX" hdr merge "$T/im00.png.exr" "$T/im01.png.exr" --exposure-times 1 2 -o "$T/x.exr"
 "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" --mask "$T/mask.png" --model ward-gm -o "$T/ward.spax" --quiet || fail "fit-images ward-gm"
 "$SPAX" convert "$T/ward.spax" "$T/maps" || fail "convert to EXR maps"
 "$PY" - "$T" <<'PY' || fail "Ward roughness"

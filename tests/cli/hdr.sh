@@ -98,6 +98,28 @@ import re, sys
 t = [float(v) for v in re.findall(r"\.JPG ([0-9.e-]+)", open(sys.argv[1]).readline())]
 assert len(t) == 3 and all(abs(v / 0.3 - 1) < 1e-4 for v in t), t
 PY
+# A colour matrix (as spax color calibrate writes it): here linear sRGB → XYZ under D65, so XYZ
+# out is that matrix times the camera values, and sRGB out gives the camera values back.
+printf '# white_xyz 95.047 100 108.883 (D65)\nband,X,Y,Z\n1,41.24,21.26,1.93\n2,35.76,71.52,11.92\n3,18.05,7.22,95.05\n' >"$T/srgb_matrix.csv"
+"$SPAX" hdr merge "$T"/lin_{0,1,2,3}.tif --colour-matrix "$T/srgb_matrix.csv" -o "$T/xyz.exr" >/dev/null || fail "merge with a colour matrix"
+"$SPAX" hdr merge "$T"/lin_{0,1,2,3}.tif --colour-matrix "$T/srgb_matrix.csv" --colour srgb -o "$T/srgb.exr" >/dev/null || fail "merge to sRGB"
+"$PY" - "$T" <<'PY' || fail "colour-matrix merges"
+import sys, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]
+cam = oiio.ImageBuf(f"{d}/tif.exr").get_pixels(oiio.FLOAT)
+x = oiio.ImageBuf(f"{d}/xyz.exr"); assert list(x.spec().channelnames) == ["X", "Y", "Z"], x.spec().channelnames
+assert x.spec().getattribute("spax:values").startswith("CIE 1931 XYZ (white of D65 at Y = 100)"), x.spec().getattribute("spax:values")
+M = np.array([[41.24, 35.76, 18.05], [21.26, 71.52, 7.22], [1.93, 11.92, 95.05]])
+assert np.allclose(x.get_pixels(oiio.FLOAT), cam @ M.T, rtol=1e-5, atol=1e-6)
+s = oiio.ImageBuf(f"{d}/srgb.exr"); assert list(s.spec().channelnames) == ["R", "G", "B"]
+assert s.spec().getattribute("spax:values").startswith("linear sRGB (D65 white at 1, Bradford from the matrix's D65)")
+# The matrix's rounded primaries against spax's own sRGB: within 0.1 %.
+assert np.allclose(s.get_pixels(oiio.FLOAT), cam, rtol=1e-3, atol=1e-5), np.abs(s.get_pixels(oiio.FLOAT) / cam - 1).max()
+PY
+head -n 4 "$T/srgb_matrix.csv" >"$T/two_bands.csv"
+expect_error 2 "two_bands.csv: 2 bands, but the images have 3 channel\(s\)" -- "$SPAX" hdr merge "$T"/lin_{0,1}.tif --colour-matrix "$T/two_bands.csv" --response-out "$T/x.csv" -o "$T/x.exr"
+[ ! -e "$T/x.csv" ] || fail "a refused merge wrote its curve"
+expect_error 2 "--colour applies with --colour-matrix" -- "$SPAX" hdr merge "$T"/lin_{0,1}.tif --colour srgb -o "$T/x.exr"
 head -c $(( $(stat -c %s "$T/IMG_0.JPG") / 2 )) "$T/IMG_0.JPG" >"$T/cut.JPG"
 expect_error 2 "cut.JPG: cannot read .*Premature end of JPEG" -- "$SPAX" hdr merge "$T"/IMG_0.JPG "$T"/cut.JPG -o "$T/x.exr"
 printf 'not a raw file at all' >"$T/unknown.CR2"
