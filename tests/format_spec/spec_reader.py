@@ -1,5 +1,5 @@
-"""A .spax reader written from docs/format.md alone (no spax code consulted), with Debian's
-python3-zstandard and numpy: if the spec is wrong or unclear, this reader disagrees with spax.
+"""A .spax reader that uses only what docs/format.md states, with Debian's python3-zstandard and
+numpy: if the spec is wrong or leaves something out, this reader disagrees with spax.
 
 read_spax(path) -> (manifest XML root, {map name: numpy array of shape (height, width, channels)})
 """
