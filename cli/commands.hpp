@@ -26,6 +26,7 @@ int run_color_calibrate(const std::vector<std::string>& argv);  // spax color ca
 int run_scan(const std::vector<std::string>& argv);
 int run_demo(const std::vector<std::string>& argv);
 int run_fit_images(const std::vector<std::string>& argv);
+int run_lights(const std::vector<std::string>& argv);
 int run_export(const std::vector<std::string>& argv);
 int run_view(const std::vector<std::string>& argv);
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/args.hpp"
+#include "cli/light_images.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
@@ -14,12 +15,8 @@
 #include "fit/single_view.hpp"
 #include "fit/svbrdf_material.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/frame_tiff.hpp"
-#include "formats/image_input.hpp"
-#include "formats/photo_input.hpp"
 #include "formats/spax_material.hpp"
 #include "formats/spectral_exr.hpp"
-#include "formats/text_lines.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 #include "spectral/observer.hpp"
@@ -28,10 +25,6 @@
 
 namespace spax::cli {
 namespace {
-
-using detail::NumberedLine;
-using detail::split_lines;
-using detail::trim;
 
 const char* kFitImagesHelp =
     "usage: spax fit-images --images LIST.txt --lights DIRS.txt [--intensities RGB.txt] [--mask MASK.png]\n"
@@ -44,68 +37,18 @@ const char* kFitImagesHelp =
     "(x right, y up, z toward the camera); RGB.txt one 'r g b' (or one value) per image, the light's\n"
     "intensity, which divides the image. MASK.png: pixels to fit (non-zero). --model lambert is\n"
     "photometric stereo alone (normals and albedo, outliers such as highlights and shadows left\n"
-    "out); the Ward models and blinn-phong fit as spax scan does. The material is flat (--pitch,\n"
+    "out); the Ward models and blinn-phong fit as spax scan does, with two differences for one view:\n"
+    "each pixel's normal is pulled toward photometric stereo's with the weight of their two\n"
+    "uncertainties, and samples far from the fitted model's prediction (shadows, inter-reflections)\n"
+    "are dropped and the pixel refitted. Clipped values (at the format's maximum) are left out. DIRS.txt\n"
+    "may come from spax lights (a mirror sphere in the same dome). The material is flat (--pitch,\n"
     "default 0.1 mm per pixel) with the fitted normals as its shading normals. RGB is taken as\n"
     "linear sRGB and fitted in CIE XYZ (D65), whose matching functions the spectral reconstruction\n"
     "turns into spectra; grey is luminance.\n"
-    "--normals-out writes normal.x/y/z (camera frame) and the albedo per channel, rows as the images.\n";
-
-std::vector<NumberedLine> content_lines(const std::string& text) {
-  std::vector<NumberedLine> out;
-  for (const NumberedLine& l : split_lines(text)) {
-    const std::string_view t = trim(l.text);
-    if (!t.empty() && t.front() != '#') out.push_back({l.number, t});
-  }
-  return out;
-}
-
-std::vector<std::vector<double>> number_rows(const std::filesystem::path& file, std::size_t min_columns, std::size_t max_columns) {
-  const std::string text = detail::read_text_file(file);
-  std::vector<std::vector<double>> rows;
-  for (const NumberedLine& l : content_lines(text)) {
-    std::vector<double> row;
-    std::size_t i = 0;
-    const std::string_view s = l.text;
-    while (i < s.size()) {
-      while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == ',')) ++i;
-      std::size_t j = i;
-      while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != ',') ++j;
-      if (j == i) break;
-      double v;
-      if (!detail::parse_finite(s.substr(i, j - i), v))
-        throw input_error_at(file.string(), l.number, "'" + std::string(s.substr(i, j - i)) + "' is not a finite number");
-      row.push_back(v), i = j;
-    }
-    if (row.size() < min_columns || row.size() > max_columns)
-      throw input_error_at(file.string(), l.number, std::to_string(row.size()) + " numbers; expected " + std::to_string(min_columns) +
-                                                       (max_columns > min_columns ? " or " + std::to_string(max_columns) : std::string()));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-// An image as linear floats in [0, 1] of its storage range.
-LightImage read_light_image(const std::filesystem::path& path) {
-  LightImage im;
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".tif" || ext == ".tiff") {
-    const Frame16 f = read_frame(path, 0);
-    im.width = f.width, im.height = f.height, im.channels = 1;
-    for (std::uint16_t v : f.pixels) im.values.push_back(static_cast<float>(v) / 65535.0f);
-  } else {  // PNG, and every format OpenImageIO reads (JPEG, raw, DNG, EXR, HDR, …)
-    Photo photo = read_photo(path);
-    const StoredImage& s = photo.image;
-    im.width = s.width, im.height = s.height, im.channels = s.channels;
-    if (!photo.floating.empty()) {
-      im.values = std::move(photo.floating);  // already linear
-    } else {
-      const float scale = s.bits == 16 ? 65535.0f : 255.0f;
-      for (std::uint16_t v : s.values) im.values.push_back(static_cast<float>(v) / scale);
-    }
-  }
-  return im;
-}
+    "--normals-out N.exr: normal.x/y/z, the normals of the fitted model (camera frame), ps_normal.x/y/z,\n"
+    "photometric stereo's (the fit's start), albedo.R/G/B (or albedo.Y), photometric stereo's, and\n"
+    "residual, the fit's RMS relative residual per pixel; rows as the images (row 0 at the top, where\n"
+    "the material's maps have row 0 at the bottom).\n";
 
 // RGB images are fitted in CIE XYZ (D65) scaled so the white is (1, 1, 1): every sRGB → XYZ
 // weight is positive, so the bands stay non-negative, and the XYZ matching functions under D65
@@ -148,13 +91,14 @@ int run_fit_images(const std::vector<std::string>& argv) {
   ScanOptions options;
   if (!lambert) parse_model(args, options);
   else if (args.get("--fresnel")) throw InputError("--fresnel applies to the Ward models, not lambert");
+  // One view: the normal is free, so the lobe may move it only as far as its evidence outweighs
+  // photometric stereo's; outliers are judged from the model's own prediction.
+  options.fit.normal_prior = true, options.fit.robust_outliers = true;
   apply_threads(args);
   const double pitch = args.get("--pitch") ? parse_real(*args.get("--pitch"), "--pitch") : 0.1;
   if (!(pitch > 0)) throw InputError("--pitch: must be positive");
 
-  std::vector<std::filesystem::path> files;
-  const std::string list_text = detail::read_text_file(list);  // the lines below are views into it
-  for (const NumberedLine& l : content_lines(list_text)) files.push_back(list.parent_path() / std::string(l.text));
+  const std::vector<std::filesystem::path> files = image_list(list);
   if (files.size() < 3) throw InputError(list.string() + ": " + std::to_string(files.size()) + " images; photometric stereo needs at least 3");
   const std::vector<std::vector<double>> dirs = number_rows(args.required("--lights"), 3, 3);
   if (dirs.size() != files.size())
@@ -170,7 +114,10 @@ int run_fit_images(const std::vector<std::string>& argv) {
   for (std::size_t k = 0; k < files.size(); ++k) {
     LightImage im = read_light_image(files[k]);
     const Eigen::Vector3d d(dirs[k][0], dirs[k][1], dirs[k][2]);
-    if (!(d.norm() > 1e-9)) throw input_error_at(args.required("--lights"), k + 1, "the direction is zero");
+    if (!(d.norm() > 1e-9)) throw InputError(args.required("--lights") + ": direction " + std::to_string(k + 1) + " (for " + files[k].filename().string() + ") is zero");
+    if (!(d.z() > 0))
+      throw InputError(args.required("--lights") + ": direction " + std::to_string(k + 1) + " (for " + files[k].filename().string() +
+                       ") is below the horizon (z ≤ 0); the camera looks down −z at lights with z > 0");
     im.direction = d.normalized();
     if (!intensities.empty()) {
       const std::vector<double>& i = intensities[k];
@@ -207,6 +154,17 @@ int run_fit_images(const std::vector<std::string>& argv) {
   std::vector<PhotometricNormals> ps;
   for (std::size_t b = 0; b < nb; ++b) ps.push_back(photometric_stereo(store, static_cast<std::uint16_t>(b)));
   progress.update(0.5);
+  // The band photometric stereo trusts most per texel: the one with the most light.
+  auto best_band = [&](std::size_t t) {
+    std::size_t best = 0;
+    for (std::size_t b = 1; b < nb; ++b)
+      if (ps[b].albedo[t] > ps[best].albedo[t]) best = b;
+    return best;
+  };
+  // The model's own normal and residual per texel (photometric stereo's where the model has none).
+  std::vector<Eigen::Vector3f> model_normal(texels);
+  std::vector<float> model_residual(texels);
+  for (std::size_t t = 0; t < texels; ++t) model_normal[t] = ps[best_band(t)].normal[t], model_residual[t] = ps[best_band(t)].residual[t];
   Material material;
   if (lambert) {
     SvbrdfFitResult fit;
@@ -214,9 +172,7 @@ int run_fit_images(const std::vector<std::string>& argv) {
     fit.shape.resize(texels), fit.kd.assign(texels * nb, 0), fit.ks.assign(texels * nb, 0), fit.rel_rms.assign(texels, 0);
     fit.iterations.assign(texels, 0), fit.flag.assign(texels, kTexelUnseen), fit.cluster.assign(texels, -1);
     for (std::size_t t = 0; t < texels; ++t) {
-      std::size_t best = 0;
-      for (std::size_t b = 1; b < nb; ++b)
-        if (ps[b].albedo[t] > ps[best].albedo[t]) best = b;
+      const std::size_t best = best_band(t);
       if (!ps[best].solved[t]) continue;
       fit.flag[t] = kTexelFitted, fit.shape[t].frame = ward_frame(ps[best].normal[t].cast<double>(), 0);
       for (std::size_t b = 0; b < nb; ++b) fit.kd[t * nb + b] = ps[b].albedo[t];
@@ -229,6 +185,8 @@ int run_fit_images(const std::vector<std::string>& argv) {
     material.metadata["model"] = "dichromatic blinn-phong";
   } else {
     const SvbrdfFitResult fit = fit_svbrdf(store, options.fit, [&](std::size_t d, std::size_t n) { progress.update(0.5 + 0.5 * static_cast<double>(d) / static_cast<double>(n)); });
+    for (std::size_t t = 0; t < texels; ++t)
+      if (fit.flag[t] != kTexelUnseen) model_normal[t] = fit.shape[t].frame.col(2).cast<float>(), model_residual[t] = fit.rel_rms[t];
     material = svbrdf_material(fit, raster, sensitivities, options.fit.ward, options.grid);
     material.metadata["model"] = ward_variant_name(options.fit.ward.variant) + (options.fit.ward.fresnel ? " + schlick" : "");
   }
@@ -239,23 +197,30 @@ int run_fit_images(const std::vector<std::string>& argv) {
   if (auto n = args.get("--normals-out")) {
     normals_out.emplace(*n);
     const std::size_t w = store.width, h = store.height;
-    ChannelImage im{w, h, {"normal.x", "normal.y", "normal.z"}, {}};
+    ChannelImage im{w, h, {"normal.x", "normal.y", "normal.z", "ps_normal.x", "ps_normal.y", "ps_normal.z"}, {}};
     for (std::size_t b = 0; b < nb; ++b) im.channels.push_back(nb == 1 ? "albedo.Y" : std::string("albedo.") + "RGB"[b]);
-    im.values.assign(w * h * im.channels.size(), 0.0f);
+    im.channels.push_back("residual");
+    const std::size_t stride = im.channels.size();
+    im.values.assign(w * h * stride, 0.0f);
     for (std::size_t p = 0; p < w * h; ++p) {
       const std::size_t t = (h - 1 - p / w) * w + p % w;  // image row 0 is texel row h − 1
-      std::size_t best = 0;
-      for (std::size_t b = 1; b < nb; ++b)
-        if (ps[b].albedo[t] > ps[best].albedo[t]) best = b;
-      for (int k = 0; k < 3; ++k) im.values[p * im.channels.size() + static_cast<std::size_t>(k)] = ps[best].normal[t][k];
+      float* row = &im.values[p * stride];
+      for (int k = 0; k < 3; ++k) row[k] = model_normal[t][k], row[3 + k] = ps[best_band(t)].normal[t][k];
       if (nb == 1) {
-        im.values[p * im.channels.size() + 3] = ps[0].albedo[t];
+        row[6] = ps[0].albedo[t];
       } else {  // back from the fitted XYZ bands to the images' RGB
         const Eigen::Vector3d rgb = bands.rgb_to_bands.inverse() * Eigen::Vector3d(ps[0].albedo[t], ps[1].albedo[t], ps[2].albedo[t]);
-        for (int k = 0; k < 3; ++k) im.values[p * im.channels.size() + 3 + static_cast<std::size_t>(k)] = static_cast<float>(rgb[k]);
+        for (int k = 0; k < 3; ++k) row[6 + k] = static_cast<float>(rgb[k]);
       }
+      row[stride - 1] = model_residual[t];
     }
-    im.attributes = {{"spax:frame", "camera: x right, y up, z toward the camera"}};
+    im.attributes = {{"spax:frame", "camera: x right, y up, z toward the camera"},
+                     {"spax:rows", "row 0 at the top, as the images (the material's maps have row 0 at the bottom)"},
+                     {"spax:normal", "the normals of the fitted model (" + material.metadata["model"] + ")"},
+                     {"spax:ps_normal", "photometric stereo's normals, the fit's start"},
+                     {"spax:albedo", "photometric stereo's albedo, in the images' channels"},
+                     {"spax:residual", lambert || options.dichromatic ? "photometric stereo's RMS residual over the albedo"
+                                                                      : "the fit's RMS relative residual (spax scan's metric)"}};
     write_channel_exr(normals_out->temporary(), im);
   }
   write_spax(out, material);

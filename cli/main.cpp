@@ -36,6 +36,7 @@ std::string overview_help() {
          "  hdr merge         merge exposure brackets of a photograph into a linear HDR EXR\n"
          "  geometry          structured light → height raster in mm (+ confidence, normals, PLY points)\n"
          "  scan              a capture → measured spectral SVBRDF (.spax): HDR, calibration, geometry, fit\n"
+         "  lights            light directions (and intensities) from a mirror sphere in dome images\n"
          "  fit-images        single-view multi-light images (dome, RTI) → normals and a material\n"
          "  export            a material for another renderer: glTF 2.0 (mesh, textures, Ward as fitted GGX)\n"
          "  view              a static web page that relights the material spectrally (WebGL, three.js)\n"
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
     if (args[1] == "scan") return spax::cli::run_scan(args);
     if (args[1] == "demo") return spax::cli::run_demo(args);
     if (args[1] == "fit-images") return spax::cli::run_fit_images(args);
+    if (args[1] == "lights") return spax::cli::run_lights(args);
     if (args[1] == "export") return spax::cli::run_export(args);
     if (args[1] == "view") return spax::cli::run_view(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();

@@ -11,7 +11,8 @@ namespace spax {
 PhotometricNormals photometric_stereo(const SampleStore& store, std::uint16_t band, double outlier_sigmas) {
   const std::size_t texels = store.texels();
   PhotometricNormals out{std::vector<Eigen::Vector3f>(texels, Eigen::Vector3f::UnitZ()), std::vector<float>(texels, 0.0f),
-                         std::vector<std::uint8_t>(texels, 0)};
+                         std::vector<std::uint8_t>(texels, 0), std::vector<float>(texels, 0.0f),
+                         std::vector<float>(texels, 0.0f)};
   parallel_for(texels, [&](std::size_t begin, std::size_t end) {
     std::vector<const Sample*> use;
     std::vector<double> residual, sorted;
@@ -52,6 +53,18 @@ PhotometricNormals photometric_stereo(const SampleStore& store, std::uint16_t ba
       out.albedo[t] = static_cast<float>(b.norm());
       out.normal[t] = (b / b.norm()).cast<float>();
       out.solved[t] = 1;
+      double sum2 = 0;
+      Eigen::Matrix3d ltl = Eigen::Matrix3d::Zero();
+      for (const Sample* s : use) {
+        const Eigen::Vector3d l = s->wi.cast<double>();
+        sum2 += std::pow(s->value - b.dot(l), 2), ltl += l * l.transpose();
+      }
+      const double rho = b.norm();
+      out.residual[t] = static_cast<float>(std::sqrt(sum2 / static_cast<double>(use.size())) / rho);
+      const Eigen::Vector3d n = b / rho;
+      const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity() - n * n.transpose();
+      const double variance = sum2 / static_cast<double>(std::max<std::size_t>(use.size(), 4) - 3);
+      out.normal_sigma[t] = static_cast<float>(std::sqrt(variance * (tangent * ltl.inverse() * tangent).trace() / 2) / rho);
     }
   });
   return out;

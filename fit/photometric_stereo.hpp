@@ -15,6 +15,10 @@ struct PhotometricNormals {
   std::vector<Eigen::Vector3f> normal;  // unit, holder frame; (0, 0, 1) where not solved
   std::vector<float> albedo;            // ρ = |b| (the band's reflectance factor)
   std::vector<std::uint8_t> solved;     // 1 where at least 6 samples in 3 well-spread directions remained
+  std::vector<float> residual;          // RMS of value − b · ωi over the samples kept, over ρ (0 where not solved)
+  // The normal's standard error per tangent axis in radians, from that residual and the spread
+  // of the lights kept: σ² tr(P (LᵀL)⁻¹ P) / (2ρ²), P the projection onto the tangent plane.
+  std::vector<float> normal_sigma;
 };
 
 // Weighted least squares (weights 1 / variance); then three rounds that drop samples more than

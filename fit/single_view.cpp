@@ -33,7 +33,7 @@ SampleStore single_view_store(const std::vector<LightImage>& images, const std::
       for (const LightImage& im : images)
         for (std::size_t b = 0; b < c; ++b) {
           const float v = im.values[pixel * c + b];
-          if (!std::isfinite(v)) continue;
+          if (!std::isfinite(v) || v >= im.clip_level) continue;  // a clipped value is only a lower bound
           const double sigma = relative_noise * std::max(static_cast<double>(v), 0.0) + noise_floor;
           store.samples.push_back({im.direction.normalized().cast<float>(), wo, v, static_cast<float>(1 / (sigma * sigma)), static_cast<std::uint16_t>(b)});
         }

@@ -18,11 +18,13 @@ struct LightImage {
   std::size_t width = 0, height = 0, channels = 0;  // channels 1 (grey) or 3 (R, G, B)
   std::vector<float> values;                        // linear, interleaved, row 0 at the top, divided by the light's intensity
   Eigen::Vector3d direction;                        // unit, toward the light, camera frame (x right, y up, z toward the camera)
+  float clip_level = 1.0f;                          // values at or above it are clipped (infinite for floating-point images)
 };
 
 // The store (one band per channel, named by `channel_names` as white light behind that filter;
 // empty names for grey): per pixel
-// inside `mask` (empty: all; row 0 at the top), one sample per image and channel with
+// inside `mask` (empty: all; row 0 at the top), one sample per image and channel (but for
+// clipped values, at or above the image's clip_level, which say only that it was brighter) with
 // wi = direction, wo = +z, value as given and σ = relative_noise · value + noise_floor.
 // Texel (x, y) is image pixel (x, height − 1 − y), so texel y points up like the camera's y.
 // InputError for images of different sizes or channel counts, or a light below the horizon.

@@ -14,6 +14,8 @@ namespace spax {
 namespace {
 
 constexpr double kMaxNormalChange = 30 * M_PI / 180;  // from the photometric-stereo normal
+constexpr double kMinOutlierSigma = 0.005;           // relative: about the quantisation of 8-bit mid-grey
+constexpr double kMinNormalSigma = 0.1 * M_PI / 180;   // photometric stereo is never trusted past 0.1°
 constexpr double kAnisotropic = 1.3;                   // αy / αx of a cluster fitted with several φ starts
 constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half its prediction, by 0.3 relative: unseen shadow
 // The least spreads of the priors (so a cluster whose few seeding fits agree does not pin its
@@ -79,6 +81,39 @@ struct TexelFitter {
     best.cost = INFINITY;
     for (std::size_t k = 0; k < std::min<std::size_t>(2, order.size()); ++k)
       if (WardTexelFit f = fit_ward_texel(obs, starts[order[k].second], set, work); f.cost < best.cost || !std::isfinite(best.cost)) best = std::move(f);
+    return best;
+  }
+
+  // Once more without the samples the fit predicts worst: beyond `sigmas` robust σ of the
+  // relative residuals (never below 0.5 %), darker (shadows) or brighter (inter-reflections,
+  // clipped highlights), at most a quarter of them; three rounds at most.
+  WardTexelFit without_outliers(WardTexelFit best, const WardFitSettings& set, double sigmas) {
+    if (!std::isfinite(best.cost)) return best;
+    const std::size_t n = obs.size();
+    std::vector<double> residual(n), sorted;
+    std::size_t dropped_total = 0;
+    for (int round = 0; round < 3; ++round) {
+      sorted.clear();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double model = ward_model_value(best.shape, best.kd[obs.band[k]], best.ks[obs.band[k]], set, obs.wi[k], obs.wo[k]);
+        residual[k] = (obs.value[k] - model) * obs.scale[k];
+        if (obs.scale[k] > 0) sorted.push_back(std::abs(residual[k]));
+      }
+      const double sigma = std::max(1.4826 * median(sorted, 0.0), kMinOutlierSigma);
+      std::vector<std::pair<double, std::size_t>> worst;
+      for (std::size_t k = 0; k < n; ++k)
+        if (obs.scale[k] > 0 && std::abs(residual[k]) > sigmas * sigma) worst.emplace_back(std::abs(residual[k]), k);
+      const std::size_t room = n / 4 > dropped_total ? n / 4 - dropped_total : 0;
+      if (worst.empty() || room == 0) break;
+      std::sort(worst.rbegin(), worst.rend());
+      if (worst.size() > room) worst.resize(room);
+      for (const auto& [r, k] : worst) obs.scale[k] = 0;
+      dropped_total += worst.size();
+      WardTexelFit refit = fit_ward_texel(obs, best.shape, set, work);
+      if (!std::isfinite(refit.cost)) break;
+      refit.rel_rms *= std::sqrt(static_cast<double>(n) / static_cast<double>(n - dropped_total));
+      best = std::move(refit);
+    }
     return best;
   }
 
@@ -246,6 +281,7 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
     const std::size_t end = std::min(n, begin + batch);
     parallel_for_dynamic(end - begin, 64, [&](std::size_t b, std::size_t e) {
       TexelFitter fitter{store, first, options, {}, {}};
+      std::vector<WardFitSettings> set_of = settings;  // this thread's, for the per-texel normal prior
       for (std::size_t i = begin + b; i < begin + e; ++i) {
         const std::size_t t = first + i;
         if (label[t] < 0) continue;
@@ -255,11 +291,15 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
         f.cost = INFINITY;
         std::size_t chosen = seeds_of_cluster[static_cast<std::size_t>(label[t])].front();
         for (std::size_t index : seeds_of_cluster[static_cast<std::size_t>(label[t])]) {
-          WardTexelFit g = fitter.fit_from_best_starts(starts_of(seeds[index], normal), settings[index]);
+          WardFitSettings& set = set_of[index];
+          if (options.normal_prior)
+            set.prior_normal = normal, set.normal_prior_weight = seeds[index].rel_rms / std::max(static_cast<double>(ps.normal_sigma[t]), kMinNormalSigma);
+          WardTexelFit g = fitter.fit_from_best_starts(starts_of(seeds[index], normal), set);
           if (g.cost < f.cost || !std::isfinite(f.cost)) f = std::move(g), chosen = index;
         }
         const ClusterSeed& seed = seeds[chosen];
-        f = fitter.without_unseen_shadows(std::move(f), settings[chosen]);
+        f = options.robust_outliers ? fitter.without_outliers(std::move(f), set_of[chosen], options.outlier_sigmas)
+                                    : fitter.without_unseen_shadows(std::move(f), set_of[chosen]);
         r.flag[i] = kTexelFitted, r.cluster[i] = static_cast<std::int32_t>(chosen);
         if (!plausible(f, normal) || f.rel_rms > 4 * seed.rel_rms + 0.02) {
           fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
@@ -298,7 +338,8 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
   };
 
   // Pass 1: photometric stereo and the clustering features, tile by tile.
-  PhotometricNormals ps{std::vector<Eigen::Vector3f>(texels, Eigen::Vector3f::UnitZ()), std::vector<float>(texels, 0.0f), std::vector<std::uint8_t>(texels, 0)};
+  PhotometricNormals ps{std::vector<Eigen::Vector3f>(texels, Eigen::Vector3f::UnitZ()), std::vector<float>(texels, 0.0f),
+                        std::vector<std::uint8_t>(texels, 0), std::vector<float>(texels, 0.0f), std::vector<float>(texels, 0.0f)};
   std::vector<float> features;
   std::vector<std::uint8_t> valid(texels, 0);
   std::size_t dims = 0, valid_count = 0;
@@ -311,6 +352,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     features.insert(features.end(), tf.begin(), tf.end());
     for (std::size_t t = 0; t < store->texels(); ++t) {
       ps.normal[first + t] = tp.normal[t], ps.albedo[first + t] = tp.albedo[t], ps.solved[first + t] = tp.solved[t];
+      ps.residual[first + t] = tp.residual[t], ps.normal_sigma[first + t] = tp.normal_sigma[t];
       valid_count += valid[first + t] = tp.solved[t] && store->of(t).size() >= options.min_samples;
     }
   }

@@ -45,6 +45,17 @@ struct SvbrdfFitOptions {
   // over the spread of its seeding fits in that parameter (a uniform material pulls hard, a
   // varied one lets its texels go), times this.
   double prior_scale = 1.0;
+  // Two estimates of one normal, combined as Bayes would: each texel's normal is pulled toward
+  // its photometric-stereo normal with weight (its seed's typical residual) / (photometric
+  // stereo's standard error there), so the lobe moves it only as far as its own evidence
+  // outweighs the diffuse's. For single-view captures (fit-images), where the normal is free.
+  bool normal_prior = false;
+  // Outliers from the model's own prediction (shadows, inter-reflections, clipped or saturated
+  // highlights): after the fit, samples more than `outlier_sigmas` robust σ (1.4826 · MAD of the
+  // relative residuals, never below the noise) from it are dropped and the texel refitted, at
+  // most a quarter of them. Off: only samples far darker than predicted by fixed margins.
+  bool robust_outliers = false;
+  double outlier_sigmas = 3.0;
 };
 
 struct SvbrdfFitResult {

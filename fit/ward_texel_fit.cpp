@@ -136,6 +136,10 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
   const double pq = set.fresnel ? st.q - logit(set.prior.f0) : 0.0, wq2 = set.f0_prior_weight * set.f0_prior_weight;
   if (w2 > 0) ev.cost += w2 * (pax * pax + pay * pay);
   ev.cost += wq2 * pq * pq;
+  if (set.normal_prior_weight > 0) {
+    const Eigen::Vector3d p = rt * set.prior_normal;
+    ev.cost += set.normal_prior_weight * set.normal_prior_weight * (p.x() * p.x() + p.y() * p.y());
+  }
 }
 
 // JᵀJ and Jᵀr of the variable-projection problem at the point evaluate() last saw (its rows are
@@ -179,6 +183,14 @@ void normal_equations(const WardObservations& obs, const State& st, const WardFi
   if (w2 > 0) {
     ev.hessian(3, 3) += w2, ev.hessian(4, 4) += w2;
     ev.gradient(3) += w2 * pax, ev.gradient(4) += w2 * pay;
+  }
+  if (set.normal_prior_weight > 0) {  // residuals (px, py) of the prior normal in the local frame
+    const double wn2 = set.normal_prior_weight * set.normal_prior_weight;
+    const Eigen::Vector3d p = st.frame.transpose() * set.prior_normal;
+    Eigen::Matrix<double, 2, 3> j;
+    j << 0, -p.z(), p.y(), p.z(), 0, -p.x();
+    ev.hessian.topLeftCorner<3, 3>() += wn2 * j.transpose() * j;
+    ev.gradient.head<3>() += wn2 * j.transpose() * Eigen::Vector2d(p.x(), p.y());
   }
 }
 

@@ -41,6 +41,11 @@ struct WardFitSettings {
   // its cluster's ks rather than ks = 0.
   double ks_prior_weight = 0;
   std::vector<double> prior_ks;
+  // A pull of the normal toward `prior_normal` (another estimate of it, e.g. photometric
+  // stereo's): residuals normal_prior_weight · (the prior normal's two tangent-plane
+  // components in the lobe's frame, ≈ the angle between them in radians).
+  double normal_prior_weight = 0;
+  Eigen::Vector3d prior_normal = Eigen::Vector3d::UnitZ();
 };
 
 // One texel's samples laid out for the fit (structure of arrays, reused between texels).

@@ -28,7 +28,7 @@ SampleStore blinn_phong_texel(double kd, double ks, double ke, const Eigen::Vect
 }  // namespace
 
 TEST_CASE("dichromatic fit: kd, Ks and Ke of a Blinn-Phong texel") {
-  PhotometricNormals normal{{Eigen::Vector3f::UnitZ()}, {0.5f}, {1}};
+  PhotometricNormals normal{{Eigen::Vector3f::UnitZ()}, {0.5f}, {1}, {0.0f}, {0.0f}};
   for (const double ke : {20.0, 80.0, 300.0}) {
     const SampleStore store = blinn_phong_texel(0.4, 0.8, ke, {0.3, -0.2, 1});
     const DichromaticFit fit = fit_dichromatic(store, normal, 0);

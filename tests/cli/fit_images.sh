@@ -89,7 +89,7 @@ expect_error 2 "5 directions for 24 images" -- "$SPAX" fit-images --images "$T/l
 sed '3s/.*/0.1 zero 0.9/' "$T/dirs.txt" >"$T/bad.txt"
 expect_error 2 "bad.txt:3: 'zero' is not a finite number" -- "$SPAX" fit-images --images "$T/list.txt" --lights "$T/bad.txt" -o "$T/x.spax"
 sed '2s/.*/0 0 -1/' "$T/dirs.txt" >"$T/below.txt"
-expect_error 2 "light 2 is not above the surface" -- "$SPAX" fit-images --images "$T/list.txt" --lights "$T/below.txt" -o "$T/x.spax"
+expect_error 2 "below.txt: direction 2 .for im01.png. is below the horizon" -- "$SPAX" fit-images --images "$T/list.txt" --lights "$T/below.txt" -o "$T/x.spax"
 printf 'im00.png\nmissing.png\nim02.png\n' >"$T/missing.txt"
 head -n 3 "$T/dirs.txt" >"$T/three.txt"
 expect_error 2 "missing.png" -- "$SPAX" fit-images --images "$T/missing.txt" --lights "$T/three.txt" -o "$T/x.spax"

@@ -31,6 +31,7 @@ PY
 "$SPAX" simulate --material builtin:tile --material-resolution 32 --resolution 32 --turntable-steps 1 --white-leds 8 --filtered-leds 1 \
   --filters 3 --exposures 2 --shortest-exposure 0.001 -o "$N/cap" --quiet || fail "simulate into a new folder"
 "$SPAX" material builtin:tile --resolution 16 -o "$N/m/tile.spax" || fail "material into a new folder"
+"$PY" "$(dirname "$0")/dome_sphere.py" mirror "$T/mirror" || fail "rendering a mirror sphere"
 M="$N/m/tile.spax"
 
 # 1. Outputs under folders that do not exist yet.
@@ -47,10 +48,11 @@ ok "$SPAX" hdr merge "$T"/e{0,1,2,3}.png --exposure-times 0.0625 0.25 1 4 --resp
 ok "$SPAX" geometry "$N/cap" -o "$N/g/h.exr" --points "$N/g2/p.ply" --quiet
 ok "$SPAX" scan "$N/cap" -o "$N/s/m.spax" --report "$N/s2/r.json" --clusters 2 --quiet
 ok "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" --model lambert -o "$N/f/m.spax" --normals-out "$N/f2/n.exr" --quiet
+ok "$SPAX" lights --sphere "$T/mirror/list.txt" --mask "$T/mirror/mask.png" --white "$T/mirror/white_mask.png" --intensities-out "$N/l2/i.txt" -o "$N/l/d.txt" --quiet
 ok "$SPAX" export "$M" --to gltf -o "$N/e/gltf" --quiet
 ok "$SPAX" view "$M" -o "$N/v/page" --quiet
 for f in c/d65.csv cal/m.csv cal2/r.json r/r.png audit/index.html cv/tile.spax cv2/maps/material.xml pat/00_white.png h/calibrated/frames.csv \
-         hm/c.csv hm2/m.exr g/h.exr g2/p.ply s/m.spax s2/r.json f/m.spax f2/n.exr e/gltf/material.gltf v/page/index.html; do
+         hm/c.csv hm2/m.exr g/h.exr g2/p.ply s/m.spax s2/r.json f/m.spax f2/n.exr l/d.txt l2/i.txt e/gltf/material.gltf v/page/index.html; do
   [ -s "$N/$f" ] || fail "$N/$f was not written"
 done
 [ -z "$(find "$T" -name '*.tmp-*' -o -name '.spax-probe-*')" ] || fail "temporary files left: $(find "$T" -name '*.tmp-*' -o -name '.spax-probe-*')"
@@ -84,6 +86,8 @@ refused "$B/m.spax: cannot be written: $F" -- "$SPAX" scan "$N/cap" -o "$B/m.spa
 refused "$B/r.json: cannot be written: $F" -- "$SPAX" scan "$N/cap" -o "$T/m.spax" --report "$B/r.json"
 refused "$B/m.spax: cannot be written: $F" -- "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" -o "$B/m.spax"
 refused "$B/n.exr: cannot be written: $F" -- "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" -o "$T/f.spax" --normals-out "$B/n.exr"
+refused "$B/d.txt: cannot be written: $F" -- "$SPAX" lights --sphere "$T/mirror/list.txt" --mask "$T/mirror/mask.png" -o "$B/d.txt"
+refused "$B/i.txt: cannot be written: $F" -- "$SPAX" lights --sphere "$T/mirror/list.txt" --mask "$T/mirror/mask.png" --white "$T/mirror/white_mask.png" --intensities-out "$B/i.txt" -o "$T/d.txt"
 refused "$B/gltf: cannot be written: $F" -- "$SPAX" export builtin:tile --resolution 4096 --to gltf -o "$B/gltf"
 refused "$B/page: cannot be written: $F" -- "$SPAX" view builtin:tile --resolution 4096 -o "$B/page"
 refused "$B/demo: cannot be written: $F" -- "$SPAX" demo -o "$B/demo"
@@ -105,7 +109,7 @@ refused "$N/cap: already exists; choose a new folder" -- "$SPAX" demo -o "$N/cap
 refused "$N/cap: already exists; choose a new folder" -- "$SPAX" convert "$M" "$N/cap"
 refused "$T/file: exists and is not a folder" -- "$SPAX" audit builtin:tile --resolution 2048 -o "$T/file"
 refused "-o $T/r.json and --report $T/./r.json name the same file" -- "$SPAX" scan "$N/cap" -o "$T/r.json" --report "$T/./r.json"
-[ -f "$T/file" ] && [ ! -e "$T/m.spax" ] && [ ! -e "$T/h.exr" ] && [ ! -e "$T/m.exr" ] && [ ! -e "$T/f.spax" ] && [ ! -e "$T/r.json" ] || fail "an output was written despite a refusal"
+[ -f "$T/file" ] && [ ! -e "$T/m.spax" ] && [ ! -e "$T/h.exr" ] && [ ! -e "$T/m.exr" ] && [ ! -e "$T/f.spax" ] && [ ! -e "$T/r.json" ] && [ ! -e "$T/d.txt" ] || fail "an output was written despite a refusal"
 [ -z "$(find "$T" -name '*.tmp-*' -o -name '.spax-probe-*')" ] || fail "temporary files left after refusals"
 [ ! -e /sys/spax-test ] || fail "/sys/spax-test was created"
 cat "$T/times"

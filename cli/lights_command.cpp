@@ -1,0 +1,149 @@
+// `spax lights --sphere LIST.txt [--mask SPHERE_MASK.png] [--camera ortho|pinhole:F_PX[,CX,CY]]
+// [--white MASK.png --intensities-out RGB.txt] -o DIRS.txt`: light directions from a mirror
+// sphere in each light's image (and intensities from a white target), in fit-images' convention.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/light_images.hpp"
+#include "fit/light_calibration.hpp"
+#include "fit/sphere_silhouette.hpp"
+#include "formats/atomic_file.hpp"
+#include "spectral/error.hpp"
+
+namespace spax::cli {
+namespace {
+
+const char* kLightsHelp =
+    "usage: spax lights --sphere LIST.txt [--mask SPHERE_MASK.png] [--camera ortho|pinhole:F_PX[,CX,CY]]\n"
+    "                   [--white MASK.png --intensities-out RGB.txt] [--quiet] -o DIRS.txt\n\n"
+    "Light calibration from a mirror sphere, as RTI tools do it. LIST.txt names one image per light\n"
+    "(as spax fit-images reads them; paths relative to LIST.txt) in which a mirror sphere shows the\n"
+    "light's highlight. The sphere is the disc of SPHERE_MASK.png (non-zero inside, soft edges read at\n"
+    "half their level), or without a mask the circle that best fits the sphere's silhouette in the\n"
+    "images' brightest values. Each image's highlight is the blob on the sphere with the most light\n"
+    "(a dimmer second reflection is left out), its centre weighted by brightness so a clipped\n"
+    "highlight counts by its area; its mirror direction is the light's. --camera: orthographic (the\n"
+    "default: a long lens, parallel rays) or a pinhole of focal length F_PX pixels, principal point\n"
+    "CX, CY (default the image centre). DIRS.txt: one 'x y z' per image toward the light, camera frame\n"
+    "(x right, y up, z toward the camera), as spax fit-images --lights takes it, with # comments\n"
+    "saying where each came from. --white MASK.png marks a matte white target in the same images (a\n"
+    "sphere when the mask is a disc, else a card facing the camera); --intensities-out writes one\n"
+    "'r g b' (or one value for grey images) per image: the light on the target, the median over its\n"
+    "pixels of value / cos θi, so that dividing by it (fit-images --intensities) gives the target\n"
+    "albedo 1.\n";
+
+GreyImage channel_of(const LightImage& im, std::size_t channel) {
+  GreyImage g{im.width, im.height, std::vector<float>(im.width * im.height)};
+  for (std::size_t p = 0; p < g.values.size(); ++p) g.values[p] = im.values[p * im.channels + channel];
+  return g;
+}
+
+// The highlight's view: the largest channel, so a coloured light's highlight is as bright as it is.
+GreyImage brightest_channel(const LightImage& im) {
+  GreyImage g{im.width, im.height, std::vector<float>(im.width * im.height)};
+  for (std::size_t p = 0; p < g.values.size(); ++p) {
+    float v = im.values[p * im.channels];
+    for (std::size_t c = 1; c < im.channels; ++c) v = std::max(v, im.values[p * im.channels + c]);
+    g.values[p] = v;
+  }
+  return g;
+}
+
+std::string fixed(double v, int decimals) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*f", decimals, v);
+  return text;
+}
+
+}  // namespace
+
+int run_lights(const std::vector<std::string>& argv) {
+  const Args args(argv, 2,
+                  {{"--sphere", true}, {"--mask", true}, {"--camera", true}, {"--white", true}, output_option("--intensities-out", OutputKind::File),
+                   {"--quiet", false}, output_option("-o", OutputKind::File)},
+                  "spax lights");
+  if (args.help()) return std::cout << kLightsHelp, 0;
+  if (!args.positional().empty()) throw InputError("spax lights: unexpected argument '" + args.positional()[0] + "' (see --help)");
+  const std::filesystem::path list = args.required("--sphere"), out = args.required("-o");
+  if (args.get("--white").has_value() != args.get("--intensities-out").has_value())
+    throw InputError("spax lights: --white and --intensities-out go together (the target, and where its intensities go)");
+  const SphereCamera camera = parse_sphere_camera(args.get_or("--camera", "ortho"));
+  const std::vector<std::filesystem::path> files = image_list(list);
+  if (files.empty()) throw InputError(list.string() + ": no images listed");
+
+  std::vector<LightImage> images;
+  for (const std::filesystem::path& f : files) {
+    images.push_back(read_light_image(f));
+    const LightImage& im = images.back();
+    if (im.width != images[0].width || im.height != images[0].height || im.channels != images[0].channels)
+      throw InputError(f.string() + ": " + std::to_string(im.width) + "x" + std::to_string(im.height) + "x" + std::to_string(im.channels) + ", but " +
+                       files[0].string() + " is " + std::to_string(images[0].width) + "x" + std::to_string(images[0].height) + "x" +
+                       std::to_string(images[0].channels));
+  }
+  std::vector<GreyImage> bright;
+  for (const LightImage& im : images) bright.push_back(brightest_channel(im));
+
+  SphereInImage sphere;
+  std::string sphere_source;
+  auto mask_image = [&](const std::string& path) {
+    const LightImage m = read_light_image(path);
+    if (m.width != images[0].width || m.height != images[0].height)
+      throw InputError(path + ": the mask is " + std::to_string(m.width) + "x" + std::to_string(m.height) + ", the images " +
+                       std::to_string(images[0].width) + "x" + std::to_string(images[0].height));
+    return channel_of(m, 0);
+  };
+  if (auto m = args.get("--mask")) {
+    sphere = sphere_from_mask(mask_image(*m), camera, *m);
+    sphere_source = "the mask " + std::filesystem::path(*m).filename().string();
+  } else {
+    sphere = sphere_from_silhouette(bright, camera, list.string());
+    sphere_source = "the silhouette in the images";
+  }
+
+  std::string text = "# spax lights: the direction toward each light (x right, y up, z toward the camera), one per image of " +
+                     list.filename().string() + "\n# sphere from " + sphere_source + ": centre " + fixed(sphere.image_x, 2) + ", " +
+                     fixed(sphere.image_y, 2) + " px, radius " + fixed(sphere.image_radius_px, 2) + " px, edge RMS " +
+                     fixed(sphere.edge_rms_px, 2) + " px; camera " + args.get_or("--camera", "ortho") + "\n";
+  std::vector<Eigen::Vector3d> directions;
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const Highlight h = find_highlight(bright[k], sphere, files[k].string(), images[k].clip_level);
+    if (!(h.direction.z() > 0))
+      throw InputError(files[k].string() + ": the highlight at " + fixed(h.x_px, 1) + ", " + fixed(h.y_px, 1) + " px gives a light below the horizon (z = " +
+                       fixed(h.direction.z(), 3) + "): is the highlight on the sphere's rim, or the camera model wrong?");
+    directions.push_back(h.direction);
+    text += fixed(h.direction.x(), 6) + " " + fixed(h.direction.y(), 6) + " " + fixed(h.direction.z(), 6) + "  # " + files[k].filename().string() +
+            ": highlight at " + fixed(h.x_px, 2) + ", " + fixed(h.y_px, 2) + " px, " + std::to_string(h.pixels) + " px" +
+            (h.clipped ? ", " + std::to_string(h.clipped) + " clipped" : std::string()) +
+            (h.blobs > 1 ? ", " + std::to_string(h.blobs - 1) + " dimmer blob" + (h.blobs > 2 ? "s" : "") + " left out" : std::string()) + "\n";
+  }
+
+  std::string intensities;
+  if (auto w = args.get("--white")) {
+    const WhiteTarget target = white_target(mask_image(*w), camera, *w);
+    intensities = "# spax lights: the light on the white target of " + std::filesystem::path(*w).filename().string() + " (" +
+                  (target.is_sphere ? "a sphere" : "a card facing the camera") + ", " + std::to_string(target.pixels.size()) +
+                  " px), per channel: dividing by it gives the target albedo 1\n";
+    for (std::size_t k = 0; k < images.size(); ++k) {
+      for (std::size_t c = 0; c < images[k].channels; ++c)
+        intensities += (c ? " " : "") + fixed(white_intensity(target, channel_of(images[k], c), directions[k], files[k].string()), 6);
+      intensities += "  # " + files[k].filename().string() + "\n";
+    }
+  }
+  // Both files or neither: the intensities are staged until the directions are in place.
+  std::optional<AtomicOutput> intensities_out;
+  if (auto i = args.get("--intensities-out")) {
+    intensities_out.emplace(*i);
+    write_file_atomically(intensities_out->temporary(), intensities);
+  }
+  write_file_atomically(out, text);
+  if (intensities_out) intensities_out->commit();
+  if (!args.flag("--quiet"))
+    std::cout << out.string() << ": " << directions.size() << " light directions from a sphere of radius " << fixed(sphere.image_radius_px, 1)
+              << " px (edge RMS " << fixed(sphere.edge_rms_px, 2) << " px)\n";
+  return 0;
+}
+
+}  // namespace spax::cli
