@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "cli/bracket_merge.hpp"
 #include "cli/number_arguments.hpp"
 #include "formats/frame_tiff.hpp"
 #include "formats/photo_input.hpp"
@@ -25,11 +26,45 @@ std::vector<NumberedLine> content_lines(const std::string& text) {
   return out;
 }
 
-std::vector<std::filesystem::path> image_list(const std::filesystem::path& list) {
-  std::vector<std::filesystem::path> files;
+std::string LightSource::name() const {
+  return files.size() == 1 ? files[0].string() : files.front().string() + " … " + files.back().filename().string();
+}
+
+std::vector<LightSource> light_sources(const std::filesystem::path& list) {
+  std::vector<LightSource> out;
   const std::string text = detail::read_text_file(list);
-  for (const NumberedLine& l : content_lines(text)) files.push_back(list.parent_path() / std::string(l.text));
-  return files;
+  for (const NumberedLine& l : content_lines(text)) {
+    LightSource source;
+    source.line = l.number;
+    const std::filesystem::path whole = list.parent_path() / std::string(l.text);
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(whole, ec)) {
+      source.files.push_back(whole);
+      out.push_back(std::move(source));
+      continue;
+    }
+    std::size_t i = 0, with_times = 0;
+    const std::string_view s = l.text;
+    while (i < s.size()) {
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+      std::size_t j = i;
+      while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
+      if (j == i) break;
+      std::string_view word = s.substr(i, j - i);
+      if (const std::size_t at = word.rfind('@'); at != std::string_view::npos) {
+        double t;
+        if (!detail::parse_finite(word.substr(at + 1), t) || !(t > 0))
+          throw input_error_at(list.string(), l.number, "'" + std::string(word.substr(at + 1)) + "' is not an exposure time in seconds (FILE@SECONDS)");
+        source.times.push_back(t), ++with_times, word = word.substr(0, at);
+      }
+      source.files.push_back(list.parent_path() / std::string(word));
+      i = j;
+    }
+    if (with_times != 0 && with_times != source.files.size())
+      throw input_error_at(list.string(), l.number, "give every exposure of the bracket its time (FILE@SECONDS), or none (read from EXIF)");
+    out.push_back(std::move(source));
+  }
+  return out;
 }
 
 std::vector<std::vector<double>> number_rows(const std::filesystem::path& file, std::size_t min_columns, std::size_t max_columns) {
@@ -77,6 +112,19 @@ LightImage read_light_image(const std::filesystem::path& path) {
       for (std::uint16_t v : s.values) im.values.push_back(static_cast<float>(v) / scale);
     }
   }
+  return im;
+}
+
+LightImage read_light_source(const LightSource& source) {
+  if (source.files.size() == 1) return read_light_image(source.files[0]);
+  std::vector<std::string> names;
+  for (const std::filesystem::path& f : source.files) names.push_back(f.string());
+  std::optional<std::vector<double>> times;
+  if (!source.times.empty()) times = source.times;
+  BracketMerge m = merge_bracket(names, times, "");
+  LightImage im;
+  im.width = m.image.width, im.height = m.image.height, im.channels = m.image.channels.size();
+  im.values = std::move(m.image.values), im.clip_level = INFINITY;
   return im;
 }
 

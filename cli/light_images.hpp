@@ -14,8 +14,19 @@ namespace spax::cli {
 // a # to the end of the line) left out, each trimmed.
 std::vector<detail::NumberedLine> content_lines(const std::string& text);
 
-// The images a list names, one per line, relative to the list.
-std::vector<std::filesystem::path> image_list(const std::filesystem::path& list);
+// One light's image as a list names it: one file, or an exposure bracket on one line
+// ("a.png b.png c.png", times from EXIF, or "a.png@0.01 b.png@0.04 …" in seconds).
+struct LightSource {
+  std::vector<std::filesystem::path> files;  // relative to the list's folder resolved
+  std::vector<double> times;                 // empty: from the files' metadata
+  std::size_t line = 0;
+  std::string name() const;                  // the file, or "first … last" for a bracket
+};
+
+// The images a list names, one line each: a whole line naming a file is that file (spaces and
+// all); otherwise words separated by spaces or tabs, each FILE or FILE@SECONDS. InputError
+// naming the list and line for a time that is not a positive number, or times for only some.
+std::vector<LightSource> light_sources(const std::filesystem::path& list);
 
 // One row of numbers per content line (spaces, tabs or commas between); InputError naming the
 // file and line for a word that is not a finite number or a row of the wrong length.
@@ -24,5 +35,9 @@ std::vector<std::vector<double>> number_rows(const std::filesystem::path& file, 
 // An image as linear floats in [0, 1] of its storage range (floating-point files as stored):
 // PNG, spax's 16-bit TIFF frames, or any format OpenImageIO reads. direction is left unset.
 LightImage read_light_image(const std::filesystem::path& path);
+
+// A source read: its file, or its bracket merged as spax hdr merge does (the default response:
+// linear for 16-bit and raw files, Debevec's for 8-bit ones), linear floats with no clip level.
+LightImage read_light_source(const LightSource& source);
 
 }  // namespace spax::cli

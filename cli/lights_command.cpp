@@ -20,7 +20,7 @@ const char* kLightsHelp =
     "usage: spax lights --sphere LIST.txt [--mask SPHERE_MASK.png] [--camera ortho|pinhole:F_PX[,CX,CY]]\n"
     "                   [--white MASK.png --intensities-out RGB.txt] [--quiet] -o DIRS.txt\n\n"
     "Light calibration from a mirror sphere, as RTI tools do it. LIST.txt names one image per light\n"
-    "(as spax fit-images reads them; paths relative to LIST.txt) in which a mirror sphere shows the\n"
+    "(as spax fit-images reads them, a bracket per line too; paths relative to LIST.txt) in which a mirror sphere shows the\n"
     "light's highlight. The sphere is the disc of SPHERE_MASK.png (non-zero inside, soft edges read at\n"
     "half their level), or without a mask the circle that best fits the sphere's silhouette in the\n"
     "images' brightest values. Each image's highlight is the blob on the sphere with the most light\n"
@@ -71,16 +71,16 @@ int run_lights(const std::vector<std::string>& argv) {
   if (args.get("--white").has_value() != args.get("--intensities-out").has_value())
     throw InputError("spax lights: --white and --intensities-out go together (the target, and where its intensities go)");
   const SphereCamera camera = parse_sphere_camera(args.get_or("--camera", "ortho"));
-  const std::vector<std::filesystem::path> files = image_list(list);
+  const std::vector<LightSource> files = light_sources(list);
   if (files.empty()) throw InputError(list.string() + ": no images listed");
 
   std::vector<LightImage> images;
-  for (const std::filesystem::path& f : files) {
-    images.push_back(read_light_image(f));
+  for (const LightSource& f : files) {
+    images.push_back(read_light_source(f));
     const LightImage& im = images.back();
     if (im.width != images[0].width || im.height != images[0].height || im.channels != images[0].channels)
-      throw InputError(f.string() + ": " + std::to_string(im.width) + "x" + std::to_string(im.height) + "x" + std::to_string(im.channels) + ", but " +
-                       files[0].string() + " is " + std::to_string(images[0].width) + "x" + std::to_string(images[0].height) + "x" +
+      throw InputError(f.name() + ": " + std::to_string(im.width) + "x" + std::to_string(im.height) + "x" + std::to_string(im.channels) + ", but " +
+                       files[0].name() + " is " + std::to_string(images[0].width) + "x" + std::to_string(images[0].height) + "x" +
                        std::to_string(images[0].channels));
   }
   std::vector<GreyImage> bright;
@@ -109,12 +109,12 @@ int run_lights(const std::vector<std::string>& argv) {
                      fixed(sphere.edge_rms_px, 2) + " px; camera " + args.get_or("--camera", "ortho") + "\n";
   std::vector<Eigen::Vector3d> directions;
   for (std::size_t k = 0; k < images.size(); ++k) {
-    const Highlight h = find_highlight(bright[k], sphere, files[k].string(), images[k].clip_level);
+    const Highlight h = find_highlight(bright[k], sphere, files[k].name(), images[k].clip_level);
     if (!(h.direction.z() > 0))
-      throw InputError(files[k].string() + ": the highlight at " + fixed(h.x_px, 1) + ", " + fixed(h.y_px, 1) + " px gives a light below the horizon (z = " +
+      throw InputError(files[k].name() + ": the highlight at " + fixed(h.x_px, 1) + ", " + fixed(h.y_px, 1) + " px gives a light below the horizon (z = " +
                        fixed(h.direction.z(), 3) + "): is the highlight on the sphere's rim, or the camera model wrong?");
     directions.push_back(h.direction);
-    text += fixed(h.direction.x(), 6) + " " + fixed(h.direction.y(), 6) + " " + fixed(h.direction.z(), 6) + "  # " + files[k].filename().string() +
+    text += fixed(h.direction.x(), 6) + " " + fixed(h.direction.y(), 6) + " " + fixed(h.direction.z(), 6) + "  # " + std::filesystem::path(files[k].name()).filename().string() +
             ": highlight at " + fixed(h.x_px, 2) + ", " + fixed(h.y_px, 2) + " px, " + std::to_string(h.pixels) + " px" +
             (h.clipped ? ", " + std::to_string(h.clipped) + " clipped" : std::string()) +
             (h.blobs > 1 ? ", " + std::to_string(h.blobs - 1) + " dimmer blob" + (h.blobs > 2 ? "s" : "") + " left out" : std::string()) + "\n";
@@ -128,8 +128,8 @@ int run_lights(const std::vector<std::string>& argv) {
                   " px), per channel: dividing by it gives the target albedo 1\n";
     for (std::size_t k = 0; k < images.size(); ++k) {
       for (std::size_t c = 0; c < images[k].channels; ++c)
-        intensities += (c ? " " : "") + fixed(white_intensity(target, channel_of(images[k], c), directions[k], files[k].string()), 6);
-      intensities += "  # " + files[k].filename().string() + "\n";
+        intensities += (c ? " " : "") + fixed(white_intensity(target, channel_of(images[k], c), directions[k], files[k].name()), 6);
+      intensities += "  # " + std::filesystem::path(files[k].name()).filename().string() + "\n";
     }
   }
   // Both files or neither: the intensities are staged until the directions are in place.

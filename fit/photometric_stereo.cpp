@@ -63,7 +63,13 @@ PhotometricNormals photometric_stereo(const SampleStore& store, std::uint16_t ba
       out.residual[t] = static_cast<float>(std::sqrt(sum2 / static_cast<double>(use.size())) / rho);
       const Eigen::Vector3d n = b / rho;
       const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity() - n * n.transpose();
-      const double variance = sum2 / static_cast<double>(std::max<std::size_t>(use.size(), 4) - 3);
+      // The normal's uncertainty counts every lit sample, the dropped ones too: where highlights
+      // had to be left out, the Lambertian normal is least sure.
+      double all2 = 0;
+      std::size_t lit = 0;
+      for (const Sample& s : store.of(t))
+        if (s.band == band && b.dot(s.wi.cast<double>()) > 0) all2 += std::pow(s.value - b.dot(s.wi.cast<double>()), 2), ++lit;
+      const double variance = all2 / static_cast<double>(std::max<std::size_t>(lit, 4) - 3);
       out.normal_sigma[t] = static_cast<float>(std::sqrt(variance * (tangent * ltl.inverse() * tangent).trace() / 2) / rho);
     }
   });

@@ -16,8 +16,9 @@ struct PhotometricNormals {
   std::vector<float> albedo;            // ρ = |b| (the band's reflectance factor)
   std::vector<std::uint8_t> solved;     // 1 where at least 6 samples in 3 well-spread directions remained
   std::vector<float> residual;          // RMS of value − b · ωi over the samples kept, over ρ (0 where not solved)
-  // The normal's standard error per tangent axis in radians, from that residual and the spread
-  // of the lights kept: σ² tr(P (LᵀL)⁻¹ P) / (2ρ²), P the projection onto the tangent plane.
+  // The normal's standard error per tangent axis in radians: σ² tr(P (LᵀL)⁻¹ P) / (2ρ²), L the
+  // lights kept, P the projection onto the tangent plane, σ² the residual variance of every lit
+  // sample, the dropped highlights and shadows included (the model's misfit, not only noise).
   std::vector<float> normal_sigma;
 };
 

@@ -1,9 +1,11 @@
 #include "fit/single_view.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "spectral/error.hpp"
+#include "spectral/median.hpp"
 
 namespace spax {
 
@@ -42,6 +44,19 @@ SampleStore single_view_store(const std::vector<LightImage>& images, const std::
   }
   return store;
 }
+
+double light_spacing(const std::vector<LightImage>& images) {
+  std::vector<double> nearest;
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    double best = M_PI;
+    for (std::size_t j = 0; j < images.size(); ++j)
+      if (j != i) best = std::min(best, std::acos(std::clamp(images[i].direction.normalized().dot(images[j].direction.normalized()), -1.0, 1.0)));
+    nearest.push_back(best);
+  }
+  return median(nearest, M_PI);
+}
+
+double resolvable_alpha(double spacing) { return std::tan(std::clamp(spacing, 0.0, 0.9 * M_PI) / 4); }
 
 HeightRaster flat_raster(std::size_t width, std::size_t height, double pitch_mm) {
   HeightRaster r;

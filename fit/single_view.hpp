@@ -31,6 +31,16 @@ struct LightImage {
 SampleStore single_view_store(const std::vector<LightImage>& images, const std::vector<std::uint8_t>& mask,
                               const std::vector<std::string>& channel_names, double relative_noise = 0.01, double noise_floor = 0.002);
 
+// The median angle (radians) from each light to its nearest neighbour: how finely the lights
+// sample directions.
+double light_spacing(const std::vector<LightImage>& images);
+
+// The narrowest Ward lobe such lights can measure: α = tan(spacing / 4), whose 1/e width in the
+// half vector (2·atan α) spans the half vectors' spacing (half the lights'). A narrower lobe
+// falls between the lights, seen by one at most, and any α below it with a larger ks fits them
+// as well, predicting glare at every direction in between.
+double resolvable_alpha(double spacing);
+
 // The flat raster the store sits on: heights 0, confidence 1, `pitch_mm` per pixel.
 HeightRaster flat_raster(std::size_t width, std::size_t height, double pitch_mm);
 

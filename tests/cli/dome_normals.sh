@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # spax fit-images --normals-out on a rendered shiny sphere as DiLiGenT's ball (96 lights,
-# 16-bit, Lambert + Ward with clipped highlights and photon noise; tests/cli/dome_sphere.py):
+# 16-bit, photon noise, clipped highlights, and a reflectance Lambert + Ward cannot fit exactly:
+# GGX over Oren-Nayar; tests/cli/dome_sphere.py):
 # the fitted model's normals below 1.74° mean error (the best non-learning result reported on
 # the real ball, Shi et al. 2014) and below photometric stereo's, which is below plain least
 # squares'; the EXR says what each channel is and which way its rows run.
 . "$(dirname "$0")/lib.bash"
-"$PY" "$(dirname "$0")/dome_sphere.py" shiny "$T/ball" --lights 96 || fail "rendering the shiny sphere"
+"$PY" "$(dirname "$0")/dome_sphere.py" shiny "$T/ball" --lights 96 --realistic || fail "rendering the shiny sphere"
 "$SPAX" fit-images --images "$T/ball/list.txt" --lights "$T/ball/dirs.txt" --mask "$T/ball/mask.png" --model ward-gm \
   -o "$T/ball.spax" --normals-out "$T/n.exr" >"$T/log" 2>&1 || fail "fit-images ward-gm: $(cat "$T/log")"
 "$PY" - "$T" <<'PY' || fail "the normals of the shiny sphere"

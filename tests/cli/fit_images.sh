@@ -63,6 +63,36 @@ import sys, numpy as np, OpenImageIO as oiio
 a = oiio.ImageBuf(sys.argv[1]).get_pixels(oiio.FLOAT); b = oiio.ImageBuf(sys.argv[2]).get_pixels(oiio.FLOAT)
 assert a.shape == b.shape and np.abs(a - b).max() < 1e-5, np.abs(a - b).max()
 PY
+# A bracket per light (three exposures 4× apart, clipped where bright, 8-bit linear PNGs with
+# their times): merged as spax hdr merge does (linear response, as --response linear), the same
+# normals as the 16-bit images within 0.5°.
+"$PY" - "$T" <<'PY' || fail "writing the brackets"
+import sys, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]; names = [l.strip() for l in open(f"{d}/list.txt") if l.strip() and not l.startswith("#")]
+lines = []
+for n in names:
+    px = oiio.ImageBuf(f"{d}/{n}").get_pixels(oiio.FLOAT)
+    words = []
+    for k, t in enumerate((0.25, 1.0, 4.0)):
+        v = np.clip(np.round(px * 2 * t * 255), 0, 255).astype(np.uint16) * 257  # 8-bit levels in 16-bit files, clipped at the top
+        b = oiio.ImageBuf(oiio.ImageSpec(px.shape[1], px.shape[0], 3, oiio.UINT16)); b.set_pixels(oiio.ROI(), v); assert b.write(f"{d}/b{k}_{n}")
+        words.append(f"b{k}_{n}@{t}")
+    lines.append(" ".join(words))
+open(f"{d}/list_brackets.txt", "w").write("\n".join(lines) + "\n")
+PY
+"$SPAX" fit-images --images "$T/list_brackets.txt" --lights "$T/dirs.txt" --mask "$T/mask.png" --model lambert -o "$T/br.spax" --normals-out "$T/n_br.exr" --quiet \
+  || fail "fit-images of a bracket per light"
+"$PY" - "$T/n.exr" "$T/n_br.exr" "$T" <<'PY' || fail "brackets give other normals than the single images"
+import sys, numpy as np, OpenImageIO as oiio
+inside = np.load(f"{sys.argv[3]}/inside.npy")
+def normals(p):
+    b = oiio.ImageBuf(p); names = list(b.spec().channelnames); px = b.get_pixels(oiio.FLOAT)
+    return np.stack([px[:, :, names.index(c)] for c in ("normal.x", "normal.y", "normal.z")], -1)
+e = np.degrees(np.arccos(np.clip((normals(sys.argv[1]) * normals(sys.argv[2])).sum(-1), -1, 1)))[inside]
+assert np.median(e) < 0.5, np.median(e)
+PY
+printf 'im00.png@0.1 im01.png\n' >"$T/list_bad.txt"
+expect_error 2 "list_bad.txt:1: give every exposure of the bracket its time" -- "$SPAX" fit-images --images "$T/list_bad.txt" --lights "$T/dirs.txt" -o "$T/x.spax"
 expect_error 2 "im00.png.exr: a floating-point image is high dynamic range already" -- "$SPAX" hdr merge "$T/im00.png.exr" "$T/im01.png.exr" --exposure-times 1 2 -o "$T/x.exr"
 "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" --mask "$T/mask.png" --model ward-gm -o "$T/ward.spax" --quiet || fail "fit-images ward-gm"
 "$SPAX" convert "$T/ward.spax" "$T/maps" || fail "convert to EXR maps"
