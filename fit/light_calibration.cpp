@@ -71,14 +71,15 @@ Highlight find_highlight(const GreyImage& image, const SphereInImage& sphere, co
 
   Highlight out;
   out.blobs = blobs, out.pixels = best_pixels.size();
-  // The blob and 2 px around it (where a small highlight's partly covered pixels lie), each
-  // weighted by its light above the local background, the median of the next 2 px out (the
-  // sphere's reflection of the surroundings varies): the centre of the highlight's light.
+  // The blob and 3 px around it (where the lens spreads a highlight's light), each pixel weighted
+  // by its light above the local background, the median of the next 3 px out (the sphere's
+  // reflection of the surroundings varies): the centre of the highlight's light in the image,
+  // where the lens blurred it symmetrically; its mirror direction is the light's.
   std::vector<std::uint8_t> use(w * h, 0);  // 1: weighed, 2: the background ring
   const std::int32_t chosen = blob[best_pixels.front()];
   for (int ring = 1; ring <= 2; ++ring)
     for (std::size_t p : best_pixels) {
-      const std::size_t px = p % w, py = p / w, reach = ring == 1 ? 2 : 4;
+      const std::size_t px = p % w, py = p / w, reach = ring == 1 ? 3 : 6;
       for (std::size_t y = py > reach ? py - reach : 0; y <= std::min(h - 1, py + reach); ++y)
         for (std::size_t x = px > reach ? px - reach : 0; x <= std::min(w - 1, px + reach); ++x) {
           const std::size_t q = y * w + x;
@@ -89,17 +90,18 @@ Highlight find_highlight(const GreyImage& image, const SphereInImage& sphere, co
   for (std::size_t p = 0; p < w * h; ++p)
     if (use[p] == 2) ring.push_back(image.values[p]);
   const double background = median(ring, floor);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double weight = 0, sx = 0, sy = 0;
   for (std::size_t p = 0; p < w * h; ++p) {
     if (use[p] != 1) continue;
-    const double px = static_cast<double>(p % w) + 0.5, py = static_cast<double>(p / w) + 0.5;
     const double wt = std::max(image.values[p] - background, 0.0);
     if (image.values[p] >= clip_level) ++out.clipped;
-    if (const auto d = sphere.mirror_direction_at(px, py)) sum += wt * *d, weight += wt, sx += wt * px, sy += wt * py;
+    weight += wt, sx += wt * (static_cast<double>(p % w) + 0.5), sy += wt * (static_cast<double>(p / w) + 0.5);
   }
-  if (!(weight > 0) || !(sum.norm() > 0)) throw InputError(name + ": the highlight is off the sphere");
-  out.direction = sum.normalized(), out.x_px = sx / weight, out.y_px = sy / weight;
+  if (!(weight > 0)) throw InputError(name + ": the highlight has no light above its surroundings");
+  out.x_px = sx / weight, out.y_px = sy / weight;
+  const std::optional<Eigen::Vector3d> d = sphere.mirror_direction_at(out.x_px, out.y_px);
+  if (!d) throw InputError(name + ": the highlight's centre is off the sphere");
+  out.direction = *d;
   return out;
 }
 

@@ -22,9 +22,10 @@ struct Highlight {
 
 // The light's reflection on a mirror sphere: of the blobs on the sphere above half the way from
 // the sphere's median to its brightest value, the one with the most light (a second reflection
-// is dimmer or smaller); its direction is the mirror direction averaged over the blob with
-// weights value − threshold, so a clipped plateau counts by its area and the blob's distortion
-// near the limb is undone pixel by pixel. `image` is one light's image (grey, or the largest
+// is dimmer or smaller); its direction is the mirror direction at the centre of the highlight's
+// light in the image: over the blob and 3 px around it, weights value − the local background
+// (partly covered pixels of a small highlight count by their share, a clipped plateau by its
+// area). The image centre, not an average of directions: the lens blurs in the image. `image` is one light's image (grey, or the largest
 // channel), `clip_level` the value at which the sensor clips. InputError naming `name` if there
 // is no highlight: nothing ten robust σ and twice the median above the sphere's median, or a
 // bright region wider than 10 % of the sphere (a matte ball, or the wrong mask).
