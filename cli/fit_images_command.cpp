@@ -40,7 +40,7 @@ const char* kFitImagesHelp =
     "(x right, y up, z toward the camera); RGB.txt one 'r g b' (or one value) per image, the light's\n"
     "intensity, which divides the image. MASK.png: pixels to fit (non-zero). --model lambert is\n"
     "photometric stereo alone (normals and albedo, outliers such as highlights and shadows left\n"
-    "out); the Ward models and blinn-phong fit as spax scan does, with two differences for one view:\n"
+    "out); the Ward models and blinn-phong fit as spax scan does, with three differences for one view:\n"
     "each pixel's normal is pulled toward photometric stereo's with the weight of their two\n"
     "uncertainties, and samples far from the fitted model's prediction (shadows, inter-reflections)\n"
     "are dropped and the pixel refitted; no Ward lobe is narrower than the lights resolve (α at least\n"

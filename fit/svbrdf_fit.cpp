@@ -14,7 +14,7 @@ namespace spax {
 namespace {
 
 constexpr double kMaxNormalChange = 30 * M_PI / 180;  // from the photometric-stereo normal
-constexpr double kMinOutlierSigma = 0.005;           // relative: about the quantisation of 8-bit mid-grey
+constexpr double kMinOutlierSigma = 0.005;           // relative: twice the quantisation step of 8-bit mid-grey
 constexpr double kMinNormalSigma = 0.1 * M_PI / 180;   // photometric stereo is never trusted past 0.1°
 constexpr double kAnisotropic = 1.3;                   // αy / αx of a cluster fitted with several φ starts
 constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half its prediction, by 0.3 relative: unseen shadow
@@ -292,8 +292,10 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
         std::size_t chosen = seeds_of_cluster[static_cast<std::size_t>(label[t])].front();
         for (std::size_t index : seeds_of_cluster[static_cast<std::size_t>(label[t])]) {
           WardFitSettings& set = set_of[index];
-          if (options.normal_prior)
-            set.prior_normal = normal, set.normal_prior_weight = seeds[index].rel_rms / std::max(static_cast<double>(ps.normal_sigma[t]), kMinNormalSigma);
+          if (options.normal_prior) {  // no pull where photometric stereo's error is unknown
+            const double sigma = ps.normal_sigma[t];
+            set.prior_normal = normal, set.normal_prior_weight = std::isfinite(sigma) ? seeds[index].rel_rms / std::max(sigma, kMinNormalSigma) : 0.0;
+          }
           WardTexelFit g = fitter.fit_from_best_starts(starts_of(seeds[index], normal), set);
           if (g.cost < f.cost || !std::isfinite(f.cost)) f = std::move(g), chosen = index;
         }
