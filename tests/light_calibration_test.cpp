@@ -117,3 +117,28 @@ TEST_CASE("a mask that is not a disc is refused, naming it") {
                     Catch::Contains("empty.png: the sphere mask is empty"));
   CHECK_THROWS_WITH(parse_sphere_camera("pinhole:abc"), Catch::Contains("pinhole:F_PX"));
 }
+
+TEST_CASE("a matte white sphere gives the light's intensity, its own highlight and shadow ignored") {
+  const std::size_t w = 120, h = 100;
+  const GreyImage mask = disc_mask(w, h, 57.3, 48.9, 31.7);
+  const WhiteTarget target = white_target(mask, SphereCamera{}, "white.png");
+  REQUIRE(target.is_sphere);
+  const Eigen::Vector3d light = Eigen::Vector3d(-0.5, 0.2, 0.8).normalized();
+  const double intensity = 0.63;
+  GreyImage im{w, h, std::vector<float>(w * h, 0.0f)};
+  for (std::size_t y = 0; y < h; ++y)
+    for (std::size_t x = 0; x < w; ++x)
+      if (const auto n = target.sphere.normal_at(static_cast<double>(x) + 0.5, static_cast<double>(y) + 0.5)) {
+        const Eigen::Vector3d half = (light + Eigen::Vector3d::UnitZ()).normalized();
+        const double gloss = 0.5 * std::pow(std::max(0.0, n->dot(half)), 200);  // a small sheen on the target
+        im.values[y * w + x] = static_cast<float>(intensity * std::max(0.0, n->dot(light)) + gloss);
+      }
+  CHECK(white_intensity(target, im, light, "white.png") == Approx(intensity).epsilon(0.005));
+  // A card (not a disc) facing the camera: value / cos θi with cos θi = l_z.
+  GreyImage card{w, h, std::vector<float>(w * h, 0.0f)}, lit{w, h, std::vector<float>(w * h, 0.0f)};
+  for (std::size_t y = 10; y < 30; ++y)
+    for (std::size_t x = 10; x < 50; ++x) card.values[y * w + x] = 1, lit.values[y * w + x] = static_cast<float>(intensity * light.z());
+  const WhiteTarget flat = white_target(card, SphereCamera{}, "card.png");
+  CHECK_FALSE(flat.is_sphere);
+  CHECK(white_intensity(flat, lit, light, "card.png") == Approx(intensity).epsilon(1e-6));
+}
