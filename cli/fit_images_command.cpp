@@ -233,6 +233,11 @@ int run_fit_images(const std::vector<std::string>& argv) {
   std::vector<Eigen::Vector3f> model_normal(texels);
   std::vector<float> model_residual(texels);
   for (std::size_t t = 0; t < texels; ++t) model_normal[t] = ps[best_band(t)].normal[t], model_residual[t] = ps[best_band(t)].residual[t];
+  // Outside the mask there is no object: black, not filled from the nearest pixel of it.
+  auto mark_outside = [&](SvbrdfFitResult& fit) {
+    for (std::size_t t = 0; t < texels && !mask.empty(); ++t)
+      if (!mask[(store.height - 1 - t / store.width) * store.width + t % store.width]) fit.flag[t] = kTexelOutside;
+  };
   Material material;
   std::optional<SvbrdfFitResult> ward_fit;
   if (lambert) {
@@ -246,6 +251,7 @@ int run_fit_images(const std::vector<std::string>& argv) {
       fit.flag[t] = kTexelFitted, fit.shape[t].frame = ward_frame(ps[best].normal[t].cast<double>(), 0);
       for (std::size_t b = 0; b < nb; ++b) fit.kd[t * nb + b] = ps[b].albedo[t];
     }
+    mark_outside(fit);
     material = svbrdf_material(fit, raster, sensitivities, options.fit.ward, options.grid);
     material.metadata["model"] = "lambert (photometric stereo)";
   } else if (options.dichromatic) {
@@ -256,7 +262,9 @@ int run_fit_images(const std::vector<std::string>& argv) {
     const SvbrdfFitResult& fit = ward_fit.emplace(fit_svbrdf(store, options.fit, [&](std::size_t d, std::size_t n) { progress.update(0.5 + 0.5 * static_cast<double>(d) / static_cast<double>(n)); }));
     for (std::size_t t = 0; t < texels; ++t)
       if (fit.flag[t] != kTexelUnseen) model_normal[t] = fit.shape[t].frame.col(2).cast<float>(), model_residual[t] = fit.rel_rms[t];
-    material = svbrdf_material(fit, raster, sensitivities, options.fit.ward, options.grid);
+    SvbrdfFitResult masked = fit;
+    mark_outside(masked);
+    material = svbrdf_material(masked, raster, sensitivities, options.fit.ward, options.grid);
     material.metadata["model"] = ward_variant_name(options.fit.ward.variant) + (options.fit.ward.fresnel ? " + schlick" : "");
   }
   if (held) {

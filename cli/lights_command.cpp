@@ -18,7 +18,7 @@ namespace {
 
 const char* kLightsHelp =
     "usage: spax lights --sphere LIST.txt [--mask SPHERE_MASK.png] [--camera ortho|pinhole:F_PX[,CX,CY]]\n"
-    "                   [--white MASK.png --intensities-out RGB.txt] [--quiet] -o DIRS.txt\n\n"
+    "                   [--white MASK.png [--white-images LIST2.txt] --intensities-out RGB.txt] [--quiet] -o DIRS.txt\n\n"
     "Light calibration from a mirror sphere, as RTI tools do it. LIST.txt names one image per light\n"
     "(as spax fit-images reads them, a bracket per line too; paths relative to LIST.txt) in which a mirror sphere shows the\n"
     "light's highlight. The sphere is the disc of SPHERE_MASK.png (non-zero inside, soft edges read at\n"
@@ -33,7 +33,8 @@ const char* kLightsHelp =
     "sphere when the mask is a disc, else a card facing the camera); --intensities-out writes one\n"
     "'r g b' (or one value for grey images) per image: the light on the target, the median over its\n"
     "pixels of value / cos θi, so that dividing by it (fit-images --intensities) gives the target\n"
-    "albedo 1.\n";
+    "albedo 1. --white-images LIST2.txt: the target photographed on its own, one image per light in\n"
+    "the same order (as the UW set's grey ball beside its chrome ball).\n";
 
 GreyImage channel_of(const LightImage& im, std::size_t channel) {
   GreyImage g{im.width, im.height, std::vector<float>(im.width * im.height)};
@@ -62,7 +63,7 @@ std::string fixed(double v, int decimals) {
 
 int run_lights(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
-                  {{"--sphere", true}, {"--mask", true}, {"--camera", true}, {"--white", true}, output_option("--intensities-out", OutputKind::File),
+                  {{"--sphere", true}, {"--mask", true}, {"--camera", true}, {"--white", true}, {"--white-images", true}, output_option("--intensities-out", OutputKind::File),
                    {"--quiet", false}, output_option("-o", OutputKind::File)},
                   "spax lights");
   if (args.help()) return std::cout << kLightsHelp, 0;
@@ -70,33 +71,39 @@ int run_lights(const std::vector<std::string>& argv) {
   const std::filesystem::path list = args.required("--sphere"), out = args.required("-o");
   if (args.get("--white").has_value() != args.get("--intensities-out").has_value())
     throw InputError("spax lights: --white and --intensities-out go together (the target, and where its intensities go)");
+  if (args.get("--white-images") && !args.get("--white")) throw InputError("spax lights: --white-images needs --white, the target's mask in them");
   const SphereCamera camera = parse_sphere_camera(args.get_or("--camera", "ortho"));
   const std::vector<LightSource> files = light_sources(list);
   if (files.empty()) throw InputError(list.string() + ": no images listed");
 
-  std::vector<LightImage> images;
-  for (const LightSource& f : files) {
-    images.push_back(read_light_source(f));
-    const LightImage& im = images.back();
-    if (im.width != images[0].width || im.height != images[0].height || im.channels != images[0].channels)
-      throw InputError(f.name() + ": " + std::to_string(im.width) + "x" + std::to_string(im.height) + "x" + std::to_string(im.channels) + ", but " +
-                       files[0].name() + " is " + std::to_string(images[0].width) + "x" + std::to_string(images[0].height) + "x" +
-                       std::to_string(images[0].channels));
-  }
+  // Every image of a list, all of one size and channel count.
+  auto read_all = [](const std::vector<LightSource>& sources) {
+    std::vector<LightImage> out;
+    for (const LightSource& f : sources) {
+      out.push_back(read_light_source(f));
+      const LightImage& im = out.back();
+      if (im.width != out[0].width || im.height != out[0].height || im.channels != out[0].channels)
+        throw InputError(f.name() + ": " + std::to_string(im.width) + "x" + std::to_string(im.height) + "x" + std::to_string(im.channels) + ", but " +
+                         sources[0].name() + " is " + std::to_string(out[0].width) + "x" + std::to_string(out[0].height) + "x" +
+                         std::to_string(out[0].channels));
+    }
+    return out;
+  };
+  const std::vector<LightImage> images = read_all(files);
   std::vector<GreyImage> bright;
   for (const LightImage& im : images) bright.push_back(brightest_channel(im));
 
   SphereInImage sphere;
   std::string sphere_source;
-  auto mask_image = [&](const std::string& path) {
+  auto mask_image = [&](const std::string& path, const LightImage& like) {
     const LightImage m = read_light_image(path);
-    if (m.width != images[0].width || m.height != images[0].height)
+    if (m.width != like.width || m.height != like.height)
       throw InputError(path + ": the mask is " + std::to_string(m.width) + "x" + std::to_string(m.height) + ", the images " +
-                       std::to_string(images[0].width) + "x" + std::to_string(images[0].height));
+                       std::to_string(like.width) + "x" + std::to_string(like.height));
     return channel_of(m, 0);
   };
   if (auto m = args.get("--mask")) {
-    sphere = sphere_from_mask(mask_image(*m), camera, *m);
+    sphere = sphere_from_mask(mask_image(*m, images[0]), camera, *m);
     sphere_source = "the mask " + std::filesystem::path(*m).filename().string();
   } else {
     sphere = sphere_from_silhouette(bright, camera, list.string());
@@ -122,14 +129,24 @@ int run_lights(const std::vector<std::string>& argv) {
 
   std::string intensities;
   if (auto w = args.get("--white")) {
-    const WhiteTarget target = white_target(mask_image(*w), camera, *w);
+    // The target in the same images, or photographed on its own under the same lights.
+    std::vector<LightSource> white_files = files;
+    std::vector<LightImage> white_images;
+    if (auto list2 = args.get("--white-images")) {
+      white_files = light_sources(*list2);
+      if (white_files.size() != files.size())
+        throw InputError(*list2 + ": " + std::to_string(white_files.size()) + " images for the " + std::to_string(files.size()) + " lights of " + list.string());
+      white_images = read_all(white_files);
+    }
+    const std::vector<LightImage>& on_white = white_images.empty() ? images : white_images;
+    const WhiteTarget target = white_target(mask_image(*w, on_white[0]), camera, *w);
     intensities = "# spax lights: the light on the white target of " + std::filesystem::path(*w).filename().string() + " (" +
                   (target.is_sphere ? "a sphere" : "a card facing the camera") + ", " + std::to_string(target.pixels.size()) +
                   " px), per channel: dividing by it gives the target albedo 1\n";
-    for (std::size_t k = 0; k < images.size(); ++k) {
-      for (std::size_t c = 0; c < images[k].channels; ++c)
-        intensities += (c ? " " : "") + fixed(white_intensity(target, channel_of(images[k], c), directions[k], files[k].name()), 6);
-      intensities += "  # " + std::filesystem::path(files[k].name()).filename().string() + "\n";
+    for (std::size_t k = 0; k < on_white.size(); ++k) {
+      for (std::size_t c = 0; c < on_white[k].channels; ++c)
+        intensities += (c ? " " : "") + fixed(white_intensity(target, channel_of(on_white[k], c), directions[k], white_files[k].name()), 6);
+      intensities += "  # " + std::filesystem::path(white_files[k].name()).filename().string() + "\n";
     }
   }
   // Both files or neither: the intensities are staged until the directions are in place.

@@ -31,7 +31,7 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
   const std::size_t w = raster.width, h = raster.height, texels = w * h, nb = fit.bands;
   if (fit.width != w || fit.height != h || static_cast<std::size_t>(sensitivities.rows()) != nb) throw std::invalid_argument("svbrdf_material: the fit does not match the raster");
   std::vector<std::uint8_t> fitted(texels, 0);
-  for (std::size_t t = 0; t < texels; ++t) fitted[t] = fit.flag[t] != kTexelUnseen;
+  for (std::size_t t = 0; t < texels; ++t) fitted[t] = fit.flag[t] != kTexelUnseen && fit.flag[t] != kTexelOutside;
   const std::vector<std::int64_t> source = nearest_source(w, h, fitted);
   if (texels == 0 || source[0] < 0) throw InputError("SVBRDF fit: no texel could be fitted (no texel was lit and seen often enough)");
 
@@ -43,7 +43,9 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
     Eigen::VectorXd kd(static_cast<Eigen::Index>(nb)), ks(static_cast<Eigen::Index>(nb));
     for (std::size_t t = b; t < e; ++t) {
       const std::size_t s = static_cast<std::size_t>(source[t]);
-      for (std::size_t k = 0; k < nb; ++k) kd(static_cast<Eigen::Index>(k)) = fit.kd[s * nb + k], ks(static_cast<Eigen::Index>(k)) = fit.ks[s * nb + k];
+      const bool outside = fit.flag[t] == kTexelOutside;
+      for (std::size_t k = 0; k < nb; ++k)
+        kd(static_cast<Eigen::Index>(k)) = outside ? 0.0 : fit.kd[s * nb + k], ks(static_cast<Eigen::Index>(k)) = outside ? 0.0 : fit.ks[s * nb + k];
       const Eigen::VectorXd kd_spectrum = reconstruction.reconstruct(kd), ks_spectrum = reconstruction.reconstruct(ks);
       for (std::size_t k = 0; k < grid.count; ++k)
         svbrdf->kd[t * grid.count + k] = static_cast<float>(kd_spectrum(static_cast<Eigen::Index>(k))),
@@ -51,7 +53,8 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
       const WardShape& shape = fit.shape[s];
       svbrdf->alpha_x[t] = static_cast<float>(shape.alpha_x), svbrdf->alpha_y[t] = static_cast<float>(shape.alpha_y);
       svbrdf->f0[t] = static_cast<float>(model.fresnel ? shape.f0 : 0.04);
-      const SurfaceShading shading = surface_shading(m.heightfield, t, shape.frame.col(2), shape.frame.col(0));
+      const SurfaceShading shading = outside ? surface_shading(m.heightfield, t, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX())
+                                             : surface_shading(m.heightfield, t, shape.frame.col(2), shape.frame.col(0));
       svbrdf->normal[t] = shading.normal, svbrdf->phi[t] = shading.phi;
     }
   });
@@ -62,7 +65,7 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
     residual[t] = fit.rel_rms[t], iterations[t] = fit.iterations[t], flag[t] = fit.flag[t], cluster[t] = static_cast<float>(fit.cluster[t]);
   m.auxiliary.push_back({"fit_residual", "RMS relative residual of the texel's samples", std::move(residual)});
   m.auxiliary.push_back({"fit_iterations", "Levenberg-Marquardt iterations (0: not fitted itself)", std::move(iterations)});
-  m.auxiliary.push_back({"fit_flag", "0 fitted, 1 filled from its cluster (own fit failed), 2 unseen (nearest fitted texel)", std::move(flag)});
+  m.auxiliary.push_back({"fit_flag", "0 fitted, 1 filled from its cluster (own fit failed), 2 unseen (nearest fitted texel), 3 outside the object (black)", std::move(flag)});
   m.auxiliary.push_back({"fit_cluster", "appearance cluster (-1: none)", std::move(cluster)});
   m.metadata["origin_mm"] = std::to_string(raster.origin_x_mm) + " " + std::to_string(raster.origin_y_mm);
   return m;

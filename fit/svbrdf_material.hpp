@@ -15,7 +15,8 @@ namespace spax {
 Eigen::MatrixXd band_sensitivities(const Capture& capture, const std::vector<SampleBand>& bands, const WavelengthGrid& grid);
 
 // Texels never fitted (unseen, no cluster) take the nearest fitted texel's parameters and keep
-// their flag; InputError if no texel was fitted at all.
+// their flag; texels flagged kTexelOutside are black (kd = ks = 0, the raster's normal) and
+// are not sources of that fill. InputError if no texel was fitted at all.
 // `sensitivities`: one row per band on `grid` (band_sensitivities for a capture).
 Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WardFitSettings& model,
                          const WavelengthGrid& grid);

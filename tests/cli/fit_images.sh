@@ -103,6 +103,12 @@ inside = np.load(f"{d}/inside.npy")[::-1]  # texel rows run up, image rows down
 b = oiio.ImageBuf(f"{d}/maps/alpha.exr"); names = list(b.spec().channelnames); px = b.get_pixels(oiio.FLOAT)
 ax, ay = px[:, :, names.index("alpha_x")][inside], px[:, :, names.index("alpha_y")][inside]
 assert abs(np.median(ax) / 0.15 - 1) < 0.05 and abs(np.median(ay) / 0.15 - 1) < 0.05, (np.median(ax), np.median(ay))
+# Outside the mask there is no object: black and flagged 3, not filled from the nearest pixel.
+mask = oiio.ImageBuf(f"{d}/mask.png").get_pixels(oiio.FLOAT)[::-1, :, 0] > 0
+kd = oiio.ImageBuf(f"{d}/maps/kd.exr").get_pixels(oiio.FLOAT)
+b = oiio.ImageBuf(f"{d}/maps/auxiliary.exr"); flag = b.get_pixels(oiio.FLOAT)[:, :, list(b.spec().channelnames).index("fit_flag")]
+assert (~mask).any() and np.abs(kd[~mask]).max() == 0 and (flag[~mask] == 3).all() and (flag[mask] < 3).all()
+assert kd[mask][:, :3].min() > 0
 PY
 "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" --model blinn-phong -o "$T/bp.spax" --quiet || fail "fit-images blinn-phong"
 expect_error 2 "glTF takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" export "$T/bp.spax" --to gltf -o "$T/bp-gltf"

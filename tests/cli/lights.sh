@@ -27,6 +27,14 @@ import sys, numpy as np
 a = np.array([float(l.split("#")[0]) for l in open(sys.argv[1]) if l.split("#")[0].strip()]); b = np.loadtxt(sys.argv[2])
 assert np.abs(a / b - 1).max() < 0.005, a / b
 PY
+# The target photographed on its own under the same lights (here: the same images listed again).
+cp "$T/ortho/list.txt" "$T/ortho/white_list.txt"
+"$SPAX" lights --sphere "$T/ortho/list.txt" --mask "$T/ortho/mask.png" --white "$T/ortho/white_mask.png" --white-images "$T/ortho/white_list.txt" \
+  --intensities-out "$T/rgb2.txt" -o "$T/dirs2.txt" --quiet || fail "spax lights --white-images"
+cmp -s <(grep -v '^#' "$T/sub/rgb.txt") <(grep -v '^#' "$T/rgb2.txt") || fail "--white-images gives other intensities than the same images in --sphere"
+head -n 3 "$T/ortho/list.txt" >"$T/ortho/white_short.txt"
+expect_error 2 "white_short.txt: 3 images for the 12 lights" -- "$SPAX" lights --sphere "$T/ortho/list.txt" --mask "$T/ortho/mask.png" \
+  --white "$T/ortho/white_mask.png" --white-images "$T/ortho/white_short.txt" --intensities-out "$T/bad_i.txt" -o "$T/bad.txt"
 "$SPAX" lights --sphere "$T/pinhole/list.txt" --mask "$T/pinhole/mask.png" --camera pinhole:300 -o "$T/p.txt" --quiet || fail "spax lights, pinhole"
 angles "$T/p.txt" "$T/pinhole/true_dirs.txt" 0.2 || fail "pinhole directions from the mask"
 "$SPAX" lights --sphere "$T/ortho/list.txt" -o "$T/o_sil.txt" --quiet || fail "spax lights without a mask"
