@@ -92,18 +92,17 @@ struct HeldOutError {
 };
 
 // How well the fit predicts an image it did not see, and how well photometric stereo's
-// Lambertian surface does (kd · n·l at its normal). `ward` null: the model is that Lambertian.
-template <class BestBand>
+// Lambertian surface does (kd · n·l at the normal of band best_band[t]). `ward` null: the model
+// is that Lambertian.
 HeldOutError held_out_error(const LightImage& image, const SampleStore& store, const std::vector<std::uint8_t>& mask,
-                            const std::vector<PhotometricNormals>& ps, const BestBand& best_band, const SvbrdfFitResult* ward,
+                            const std::vector<PhotometricNormals>& ps, const std::vector<std::size_t>& best_band, const SvbrdfFitResult* ward,
                             const WardFitSettings& settings) {
   const std::size_t w = store.width, h = store.height, nb = store.bands.size();
   const Eigen::Vector3d l = image.direction, v = Eigen::Vector3d::UnitZ();
   std::vector<double> model, lambert;
   HeldOutError e;
   for (std::size_t t = 0; t < w * h; ++t) {
-    const std::size_t pixel = (h - 1 - t / w) * w + t % w;
-    const std::size_t best = best_band(t);
+    const std::size_t pixel = image_pixel(t, w, h), best = best_band[t];
     if ((!mask.empty() && !mask[pixel]) || !ps[best].solved[t]) continue;
     for (std::size_t b = 0; b < nb; ++b) {
       const double measured = image.values[pixel * image.channels + b];
@@ -151,11 +150,11 @@ int run_fit_images(const std::vector<std::string>& argv) {
   const std::vector<LightSource> files = light_sources(list);
   std::optional<std::size_t> hold_out;  // 0-based
   if (auto h = args.get("--hold-out")) {
-    const double k = parse_real(*h, "--hold-out");
-    if (!(k >= 1 && k <= static_cast<double>(files.size()) && k == std::floor(k)))
+    const std::size_t k = parse_count(*h, "--hold-out");
+    if (k < 1 || k > files.size())
       throw InputError("--hold-out " + *h + ": give the number of one of the " + std::to_string(files.size()) + " images (1 to " + std::to_string(files.size()) + ")");
     if (options.dichromatic) throw InputError("--hold-out predicts with lambert and the Ward models, not blinn-phong");
-    hold_out = static_cast<std::size_t>(k) - 1;
+    hold_out = k - 1;
   }
   if (files.size() - (hold_out ? 1 : 0) < 3)
     throw InputError(list.string() + ": " + std::to_string(files.size() - (hold_out ? 1 : 0)) + " images to fit; photometric stereo needs at least 3");
@@ -193,11 +192,7 @@ int run_fit_images(const std::vector<std::string>& argv) {
   }
   std::vector<std::uint8_t> mask;
   if (auto m = args.get("--mask")) {
-    const LightImage s = read_light_image(*m);
-    if (s.width != images[0].width || s.height != images[0].height)
-      throw InputError(*m + ": the mask is " + std::to_string(s.width) + "x" + std::to_string(s.height) + ", the images " +
-                       std::to_string(images[0].width) + "x" + std::to_string(images[0].height));
-    for (std::size_t p = 0; p < s.width * s.height; ++p) mask.push_back(s.values[p * s.channels] > 0);
+    for (float v : read_mask(*m, images[0].width, images[0].height).values) mask.push_back(v > 0);
   }
   std::optional<LightImage> held;
   if (hold_out) held = std::move(images[*hold_out]), images.erase(images.begin() + static_cast<std::ptrdiff_t>(*hold_out));
@@ -223,20 +218,18 @@ int run_fit_images(const std::vector<std::string>& argv) {
   for (std::size_t b = 0; b < nb; ++b) ps.push_back(photometric_stereo(store, static_cast<std::uint16_t>(b)));
   progress.update(0.5);
   // The band photometric stereo trusts most per texel: the one with the most light.
-  auto best_band = [&](std::size_t t) {
-    std::size_t best = 0;
+  std::vector<std::size_t> best_band(texels, 0);
+  for (std::size_t t = 0; t < texels; ++t)
     for (std::size_t b = 1; b < nb; ++b)
-      if (ps[b].albedo[t] > ps[best].albedo[t]) best = b;
-    return best;
-  };
+      if (ps[b].albedo[t] > ps[best_band[t]].albedo[t]) best_band[t] = b;
   // The model's own normal and residual per texel (photometric stereo's where the model has none).
   std::vector<Eigen::Vector3f> model_normal(texels);
   std::vector<float> model_residual(texels);
-  for (std::size_t t = 0; t < texels; ++t) model_normal[t] = ps[best_band(t)].normal[t], model_residual[t] = ps[best_band(t)].residual[t];
+  for (std::size_t t = 0; t < texels; ++t) model_normal[t] = ps[best_band[t]].normal[t], model_residual[t] = ps[best_band[t]].residual[t];
   // Outside the mask there is no object: black, not filled from the nearest pixel of it.
   auto mark_outside = [&](SvbrdfFitResult& fit) {
     for (std::size_t t = 0; t < texels && !mask.empty(); ++t)
-      if (!mask[(store.height - 1 - t / store.width) * store.width + t % store.width]) fit.flag[t] = kTexelOutside;
+      if (!mask[image_pixel(t, store.width, store.height)]) fit.flag[t] = kTexelOutside;
   };
   Material material;
   std::optional<SvbrdfFitResult> ward_fit;
@@ -246,7 +239,7 @@ int run_fit_images(const std::vector<std::string>& argv) {
     fit.shape.resize(texels), fit.kd.assign(texels * nb, 0), fit.ks.assign(texels * nb, 0), fit.rel_rms.assign(texels, 0);
     fit.iterations.assign(texels, 0), fit.flag.assign(texels, kTexelUnseen), fit.cluster.assign(texels, -1);
     for (std::size_t t = 0; t < texels; ++t) {
-      const std::size_t best = best_band(t);
+      const std::size_t best = best_band[t];
       if (!ps[best].solved[t]) continue;
       fit.flag[t] = kTexelFitted, fit.shape[t].frame = ward_frame(ps[best].normal[t].cast<double>(), 0);
       for (std::size_t b = 0; b < nb; ++b) fit.kd[t * nb + b] = ps[b].albedo[t];
@@ -259,12 +252,11 @@ int run_fit_images(const std::vector<std::string>& argv) {
     material = dichromatic_material(store, raster, sensitivities, options.grid, flags);
     material.metadata["model"] = "dichromatic blinn-phong";
   } else {
-    const SvbrdfFitResult& fit = ward_fit.emplace(fit_svbrdf(store, options.fit, [&](std::size_t d, std::size_t n) { progress.update(0.5 + 0.5 * static_cast<double>(d) / static_cast<double>(n)); }));
+    SvbrdfFitResult& fit = ward_fit.emplace(fit_svbrdf(store, options.fit, [&](std::size_t d, std::size_t n) { progress.update(0.5 + 0.5 * static_cast<double>(d) / static_cast<double>(n)); }));
     for (std::size_t t = 0; t < texels; ++t)
       if (fit.flag[t] != kTexelUnseen) model_normal[t] = fit.shape[t].frame.col(2).cast<float>(), model_residual[t] = fit.rel_rms[t];
-    SvbrdfFitResult masked = fit;
-    mark_outside(masked);
-    material = svbrdf_material(masked, raster, sensitivities, options.fit.ward, options.grid);
+    mark_outside(fit);
+    material = svbrdf_material(fit, raster, sensitivities, options.fit.ward, options.grid);
     material.metadata["model"] = ward_variant_name(options.fit.ward.variant) + (options.fit.ward.fresnel ? " + schlick" : "");
   }
   if (held) {
@@ -289,9 +281,9 @@ int run_fit_images(const std::vector<std::string>& argv) {
     const std::size_t stride = im.channels.size();
     im.values.assign(w * h * stride, 0.0f);
     for (std::size_t p = 0; p < w * h; ++p) {
-      const std::size_t t = (h - 1 - p / w) * w + p % w;  // image row 0 is texel row h − 1
+      const std::size_t t = image_pixel(p, w, h);  // image row 0 is texel row h − 1
       float* row = &im.values[p * stride];
-      for (int k = 0; k < 3; ++k) row[k] = model_normal[t][k], row[3 + k] = ps[best_band(t)].normal[t][k];
+      for (int k = 0; k < 3; ++k) row[k] = model_normal[t][k], row[3 + k] = ps[best_band[t]].normal[t][k];
       if (nb == 1) {
         row[6] = ps[0].albedo[t];
       } else {  // back from the fitted XYZ bands to the images' RGB

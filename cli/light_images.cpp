@@ -115,6 +115,20 @@ LightImage read_light_image(const std::filesystem::path& path) {
   return im;
 }
 
+GreyImage channel_of(const LightImage& image, std::size_t channel) {
+  GreyImage g{image.width, image.height, std::vector<float>(image.width * image.height)};
+  for (std::size_t p = 0; p < g.values.size(); ++p) g.values[p] = image.values[p * image.channels + channel];
+  return g;
+}
+
+GreyImage read_mask(const std::filesystem::path& path, std::size_t width, std::size_t height) {
+  const LightImage m = read_light_image(path);
+  if (m.width != width || m.height != height)
+    throw InputError(path.string() + ": the mask is " + std::to_string(m.width) + "x" + std::to_string(m.height) + ", the images " +
+                     std::to_string(width) + "x" + std::to_string(height));
+  return channel_of(m, 0);
+}
+
 LightImage read_light_source(const LightSource& source) {
   if (source.files.size() == 1) return read_light_image(source.files[0]);
   std::vector<std::string> names;

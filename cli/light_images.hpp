@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fit/single_view.hpp"
+#include "fit/sphere_in_image.hpp"
 #include "formats/text_lines.hpp"
 
 namespace spax::cli {
@@ -35,6 +36,13 @@ std::vector<std::vector<double>> number_rows(const std::filesystem::path& file, 
 // An image as linear floats in [0, 1] of its storage range (floating-point files as stored):
 // PNG, spax's 16-bit TIFF frames, or any format OpenImageIO reads. direction is left unset.
 LightImage read_light_image(const std::filesystem::path& path);
+
+// One channel of an image.
+GreyImage channel_of(const LightImage& image, std::size_t channel);
+
+// A mask's first channel (any format read_light_image reads); InputError naming it unless it is
+// width × height, the images'.
+GreyImage read_mask(const std::filesystem::path& path, std::size_t width, std::size_t height);
 
 // A source read: its file, or its bracket merged as spax hdr merge does (the default response:
 // linear for 16-bit and raw files, Debevec's for 8-bit ones), linear floats with no clip level.

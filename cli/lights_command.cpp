@@ -2,12 +2,12 @@
 // [--white MASK.png --intensities-out RGB.txt] -o DIRS.txt`: light directions from a mirror
 // sphere in each light's image (and intensities from a white target), in fit-images' convention.
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/light_images.hpp"
+#include "cli/number_arguments.hpp"
 #include "fit/light_calibration.hpp"
 #include "fit/sphere_silhouette.hpp"
 #include "formats/atomic_file.hpp"
@@ -36,10 +36,19 @@ const char* kLightsHelp =
     "albedo 1. --white-images LIST2.txt: the target photographed on its own, one image per light in\n"
     "the same order (as the UW set's grey ball beside its chrome ball).\n";
 
-GreyImage channel_of(const LightImage& im, std::size_t channel) {
-  GreyImage g{im.width, im.height, std::vector<float>(im.width * im.height)};
-  for (std::size_t p = 0; p < g.values.size(); ++p) g.values[p] = im.values[p * im.channels + channel];
-  return g;
+// --camera: "ortho", "pinhole:F" or "pinhole:F,CX,CY" (pixels).
+SphereCamera parse_camera_model(const std::string& text) {
+  SphereCamera c;
+  if (text == "ortho") return c;
+  const std::string prefix = "pinhole:";
+  if (text.rfind(prefix, 0) != 0)
+    throw InputError("--camera '" + text + "': expected ortho, pinhole:F_PX or pinhole:F_PX,CX,CY (focal length and principal point in pixels)");
+  const std::string rest = text.substr(prefix.size());
+  const std::vector<double> v = parse_reals(rest, rest.find(',') == std::string::npos ? 1 : 3, "--camera pinhole:F_PX[,CX,CY]");
+  if (!(v[0] > 0)) throw InputError("--camera '" + text + "': the focal length pinhole:F_PX must be positive");
+  c.pinhole = true, c.focal_px = v[0];
+  if (v.size() == 3) c.cx = v[1], c.cy = v[2];
+  return c;
 }
 
 // The highlight's view: the largest channel, so a coloured light's highlight is as bright as it is.
@@ -51,12 +60,6 @@ GreyImage brightest_channel(const LightImage& im) {
     g.values[p] = v;
   }
   return g;
-}
-
-std::string fixed(double v, int decimals) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.*f", decimals, v);
-  return text;
 }
 
 }  // namespace
@@ -72,7 +75,7 @@ int run_lights(const std::vector<std::string>& argv) {
   if (args.get("--white").has_value() != args.get("--intensities-out").has_value())
     throw InputError("spax lights: --white and --intensities-out go together (the target, and where its intensities go)");
   if (args.get("--white-images") && !args.get("--white")) throw InputError("spax lights: --white-images needs --white, the target's mask in them");
-  const SphereCamera camera = parse_sphere_camera(args.get_or("--camera", "ortho"));
+  const SphereCamera camera = parse_camera_model(args.get_or("--camera", "ortho"));
   const std::vector<LightSource> files = light_sources(list);
   if (files.empty()) throw InputError(list.string() + ": no images listed");
 
@@ -95,15 +98,8 @@ int run_lights(const std::vector<std::string>& argv) {
 
   SphereInImage sphere;
   std::string sphere_source;
-  auto mask_image = [&](const std::string& path, const LightImage& like) {
-    const LightImage m = read_light_image(path);
-    if (m.width != like.width || m.height != like.height)
-      throw InputError(path + ": the mask is " + std::to_string(m.width) + "x" + std::to_string(m.height) + ", the images " +
-                       std::to_string(like.width) + "x" + std::to_string(like.height));
-    return channel_of(m, 0);
-  };
   if (auto m = args.get("--mask")) {
-    sphere = sphere_from_mask(mask_image(*m, images[0]), camera, *m);
+    sphere = sphere_from_mask(read_mask(*m, images[0].width, images[0].height), camera, *m);
     sphere_source = "the mask " + std::filesystem::path(*m).filename().string();
   } else {
     sphere = sphere_from_silhouette(bright, camera, list.string());
@@ -111,18 +107,18 @@ int run_lights(const std::vector<std::string>& argv) {
   }
 
   std::string text = "# spax lights: the direction toward each light (x right, y up, z toward the camera), one per image of " +
-                     list.filename().string() + "\n# sphere from " + sphere_source + ": centre " + fixed(sphere.image_x, 2) + ", " +
-                     fixed(sphere.image_y, 2) + " px, radius " + fixed(sphere.image_radius_px, 2) + " px, edge RMS " +
-                     fixed(sphere.edge_rms_px, 2) + " px; camera " + args.get_or("--camera", "ortho") + "\n";
+                     list.filename().string() + "\n# sphere from " + sphere_source + ": centre " + format_fixed(sphere.image_x, 2) + ", " +
+                     format_fixed(sphere.image_y, 2) + " px, radius " + format_fixed(sphere.image_radius_px, 2) + " px, edge RMS " +
+                     format_fixed(sphere.edge_rms_px, 2) + " px; camera " + args.get_or("--camera", "ortho") + "\n";
   std::vector<Eigen::Vector3d> directions;
   for (std::size_t k = 0; k < images.size(); ++k) {
     const Highlight h = find_highlight(bright[k], sphere, files[k].name(), images[k].clip_level);
     if (!(h.direction.z() > 0))
-      throw InputError(files[k].name() + ": the highlight at " + fixed(h.x_px, 1) + ", " + fixed(h.y_px, 1) + " px gives a light below the horizon (z = " +
-                       fixed(h.direction.z(), 3) + "): is the highlight on the sphere's rim, or the camera model wrong?");
+      throw InputError(files[k].name() + ": the highlight at " + format_fixed(h.x_px, 1) + ", " + format_fixed(h.y_px, 1) + " px gives a light below the horizon (z = " +
+                       format_fixed(h.direction.z(), 3) + "): is the highlight on the sphere's rim, or the camera model wrong?");
     directions.push_back(h.direction);
-    text += fixed(h.direction.x(), 6) + " " + fixed(h.direction.y(), 6) + " " + fixed(h.direction.z(), 6) + "  # " + std::filesystem::path(files[k].name()).filename().string() +
-            ": highlight at " + fixed(h.x_px, 2) + ", " + fixed(h.y_px, 2) + " px, " + std::to_string(h.pixels) + " px" +
+    text += format_fixed(h.direction.x(), 6) + " " + format_fixed(h.direction.y(), 6) + " " + format_fixed(h.direction.z(), 6) + "  # " + std::filesystem::path(files[k].name()).filename().string() +
+            ": highlight at " + format_fixed(h.x_px, 2) + ", " + format_fixed(h.y_px, 2) + " px, " + std::to_string(h.pixels) + " px" +
             (h.clipped ? ", " + std::to_string(h.clipped) + " clipped" : std::string()) +
             (h.blobs > 1 ? ", " + std::to_string(h.blobs - 1) + " dimmer blob" + (h.blobs > 2 ? "s" : "") + " left out" : std::string()) + "\n";
   }
@@ -139,13 +135,15 @@ int run_lights(const std::vector<std::string>& argv) {
       white_images = read_all(white_files);
     }
     const std::vector<LightImage>& on_white = white_images.empty() ? images : white_images;
-    const WhiteTarget target = white_target(mask_image(*w, on_white[0]), camera, *w);
+    const WhiteTarget target = white_target(read_mask(*w, on_white[0].width, on_white[0].height), camera, *w);
     intensities = "# spax lights: the light on the white target of " + std::filesystem::path(*w).filename().string() + " (" +
                   (target.is_sphere ? "a sphere" : "a card facing the camera") + ", " + std::to_string(target.pixels.size()) +
                   " px), per channel: dividing by it gives the target albedo 1\n";
     for (std::size_t k = 0; k < on_white.size(); ++k) {
-      for (std::size_t c = 0; c < on_white[k].channels; ++c)
-        intensities += (c ? " " : "") + fixed(white_intensity(target, channel_of(on_white[k], c), directions[k], white_files[k].name()), 6);
+      for (std::size_t c = 0; c < on_white[k].channels; ++c) {
+        if (c) intensities += ' ';
+        intensities += format_fixed(white_intensity(target, channel_of(on_white[k], c), directions[k], white_files[k].name()), 6);
+      }
       intensities += "  # " + std::filesystem::path(white_files[k].name()).filename().string() + "\n";
     }
   }
@@ -158,8 +156,8 @@ int run_lights(const std::vector<std::string>& argv) {
   write_file_atomically(out, text);
   if (intensities_out) intensities_out->commit();
   if (!args.flag("--quiet"))
-    std::cout << out.string() << ": " << directions.size() << " light directions from a sphere of radius " << fixed(sphere.image_radius_px, 1)
-              << " px (edge RMS " << fixed(sphere.edge_rms_px, 2) << " px)\n";
+    std::cout << out.string() << ": " << directions.size() << " light directions from a sphere of radius " << format_fixed(sphere.image_radius_px, 1)
+              << " px (edge RMS " << format_fixed(sphere.edge_rms_px, 2) << " px)\n";
   return 0;
 }
 

@@ -20,12 +20,6 @@ std::vector<std::string> split_list(const std::string& text, char separator) {
   return out;
 }
 
-std::string format_fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 double parse_real(const std::string& text, const std::string& option) {
   double v = 0;
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);

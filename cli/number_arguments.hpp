@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/btf_sampling.hpp"
+#include "spectral/error.hpp"  // format_fixed, which callers of these take from here
 
 namespace spax::cli {
 
@@ -19,7 +20,5 @@ std::vector<std::string> split_list(const std::string& text, char separator = ',
 // "dome1" (Bonn's 151 directions) or rings "θ:count[:offset],…" in degrees, e.g.
 // "0:1,30:8,60:12:15"; inclinations ascending in [0, 90), counts 1..360.
 std::vector<DirectionRing> parse_ring_sampling(const std::string& text, const std::string& option);
-// A number with a fixed count of decimals, for tables people read ("5.67").
-std::string format_fixed(double value, int decimals = 2);
 
 }  // namespace spax::cli

@@ -2,22 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "spectral/error.hpp"
 #include "spectral/median.hpp"
 
 namespace spax {
-namespace {
-
-std::string number(double v, int decimals = 3) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, v);
-  return text;
-}
-
-}  // namespace
-
 Highlight find_highlight(const GreyImage& image, const SphereInImage& sphere, const std::string& name, float clip_level) {
   if (image.width != sphere.width || image.height != sphere.height)
     throw InputError(name + ": the image is " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", the sphere's mask " +
@@ -37,7 +26,7 @@ Highlight find_highlight(const GreyImage& image, const SphereInImage& sphere, co
   for (double& v : values) v = std::abs(v - floor);
   const double sigma = 1.4826 * median(values, 0.0);
   if (!(peak - floor > 10 * sigma && peak > 2 * floor + 1e-6))
-    throw InputError(name + ": no highlight on the sphere (brightest " + number(peak) + " against a median of " + number(floor) + ")");
+    throw InputError(name + ": no highlight on the sphere (brightest " + format_fixed(peak, 3) + " against a median of " + format_fixed(floor, 3) + ")");
   const double threshold = floor + 0.5 * (peak - floor);
 
   // 8-connected blobs above the threshold; keep the one with the most light above the median.
@@ -66,7 +55,7 @@ Highlight find_highlight(const GreyImage& image, const SphereInImage& sphere, co
   }
   if (best_pixels.size() > values.size() / 10)
     throw InputError(name + ": no compact highlight on the sphere: its brightest region covers " +
-                     number(100.0 * static_cast<double>(best_pixels.size()) / static_cast<double>(values.size()), 0) +
+                     format_fixed(100.0 * static_cast<double>(best_pixels.size()) / static_cast<double>(values.size()), 0) +
                      " % of it (is it a mirror sphere, and is the mask on it?)");
 
   Highlight out;

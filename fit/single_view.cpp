@@ -30,7 +30,7 @@ SampleStore single_view_store(const std::vector<LightImage>& images, const std::
   store.offsets.assign(w * h + 1, 0);
   const Eigen::Vector3f wo(0, 0, 1);
   for (std::size_t t = 0; t < w * h; ++t) {
-    const std::size_t x = t % w, y = t / w, pixel = (h - 1 - y) * w + x;
+    const std::size_t pixel = image_pixel(t, w, h);
     if (mask.empty() || mask[pixel]) {
       for (const LightImage& im : images)
         for (std::size_t b = 0; b < c; ++b) {

@@ -55,28 +55,6 @@ Eigen::Vector3d fit_cone(const std::vector<Eigen::Vector3d>& rays) {
 
 }  // namespace
 
-SphereCamera parse_sphere_camera(const std::string& text) {
-  SphereCamera c;
-  if (text == "ortho") return c;
-  const std::string prefix = "pinhole:";
-  if (text.rfind(prefix, 0) == 0) {
-    double v[3];
-    char tail;
-    const std::string rest = text.substr(prefix.size());
-    const int n = std::sscanf(rest.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail);
-    const bool one = n == 1 && rest.find(',') == std::string::npos;
-    if ((one || n == 3) && std::isfinite(v[0]) && v[0] > 0) {
-      c.pinhole = true, c.focal_px = v[0];
-      if (n == 3) {
-        if (!std::isfinite(v[1]) || !std::isfinite(v[2])) throw InputError("--camera '" + text + "': the principal point must be finite");
-        c.cx = v[1], c.cy = v[2];
-      }
-      return c;
-    }
-  }
-  throw InputError("--camera '" + text + "': expected ortho, pinhole:F_PX or pinhole:F_PX,CX,CY (focal length and principal point in pixels)");
-}
-
 void SphereInImage::ray(double px, double py, Eigen::Vector3d& origin, Eigen::Vector3d& direction) const {
   if (camera.pinhole) {
     origin = Eigen::Vector3d::Zero(), direction = pinhole_ray(*this, px, py);

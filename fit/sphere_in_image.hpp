@@ -20,9 +20,6 @@ struct SphereCamera {
   std::optional<double> cx, cy;   // pinhole: principal point in pixels; unset, the image centre
 };
 
-// "ortho", "pinhole:F" or "pinhole:F,CX,CY"; InputError otherwise.
-SphereCamera parse_sphere_camera(const std::string& text);
-
 // A grey image, row 0 at the top (a mask's coverage, or one light's image).
 struct GreyImage {
   std::size_t width = 0, height = 0;

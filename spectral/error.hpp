@@ -25,4 +25,11 @@ inline std::string format_number(double value) {
   return buffer;
 }
 
+// A number with a fixed count of decimals, for tables and messages people read ("5.67").
+inline std::string format_fixed(double value, int decimals = 2) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
 }  // namespace spax

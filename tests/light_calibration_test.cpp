@@ -115,7 +115,6 @@ TEST_CASE("a mask that is not a disc is refused, naming it") {
   CHECK_THROWS_WITH(sphere_from_mask(square, SphereCamera{}, "square.png"), Catch::Contains("square.png: the sphere mask is not a disc"));
   CHECK_THROWS_WITH(sphere_from_mask(GreyImage{10, 10, std::vector<float>(100, 0.0f)}, SphereCamera{}, "empty.png"),
                     Catch::Contains("empty.png: the sphere mask is empty"));
-  CHECK_THROWS_WITH(parse_sphere_camera("pinhole:abc"), Catch::Contains("pinhole:F_PX"));
 }
 
 TEST_CASE("a matte white sphere gives the light's intensity, its own highlight and shadow ignored") {
