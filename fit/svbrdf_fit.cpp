@@ -14,7 +14,7 @@ namespace spax {
 namespace {
 
 constexpr double kMaxNormalChange = 30 * M_PI / 180;  // from the photometric-stereo normal
-constexpr double kMinOutlierSigma = 0.005;           // relative: twice the quantisation step of 8-bit mid-grey
+constexpr double kMinOutlierSigma = 0.005;           // relative: about twice 8-bit mid-grey's quantisation noise (0.23 %)
 constexpr double kMinNormalSigma = 0.1 * M_PI / 180;   // photometric stereo is never trusted past 0.1°
 constexpr double kAnisotropic = 1.3;                   // αy / αx of a cluster fitted with several φ starts
 constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half its prediction, by 0.3 relative: unseen shadow

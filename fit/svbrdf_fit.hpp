@@ -53,7 +53,7 @@ struct SvbrdfFitOptions {
   bool normal_prior = false;
   // Outliers from the model's own prediction (shadows, inter-reflections, clipped or saturated
   // highlights): after the fit, samples more than `outlier_sigmas` robust σ (1.4826 · MAD of the
-  // relative residuals, never below the noise) from it are dropped and the texel refitted, at
+  // relative residuals, never below 0.5 %) from it are dropped and the texel refitted, at
   // most a quarter of them. Off: only samples far darker than predicted by fixed margins.
   bool robust_outliers = false;
   double outlier_sigmas = 3.0;
