@@ -1,5 +1,6 @@
 // Relighting throughput at 1024² for builtin:tile: spectral fast path, RGB mode (the baseline)
-// and brute-force band integration, in the same run; the spectral/RGB ratio is the figure.
+// and brute-force band integration, in the same run; the spectral/RGB ratio is the figure. Also
+// the texture filter against the nearest texel, and the cost per ray of 4 rays per pixel.
 #include <cstdio>
 #include <string>
 
@@ -23,9 +24,9 @@ int relight(int argc, char** argv) {
   light.direction = spherical_direction(0.7, 0.4);
   light.spd = illuminant_by_name("F4");
 
-  auto timed = [&](RenderMode mode) {
+  auto timed = [&](RenderMode mode, TextureFilter filter = TextureFilter::Bilinear, unsigned spp = 1) {
     RenderOptions options;
-    options.mode = mode;
+    options.mode = mode, options.filter = filter, options.samples_per_pixel = spp;
     render(tile, camera, {light}, options);  // warm-up
     double best = 1e30;
     RenderResult result;
@@ -39,6 +40,10 @@ int relight(int argc, char** argv) {
   const auto [t_spectral, spectral] = timed(RenderMode::Spectral);
   const auto [t_rgb, rgb] = timed(RenderMode::Rgb);
   const auto [t_brute, brute] = timed(RenderMode::SpectralBruteForce);
+  // The texture filter's cost (nearest: one lobe evaluation per light; bilinear: up to four) and
+  // anti-aliasing's (per ray, which should stay the one-ray cost).
+  const double t_nearest = timed(RenderMode::Spectral, TextureFilter::Nearest).first;
+  const double t_spp4 = timed(RenderMode::Spectral, TextureFilter::Bilinear, 4).first;
   double worst = 0;
   for (std::size_t p = 0; p < spectral.xyz.size(); ++p) {
     const double scale = brute.xyz[p].cast<double>().norm();
@@ -52,10 +57,13 @@ int relight(int argc, char** argv) {
   std::printf("  rgb (baseline)   : %.3f s  %6.2f Mpixel/s\n", t_rgb, mpix / t_rgb);
   std::printf("  spectral (brute) : %.3f s  %6.2f Mpixel/s\n", t_brute, mpix / t_brute);
   std::printf("  spectral / rgb speed: %.2f (goal ≥ 0.8); fast vs brute max relative difference %.2e\n", t_rgb / t_spectral, worst);
+  std::printf("  spectral, nearest texel (the baseline filter): %.3f s; bilinear costs %.2f× it\n", t_nearest, t_spectral / t_nearest);
+  std::printf("  spectral, bilinear, 4 rays per pixel: %.3f s, %.3f s per ray-per-pixel (%.2f× one ray's)\n", t_spp4, t_spp4 / 4, t_spp4 / 4 / t_spectral);
   std::printf("{\"bench\":\"relight\",\"pixels\":%zu,\"texels\":%zu,\"bands\":%zu,\"threads\":%u,\"spectral_mpixel_per_s\":%.3f,"
-              "\"rgb_mpixel_per_s\":%.3f,\"brute_force_mpixel_per_s\":%.3f,\"spectral_over_rgb\":%.3f,\"fast_vs_brute_max_rel\":%.3g}\n",
+              "\"rgb_mpixel_per_s\":%.3f,\"brute_force_mpixel_per_s\":%.3f,\"spectral_over_rgb\":%.3f,\"fast_vs_brute_max_rel\":%.3g,"
+              "\"bilinear_over_nearest\":%.3f,\"spp4_per_ray_over_spp1\":%.3f}\n",
               size * size, size * size, tile.primary().grid().count, default_thread_count(), mpix / t_spectral, mpix / t_rgb,
-              mpix / t_brute, t_rgb / t_spectral, worst);
+              mpix / t_brute, t_rgb / t_spectral, worst, t_spectral / t_nearest, t_spp4 / 4 / t_spectral);
   return 0;
 }
 

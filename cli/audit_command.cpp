@@ -13,16 +13,19 @@ namespace spax::cli {
 namespace {
 const char* kAuditHelp =
     "usage: spax audit MATERIAL [--illuminants A,D65,F4,HP1,LED-B3] [--rgb-space srgb|rec2020|acescg|sharp]\n"
-    "                  [--rgb-method naive|prefiltered] [--size WxH] [--light-theta DEG] [--quiet] -o DIR\n\n"
+    "                  [--rgb-method naive|prefiltered] [--size WxH] [--light-theta DEG] [--filter bilinear|nearest]\n"
+    "                  [--spp N] [--quiet] -o DIR\n\n"
     "MATERIAL: builtin:tile [--resolution N] [--seed S], builtin:chart --spectra FILE.\n"
     "Renders the material spectrally (the reference) and as an RGB pipeline would under each\n"
     "illuminant (light at 45°, view from above), and writes DIR/audit.json, DIR/index.html and PNGs\n"
-    "(renders, ΔE00 maps). Illuminants are names or spectra files (FILE or FILE#NAME).\n";
+    "(renders, ΔE00 maps). Illuminants are names or spectra files (FILE or FILE#NAME). --filter and\n"
+    "--spp as spax render (default bilinear, 4 rays per pixel). The statistics count the pixels wholly on\n"
+    "the material whose filtered texels lie in one region (elsewhere a pixel mixes regions or background).\n";
 }
 
 int run_audit(const std::vector<std::string>& argv, const std::string& shown_as) {
   std::vector<OptionSpec> specs = {{"--illuminants", true}, {"--rgb-space", true}, {"--rgb-method", true},
-                                   {"--size", true},        {"--light-theta", true}, {"--quiet", false}, output_option("-o", OutputKind::Folder)};
+                                   {"--size", true},        {"--light-theta", true}, {"--filter", true}, {"--spp", true}, {"--quiet", false}, output_option("-o", OutputKind::Folder)};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax audit");
   if (args.help()) return std::cout << kAuditHelp, 0;
@@ -37,6 +40,9 @@ int run_audit(const std::vector<std::string>& argv, const std::string& shown_as)
   const std::string method = args.get_or("--rgb-method", "naive");
   options.rgb_method = parse_rgb_method(method);
   options.camera = parse_camera(args, 400);
+  RenderOptions sampling;
+  parse_sampling(args, sampling, 4);
+  options.filter = sampling.filter, options.samples_per_pixel = sampling.samples_per_pixel;
   if (auto t = args.get("--light-theta")) {
     const double deg = parse_real(*t, "--light-theta");
     if (!(deg >= 0 && deg < 90)) throw InputError("--light-theta " + *t + ": the light must be above the horizon, in [0, 90)");

@@ -34,6 +34,8 @@ int run_view(const std::vector<std::string>& argv);
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);
 RgbMethod parse_rgb_method(const std::string& text);
 Camera parse_camera(const Args& args, std::size_t default_size);
+// --filter bilinear|nearest and --spp N (1..256) into options; default_spp when --spp is not given.
+void parse_sampling(const Args& args, RenderOptions& options, unsigned default_spp);
 
 // Shared text of `spax help`.
 std::string overview_help();

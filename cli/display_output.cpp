@@ -1,5 +1,7 @@
 #include "cli/display_output.hpp"
 
+#include <cmath>
+
 #include "spectral/chromatic_adaptation.hpp"
 #include "spectral/color_spaces.hpp"
 
@@ -10,8 +12,14 @@ std::vector<std::uint8_t> display_pixels(const RenderResult& render, const Displ
   const Eigen::Vector3d white = render.white / render.white.y();
   const Eigen::Matrix3d m =
       (adapt ? adaptation_matrix(AdaptationMethod::Bradford, white, d65) : Eigen::Matrix3d::Identity()) / render.white.y();
+  // The background's grey (sRGB 32, linear 0.0144) behind the share of a pixel's rays that miss,
+  // mixed in linear light as a camera's pixel mixes it.
+  const double grey = std::pow((32.0 / 255.0 + 0.055) / 1.055, 2.4);
   std::vector<Eigen::Vector3f> xyz(render.xyz.size());
-  for (std::size_t i = 0; i < xyz.size(); ++i) xyz[i] = (m * render.xyz[i].cast<double>()).cast<float>();
+  for (std::size_t i = 0; i < xyz.size(); ++i) {
+    const double miss = render.coverage.empty() ? 0.0 : 1.0 - render.coverage[i];
+    xyz[i] = (m * render.xyz[i].cast<double>() + miss * grey * d65).cast<float>();
+  }
   std::vector<std::uint8_t> rgb = display.to_display(xyz);
   for (std::size_t i = 0; i < render.texel.size(); ++i)
     if (render.texel[i] < 0) rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = 32;

@@ -1,6 +1,6 @@
 // Turning a render into what a viewer sees: XYZ scaled so the scene's white diffuser is Y = 1,
 // adapted from the scene white to D65 (Bradford) as an eye or camera white balance would,
-// then through the OpenColorIO display transform to 8-bit sRGB.
+// then through the OpenColorIO display transform to 8-bit sRGB; the background is grey 32.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -21,11 +21,16 @@ const char* kRenderHelp =
     "usage: spax render MATERIAL --illuminant NAME|FILE [--light dir:THETA,PHI | point:X,Y,Z] [--intensity I]\n"
     "                   [--view THETA,PHI] [--camera ortho|pinhole] [--mode spectral|rgb]\n"
     "                   [--rgb-space srgb|rec2020|acescg|sharp] [--rgb-method naive|prefiltered]\n"
-    "                   [--size WxH] [--no-shadows] [--no-adapt] [--quiet] -o OUT.png|OUT.exr\n\n"
+    "                   [--size WxH] [--filter bilinear|nearest] [--spp N] [--no-shadows] [--no-adapt] [--quiet]\n"
+    "                   -o OUT.png|OUT.exr\n\n"
     "MATERIAL: builtin:tile [--resolution N] [--seed S], builtin:chart --spectra FILE.\n"
     "Angles in degrees; X, Y, Z in mm in the heightfield frame (origin at a corner, z up).\n"
     "Defaults: dir:45,0, view 0,0 (from above), orthographic, spectral, 512x512.\n"
-    "EXR holds XYZ (Y = 1: a white diffuser facing a light of intensity 1). PNG is for display:\n"
+    "--filter: between texel centres, the four texels' BRDFs weighted bilinearly (default) or the\n"
+    "nearest texel's. --spp: rays per pixel, stratified and jittered deterministically (default 4\n"
+    "for PNG, 1 for EXR); a pixel is their mean, the background blended by the share of rays that hit.\n"
+    "EXR holds XYZ (Y = 1: a white diffuser facing a light of intensity 1; rays that miss count 0) and,\n"
+    "with --spp above 1, A (the share of rays that hit). PNG is for display:\n"
     "the scene's white is mapped to display white (Bradford to D65, unless --no-adapt), then sRGB\n"
     "through OpenColorIO ($OCIO is honoured).\n";
 
@@ -59,6 +64,18 @@ RgbMethod parse_rgb_method(const std::string& text) {
   throw InputError("--rgb-method '" + text + "': use naive or prefiltered");
 }
 
+void parse_sampling(const Args& args, RenderOptions& options, unsigned default_spp) {
+  const std::string filter = args.get_or("--filter", "bilinear");
+  if (filter == "nearest") options.filter = TextureFilter::Nearest;
+  else if (filter != "bilinear") throw InputError("--filter '" + filter + "': use bilinear or nearest");
+  options.samples_per_pixel = default_spp;
+  if (auto n = args.get("--spp")) {
+    const std::size_t spp = parse_count(*n, "--spp");
+    if (spp < 1 || spp > 256) throw InputError("--spp " + *n + ": rays per pixel must be between 1 and 256");
+    options.samples_per_pixel = static_cast<unsigned>(spp);
+  }
+}
+
 Camera parse_camera(const Args& args, std::size_t default_size) {
   Camera camera;
   camera.width = camera.height = default_size;
@@ -76,7 +93,8 @@ Camera parse_camera(const Args& args, std::size_t default_size) {
 int run_render(const std::vector<std::string>& argv) {
   std::vector<OptionSpec> specs = {{"--illuminant", true}, {"--light", true},     {"--intensity", true}, {"--view", true},
                                    {"--camera", true},     {"--mode", true},      {"--rgb-space", true}, {"--rgb-method", true},
-                                   {"--size", true},       {"--no-shadows", false}, {"--no-adapt", false}, {"--quiet", false},
+                                   {"--size", true},       {"--filter", true},    {"--spp", true},       {"--no-shadows", false},
+                                   {"--no-adapt", false},  {"--quiet", false},
                                    output_option("-o", OutputKind::File)};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax render");
@@ -97,15 +115,21 @@ int run_render(const std::vector<std::string>& argv) {
   options.rgb_space = &RgbSpace::by_name(args.get_or("--rgb-space", "srgb"));
   options.rgb_method = parse_rgb_method(args.get_or("--rgb-method", "naive"));
   options.shadows = !args.flag("--no-shadows");
+  parse_sampling(args, options, ext == ".png" ? 4 : 1);
 
   const Material material = load_material(args.positional()[0], args);
   Progress progress("rendering", args.flag("--quiet"));
   options.progress = [&](double f) { progress.update(f); };
   const RenderResult result = render(material, camera, lights, options);
   if (ext == ".exr") {
-    ChannelImage image{result.width, result.height, {"X", "Y", "Z"}, {}};
-    image.values.reserve(result.xyz.size() * 3);
-    for (const auto& p : result.xyz) image.values.insert(image.values.end(), {p.x(), p.y(), p.z()});
+    const bool alpha = options.samples_per_pixel > 1;
+    ChannelImage image{result.width, result.height, alpha ? std::vector<std::string>{"X", "Y", "Z", "A"} : std::vector<std::string>{"X", "Y", "Z"}, {}};
+    image.values.reserve(result.xyz.size() * (alpha ? 4 : 3));
+    for (std::size_t i = 0; i < result.xyz.size(); ++i) {
+      const Eigen::Vector3f& p = result.xyz[i];
+      image.values.insert(image.values.end(), {p.x(), p.y(), p.z()});
+      if (alpha) image.values.push_back(result.coverage[i]);
+    }
     write_channel_exr(out, image);
   } else {
     const DisplayTransform display;

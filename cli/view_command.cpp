@@ -19,7 +19,8 @@ const char* kViewHelp =
     "dragged with the mouse, an illuminant menu (default D65,A,FL4,HP1,LED-B3) carrying the renderer's\n"
     "exact per-texel XYZ triples for each, so switching light is exact spectral relighting; and the RGB\n"
     "pipeline's result with a ΔE00 map beside it. URL parameters fix a view for links and tests:\n"
-    "?illuminant=A&light=THETA,PHI&view=THETA,PHI&size=WxH&mode=spectral|rgb|compare (degrees).\n"
+    "?illuminant=A&light=THETA,PHI&view=THETA,PHI&size=WxH&mode=spectral|rgb|compare&filter=bilinear|nearest\n"
+    "(degrees; texels filtered as spax render --filter, one ray per pixel as --spp 1).\n"
     "three.js comes from scripts/setup's npm install, or SPAX_THREE_JS. Lambert + Ward SVBRDFs only;\n"
     "--approximate shows a dichromatic material as its nearest one (see spax export --help).\n";
 

@@ -23,6 +23,7 @@ DeltaEStats delta_e_stats(std::vector<float> v) {
   return s;
 }
 
+
 std::vector<IlluminantAudit> audit_material(const Material& material, const std::vector<SampledSpectrum>& illuminants,
                                             const AuditOptions& options) {
   std::vector<IlluminantAudit> out;
@@ -34,6 +35,8 @@ std::vector<IlluminantAudit> audit_material(const Material& material, const std:
     RenderOptions spectral_options;
     spectral_options.rgb_space = options.rgb_space;
     spectral_options.rgb_method = options.rgb_method;
+    spectral_options.filter = options.filter;
+    spectral_options.samples_per_pixel = options.samples_per_pixel;
     const double done = 2.0 * static_cast<double>(out.size());
     if (options.progress) spectral_options.progress = [&](double f) { options.progress((done + f) / renders); };
     RenderOptions rgb_options = spectral_options;
@@ -53,9 +56,10 @@ std::vector<IlluminantAudit> audit_material(const Material& material, const std:
     const Eigen::Vector3d white = a.spectral.white;  // the same reference white for both renders
     for (std::size_t p = 0; p < pixels; ++p) {
       const int t = a.spectral.texel[p];
-      if (t < 0) continue;
+      if (t < 0 || a.spectral.coverage[p] < 1) continue;  // the background blended in
       const std::size_t region = material.regions.empty() ? 0 : material.regions[static_cast<std::size_t>(t)];
       if (material.region_names.size() > region && material.region_names[region] == "none") continue;
+      if (a.spectral.mixed[p]) continue;  // the filter mixes two regions' spectra: neither's
       const Eigen::Vector3d lab_s = xyz_to_lab(a.spectral.xyz[p].cast<double>(), white);
       const Eigen::Vector3d lab_r = xyz_to_lab(a.rgb.xyz[p].cast<double>(), white);
       const float de = static_cast<float>(delta_e_2000(lab_s, lab_r));

@@ -36,6 +36,8 @@ struct AuditOptions {
   RgbMethod rgb_method = RgbMethod::Naive;
   Camera camera;                          // default: orthographic from above
   double light_theta = M_PI / 4, light_phi = 0;  // the 45°/0° geometry of colour measurement
+  TextureFilter filter = TextureFilter::Bilinear;
+  unsigned samples_per_pixel = 1;
   std::function<void(double)> progress;            // fraction of all renders done
 };
 

@@ -18,8 +18,9 @@ BtfDfmfRepresentation::BtfDfmfRepresentation(DfmfBtf btf, const WavelengthGrid& 
     light_cosine_.push_back(btf_.cosine_in_data ? static_cast<float>(1 / std::max(std::cos(static_cast<double>(l.theta)), 0.05)) : 1.0f);
 }
 
-void BtfDfmfRepresentation::accumulate(std::size_t t, double weight, const DirectionWeights& view, const DirectionWeights& light,
-                                       std::span<double> out) const {
+void BtfDfmfRepresentation::values(std::size_t t, const Vec3& wi, const Vec3& wo, std::span<double> out) const {
+  std::fill(out.begin(), out.end(), 0.0);
+  const DirectionWeights view = views_.weights(wo), light = lights_.weights(wi);
   const std::size_t n = btf_.channels.size();
   float decoded[64];
   std::vector<float> big;
@@ -27,7 +28,7 @@ void BtfDfmfRepresentation::accumulate(std::size_t t, double weight, const Direc
   if (n > 64) big.resize(n), d = big.data();
   for (int a = 0; a < view.count; ++a)
     for (int b = 0; b < light.count; ++b) {
-      const double w = weight * view.weight[a] * light.weight[b];
+      const double w = view.weight[a] * light.weight[b];
       if (w == 0) continue;
       btf_.decode(t, view.index[a], light.index[b], d);
       const double scale = w * light_cosine_[light.index[b]];
@@ -35,28 +36,9 @@ void BtfDfmfRepresentation::accumulate(std::size_t t, double weight, const Direc
     }
 }
 
-void BtfDfmfRepresentation::values(std::size_t t, const Vec3& wi, const Vec3& wo, std::span<double> out) const {
-  std::fill(out.begin(), out.end(), 0.0);
-  accumulate(t, 1, views_.weights(wo), lights_.weights(wi), out);
-}
-
 void BtfDfmfRepresentation::weights(std::size_t x, std::size_t y, const Vec3& wi, const Vec3& wo, std::span<double> c) const {
   values(y * btf_.width + x, wi, wo, c);
   for (double& v : c) v = std::max(v, 0.0) / M_PI;
-}
-
-void BtfDfmfRepresentation::weights_at(double u, double v, const Vec3& wi, const Vec3& wo, std::span<double> c) const {
-  std::fill(c.begin(), c.end(), 0.0);
-  const DirectionWeights view = views_.weights(wo), light = lights_.weights(wi);
-  const double x = std::clamp(u, 0.0, static_cast<double>(btf_.width - 1)), y = std::clamp(v, 0.0, static_cast<double>(btf_.height - 1));
-  const std::size_t x0 = static_cast<std::size_t>(x), y0 = static_cast<std::size_t>(y);
-  const std::size_t x1 = std::min(x0 + 1, btf_.width - 1), y1 = std::min(y0 + 1, btf_.height - 1);
-  const double fx = x - static_cast<double>(x0), fy = y - static_cast<double>(y0);
-  accumulate(y0 * btf_.width + x0, (1 - fx) * (1 - fy), view, light, c);
-  if (fx > 0) accumulate(y0 * btf_.width + x1, fx * (1 - fy), view, light, c);
-  if (fy > 0) accumulate(y1 * btf_.width + x0, (1 - fx) * fy, view, light, c);
-  if (fx > 0 && fy > 0) accumulate(y1 * btf_.width + x1, fx * fy, view, light, c);
-  for (double& w : c) w = std::max(w, 0.0) / M_PI;
 }
 
 }  // namespace spax

@@ -1,6 +1,7 @@
 // A DFMF BTF as a representation (type "btf-dfmf"): per texel and pair of sampled view and
-// light directions, the decoded channel values; between them, bilinear over texels and linear
-// over the ring sampling (render/btf_sampling.hpp), in values, not in the decorrelated channels.
+// light directions, the decoded channel values; between directions, linear over the ring
+// sampling (render/btf_sampling.hpp), in values, not in the decorrelated channels (between
+// texels, the renderer's texture filter).
 // The channels become spectra through a basis shared by all texels (one spectrum per channel:
 // a scan's band reconstruction, an RGB upsampling, or hat functions at wavelengths), so a
 // channel's value is the weight of its basis spectrum, in the units of π f (cos θi divided out
@@ -27,7 +28,6 @@ public:
     return {basis_.data() + j * grid_.count, grid_.count};
   }
   void weights(std::size_t x, std::size_t y, const Vec3& wi, const Vec3& wo, std::span<double> c) const override;
-  void weights_at(double u, double v, const Vec3& wi, const Vec3& wo, std::span<double> c) const override;
 
   const DfmfBtf& btf() const { return btf_; }
   const DirectionInterpolation& view_sampling() const { return views_; }
@@ -38,8 +38,6 @@ public:
   void values(std::size_t t, const Vec3& wi, const Vec3& wo, std::span<double> out) const;
 
 private:
-  void accumulate(std::size_t t, double weight, const DirectionWeights& view, const DirectionWeights& light, std::span<double> out) const;
-
   DfmfBtf btf_;
   WavelengthGrid grid_;
   Eigen::MatrixXf basis_;  // column-major: channel j's spectrum is contiguous

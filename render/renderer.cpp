@@ -1,8 +1,11 @@
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
+#include "render/pixel_samples.hpp"
+#include "render/texel_footprint.hpp"
 #include "spectral/colorimetry.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
@@ -152,32 +155,43 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
                                               observer.ybar.at(grid[k], Extrapolation::Zero),
                                               observer.zbar.at(grid[k], Extrapolation::Zero));
   const CameraRays rays(camera, hf);
+  const unsigned spp = std::max(options.samples_per_pixel, 1u);
+  result.coverage.assign(camera.width * camera.height, 0.f);
+  result.mixed.assign(camera.width * camera.height, 0);
+  if (!material.regions.empty() && material.regions.size() != texels)
+    throw InputError("material '" + material.name + "': its region map has " + std::to_string(material.regions.size()) + " texels, not " + std::to_string(texels));
   std::atomic<std::size_t> rows_done{0};
   const double epsilon = 1e-4 * hf.pitch();
   parallel_for(
       camera.height,
       [&](std::size_t row_begin, std::size_t row_end) {
         std::vector<double> c(nb), spectrum(bands);
-        for (std::size_t py = row_begin; py < row_end; ++py) {
-          for (std::size_t px = 0; px < camera.width; ++px) {
-            const Ray ray = rays.ray(px, py);
-            const auto hit = hf.intersect(ray, 0.0, INFINITY);
-            if (!hit) continue;
-            const std::size_t tx = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->u)), hf.width() - 1);
-            const std::size_t ty = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->v)), hf.height() - 1);
-            const std::size_t t = ty * hf.width() + tx;
-            const Vec3 n = hf.normal_at(hit->u, hit->v);
-            const LocalFrame frame = LocalFrame::from_normal(n);
-            const Vec3 wo = frame.to_local(-ray.direction.normalized());
-            Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
-            if (options.mode == RenderMode::SpectralBruteForce) std::fill(spectrum.begin(), spectrum.end(), 0.0);
-            for (std::size_t l = 0; l < lights.size(); ++l) {
-              const LightSample ls = sample_light(lights[l], hit->position);
-              const double cos_i = ls.direction.dot(n);
-              if (cos_i <= 0) continue;
-              if (options.shadows && hf.occluded({hit->position + epsilon * n, ls.direction}, epsilon, ls.distance)) continue;
-              rep.weights_at(hit->u, hit->v, frame.to_local(ls.direction), wo, c);
-              const double g = M_PI * ls.irradiance * cos_i;  // π: a white diffuser at normal incidence has Y = intensity
+        // XYZ of the point the ray hits, under every light; its nearest texel, or −1 for a miss.
+        // `region`: the region every filtered texel so far lies in (−1 before the first, −2 mixed).
+        const auto shade = [&](const Ray& ray, Eigen::Vector3d& xyz, int& region) -> std::int32_t {
+          const auto hit = hf.intersect(ray, 0.0, INFINITY);
+          if (!hit) return -1;
+          const TexelFootprint footprint = texel_footprint(hit->u, hit->v, hf.width(), hf.height(), options.filter);
+          if (!material.regions.empty())
+            for (int f = 0; f < footprint.count; ++f) {
+              const int r = material.regions[footprint.texel[f]];
+              region = region == -1 || region == r ? r : -2;
+            }
+          const Vec3 n = hf.normal_at(hit->u, hit->v);
+          const LocalFrame frame = LocalFrame::from_normal(n);
+          const Vec3 wo = frame.to_local(-ray.direction.normalized());
+          if (options.mode == RenderMode::SpectralBruteForce) std::fill(spectrum.begin(), spectrum.end(), 0.0);
+          for (std::size_t l = 0; l < lights.size(); ++l) {
+            const LightSample ls = sample_light(lights[l], hit->position);
+            const double cos_i = ls.direction.dot(n);
+            if (cos_i <= 0) continue;
+            if (options.shadows && hf.occluded({hit->position + epsilon * n, ls.direction}, epsilon, ls.distance)) continue;
+            const Vec3 wi = frame.to_local(ls.direction);
+            for (int f = 0; f < footprint.count; ++f) {
+              const std::size_t t = footprint.texel[f], tx = t % hf.width(), ty = t / hf.width();
+              rep.weights(tx, ty, wi, wo, c);
+              // π: a white diffuser at normal incidence has Y = intensity
+              const double g = M_PI * ls.irradiance * cos_i * footprint.weight[f];
               if (options.mode == RenderMode::SpectralBruteForce) {
                 const std::vector<double>& s = spds[light_spd[l]].spd;
                 for (std::size_t j = 0; j < nb; ++j) {
@@ -189,10 +203,30 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
                 for (std::size_t j = 0; j < nb; ++j) xyz += (g * c[j]) * tr[j].cast<double>();
               }
             }
-            if (options.mode == RenderMode::SpectralBruteForce)
-              for (std::size_t k = 0; k < bands; ++k) xyz += spectrum[k] * cmf_step[k];
-            result.xyz[py * camera.width + px] = xyz.cast<float>();
-            result.texel[py * camera.width + px] = static_cast<std::int32_t>(t);
+          }
+          if (options.mode == RenderMode::SpectralBruteForce)
+            for (std::size_t k = 0; k < bands; ++k) xyz += spectrum[k] * cmf_step[k];
+          const std::size_t x = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->u)), hf.width() - 1);
+          const std::size_t y = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->v)), hf.height() - 1);
+          return static_cast<std::int32_t>(y * hf.width() + x);
+        };
+        for (std::size_t py = row_begin; py < row_end; ++py) {
+          for (std::size_t px = 0; px < camera.width; ++px) {
+            Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+            std::int32_t texel = -1;
+            unsigned hits = 0;
+            int region = -1;
+            for (unsigned s = 0; s < spp; ++s) {
+              const auto [dx, dy] = pixel_sample(px, py, s, spp);
+              const std::int32_t t = shade(rays.ray_at(static_cast<double>(px) + dx, static_cast<double>(py) + dy), xyz, region);
+              if (t < 0) continue;
+              if (hits++ == 0) texel = t;
+            }
+            const std::size_t p = py * camera.width + px;
+            result.xyz[p] = (xyz / spp).cast<float>();
+            result.texel[p] = texel;
+            result.coverage[p] = static_cast<float>(hits) / static_cast<float>(spp);
+            result.mixed[p] = region == -2;
           }
           const std::size_t done = ++rows_done;
           // The first worker reports for all, so the callback never runs twice at once.

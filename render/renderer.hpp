@@ -27,12 +27,21 @@ enum class RenderMode {
 // that light's RGB, which makes one bounce of that light exact.
 enum class RgbMethod { Naive, Prefiltered };
 
+// What a point between texels shows. Bilinear: the BRDF of the four texels around it, weighted
+// bilinearly (their responses, each with its own lobe, so the spectral fast path stays exact);
+// Nearest: the nearest texel's.
+enum class TextureFilter { Bilinear, Nearest };
+
 struct RenderOptions {
   RenderMode mode = RenderMode::Spectral;
   const RgbSpace* rgb_space = nullptr;  // srgb when null
   RgbMethod rgb_method = RgbMethod::Naive;
   const Observer* observer = nullptr;   // CIE 1931 when null
   bool shadows = true;
+  TextureFilter filter = TextureFilter::Bilinear;
+  // Rays per pixel on a stratified grid (rows × columns = N, jittered by a hash of the pixel and
+  // the sample, so the image is the same on every run and thread count); 1: the pixel's centre.
+  unsigned samples_per_pixel = 1;
   unsigned threads = 0;  // 0: all cores
   // Called now and then with the fraction of rows done (from one worker thread at a time).
   std::function<void(double)> progress;
@@ -40,8 +49,14 @@ struct RenderOptions {
 
 struct RenderResult {
   std::size_t width = 0, height = 0;
-  std::vector<Eigen::Vector3f> xyz;  // Y = 1 is a white diffuser facing a light of intensity 1
-  std::vector<std::int32_t> texel;   // texel index under each pixel, −1 for background
+  // The mean over the pixel's rays, 0 for rays that miss. Y = 1 is a white diffuser facing a light
+  // of intensity 1.
+  std::vector<Eigen::Vector3f> xyz;
+  std::vector<std::int32_t> texel;   // nearest texel of the pixel's first ray that hits, −1 for background
+  std::vector<float> coverage;       // the fraction of the pixel's rays that hit the material
+  // 1 where the texels the pixel's rays filter (or reach) lie in more than one of the material's
+  // regions: its colour mixes regions' spectra. All 0 for a material without regions.
+  std::vector<std::uint8_t> mixed;
   // XYZ of a flat, unshadowed perfect white diffuser under the same lights: the reference white.
   Eigen::Vector3d white;
 };

@@ -27,11 +27,6 @@ public:
   // The weights c_j for ωi, ωo given in the frame of the heightfield surface at the texel
   // (z = geometric normal, x = the material's u axis projected). Weights are BRDF values (sr⁻¹).
   virtual void weights(std::size_t x, std::size_t y, const Vec3& wi, const Vec3& wo, std::span<double> c) const = 0;
-  // The same at a point (u, v) in texel units between texels; the nearest texel's unless a
-  // representation interpolates (a BTF does, bilinearly). Callers must use basis() of the
-  // nearest texel with it, so only representations whose basis does not vary override it.
-  virtual void weights_at(double u, double v, const Vec3& wi, const Vec3& wo, std::span<double> c) const;
-
   // The BRDF in band values: Σ_j c_j b_j. Brute force, for checks and for band-wise consumers.
   void eval(std::size_t x, std::size_t y, const Vec3& wi, const Vec3& wo, std::span<double> out) const;
 };

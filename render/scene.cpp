@@ -8,8 +8,8 @@
 namespace spax {
 
 CameraRays::CameraRays(const Camera& camera, const Heightfield& hf) : camera_(camera) {
-  const double mid_z = 0.5 * (hf.min_height() + hf.max_height());
-  centre_ = Vec3(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), mid_z);
+  const Camera::Box box = camera.frame ? *camera.frame : Camera::Box{Vec3(0, 0, hf.min_height()), Vec3(hf.extent_x(), hf.extent_y(), hf.max_height())};
+  centre_ = 0.5 * (box.low + box.high);
   back_ = spherical_direction(camera.theta, camera.phi);
   // Image "up" is world +y seen from above, else world +z projected onto the image plane.
   const Vec3 reference = camera.theta < 1e-3 ? Vec3::UnitY() : Vec3::UnitZ();
@@ -17,9 +17,9 @@ CameraRays::CameraRays(const Camera& camera, const Heightfield& hf) : camera_(ca
   right_ = up_.cross(back_);
   // Frame the heightfield's bounding box, keeping square pixels.
   double max_r = 0, max_u = 0, max_depth = 0;
-  for (double x : {0.0, hf.extent_x()})
-    for (double y : {0.0, hf.extent_y()})
-      for (double z : {hf.min_height(), hf.max_height()}) {
+  for (double x : {box.low.x(), box.high.x()})
+    for (double y : {box.low.y(), box.high.y()})
+      for (double z : {box.low.z(), box.high.z()}) {
         const Vec3 d = Vec3(x, y, z) - centre_;
         max_r = std::max(max_r, std::abs(d.dot(right_)));
         max_u = std::max(max_u, std::abs(d.dot(up_)));
@@ -31,9 +31,9 @@ CameraRays::CameraRays(const Camera& camera, const Heightfield& hf) : camera_(ca
   distance_ = 3.0 * std::max(half_width_, half_height_) + max_depth;
 }
 
-Ray CameraRays::ray(std::size_t px, std::size_t py) const {
-  const double sx = (2.0 * (static_cast<double>(px) + 0.5) / static_cast<double>(camera_.width) - 1.0) * half_width_;
-  const double sy = (1.0 - 2.0 * (static_cast<double>(py) + 0.5) / static_cast<double>(camera_.height)) * half_height_;
+Ray CameraRays::ray_at(double x, double y) const {
+  const double sx = (2.0 * x / static_cast<double>(camera_.width) - 1.0) * half_width_;
+  const double sy = (1.0 - 2.0 * y / static_cast<double>(camera_.height)) * half_height_;
   if (camera_.kind == Camera::Kind::Orthographic)
     return {centre_ + sx * right_ + sy * up_ + distance_ * back_, -back_};
   // Pinhole at `distance_`, its field of view framing the same rectangle through the centre.

@@ -1,6 +1,7 @@
 // What the renderer looks at and with: cameras (orthographic or pinhole, aimed at the
 // heightfield), and lights (directional or point) each with an SPD and an intensity.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,13 +24,21 @@ struct Camera {
   enum class Kind { Orthographic, Pinhole } kind = Kind::Orthographic;
   double theta = 0, phi = 0;  // view direction (toward the camera), radians
   std::size_t width = 256, height = 256;
+  // What the image frames, in the heightfield's frame (mm): its bounding box unless given, so
+  // two materials covering the same place can be rendered pixel for pixel alike.
+  struct Box {
+    Vec3 low, high;
+  };
+  std::optional<Box> frame;
 };
 
 // Primary ray through pixel centre (px + ½, py + ½); row 0 is the top of the image.
 class CameraRays {
 public:
   CameraRays(const Camera& camera, const Heightfield& heightfield);
-  Ray ray(std::size_t px, std::size_t py) const;
+  Ray ray(std::size_t px, std::size_t py) const { return ray_at(static_cast<double>(px) + 0.5, static_cast<double>(py) + 0.5); }
+  // Through the point (x, y) of the image in pixels: (0, 0) its top left corner.
+  Ray ray_at(double x, double y) const;
 
 private:
   Camera camera_;

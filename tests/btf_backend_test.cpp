@@ -128,12 +128,6 @@ TEST_CASE("btf-dfmf representation: values decode DFMF at the sampled pairs; bil
         btf.decode(t, view, light, decoded.data());
         for (int b = 0; b < 3; ++b) CHECK(v[b] == Approx(decoded[b]).epsilon(1e-5).margin(1e-6));
       }
-  // Halfway between texels (1, 1) and (2, 1): the mean of the two.
-  const Vec3 wi = direction_vector(btf.lights[5]), wo = direction_vector(btf.views[2]);
-  std::vector<double> a(3), b(3), mid(3);
-  rep.weights(1, 1, wi, wo, a), rep.weights(2, 1, wi, wo, b), rep.weights_at(1.5, 1, wi, wo, mid);
-  for (int k = 0; k < 3; ++k) CHECK(mid[k] == Approx(0.5 * (a[k] + b[k])).epsilon(1e-5));
-
   Material m;
   m.name = "synthetic";
   m.heightfield = Heightfield(6, 5, 0.25, std::vector<float>(30, 0.125f));

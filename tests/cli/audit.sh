@@ -30,6 +30,27 @@ a = oiio.ImageInput.open(sys.argv[1]); s = a.spec(); assert (s.width, s.height, 
 b = oiio.ImageInput.open(sys.argv[2]); s = b.spec(); assert (s.width, s.height) == (32, 32) and list(s.channelnames) == ["X", "Y", "Z"]
 px = b.read_image("float"); assert px.max() > 0.01
 PY
+# Anti-aliased EXR: X, Y, Z and the coverage A, which is 1 inside, 0 on the background and in
+# between on the silhouette; XYZ there is the mean over rays (misses 0), so the PNG blends grey.
+"$SPAX" render builtin:tile --resolution 64 --illuminant D65 --view 30,20 --size 48x48 --spp 9 -o "$T/aa.exr" --quiet || fail "render --spp 9 exr"
+"$SPAX" render builtin:tile --resolution 64 --illuminant D65 --view 30,20 --size 48x48 --spp 1 -o "$T/one.exr" --quiet || fail "render --spp 1 exr"
+"$SPAX" render builtin:tile --resolution 64 --illuminant D65 --view 30,20 --size 48x48 --filter nearest -o "$T/nearest.png" --quiet || fail "render --filter nearest"
+"$PY" - "$T/aa.exr" "$T/one.exr" <<'PY' || fail "anti-aliased EXR"
+import sys, numpy as np, OpenImageIO as oiio
+a = oiio.ImageBuf(sys.argv[1]); assert list(a.spec().channelnames) == ["X", "Y", "Z", "A"], a.spec().channelnames
+b = oiio.ImageBuf(sys.argv[2]); assert list(b.spec().channelnames) == ["X", "Y", "Z"]
+pa, pb = a.get_pixels(oiio.FLOAT), b.get_pixels(oiio.FLOAT)
+cov = pa[:, :, 3]
+assert (cov == 1).sum() > 1000 and (cov == 0).sum() > 50 and ((cov > 0) & (cov < 1)).sum() > 40, ((cov == 1).sum(), (cov == 0).sum())
+assert np.all(pa[:, :, :3][cov == 0] == 0)
+# The same picture: 9 rays per pixel against one, over pixels fully covered in both.
+full = (cov == 1) & (pb[:, :, 1] > 0)
+assert abs(pa[:, :, 1][full].mean() / pb[:, :, 1][full].mean() - 1) < 0.02
+PY
+expect_error 2 "--spp 0: rays per pixel must be between 1 and 256" -- "$SPAX" render builtin:tile --illuminant D65 --spp 0 -o "$T/x20.png"
+expect_error 2 "--spp 300: rays per pixel must be between 1 and 256" -- "$SPAX" render builtin:tile --illuminant D65 --spp 300 -o "$T/x21.png"
+expect_error 2 "--filter 'cubic': use bilinear or nearest" -- "$SPAX" audit builtin:tile --filter cubic -o "$T/x22"
+[ -e "$T/x20.png" ] || [ -e "$T/x22" ] && fail "a refused render or audit left its output"
 "$SPAX" render --help | grep -q usage || fail "render --help"
 "$SPAX" audit --help | grep -q usage || fail "audit --help"
 

@@ -11,7 +11,7 @@ while read -r ill light view mode; do
   name="$ill-${light/,/_}-${view/,/_}-$mode"
   node "$SHOT" "$T/v/index.html" "illuminant=$ill&light=$light&view=$view&size=192x192&mode=$mode" "$T/page-$name.png" >"$T/console" 2>&1 ||
     fail "page ($name): $(cat "$T/console")"
-  "$SPAX" render builtin:tile --resolution 64 --illuminant "$ill" --light "dir:$light" --view "$view" --size 192x192 --mode "$mode" \
+  "$SPAX" render builtin:tile --resolution 64 --illuminant "$ill" --light "dir:$light" --view "$view" --size 192x192 --mode "$mode" --spp 1 \
     -o "$T/render-$name.png" --quiet || fail "spax render ($name)"
 done <<'LIST'
 D65 35,60 20,0 spectral
