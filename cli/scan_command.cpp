@@ -24,7 +24,7 @@ namespace {
 
 const char* kScanHelp =
     "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
-    "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--report FIT.json] [--quiet]\n\n"
+    "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n\n"
     "The whole measurement: the capture's brackets merged and calibrated against its reflectance\n"
     "standards, the heightfield from its Gray-code frames (--pitch, default 1 mm), every lit frame\n"
     "projected onto it (visibility and shadows by the heightfield), photometric-stereo normals,\n"
@@ -34,7 +34,9 @@ const char* kScanHelp =
     "spectra on 380-780 nm at 10 nm. --model blinn-phong is the fast dichromatic backend instead:\n"
     "kd + Ks (n.h)^Ke per texel at the photometric-stereo normal, Ke from the white LEDs, kd and Ks\n"
     "per band in closed form. MATERIAL.spax also holds the maps fit_residual,\n"
-    "fit_iterations, fit_flag (0 fitted, 1 filled from its cluster, 2 unseen) and fit_cluster.\n"
+    "fit_iterations, fit_flag (0 fitted, 1 filled from its cluster, 2 unseen, 4 a spatial outlier: a texel\n"
+    "agreeing with none of its 8 neighbours in colour and lobe; kept as fitted, or with --fill-outliers\n"
+    "filled from the nearest texel that is not one) and fit_cluster.\n"
     "--report writes what each stage measured and its time as JSON. --threads sets the worker count.\n"
     "The fit streams the sample store in tiles of whole rows (--tile-texels, default 65536 texels), so\n"
     "memory stays bounded; each finished tile is saved in MATERIAL.spax.fit-tiles/, and a scan that\n"
@@ -87,7 +89,7 @@ ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, boo
 int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
-                   output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--quiet", false}},
+                   output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--fill-outliers", false}, {"--quiet", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax scan: give one capture folder (spax scan CAPTURE -o MATERIAL.spax)");
@@ -96,6 +98,8 @@ int run_scan(const std::vector<std::string>& argv) {
   parse_model(args, options);
   if (auto v = args.get("--clusters")) options.fit.clusters = parse_count(*v, "--clusters");
   if (options.fit.clusters == 0) throw InputError("--clusters 0: give at least 1");
+  options.fill_outliers = args.flag("--fill-outliers");
+  if (options.fill_outliers && (options.btf || options.dichromatic)) throw InputError("--fill-outliers applies to the Ward models");
   if (auto v = args.get("--pitch")) options.geometry.pitch_mm = parse_real(*v, "--pitch");
   if (!(options.geometry.pitch_mm > 0)) throw InputError("--pitch: must be positive");
   apply_threads(args);

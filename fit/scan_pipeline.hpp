@@ -22,6 +22,7 @@ struct ScanOptions {
   bool btf = false;          // the BTF backend (resampling, hole filling, DFMF) instead of a fit
   BtfScanOptions btf_options;
   bool keep_store = false;   // BTF backend: keep the whole sample store in ScanResult::store
+  bool fill_outliers = false;  // Ward fit: texels agreeing with no neighbour filled from the nearest that does (svbrdf_material)
   // The Ward fit streams the sample store in tiles of about this many texels (whole rows).
   std::size_t tile_texels = 65536;
   FitCheckpoint checkpoint;  // finished tiles of an interrupted fit (Ward models)

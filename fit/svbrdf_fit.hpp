@@ -21,6 +21,7 @@ enum TexelFitFlag : std::uint8_t {
   kTexelFilled = 1,  // its own fit failed (diverged, off its normal, residual far above its cluster's): the cluster's lobe
   kTexelUnseen = 2,  // too few samples (never lit or never seen): the cluster's lobe, or nothing
   kTexelOutside = 3, // not part of the object (outside a single view's mask): black, not filled
+  kTexelSpatialOutlier = 4,  // fitted, but agrees with none of its neighbours (fit/spatial_outliers.hpp)
 };
 
 // A lobe that seeds and pulls the texels of a k-means cluster; a cluster has one or two (when

@@ -16,9 +16,13 @@ Eigen::MatrixXd band_sensitivities(const Capture& capture, const std::vector<Sam
 
 // Texels never fitted (unseen, no cluster) take the nearest fitted texel's parameters and keep
 // their flag; texels flagged kTexelOutside are black (kd = ks = 0, the raster's normal) and
-// are not sources of that fill. InputError if no texel was fitted at all.
+// are not sources of that fill. Texels whose fit agrees with no neighbour
+// (fit/spatial_outliers.hpp) are flagged kTexelSpatialOutlier and keep their values, unless
+// `fill_outliers` fills them the same way from the nearest texel that is not one (on the demo's
+// tile that made renders further from the truth: the texels found were fine relief, not errors).
+// InputError if no texel was fitted at all.
 // `sensitivities`: one row per band on `grid` (band_sensitivities for a capture).
 Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WardFitSettings& model,
-                         const WavelengthGrid& grid);
+                         const WavelengthGrid& grid, bool fill_outliers = false);
 
 }  // namespace spax

@@ -107,7 +107,7 @@ assert abs(np.median(ax) / 0.15 - 1) < 0.05 and abs(np.median(ay) / 0.15 - 1) < 
 mask = oiio.ImageBuf(f"{d}/mask.png").get_pixels(oiio.FLOAT)[::-1, :, 0] > 0
 kd = oiio.ImageBuf(f"{d}/maps/kd.exr").get_pixels(oiio.FLOAT)
 b = oiio.ImageBuf(f"{d}/maps/auxiliary.exr"); flag = b.get_pixels(oiio.FLOAT)[:, :, list(b.spec().channelnames).index("fit_flag")]
-assert (~mask).any() and np.abs(kd[~mask]).max() == 0 and (flag[~mask] == 3).all() and (flag[mask] < 3).all()
+assert (~mask).any() and np.abs(kd[~mask]).max() == 0 and (flag[~mask] == 3).all() and (flag[mask] != 3).all()
 assert kd[mask][:, :3].min() > 0
 PY
 "$SPAX" fit-images --images "$T/list.txt" --lights "$T/dirs.txt" --model blinn-phong -o "$T/bp.spax" --quiet || fail "fit-images blinn-phong"
