@@ -9,6 +9,7 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/demo_appearance.hpp"
 #include "cli/demo_btf.hpp"
 #include "cli/demo_page.hpp"
 #include "cli/number_arguments.hpp"
@@ -94,11 +95,11 @@ int run_demo(const std::vector<std::string>& argv) {
             (out / "material.spax").string());
   const double audit_s = seconds_since(t);
 
-  // Renders of the truth and the scan side by side, for the page.
-  const std::string renders = render_truth_beside(work, "scan", "the scan");
-
-  // 4. Against the truth.
+  // 4. Against the truth: the parameters, held-out samples, and renders as a person sees them.
   const Material truth = read_spax(work / "capture" / "truth.spax");
+  RenderOptions sampling;
+  sampling.samples_per_pixel = 4;
+  const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, scan.geometry.raster, truth, sampling);
   const SvbrdfComparison comparison = compare_svbrdf(scan, truth, capture);
   const SvbrdfRecovery& rec = comparison.smooth;
   const std::vector<Goal> goals = {
@@ -126,6 +127,7 @@ int run_demo(const std::vector<std::string>& argv) {
   j.key("kd_dE00_mean").value(all.kd_dE00_mean).key("rerender_rel_rmse").value(all.rerender_rel_rmse).key("rerender_rel_median").value(all.rerender_rel_median);
   j.key("measured_rel_rmse").value(all.measured_rel_rmse).key("texels").value(static_cast<double>(all.texels));
   j.end_object();
+  appearance_json(j, appearance);
   j.key("audit").raw(detail::read_text_file(work / "audit" / "audit.json"));
   j.key("timing_s").begin_object().key("simulate").value(simulate_s).key("scan").value(scan_s).key("audit").value(audit_s).end_object();
   j.key("scan").raw(scan_report_json(scan).str());
@@ -145,7 +147,7 @@ int run_demo(const std::vector<std::string>& argv) {
   html << "</table>\n<p>Timing: simulate " << format_fixed(simulate_s, 1) << " s, scan " << format_fixed(scan_s, 1) << " s, audit "
        << format_fixed(audit_s, 1) << " s.</p>\n<p>The scanned material's audit (spectral against RGB relighting): <a href=\"audit/index.html\">audit/index.html</a>. "
        << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n";
-  html << renders;
+  html << appearance_html(appearance, scan.geometry.raster.pitch_mm, truth.heightfield.pitch());
   html << "</body></html>\n";
   write_file_atomically(work / "index.html", html.str());
   folder.commit();
@@ -156,6 +158,10 @@ int run_demo(const std::vector<std::string>& argv) {
   for (const Goal& g : goals)
     std::printf("  %-58s %10s %s\n", g.what, format_fixed(g.value, 4).c_str(),
                 g.limit > 0 ? ((g.value < g.limit ? "ok, < " : "MISSED, goal < ") + format_number(g.limit)).c_str() : "");
+  for (const AppearanceComparison& a : appearance)
+    std::printf("  renders under %-4s against the truth at the scan's pitch: ΔE00 mean %.2f, p95 %.2f, %.2f %% > 5 (full-resolution truth: %.2f, %.2f, %.2f %%)\n",
+                a.illuminant.c_str(), a.resampled.delta_e.mean, a.resampled.delta_e.p95, 100 * a.resampled.over_5_fraction, a.full_resolution.delta_e.mean,
+                a.full_resolution.delta_e.p95, 100 * a.full_resolution.over_5_fraction);
   std::printf("%s: report.json, index.html, material.spax, audit/, capture/\n", out.string().c_str());
   return 0;
 }
