@@ -110,21 +110,28 @@ void appearance_json(Json& j, const std::vector<AppearanceComparison>& compariso
 }
 
 std::string appearance_html(const std::vector<AppearanceComparison>& comparisons, double pitch_mm, double truth_pitch_mm) {
+  const auto percent = [](double f) { return format_fixed(100 * f, 1) + " %"; };
+  const auto goal = [](bool met) { return std::string(met ? " class=\"ok\"" : " class=\"miss\""); };
   std::string html = "<h2>What a person sees</h2>\n<p>The scan and the truth rendered alike (orthographic from 20°, light from 35° at azimuth 60°, "
                      "4 rays per pixel, texels filtered bilinearly, framing the same area) and compared pixel by pixel in CIEDE2000 on display sRGB. "
                      "So that resolution is not counted as error, the truth (texels " + format_fixed(truth_pitch_mm, 3) + " mm apart) is first resampled to the scan's " +
                      format_fixed(pitch_mm, 3) + " mm texels by a box filter: each texel the area average of the truth under it (heights, kd, ks, F0 and normals "
-                     "as they are, roughness in ln α, the anisotropy axis as a doubled angle).</p>\n"
+                     "as they are, roughness in ln α, the anisotropy axis as a doubled angle). Goal: p95 &lt; 3 and a share above 5 &lt; 2 %.</p>\n"
                      "<table><tr><th>illuminant</th><th>mean ΔE00</th><th>95th percentile</th><th>share &gt; 5</th><th>against the full-resolution truth: mean, p95, share &gt; 5</th></tr>\n";
   for (const AppearanceComparison& c : comparisons)
-    html += "<tr><td>" + c.illuminant + "</td><td>" + format_fixed(c.resampled.delta_e.mean, 2) + "</td><td>" + format_fixed(c.resampled.delta_e.p95, 2) + "</td><td>" +
-            format_fixed(c.resampled.over_5_fraction, 4) + "</td><td>" + format_fixed(c.full_resolution.delta_e.mean, 2) + ", " +
-            format_fixed(c.full_resolution.delta_e.p95, 2) + ", " + format_fixed(c.full_resolution.over_5_fraction, 4) + "</td></tr>\n";
+    html += "<tr><td>" + c.illuminant + "</td><td>" + format_fixed(c.resampled.delta_e.mean, 2) + "</td><td" + goal(c.resampled.delta_e.p95 < 3) + ">" +
+            format_fixed(c.resampled.delta_e.p95, 2) + "</td><td" + goal(c.resampled.over_5_fraction < 0.02) + ">" + percent(c.resampled.over_5_fraction) + "</td><td>" +
+            format_fixed(c.full_resolution.delta_e.mean, 2) + ", " + format_fixed(c.full_resolution.delta_e.p95, 2) + ", " + percent(c.full_resolution.over_5_fraction) +
+            "</td></tr>\n";
   html += "</table>\n";
   for (const AppearanceComparison& c : comparisons) {
     const std::string& n = c.illuminant;
-    html += "<p>Under " + n + ": the truth, the truth resampled to the scan's pitch, the scan, and ΔE00 between the last two.<br><img src=\"appearance_truth_" + n +
-            ".png\"> <img src=\"appearance_truth_resampled_" + n + ".png\"> <img src=\"appearance_scan_" + n + ".png\"> <img src=\"appearance_de00_" + n + ".png\"></p>\n";
+    const auto figure = [&](const std::string& file, const std::string& caption) {
+      return "<figure style=\"margin:0\"><img src=\"" + file + "_" + n + ".png\" style=\"width:100%\"><figcaption>" + caption + "</figcaption></figure>";
+    };
+    html += "<h3>Under " + n + "</h3>\n<div style=\"display:grid;grid-template-columns:1fr 1fr;gap:.6em;align-items:start\">" +
+            figure("appearance_truth", "the truth") + figure("appearance_truth_resampled", "the truth resampled to the scan's pitch") +
+            figure("appearance_scan", "the scan") + figure("appearance_de00", "ΔE00, the scan against the resampled truth") + "</div>\n";
   }
   return html;
 }

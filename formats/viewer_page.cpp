@@ -147,6 +147,13 @@ mat3 frameOf(vec3 n) {
   return mat3(t, cross(n, t), n);
 }
 vec3 toLocal(mat3 f, vec3 w) { return vec3(dot(w, f[0]), dot(w, f[1]), dot(w, f[2])); }
+// The shortest-arc rotation taking unit a to unit b (Rodrigues), as a matrix.
+mat3 rotateBetween(vec3 a, vec3 b) {
+  vec3 v = cross(a, b);
+  float c = dot(a, b);
+  mat3 k = mat3(0.0, v.z, -v.y, -v.z, 0.0, v.x, v.y, -v.x, 0.0);  // columns: [v]x
+  return mat3(c) + k + outerProduct(v, v) / (1.0 + c);
+}
 // Whether the heightfield blocks the light: march (u, v) at quarter-sample steps until the ray
 // is above every height.
 bool shadowed(vec3 p, vec3 l) {
@@ -225,19 +232,31 @@ void main() {
   vec3 xyz = vec3(0.0), xyz2 = vec3(0.0);
   float cosI = dot(lightDir, normal);
   if (cosI > 0.0 && !shadowed(p + 1e-4 * pitch * normal, lightDir)) {
-    vec3 wi = toLocal(frame, lightDir), wo = toLocal(frame, viewBack);
     float e = PI * cosI;  // a white diffuser at normal incidence has Y = 1
-    // The texture filter (render/texel_footprint): the nearest texel, or the four around (u, v)
-    // each with its own lobe, weighted bilinearly.
+    // The texture filter (render/texel_footprint): the nearest texel in the frame at the hit, or
+    // the four around (u, v) each with its own lobe, weighted bilinearly, each in its sample's
+    // frame turned so that its shading normal lands on the texels' mixed one (the renderer's
+    // surface_frames).
     float x = clamp(u, 0.0, float(n.x - 1)), y = clamp(v, 0.0, float(n.y - 1));
     ivec2 t0 = nearest ? ivec2(floor(x + 0.5), floor(y + 0.5)) : ivec2(x, y);
     float fx = nearest ? 0.0 : x - float(t0.x), fy = nearest ? 0.0 : y - float(t0.y);
+    mat3 frames[4];
+    vec3 shadingNormal[4], mixed = vec3(0.0);
+    float weight[4];
     for (int k = 0; k < 4; ++k) {
       ivec2 d = ivec2(k & 1, k >> 1);
-      float w = (d.x == 1 ? fx : 1.0 - fx) * (d.y == 1 ? fy : 1.0 - fy);
-      if (w <= 0.0) continue;
-      ivec2 t = t0 + d;
-      vec2 c = w * e * weights(t, wi, wo);
+      weight[k] = (d.x == 1 ? fx : 1.0 - fx) * (d.y == 1 ? fy : 1.0 - fy);
+      frames[k] = nearest ? frame : frameOf(at(geom, t0 + d).xyz);
+      shadingNormal[k] = frames[k] * normalize(at(shading, t0 + d).xyz);
+      mixed += weight[k] * shadingNormal[k];
+    }
+    mixed = normalize(mixed);
+    for (int k = 0; k < 4; ++k) {
+      if (weight[k] <= 0.0) continue;
+      ivec2 t = t0 + ivec2(k & 1, k >> 1);
+      mat3 f = frames[k];
+      if (!nearest) f = rotateBetween(shadingNormal[k], mixed) * f;
+      vec2 c = weight[k] * e * weights(t, toLocal(f, lightDir), toLocal(f, viewBack));
       xyz += c.x * at(kd, t).xyz + c.y * at(ks, t).xyz;
       xyz2 += c.x * at(kd2, t).xyz + c.y * at(ks2, t).xyz;
     }

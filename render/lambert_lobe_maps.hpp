@@ -18,6 +18,7 @@ public:
   std::size_t height() const override { return height_; }
   std::size_t basis_count() const override { return 2; }  // kd, ks
   std::span<const float> basis(std::size_t x, std::size_t y, std::size_t j) const override;
+  Vec3 shading_normal(std::size_t x, std::size_t y) const override { return normal[index(x, y)].cast<double>().normalized(); }
 
   // Texel-major maps; kd and ks hold grid().count floats per texel.
   BigBuffer<float> kd, ks;

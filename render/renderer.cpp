@@ -56,6 +56,42 @@ LightSample sample_light(const Light& light, const Vec3& p) {
   return {d / r, light.intensity / (r * r), r};
 }
 
+// The rotation taking unit a to unit b by the shortest arc, applied to x (Rodrigues' formula with
+// v = a × b, cos = a · b; a = −b never happens here: both face up).
+Vec3 rotate_between(const Vec3& a, const Vec3& b, const Vec3& x) {
+  const Vec3 v = a.cross(b);
+  const double c = a.dot(b);
+  return c * x + v.cross(x) + v * (v.dot(x) / (1 + c));
+}
+
+// The frame in which each texel of a footprint is evaluated at (u, v). A texel's normal map is
+// relative to the surface frame at its own sample (as the fit wrote it), so its shading normal
+// is the direction N = F(n_map) with F that frame; between texels the shading normal is the
+// bilinear mix of the texels' N, normalised, as the geometric normal is of the samples' normals
+// (Phong's interpolation); each texel is evaluated in its own frame turned by the rotation from
+// its N to that mix. A normal map without detail gives the smooth geometric normal exactly, and
+// a scan whose normal maps cancel a noisy heightfield's slopes shades smoothly between texels.
+// Nearest: the frame at the hit, as before filtering existed.
+void surface_frames(const Heightfield& hf, const Representation& rep, double u, double v, const TexelFootprint& footprint, TextureFilter filter,
+                    LocalFrame* frames) {
+  if (filter == TextureFilter::Nearest) {
+    frames[0] = LocalFrame::from_normal(hf.normal_at(u, v));
+    return;
+  }
+  Vec3 shading[4], mix = Vec3::Zero();
+  for (int f = 0; f < footprint.count; ++f) {
+    const std::size_t x = footprint.texel[f] % hf.width(), y = footprint.texel[f] / hf.width();
+    frames[f] = LocalFrame::from_normal(hf.sample_normal(x, y));
+    shading[f] = frames[f].to_world(rep.shading_normal(x, y));
+    mix += footprint.weight[f] * shading[f];
+  }
+  mix.normalize();
+  for (int f = 0; f < footprint.count; ++f) {
+    LocalFrame& F = frames[f];
+    F = {rotate_between(shading[f], mix, F.tangent), rotate_between(shading[f], mix, F.bitangent), rotate_between(shading[f], mix, F.normal)};
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3f> texel_triples(const Representation& rep, const std::vector<SampledSpectrum>& lights, const RenderOptions& options) {
@@ -177,19 +213,19 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
               const int r = material.regions[footprint.texel[f]];
               region = region == -1 || region == r ? r : -2;
             }
-          const Vec3 n = hf.normal_at(hit->u, hit->v);
-          const LocalFrame frame = LocalFrame::from_normal(n);
-          const Vec3 wo = frame.to_local(-ray.direction.normalized());
+          const Vec3 n = hf.normal_at(hit->u, hit->v), view = -ray.direction.normalized();
+          // The frame each filtered texel is evaluated in (surface_frames).
+          LocalFrame frames[4];
+          surface_frames(hf, rep, hit->u, hit->v, footprint, options.filter, frames);
           if (options.mode == RenderMode::SpectralBruteForce) std::fill(spectrum.begin(), spectrum.end(), 0.0);
           for (std::size_t l = 0; l < lights.size(); ++l) {
             const LightSample ls = sample_light(lights[l], hit->position);
             const double cos_i = ls.direction.dot(n);
             if (cos_i <= 0) continue;
             if (options.shadows && hf.occluded({hit->position + epsilon * n, ls.direction}, epsilon, ls.distance)) continue;
-            const Vec3 wi = frame.to_local(ls.direction);
             for (int f = 0; f < footprint.count; ++f) {
               const std::size_t t = footprint.texel[f], tx = t % hf.width(), ty = t / hf.width();
-              rep.weights(tx, ty, wi, wo, c);
+              rep.weights(tx, ty, frames[f].to_local(ls.direction), frames[f].to_local(view), c);
               // π: a white diffuser at normal incidence has Y = intensity
               const double g = M_PI * ls.irradiance * cos_i * footprint.weight[f];
               if (options.mode == RenderMode::SpectralBruteForce) {

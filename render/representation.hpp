@@ -27,6 +27,9 @@ public:
   // The weights c_j for ωi, ωo given in the frame of the heightfield surface at the texel
   // (z = geometric normal, x = the material's u axis projected). Weights are BRDF values (sr⁻¹).
   virtual void weights(std::size_t x, std::size_t y, const Vec3& wi, const Vec3& wo, std::span<double> c) const = 0;
+  // The texel's shading normal in that frame ((0, 0, 1): the surface's own), which the renderer
+  // interpolates between texels as a direction.
+  virtual Vec3 shading_normal(std::size_t, std::size_t) const { return Vec3::UnitZ(); }
   // The BRDF in band values: Σ_j c_j b_j. Brute force, for checks and for band-wise consumers.
   void eval(std::size_t x, std::size_t y, const Vec3& wi, const Vec3& wo, std::span<double> out) const;
 };
