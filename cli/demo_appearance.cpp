@@ -32,11 +32,27 @@ std::vector<Eigen::Vector3d> display_lab(const RenderResult& r) {
   return lab;
 }
 
-AppearanceStats compare(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, std::vector<float>* map, std::vector<bool>* valid) {
+// Pixels whose texel (in `r`, a render of `m`) has every texel within 2 in its own region.
+std::vector<bool> inside_regions(const RenderResult& r, const Material& m) {
+  const std::size_t w = m.heightfield.width(), h = m.heightfield.height();
+  std::vector<bool> inside(r.texel.size(), false);
+  for (std::size_t p = 0; p < r.texel.size(); ++p) {
+    if (r.texel[p] < 0 || m.regions.empty()) continue;
+    const std::size_t t = static_cast<std::size_t>(r.texel[p]), x = t % w, y = t / w;
+    bool same = true;
+    for (std::size_t j = y >= 2 ? y - 2 : 0; j <= std::min(y + 2, h - 1) && same; ++j)
+      for (std::size_t i = x >= 2 ? x - 2 : 0; i <= std::min(x + 2, w - 1) && same; ++i) same = m.regions[j * w + i] == m.regions[t];
+    inside[p] = same;
+  }
+  return inside;
+}
+
+AppearanceStats compare(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, std::vector<float>* map, std::vector<bool>* valid,
+                        const std::vector<bool>* only = nullptr) {
   std::vector<float> de;
   std::size_t over = 0;
   for (std::size_t p = 0; p < a.size(); ++p) {
-    if (std::isnan(a[p].x()) || std::isnan(b[p].x())) continue;
+    if (std::isnan(a[p].x()) || std::isnan(b[p].x()) || (only && !(*only)[p])) continue;
     const float e = static_cast<float>(delta_e_2000(a[p], b[p]));
     de.push_back(e), over += e > 5;
     if (map) (*map)[p] = e, (*valid)[p] = true;
@@ -86,7 +102,11 @@ std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path
     std::vector<bool> valid(lab_scan.size(), false);
     AppearanceComparison c;
     c.illuminant = name;
-    c.resampled = compare(lab_scan, display_lab(r_resampled), &map, &valid);
+    const std::vector<Eigen::Vector3d> lab_resampled = display_lab(r_resampled);
+    c.resampled = compare(lab_scan, lab_resampled, &map, &valid);
+    const std::vector<bool> inside = inside_regions(r_resampled, resampled);
+    c.inside_regions = compare(lab_scan, lab_resampled, nullptr, nullptr, &inside);
+    c.inside_regions_share = static_cast<double>(c.inside_regions.delta_e.pixels) / static_cast<double>(std::max<std::size_t>(c.resampled.delta_e.pixels, 1));
     c.full_resolution = compare(lab_scan, display_lab(r_truth), nullptr, nullptr);
     const FalseColourImage image = false_colour_map(kSize, kSize, map, valid, 10.0, 2.0, "dE00");
     write_png(dir / ("appearance_de00_" + std::string(name) + ".png"), image.width, image.height, image.rgb);
@@ -104,6 +124,9 @@ void appearance_json(Json& j, const std::vector<AppearanceComparison>& compariso
     stats_json(j, c.resampled);
     j.key("full_resolution").begin_object();
     stats_json(j, c.full_resolution);
+    j.end_object().key("inside_regions").begin_object();
+    stats_json(j, c.inside_regions);
+    j.key("share_of_pixels").value(c.inside_regions_share);
     j.end_object().end_object();
   }
   j.end_object();
@@ -117,10 +140,13 @@ std::string appearance_html(const std::vector<AppearanceComparison>& comparisons
                      "So that resolution is not counted as error, the truth (texels " + format_fixed(truth_pitch_mm, 3) + " mm apart) is first resampled to the scan's " +
                      format_fixed(pitch_mm, 3) + " mm texels by a box filter: each texel the area average of the truth under it (heights, kd, ks, F0 and normals "
                      "as they are, roughness in ln α, the anisotropy axis as a doubled angle). Goal: p95 &lt; 3 and a share above 5 &lt; 2 %.</p>\n"
-                     "<table><tr><th>illuminant</th><th>mean ΔE00</th><th>95th percentile</th><th>share &gt; 5</th><th>against the full-resolution truth: mean, p95, share &gt; 5</th></tr>\n";
+                     "<table><tr><th>illuminant</th><th>mean ΔE00</th><th>95th percentile</th><th>share &gt; 5</th><th>2 texels or more inside a region: mean, p95, share &gt; 5 (of the pixels)</th>"
+                     "<th>against the full-resolution truth: mean, p95, share &gt; 5</th></tr>\n";
   for (const AppearanceComparison& c : comparisons)
     html += "<tr><td>" + c.illuminant + "</td><td>" + format_fixed(c.resampled.delta_e.mean, 2) + "</td><td" + goal(c.resampled.delta_e.p95 < 3) + ">" +
             format_fixed(c.resampled.delta_e.p95, 2) + "</td><td" + goal(c.resampled.over_5_fraction < 0.02) + ">" + percent(c.resampled.over_5_fraction) + "</td><td>" +
+            format_fixed(c.inside_regions.delta_e.mean, 2) + ", " + format_fixed(c.inside_regions.delta_e.p95, 2) + ", " + percent(c.inside_regions.over_5_fraction) + " (" +
+            percent(c.inside_regions_share) + ")</td><td>" +
             format_fixed(c.full_resolution.delta_e.mean, 2) + ", " + format_fixed(c.full_resolution.delta_e.p95, 2) + ", " + percent(c.full_resolution.over_5_fraction) +
             "</td></tr>\n";
   html += "</table>\n";

@@ -22,6 +22,10 @@ struct AppearanceStats {
 struct AppearanceComparison {
   std::string illuminant;
   AppearanceStats resampled, full_resolution;
+  // The resampled comparison over pixels at least 2 texels from a border between the truth's
+  // regions (edges of materials, the relief's outlines): where the rest of the error is not.
+  AppearanceStats inside_regions;
+  double inside_regions_share = 0;  // of the compared pixels
 };
 
 // Renders DIR/appearance_{truth,truth_resampled,scan}_<illuminant>.png and the ΔE00 maps
