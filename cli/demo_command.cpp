@@ -33,8 +33,10 @@ const char* kDemoHelp =
     "exposures of 0.25, 1 and 4 ms, 30 white LEDs, 4 LEDs behind 10 filters; medium: 320², 3 steps), scanned with every\n"
     "sixth white LED held out, audited, and compared with the truth: median normal, roughness and\n"
     "anisotropy-axis errors, kd ΔE00 under D65, height RMSE, and the held-out samples' relative\n"
-    "RMSE. Writes DIR (default spax-demo; must not exist) with capture/, material.spax, audit/,\n"
-    "report.json and index.html, and prints the table.\n\n"
+    "RMSE; and by what a person sees: renders of the scan against renders of the truth resampled to the\n"
+    "scan's texel pitch (and at its own), ΔE00 on display sRGB under D65 and A. Writes DIR (default\n"
+    "spax-demo; must not exist) with capture/, material.spax, audit/, report.json and index.html, and\n"
+    "prints the table.\n\n"
     "--model btf scans it with the BTF backend instead (--btf-components, --btf-sampling as spax scan) and\n"
     "reports the held-out error with and without hole filling, with all samples and 30 % removed, per\n"
     "region and against the sampling floor, and the error against component count (about 9 minutes).\n";
