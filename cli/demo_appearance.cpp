@@ -72,11 +72,14 @@ void stats_json(Json& j, const AppearanceStats& s) {
 
 std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path& dir, const Material& scan, const HeightRaster& raster, const Material& truth,
                                                      const RenderOptions& sampling) {
-  const Material resampled = resample_svbrdf(truth, {raster.width, raster.height, raster.pitch_mm, raster.origin_x_mm, raster.origin_y_mm});
+  TexelRaster at_scan{raster.width, raster.height, raster.pitch_mm, raster.origin_x_mm, raster.origin_y_mm};
+  const Material resampled = resample_svbrdf(truth, at_scan);
+  at_scan.filter = TexelRaster::Filter::Point;
+  const Material sampled = resample_svbrdf(truth, at_scan);
   // Frame the scan's area, heights of all three, in each material's own frame.
   const Heightfield& th = truth.heightfield;
-  const double low_z = std::min({scan.heightfield.min_height(), th.min_height(), resampled.heightfield.min_height()});
-  const double high_z = std::max({scan.heightfield.max_height(), th.max_height(), resampled.heightfield.max_height()});
+  const double low_z = std::min({scan.heightfield.min_height(), th.min_height(), resampled.heightfield.min_height(), sampled.heightfield.min_height()});
+  const double high_z = std::max({scan.heightfield.max_height(), th.max_height(), resampled.heightfield.max_height(), sampled.heightfield.max_height()});
   const Vec3 extent(static_cast<double>(raster.width - 1) * raster.pitch_mm, static_cast<double>(raster.height - 1) * raster.pitch_mm, 0);
   const Vec3 scan_low(0, 0, low_z), truth_low(raster.origin_x_mm + 0.5 * th.extent_x(), raster.origin_y_mm + 0.5 * th.extent_y(), low_z);
   Camera camera;
@@ -107,6 +110,9 @@ std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path
     const std::vector<bool> inside = inside_regions(r_resampled, resampled);
     c.inside_regions = compare(lab_scan, lab_resampled, nullptr, nullptr, &inside);
     c.inside_regions_share = static_cast<double>(c.inside_regions.delta_e.pixels) / static_cast<double>(std::max<std::size_t>(c.resampled.delta_e.pixels, 1));
+    const std::vector<Eigen::Vector3d> lab_sampled = display_lab(render(sampled, scan_camera, {light}, options));
+    c.floor = compare(lab_sampled, lab_resampled, nullptr, nullptr);
+    c.floor_inside_regions = compare(lab_sampled, lab_resampled, nullptr, nullptr, &inside);
     c.full_resolution = compare(lab_scan, display_lab(r_truth), nullptr, nullptr);
     const FalseColourImage image = false_colour_map(kSize, kSize, map, valid, 10.0, 2.0, "dE00");
     write_png(dir / ("appearance_de00_" + std::string(name) + ".png"), image.width, image.height, image.rgb);
@@ -119,6 +125,7 @@ void appearance_json(Json& j, const std::vector<AppearanceComparison>& compariso
   j.key("appearance").begin_object();
   j.key("resampling").value("the truth box-filtered onto the scan's texel raster (area average of heights, kd, ks, F0 and normals; ln alpha; doubled-angle phi)");
   j.key("view").value("orthographic from 20 deg, light from 35 deg at azimuth 60 deg, 384 x 384, 4 rays per pixel, bilinear texels");
+  j.key("sampling_floor").value("the truth sampled at the scan's texel centres (bilinear height, nearest texel), a perfect scan at the scan's pitch, against the resampled truth");
   for (const AppearanceComparison& c : comparisons) {
     j.key(c.illuminant).begin_object();
     stats_json(j, c.resampled);
@@ -127,7 +134,11 @@ void appearance_json(Json& j, const std::vector<AppearanceComparison>& compariso
     j.end_object().key("inside_regions").begin_object();
     stats_json(j, c.inside_regions);
     j.key("share_of_pixels").value(c.inside_regions_share);
-    j.end_object().end_object();
+    j.end_object().key("sampling_floor").begin_object();
+    stats_json(j, c.floor);
+    j.key("inside_regions").begin_object();
+    stats_json(j, c.floor_inside_regions);
+    j.end_object().end_object().end_object();
   }
   j.end_object();
 }
@@ -139,14 +150,18 @@ std::string appearance_html(const std::vector<AppearanceComparison>& comparisons
                      "4 rays per pixel, texels filtered bilinearly, framing the same area) and compared pixel by pixel in CIEDE2000 on display sRGB. "
                      "So that resolution is not counted as error, the truth (texels " + format_fixed(truth_pitch_mm, 3) + " mm apart) is first resampled to the scan's " +
                      format_fixed(pitch_mm, 3) + " mm texels by a box filter: each texel the area average of the truth under it (heights, kd, ks, F0 and normals "
-                     "as they are, roughness in ln α, the anisotropy axis as a doubled angle). Goal: p95 &lt; 3 and a share above 5 &lt; 2 %.</p>\n"
+                     "as they are, roughness in ln α, the anisotropy axis as a doubled angle). Goal: p95 &lt; 3 and a share above 5 &lt; 2 %. "
+                     "The sampling floor is a perfect scan at the same pitch (the truth sampled at the scan's texel centres, as a scan samples) compared "
+                     "the same way: on the borders between materials two ideal representations at this pitch already differ that much.</p>\n"
                      "<table><tr><th>illuminant</th><th>mean ΔE00</th><th>95th percentile</th><th>share &gt; 5</th><th>2 texels or more inside a region: mean, p95, share &gt; 5 (of the pixels)</th>"
-                     "<th>against the full-resolution truth: mean, p95, share &gt; 5</th></tr>\n";
+                     "<th>sampling floor: all, inside regions (mean, p95, share &gt; 5)</th><th>against the full-resolution truth: mean, p95, share &gt; 5</th></tr>\n";
   for (const AppearanceComparison& c : comparisons)
     html += "<tr><td>" + c.illuminant + "</td><td>" + format_fixed(c.resampled.delta_e.mean, 2) + "</td><td" + goal(c.resampled.delta_e.p95 < 3) + ">" +
             format_fixed(c.resampled.delta_e.p95, 2) + "</td><td" + goal(c.resampled.over_5_fraction < 0.02) + ">" + percent(c.resampled.over_5_fraction) + "</td><td>" +
             format_fixed(c.inside_regions.delta_e.mean, 2) + ", " + format_fixed(c.inside_regions.delta_e.p95, 2) + ", " + percent(c.inside_regions.over_5_fraction) + " (" +
-            percent(c.inside_regions_share) + ")</td><td>" +
+            percent(c.inside_regions_share) + ")</td><td>" + format_fixed(c.floor.delta_e.mean, 2) + ", " + format_fixed(c.floor.delta_e.p95, 2) + ", " +
+            percent(c.floor.over_5_fraction) + "; " + format_fixed(c.floor_inside_regions.delta_e.mean, 2) + ", " + format_fixed(c.floor_inside_regions.delta_e.p95, 2) +
+            ", " + percent(c.floor_inside_regions.over_5_fraction) + "</td><td>" +
             format_fixed(c.full_resolution.delta_e.mean, 2) + ", " + format_fixed(c.full_resolution.delta_e.p95, 2) + ", " + percent(c.full_resolution.over_5_fraction) +
             "</td></tr>\n";
   html += "</table>\n";

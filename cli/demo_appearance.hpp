@@ -26,6 +26,10 @@ struct AppearanceComparison {
   // regions (edges of materials, the relief's outlines): where the rest of the error is not.
   AppearanceStats inside_regions;
   double inside_regions_share = 0;  // of the compared pixels
+  // A perfect scan at the same pitch, sampling the truth at its texels' centres (bilinear height,
+  // nearest texel), compared the same way: what two ideal representations at the scan's pitch
+  // already differ by, overall and inside regions.
+  AppearanceStats floor, floor_inside_regions;
 };
 
 // Renders DIR/appearance_{truth,truth_resampled,scan}_<illuminant>.png and the ΔE00 maps

@@ -161,10 +161,12 @@ int run_demo(const std::vector<std::string>& argv) {
     std::printf("  %-58s %10s %s\n", g.what, format_fixed(g.value, 4).c_str(),
                 g.limit > 0 ? ((g.value < g.limit ? "ok, < " : "MISSED, goal < ") + format_number(g.limit)).c_str() : "");
   for (const AppearanceComparison& a : appearance)
-    std::printf("  renders under %-4s against the truth at the scan's pitch: ΔE00 mean %.2f, p95 %.2f, %.2f %% > 5 (inside regions: %.2f, %.2f, %.2f %%; full-resolution truth: %.2f, %.2f, %.2f %%)\n",
-                a.illuminant.c_str(), a.resampled.delta_e.mean, a.resampled.delta_e.p95, 100 * a.resampled.over_5_fraction, a.inside_regions.delta_e.mean,
-                a.inside_regions.delta_e.p95, 100 * a.inside_regions.over_5_fraction, a.full_resolution.delta_e.mean, a.full_resolution.delta_e.p95,
-                100 * a.full_resolution.over_5_fraction);
+    std::printf("  renders under %s against the truth at the scan's pitch, ΔE00 mean, p95, share > 5: %.2f, %.2f, %.1f %% (a perfect scan at this pitch: %.2f, %.2f, %.1f %%);\n"
+                "    inside regions %.2f, %.2f, %.1f %% (perfect: %.2f, %.2f, %.1f %%); against the full-resolution truth %.2f, %.2f, %.1f %%\n",
+                a.illuminant.c_str(), a.resampled.delta_e.mean, a.resampled.delta_e.p95, 100 * a.resampled.over_5_fraction, a.floor.delta_e.mean, a.floor.delta_e.p95,
+                100 * a.floor.over_5_fraction, a.inside_regions.delta_e.mean, a.inside_regions.delta_e.p95, 100 * a.inside_regions.over_5_fraction,
+                a.floor_inside_regions.delta_e.mean, a.floor_inside_regions.delta_e.p95, 100 * a.floor_inside_regions.over_5_fraction, a.full_resolution.delta_e.mean,
+                a.full_resolution.delta_e.p95, 100 * a.full_resolution.over_5_fraction);
   std::printf("%s: report.json, index.html, material.spax, audit/, capture/\n", out.string().c_str());
   return 0;
 }

@@ -12,7 +12,7 @@ namespace spax {
 namespace {
 
 // Old texels k (centres at k, cells [k − ½, k + ½]) under the footprint [c − r, c + r], with the
-// length of their overlap as weight.
+// length of their overlap as weight; r = 0: the texel under c.
 std::vector<std::pair<std::size_t, double>> box_weights(double c, double r, std::size_t n) {
   std::vector<std::pair<std::size_t, double>> w;
   const long first = std::max(0L, static_cast<long>(std::floor(c - r + 0.5))), last = std::min(static_cast<long>(n) - 1, static_cast<long>(std::ceil(c + r - 0.5)));
@@ -34,13 +34,16 @@ Material resample_svbrdf(const Material& material, const TexelRaster& raster) {
   auto out = std::make_shared<SvbrdfWard>(W, H, src->grid(), src->variant(), src->fresnel());
   std::vector<float> heights(W * H);
   std::vector<std::uint16_t> regions(material.regions.empty() ? 0 : W * H);
-  const double r = 0.5 * raster.pitch_mm / hf.pitch();
+  const bool point = raster.filter == TexelRaster::Filter::Point;
+  const double r = point ? 0.0 : 0.5 * raster.pitch_mm / hf.pitch();  // 0: the texel under the centre
   parallel_for(H, [&](std::size_t row_begin, std::size_t row_end) {
     std::vector<double> kd(bands), ks(bands);
     for (std::size_t j = row_begin; j < row_end; ++j) {
-      const auto wy = box_weights((raster.origin_y_mm + static_cast<double>(j) * raster.pitch_mm + 0.5 * hf.extent_y()) / hf.pitch(), r, hf.height());
+      const double v = (raster.origin_y_mm + static_cast<double>(j) * raster.pitch_mm + 0.5 * hf.extent_y()) / hf.pitch();
+      const auto wy = box_weights(v, r, hf.height());
       for (std::size_t i = 0; i < W; ++i) {
-        const auto wx = box_weights((raster.origin_x_mm + static_cast<double>(i) * raster.pitch_mm + 0.5 * hf.extent_x()) / hf.pitch(), r, hf.width());
+        const double u = (raster.origin_x_mm + static_cast<double>(i) * raster.pitch_mm + 0.5 * hf.extent_x()) / hf.pitch();
+        const auto wx = box_weights(u, r, hf.width());
         std::fill(kd.begin(), kd.end(), 0.0), std::fill(ks.begin(), ks.end(), 0.0);
         double total = 0, height = 0, f0 = 0, ln_ax = 0, ln_ay = 0, c2 = 0, s2 = 0;
         Eigen::Vector3d normal = Eigen::Vector3d::Zero();
@@ -57,7 +60,7 @@ Material resample_svbrdf(const Material& material, const TexelRaster& raster) {
             if (!regions.empty()) region_weight[material.regions[t]] += w;
           }
         const std::size_t t = j * W + i;
-        heights[t] = static_cast<float>(height / total);
+        heights[t] = static_cast<float>(point ? hf.height_at(u, v) : height / total);
         out->f0[t] = static_cast<float>(f0 / total);
         out->alpha_x[t] = static_cast<float>(std::exp(ln_ax / total)), out->alpha_y[t] = static_cast<float>(std::exp(ln_ay / total));
         out->phi[t] = static_cast<float>(0.5 * std::atan2(s2, c2));

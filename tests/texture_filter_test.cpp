@@ -165,7 +165,7 @@ TEST_CASE("anti-aliasing: deterministic for any thread count, flat areas unchang
   CHECK(edge > 20);
 }
 
-TEST_CASE("resampling a material: the same raster returns it, a coarser one averages under each texel") {
+TEST_CASE("resampling a material: the same raster returns it, a coarser one averages under each texel, points sample it") {
   const Material tile = builtin_material("tile", {32, 1, nullptr});
   const auto& src = dynamic_cast<const SvbrdfWard&>(tile.primary());
   const double p = tile.heightfield.pitch(), half = 0.5 * tile.heightfield.extent_x();
@@ -192,6 +192,19 @@ TEST_CASE("resampling a material: the same raster returns it, a coarser one aver
   CHECK(q.kd[(j * 15 + i) * n + 5] == Approx(kd).epsilon(1e-5));
   CHECK(coarse.heightfield.heights()[j * 15 + i] == Approx(height).epsilon(1e-5).margin(1e-6));
   CHECK(q.alpha_y[j * 15 + i] == Approx(std::exp(ln_alpha)).epsilon(1e-5));
+  // Point: the material at each new texel's centre, the bilinear height and the nearest texel.
+  TexelRaster at_points{10, 10, 2.7 * p, -half + 0.3 * p, -half + 1.6 * p};
+  at_points.filter = TexelRaster::Filter::Point;
+  const Material sampled = resample_svbrdf(tile, at_points);
+  const auto& ps = dynamic_cast<const SvbrdfWard&>(sampled.primary());
+  for (std::size_t t : {0u, 37u, 99u}) {
+    const double u = 0.3 + 2.7 * static_cast<double>(t % 10), v = 1.6 + 2.7 * static_cast<double>(t / 10);
+    const std::size_t nearest = static_cast<std::size_t>(std::lround(v)) * 32 + static_cast<std::size_t>(std::lround(u));
+    CHECK(sampled.heightfield.heights()[t] == Approx(tile.heightfield.height_at(u, v)).margin(1e-6));
+    CHECK(ps.kd[t * n + 7] == src.kd[nearest * n + 7]);
+    CHECK(ps.phi[t] == Approx(src.phi[nearest]).margin(1e-6));
+    CHECK(sampled.regions[t] == tile.regions[nearest]);
+  }
 }
 
 namespace {
