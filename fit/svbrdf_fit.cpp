@@ -265,10 +265,13 @@ WardFitSettings prior_settings(const ClusterSeed& seed, const SvbrdfFitOptions& 
 // The per-texel fit of one tile's texels (global indices first …): from each seed of its
 // cluster, with the priors toward that seed, keeping the lowest cost (priors included); a texel
 // whose fit is implausible or whose residual is far above its seed's typical one takes the seed's
-// lobe at its own normal, kd and ks solved for it. The texel's cluster becomes its seed's index.
+// lobe at its own normal, or a fitted neighbour's lobe where that explains its samples better,
+// kd and ks solved for it. The texel's cluster becomes its seed's index. `above`: the whole fit,
+// final in the rows before this tile's.
 SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std::vector<ClusterSeed>& seeds,
                          const std::vector<std::vector<std::size_t>>& seeds_of_cluster, const std::vector<std::int32_t>& label,
-                         const PhotometricNormals& ps, const SvbrdfFitOptions& options, const std::function<void(std::size_t)>& progress) {
+                         const PhotometricNormals& ps, const SvbrdfFitOptions& options, const SvbrdfFitResult& above,
+                         const std::function<void(std::size_t)>& progress) {
   const std::size_t n = store.texels(), bands = store.bands.size();
   SvbrdfFitResult r;
   r.width = store.width, r.height = store.height, r.bands = bands;
@@ -314,6 +317,34 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
     });
     if (progress) progress(end);
   }
+  // A texel whose own fit failed may sit in a material its seed does not describe (a metal texel
+  // clustered with the glaze around it): its samples also try the lobe of each fitted neighbour
+  // on its row and the row above (final whatever the tiling: rows above this tile's are in
+  // `above`), and keep whichever shape, its seed's or a neighbour's, explains them best. Reads
+  // only texels fitted in the first pass, so the result is the same for any thread count.
+  const std::size_t width = r.width;
+  parallel_for_dynamic(n, 64, [&](std::size_t b, std::size_t e) {
+    TexelFitter fitter{store, first, options, {}, {}};
+    for (std::size_t i = b; i < e; ++i) {
+      if (r.flag[i] != kTexelFilled) continue;
+      const std::size_t x = i % width, y = (first + i) / width;  // y: the row in the whole raster
+      fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
+      WardTexelFit best = evaluate_ward_shape(fitter.obs, r.shape[i], options.ward, fitter.work);
+      bool better = false;
+      for (std::size_t ny = y > 0 ? y - 1 : 0; ny <= y; ++ny)
+        for (std::size_t nx = x > 0 ? x - 1 : 0; nx <= std::min(x + 1, width - 1); ++nx) {
+          const std::size_t g = ny * width + nx;
+          if (g == first + i) continue;
+          const bool here = g >= first;
+          if ((here ? r.flag[g - first] : above.flag[g]) != kTexelFitted) continue;
+          WardTexelFit fit = evaluate_ward_shape(fitter.obs, here ? r.shape[g - first] : above.shape[g], options.ward, fitter.work);
+          if (fit.cost < best.cost) best = std::move(fit), better = true;
+        }
+      if (!better) continue;
+      r.shape[i] = best.shape, r.rel_rms[i] = static_cast<float>(best.rel_rms);
+      for (std::size_t band = 0; band < bands; ++band) r.kd[i * bands + band] = static_cast<float>(best.kd[band]), r.ks[i * bands + band] = static_cast<float>(best.ks[band]);
+    }
+  });
   return r;
 }
 
@@ -406,7 +437,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
         throw InputError("SVBRDF fit: the saved tile " + std::to_string(tile) + " does not match this fit; remove the checkpoint folder");
     } else {
       const auto store = tile_store(tile);
-      slice = fit_tile(*store, first, r.seeds, seeds_of_cluster, clusters.label, ps, options, [&](std::size_t d) {
+      slice = fit_tile(*store, first, r.seeds, seeds_of_cluster, clusters.label, ps, options, r, [&](std::size_t d) {
         if (progress) progress(done + d, texels);
       });
       if (checkpoint.save) checkpoint.save(tile, slice);

@@ -18,7 +18,7 @@ namespace spax {
 
 enum TexelFitFlag : std::uint8_t {
   kTexelFitted = 0,
-  kTexelFilled = 1,  // its own fit failed (diverged, off its normal, residual far above its cluster's): the cluster's lobe
+  kTexelFilled = 1,  // its own fit failed (diverged, off its normal, residual far above its cluster's): its seed's lobe or a fitted neighbour's, whichever explains its samples better
   kTexelUnseen = 2,  // too few samples (never lit or never seen): the cluster's lobe, or nothing
   kTexelOutside = 3, // not part of the object (outside a single view's mask): black, not filled
   kTexelSpatialOutlier = 4,  // fitted, but agrees with none of its neighbours (fit/spatial_outliers.hpp)
