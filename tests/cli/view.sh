@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # spax view: the page loads in headless Chromium (no network) without a console error, and its
-# canvas for a fixed view and light matches spax render of the same (mean CIEDE2000 < 1, computed
-# here in numpy from the two PNGs), spectral and RGB pipeline alike; bad input is refused.
+# canvas for a fixed view and light matches spax render of the same (mean CIEDE2000 < 0.15, computed
+# here in numpy from the two 8-bit PNGs), spectral and RGB pipeline alike, filtered bilinearly or
+# not, with and without normal maps; bad input is refused.
 . "$(dirname "$0")/lib.bash"
 SHOT="$(dirname "$0")/../tools/view_screenshot.mjs"
 
@@ -17,6 +18,31 @@ done <<'LIST'
 D65 35,60 20,0 spectral
 A 50,200 0,0 spectral
 FL4 30,120 10,45 rgb
+LIST
+# A material whose normal maps tilt every texel (up to 20°, seeded), as a scan's do: the shader's
+# filter must mix them as directions exactly as the renderer does (checked from above, where the
+# page and spax render hit the same points, and once obliquely).
+"$SPAX" material builtin:tile --resolution 64 -o "$T/tile.spax" >/dev/null || fail "spax material"
+"$SPAX" convert "$T/tile.spax" "$T/tilted" >/dev/null || fail "spax convert to EXR maps"
+"$PY" - "$T/tilted/normal.exr" <<'PY' || fail "tilting the normal maps"
+import sys, numpy as np, OpenImageIO as oiio
+b = oiio.ImageBuf(sys.argv[1]); n = b.get_pixels(oiio.FLOAT)
+rng = np.random.default_rng(3)
+tilt, azimuth = np.radians(20) * np.sqrt(rng.random(n.shape[:2])), 2 * np.pi * rng.random(n.shape[:2])
+n = np.stack([np.sin(tilt) * np.cos(azimuth), np.sin(tilt) * np.sin(azimuth), np.cos(tilt)], -1).astype(np.float32)
+o = oiio.ImageOutput.create(sys.argv[1]); o.open(sys.argv[1], b.spec()); o.write_image(n); o.close()
+PY
+"$SPAX" view "$T/tilted" -o "$T/vt" >"$T/log" 2>&1 || fail "spax view of tilted normals: $(cat "$T/log")"
+while read -r ill light view mode filter; do
+  name="tilted-$ill-${light/,/_}-${view/,/_}-$mode-$filter"
+  node "$SHOT" "$T/vt/index.html" "illuminant=$ill&light=$light&view=$view&size=192x192&mode=$mode&filter=$filter" "$T/page-$name.png" >"$T/console" 2>&1 ||
+    fail "page ($name): $(cat "$T/console")"
+  "$SPAX" render "$T/tilted" --illuminant "$ill" --light "dir:$light" --view "$view" --size 192x192 --mode "$mode" --spp 1 --filter "$filter" \
+    -o "$T/render-$name.png" --quiet || fail "spax render ($name)"
+done <<'LIST'
+D65 40,30 0,0 spectral bilinear
+A 30,120 0,0 spectral nearest
+D65 40,30 25,200 spectral bilinear
 LIST
 "$PY" - "$T" <<'PY' || fail "page against spax render"
 import sys, glob, os, numpy as np, OpenImageIO as oiio
@@ -53,7 +79,11 @@ for render in sorted(glob.glob(d + "/render-*.png")):
     surface = np.any(np.abs(cb - 32 / 255) > 1e-3, -1)  # spax render's background is grey 32
     e = de00(la, lb)[surface]
     print(f"{os.path.basename(page)}: mean ΔE00 {e.mean():.3f}, p99 {np.percentile(e, 99):.2f} over {surface.sum()} pixels")
-    assert surface.sum() > 10000 and e.mean() < 1.0, (page, e.mean())
+    # Seen obliquely, WebGL rasterises triangles where spax intersects the bilinear patch: a
+    # position a little off, which the glints of normals tilted at random up to 20° magnify (from
+    # above, where both hit the same point, the tilted page matches as the plain one does).
+    limit = 0.4 if "tilted" in page and "-0_0-" not in page else 0.15
+    assert surface.sum() > 10000 and e.mean() < limit, (page, e.mean())
 PY
 node "$SHOT" "$T/v/index.html" "illuminant=HP1&mode=compare&size=128x96" "$T/compare.png" >"$T/console" 2>&1 || fail "compare mode: $(cat "$T/console")"
 "$PY" -c "import sys, OpenImageIO as oiio; s = oiio.ImageInput.open(sys.argv[1]).spec(); assert (s.width, s.height) == (256, 96), (s.width, s.height)" "$T/compare.png" ||
