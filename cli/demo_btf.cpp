@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/demo_appearance.hpp"
 #include "cli/demo_page.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/scan_report.hpp"
@@ -147,7 +148,10 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
   double worst_ratio = 0;
   for (std::size_t k = 0; k < max_k; ++k) worst_ratio = std::max(worst_ratio, table.randomized[k] / std::max(table.exact[k], 1e-12));
 
-  const std::string renders = render_truth_beside(work, "btf", "the BTF");
+  // Renders of the BTF against the truth, as the Ward demo judges its scan.
+  RenderOptions sampling;
+  sampling.samples_per_pixel = 4;
+  const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, raster, truth, sampling);
 
   Json j;
   j.begin_object().key("size").value(demo.size).key("model").value("btf");
@@ -171,6 +175,7 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
   for (double e : table.exact) j.value(e);
   j.end_array().key("worst_ratio").value(worst_ratio).key("randomized_s").value(table.randomized_s).key("exact_s").value(table.exact_s).end_object();
   j.key("timing_s").begin_object().key("simulate").value(demo.simulate_s).key("scan").value(scan_s).key("components").value(table_s).end_object();
+  appearance_json(j, appearance);
   j.key("scan").raw(scan_report_json(scan).str());
   j.end_object();
   write_file_atomically(work / "report.json", j.str() + "\n");
@@ -206,7 +211,7 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
     html << "<tr><td>" << k << "</td><td>" << format_fixed(table.randomized[k - 1], 5) << "</td><td>" << format_fixed(table.exact[k - 1], 5) << "</td><td>"
          << format_fixed(table.randomized[k - 1] / std::max(table.exact[k - 1], 1e-12), 4) << "</td></tr>\n";
   html << "</table>\n";
-  html << renders;
+  html << appearance_html(appearance, raster.pitch_mm, truth.heightfield.pitch());
   html << "</body></html>\n";
   write_file_atomically(work / "index.html", html.str());
 
