@@ -7,7 +7,6 @@
 #include "formats/image_output.hpp"
 #include "render/false_colour.hpp"
 #include "render/svbrdf_resample.hpp"
-#include "spectral/chromatic_adaptation.hpp"
 #include "spectral/color_spaces.hpp"
 #include "spectral/delta_e.hpp"
 #include "spectral/error.hpp"
@@ -19,13 +18,14 @@ namespace {
 
 constexpr double kViewTheta = 20, kLightTheta = 35, kLightPhi = 60;  // degrees, as the demo's other renders
 constexpr std::size_t kSize = 384;
+constexpr unsigned kSamplesPerPixel = 4;  // texels filtered bilinearly (the default)
 
 // L*a*b* (D65) of what a display shows: the scene white adapted to D65 (Bradford) at Y = 1,
 // linear sRGB clipped to [0, 1] as the display clips it. NaN for the background.
 std::vector<Eigen::Vector3d> display_lab(const RenderResult& r) {
   const RgbSpace& srgb = RgbSpace::by_name("srgb");
   const Eigen::Vector3d d65 = xy_to_xyz({0.3127, 0.3290});
-  const Eigen::Matrix3d to_rgb = srgb.from_xyz * adaptation_matrix(AdaptationMethod::Bradford, r.white / r.white.y(), d65) / r.white.y();
+  const Eigen::Matrix3d to_rgb = srgb.from_xyz * display_white_balance(r);
   std::vector<Eigen::Vector3d> lab(r.xyz.size(), Eigen::Vector3d::Constant(NAN));
   for (std::size_t p = 0; p < r.xyz.size(); ++p)
     if (r.texel[p] >= 0) lab[p] = xyz_to_lab(srgb.to_xyz * (to_rgb * r.xyz[p].cast<double>()).cwiseMax(0.0).cwiseMin(1.0), d65);
@@ -70,8 +70,7 @@ void stats_json(Json& j, const AppearanceStats& s) {
 
 }  // namespace
 
-std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path& dir, const Material& scan, const HeightRaster& raster, const Material& truth,
-                                                     const RenderOptions& sampling) {
+std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path& dir, const Material& scan, const HeightRaster& raster, const Material& truth) {
   TexelRaster at_scan{raster.width, raster.height, raster.pitch_mm, raster.origin_x_mm, raster.origin_y_mm};
   const Material resampled = resample_svbrdf(truth, at_scan);
   at_scan.filter = TexelRaster::Filter::Point;
@@ -88,7 +87,7 @@ std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path
   scan_camera.frame = Camera::Box{scan_low, scan_low + extent + Vec3(0, 0, high_z - low_z)};
   truth_camera.frame = Camera::Box{truth_low, truth_low + extent + Vec3(0, 0, high_z - low_z)};
   RenderOptions options;
-  options.filter = sampling.filter, options.samples_per_pixel = sampling.samples_per_pixel, options.threads = sampling.threads;
+  options.samples_per_pixel = kSamplesPerPixel;
   const DisplayTransform display;
 
   std::vector<AppearanceComparison> out;

@@ -33,10 +33,9 @@ struct AppearanceComparison {
 };
 
 // Renders DIR/appearance_{truth,truth_resampled,scan}_<illuminant>.png and the ΔE00 maps
-// DIR/appearance_de00_<illuminant>.png (scan against the resampled truth) under D65 and A, with
-// `sampling`'s texture filter and rays per pixel (the demo's: bilinear, 4).
-std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path& dir, const Material& scan, const HeightRaster& raster, const Material& truth,
-                                                     const RenderOptions& sampling);
+// DIR/appearance_de00_<illuminant>.png (scan against the resampled truth) under D65 and A
+// (bilinear texels, 4 rays per pixel: what report.json and the page say).
+std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path& dir, const Material& scan, const HeightRaster& raster, const Material& truth);
 // "appearance": {"resampling": .., "D65": {"de00_mean": .., "de00_p95": .., "de00_over_5_fraction": .., "full_resolution": {..}}, ..}
 void appearance_json(Json& j, const std::vector<AppearanceComparison>& comparisons);
 // The page's section: the three renders and the map per illuminant, the figures, how the truth was resampled.

@@ -149,9 +149,7 @@ void run_btf_demo(const DemoCapture& demo, ScanOptions options) {
   for (std::size_t k = 0; k < max_k; ++k) worst_ratio = std::max(worst_ratio, table.randomized[k] / std::max(table.exact[k], 1e-12));
 
   // Renders of the BTF against the truth, as the Ward demo judges its scan.
-  RenderOptions sampling;
-  sampling.samples_per_pixel = 4;
-  const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, raster, truth, sampling);
+  const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, raster, truth);
 
   Json j;
   j.begin_object().key("size").value(demo.size).key("model").value("btf");

@@ -99,9 +99,7 @@ int run_demo(const std::vector<std::string>& argv) {
 
   // 4. Against the truth: the parameters, held-out samples, and renders as a person sees them.
   const Material truth = read_spax(work / "capture" / "truth.spax");
-  RenderOptions sampling;
-  sampling.samples_per_pixel = 4;
-  const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, scan.geometry.raster, truth, sampling);
+  const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, scan.geometry.raster, truth);
   const SvbrdfComparison comparison = compare_svbrdf(scan, truth, capture);
   const SvbrdfRecovery& rec = comparison.smooth;
   const std::vector<Goal> goals = {

@@ -7,11 +7,14 @@
 
 namespace spax::cli {
 
+Eigen::Matrix3d display_white_balance(const RenderResult& render, bool adapt) {
+  const Eigen::Vector3d d65 = xy_to_xyz({0.3127, 0.3290}), white = render.white / render.white.y();
+  return (adapt ? adaptation_matrix(AdaptationMethod::Bradford, white, d65) : Eigen::Matrix3d::Identity()) / render.white.y();
+}
+
 std::vector<std::uint8_t> display_pixels(const RenderResult& render, const DisplayTransform& display, bool adapt) {
   const Eigen::Vector3d d65 = xy_to_xyz({0.3127, 0.3290});
-  const Eigen::Vector3d white = render.white / render.white.y();
-  const Eigen::Matrix3d m =
-      (adapt ? adaptation_matrix(AdaptationMethod::Bradford, white, d65) : Eigen::Matrix3d::Identity()) / render.white.y();
+  const Eigen::Matrix3d m = display_white_balance(render, adapt);
   // The background's grey (sRGB 32, linear 0.0144) behind the share of a pixel's rays that miss,
   // mixed in linear light as a camera's pixel mixes it.
   const double grey = std::pow((32.0 / 255.0 + 0.055) / 1.055, 2.4);

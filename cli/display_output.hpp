@@ -10,6 +10,9 @@
 
 namespace spax::cli {
 
+// The linear map from a render's XYZ to display-referred XYZ: its scene white to D65 (Bradford,
+// unless not `adapt`) at Y = 1.
+Eigen::Matrix3d display_white_balance(const RenderResult& render, bool adapt = true);
 std::vector<std::uint8_t> display_pixels(const RenderResult& render, const DisplayTransform& display, bool adapt = true);
 
 }  // namespace spax::cli
