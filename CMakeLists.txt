@@ -10,10 +10,36 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# The build tree is laid out as an install is (bin/, lib/, lib/spax/, share/spax/), so the same
+# relative lookups (formats/install_layout.hpp) and RPATHs work in both, and an installed
+# prefix can be moved.
+include(GNUInstallDirs)
 option(SPAX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPAX_FUZZ "Build the libFuzzer targets (needs clang; implies the sanitizers)" OFF)
+# Sanitizer builds stay static: one instrumented executable per test, no Python module.
+if(SPAX_SANITIZE OR SPAX_FUZZ)
+  set(spax_shared_default OFF)
+else()
+  set(spax_shared_default ON)
+endif()
+option(BUILD_SHARED_LIBS "spax's libraries as shared objects (what find_package users and Python load)" ${spax_shared_default})
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+file(RELATIVE_PATH spax_bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${spax_bin_to_lib}")  # executables; the libraries set $ORIGIN
+if(BUILD_SHARED_LIBS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # Calls inside a library stay inlinable, as in a static build: nothing interposes spax's symbols.
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
+# spax/version.hpp: the version macros, generated into the build tree and installed.
+set(SPAX_FORMAT_VERSION_MAJOR 1)
+set(SPAX_FORMAT_VERSION_MINOR 0)
+configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/include/spax/version.hpp @ONLY)
+
 add_compile_options(-Wall -Wextra)
 if(SPAX_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
@@ -50,6 +76,7 @@ add_subdirectory(fit)
 add_subdirectory(formats)
 add_subdirectory(cli)
 add_subdirectory(bench)
+include(cmake/Install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,5 +1,20 @@
-add_executable(spax main.cpp bracket_merge.cpp light_images.cpp lights_command.cpp scan_command.cpp scan_report.cpp fit_checkpoint.cpp demo_command.cpp demo_appearance.cpp demo_btf.cpp demo_page.cpp fit_images_command.cpp export_command.cpp view_command.cpp args.cpp number_arguments.cpp spectrum_source.cpp material_source.cpp
+# The commands, as a static library: bin/spax is main.cpp over it, and the Python module (python/)
+# calls the same option parsing and command code, so both take the same options and give the
+# same messages.
+add_library(spax_cli STATIC bracket_merge.cpp light_images.cpp lights_command.cpp scan_command.cpp scan_report.cpp fit_checkpoint.cpp demo_command.cpp demo_appearance.cpp demo_btf.cpp demo_page.cpp fit_images_command.cpp export_command.cpp view_command.cpp args.cpp number_arguments.cpp spectrum_source.cpp material_source.cpp
   display_output.cpp audit_report.cpp color_command.cpp render_command.cpp audit_command.cpp file_commands.cpp patterns_command.cpp capture_commands.cpp hdr_command.cpp color_calibrate_command.cpp geometry_command.cpp)
-target_compile_definitions(spax PRIVATE SPAX_VERSION="${PROJECT_VERSION}" SPAX_THREE_JS_DEFAULT="${PROJECT_SOURCE_DIR}/node_modules/three/build/three.min.js")
-target_link_libraries(spax PRIVATE spax_formats spax_fit spax_render spax_spectral)
-add_dependencies(spax spax_photo)  # photographs other than PNG are read through it
+target_link_libraries(spax_cli PUBLIC spax_formats spax_fit spax_render spax_spectral)
+
+add_executable(spax main.cpp)
+target_link_libraries(spax PRIVATE spax_cli)
+add_dependencies(spax spax_photo spax_share)  # photographs other than PNG are read through the plugin; spax view copies three.js
+
+# share/spax/: three.js r160 (npm, package.json) and its licence, copied into every spax view page.
+set(spax_three ${PROJECT_SOURCE_DIR}/node_modules/three)
+set(spax_share ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/spax)
+add_custom_command(OUTPUT ${spax_share}/three.min.js ${spax_share}/three.LICENSE
+  COMMAND ${CMAKE_COMMAND} -E copy ${spax_three}/build/three.min.js ${spax_share}/three.min.js
+  COMMAND ${CMAKE_COMMAND} -E copy ${spax_three}/LICENSE ${spax_share}/three.LICENSE
+  DEPENDS ${spax_three}/build/three.min.js ${spax_three}/LICENSE
+  COMMENT "share/spax: three.js from node_modules (scripts/setup runs npm ci first)")
+add_custom_target(spax_share ALL DEPENDS ${spax_share}/three.min.js ${spax_share}/three.LICENSE)

@@ -8,16 +8,13 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "spax/version.hpp"
 #include "spectral/error.hpp"
-
-#ifndef SPAX_VERSION
-#define SPAX_VERSION "unknown"
-#endif
 
 namespace spax::cli {
 
 std::string overview_help() {
-  return "spax " SPAX_VERSION " — measured, multi-spectral material appearance\n\n"
+  return "spax " SPAX_VERSION_STRING " — measured, multi-spectral material appearance\n\n"
          "usage: spax COMMAND [options]   (spax COMMAND --help for each)\n\n"
          "commands:\n"
          "  color lab         reflectance spectra → XYZ and L*a*b* under an illuminant\n"
@@ -55,7 +52,7 @@ int main(int argc, char** argv) {
       return args.size() < 2 ? 2 : 0;
     }
     if (args[1] == "--version" || args[1] == "version") {
-      std::cout << "spax " SPAX_VERSION "\n";
+      std::cout << "spax " << spax::version() << "\n";
       return 0;
     }
     if (args[1] == "color") return spax::cli::run_color(args);

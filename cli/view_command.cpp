@@ -5,6 +5,7 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
+#include "formats/install_layout.hpp"
 #include "formats/viewer_export.hpp"
 #include "render/nearest_svbrdf.hpp"
 #include "spectral/error.hpp"
@@ -21,8 +22,8 @@ const char* kViewHelp =
     "pipeline's result with a ΔE00 map beside it. URL parameters fix a view for links and tests:\n"
     "?illuminant=A&light=THETA,PHI&view=THETA,PHI&size=WxH&mode=spectral|rgb|compare&filter=bilinear|nearest\n"
     "(degrees; texels filtered as spax render --filter, one ray per pixel as --spp 1).\n"
-    "three.js comes from scripts/setup's npm install, or SPAX_THREE_JS. Lambert + Ward SVBRDFs only;\n"
-    "--approximate shows a dichromatic material as its nearest one (see spax export --help).\n";
+    "three.js is this installation's share/spax/three.min.js, or the one SPAX_THREE_JS names.\n"
+    "Lambert + Ward SVBRDFs only; --approximate shows a dichromatic material as its nearest one (see spax export --help).\n";
 
 }  // namespace
 
@@ -45,7 +46,7 @@ int run_view(const std::vector<std::string>& argv) {
     }
   }
   const char* env = std::getenv("SPAX_THREE_JS");
-  options.three_js = env && *env ? env : SPAX_THREE_JS_DEFAULT;
+  options.three_js = env && *env ? std::filesystem::path(env) : spax_data_folder() / "three.min.js";
   Material material = load_material(args.positional()[0], args);
   if (args.flag("--approximate")) material = nearest_svbrdf(material);
   write_viewer(out, material, options);

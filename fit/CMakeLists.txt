@@ -1,6 +1,5 @@
 # Inverse problems on captures: calibration, structured-light geometry, the sample store and photometric stereo (the SVBRDF fit follows).
 add_library(spax_fit capture_calibration.cpp delaunay.cpp gray_code_decode.cpp triangulation.cpp height_from_points.cpp geometry_pipeline.cpp height_comparison.cpp sample_store.cpp photometric_stereo.cpp texel_clustering.cpp dichromatic_fit.cpp ward_texel_fit.cpp synthetic_texels.cpp svbrdf_fit.cpp svbrdf_material.cpp spatial_outliers.cpp texel_maps.cpp dichromatic_material.cpp single_view.cpp sphere_in_image.cpp light_calibration.cpp sphere_silhouette.cpp scan_pipeline.cpp svbrdf_comparison.cpp blas_gemm.cpp randomized_svd.cpp dfmf_compress.cpp btf_resample.cpp btf_hole_fill.cpp btf_scan.cpp synthetic_btf_capture.cpp)
-target_include_directories(spax_fit PUBLIC ${CMAKE_SOURCE_DIR})
 # The streamed SVD's products (fit/blas_gemm.hpp): kernels picked at run time for the CPU.
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 # OpenCV (core, imgproc; Debian has no CMake config for the contrib build) finds a sphere's

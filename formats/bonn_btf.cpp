@@ -6,6 +6,7 @@
 
 #include "formats/atomic_file.hpp"
 #include "formats/text_lines.hpp"
+#include "spax/version.hpp"
 #include "spectral/error.hpp"
 
 namespace spax {
@@ -110,7 +111,7 @@ void write_bonn_dfmf(const std::filesystem::path& path, const DfmfBtf& btf, bool
   std::string out(kSignature, kSignatureSize);
   std::string h;  // the header after its size field
   put(h, std::uint32_t{4});
-  put_text(h, "spax " SPAX_VERSION, 80), put_text(h, "", 80), put_text(h, "", 80);
+  put_text(h, "spax " SPAX_VERSION_STRING, 80), put_text(h, "", 80), put_text(h, "", 80);
   put(h, btf.ppmm);
   for (int c = 0; c < 3; ++c) put(h, 1.0f);
   put(h, std::uint32_t{btf.cosine_in_data ? 1u : 0u});

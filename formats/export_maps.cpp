@@ -7,6 +7,7 @@
 #include "formats/grid_mesh.hpp"
 #include "formats/spectral_exr.hpp"
 #include "render/ward_ggx_fit.hpp"
+#include "spax/version.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 #include "spectral/observer.hpp"
@@ -102,7 +103,7 @@ void write_normal_map_exr(const std::filesystem::path& path, const ExportMaps& m
 }
 
 void write_mesh_ply(const std::filesystem::path& folder, const Material& material) {
-  write_file_atomically(folder / "mesh.ply", grid_mesh_ply(grid_mesh(material.heightfield, false), "spax " SPAX_VERSION " heightfield of " + material.name + ", metres, z up"));
+  write_file_atomically(folder / "mesh.ply", grid_mesh_ply(grid_mesh(material.heightfield, false), "spax " SPAX_VERSION_STRING " heightfield of " + material.name + ", metres, z up"));
 }
 
 std::pair<double, double> axis_aligned_alpha(double ax, double ay, double phi) {

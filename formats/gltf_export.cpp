@@ -8,6 +8,7 @@
 #include "formats/grid_mesh.hpp"
 #include "formats/image_output.hpp"
 #include "formats/json.hpp"
+#include "spax/version.hpp"
 #include "spectral/rgb_space.hpp"
 
 namespace spax {
@@ -90,7 +91,7 @@ ExportReport export_gltf(const std::filesystem::path& dir, const Material& mater
 
   Json j;
   j.begin_object();
-  j.key("asset").begin_object().key("version").value("2.0").key("generator").value(std::string("spax ") + SPAX_VERSION);
+  j.key("asset").begin_object().key("version").value("2.0").key("generator").value(std::string("spax ") + SPAX_VERSION_STRING);
   j.key("extras").begin_object().key("spax").begin_object();
   j.key("material").value(material.name).key("representation").value(s->type()).key("ward_variant").value(ward_variant_name(s->variant()));
   j.key("illuminant").value(options.illuminant);

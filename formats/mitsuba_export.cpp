@@ -4,6 +4,7 @@
 
 #include "formats/atomic_file.hpp"
 #include "formats/xml_writer.hpp"
+#include "spax/version.hpp"
 
 namespace spax {
 namespace {
@@ -50,7 +51,7 @@ ExportReport export_mitsuba(const std::filesystem::path& dir, const Material& ma
   write_colour_exr(work / "specular.exr", maps, [&](std::size_t t) { return Eigen::Vector3f(maps.f0[t] * maps.ks[t]); });
 
   XmlWriter x("scene", {{"version", "0.6.0"}});
-  x.comment(x.root(), " spax " SPAX_VERSION " export of '" + material.name + "'. Exact: the Ward lobe (" + ward_variant_name(s.variant()) + " as the ward plugin's '" +
+  x.comment(x.root(), " spax " SPAX_VERSION_STRING " export of '" + material.name + "'. Exact: the Ward lobe (" + ward_variant_name(s.variant()) + " as the ward plugin's '" +
                           mitsuba_variant(s.variant()) + "' variant, alphaU and alphaV per texel), the Lambert diffuse, the displaced mesh (mesh.ply, metres). " +
                           "Approximate: colours are kd and ks under " + options.illuminant + " in linear sRGB (bitmaps are RGB; the spectra are not here); " +
                           "the ward plugin has no Fresnel, so specularReflectance is ks times F0 (exact at normal incidence" + (s.fresnel() ? "" : ", and everywhere for this material") +
@@ -92,7 +93,7 @@ ExportReport export_mitsuba3(const std::filesystem::path& dir, const Material& m
   write_normal_map_exr(work / "normal.exr", maps);
 
   XmlWriter x("scene", {{"version", "3.0.0"}});
-  x.comment(x.root(), " spax " SPAX_VERSION " export of '" + material.name + "'. Exact: the Beckmann distribution inside Ward's lobe (alpha_u, alpha_v per texel), " +
+  x.comment(x.root(), " spax " SPAX_VERSION_STRING " export of '" + material.name + "'. Exact: the Beckmann distribution inside Ward's lobe (alpha_u, alpha_v per texel), " +
                           "the Lambert diffuse, the fitted shading normals (normalmap, tangent space along the mesh's u), the displaced mesh (mesh.ply, metres). " +
                           "Approximate: roughconductor's Smith masking is not Ward's normalisation (" + ward_variant_name(s.variant()) + "); colours are kd and ks " +
                           "under " + options.illuminant + " in linear sRGB (RGB bitmaps, upsampled by spectral variants; the spectra are not here); the Fresnel " +

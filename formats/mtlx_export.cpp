@@ -2,6 +2,7 @@
 
 #include "formats/atomic_file.hpp"
 #include "formats/xml_writer.hpp"
+#include "spax/version.hpp"
 
 namespace spax {
 
@@ -23,7 +24,7 @@ ExportReport export_mtlx(const std::filesystem::path& dir, const Material& mater
 
   XmlWriter x("materialx", {{"version", "1.38"}, {"colorspace", "lin_rec709"}});
   const auto root = x.root();
-  x.comment(root, " spax " SPAX_VERSION " export of '" + material.name + "' (" + ward_variant_name(s.variant()) + "). Exact: spax's Schlick Fresnel " +
+  x.comment(root, " spax " SPAX_VERSION_STRING " export of '" + material.name + "' (" + ward_variant_name(s.variant()) + "). Exact: spax's Schlick Fresnel " +
                       "(generalized_schlick_bsdf, exponent 5), the Lambert diffuse (Oren-Nayar at roughness 0), the fitted shading normals and the " +
                       "Ward frame's axes (tangent.exr). Approximate: colours are kd and ks under " + options.illuminant +
                       " in linear Rec.709 (the spectra are not here); each Ward lobe is the GGX lobe of a numerical fit, scale folded into " +

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "formats/atomic_file.hpp"
+#include "spax/version.hpp"
 
 namespace spax {
 namespace {
@@ -36,7 +37,7 @@ ExportReport export_pbrt(const std::filesystem::path& dir, const Material& mater
 
   std::ostringstream p;
   p.precision(6);
-  p << "# spax " SPAX_VERSION " export of '" << material.name << "' for pbrt-v4: Include it in a scene (it names the material \"spax\" and adds the shape).\n"
+  p << "# spax " SPAX_VERSION_STRING " export of '" << material.name << "' for pbrt-v4: Include it in a scene (it names the material \"spax\" and adds the shape).\n"
     << "# Exact: the displaced mesh (mesh.ply, metres, z up), the Lambert diffuse colour, the fitted shading normals (normal.exr, tangent space along u).\n"
     << "# Approximate: pbrt has Trowbridge-Reitz (GGX) only, so each " << ward_variant_name(s.variant()) << " Ward lobe is the GGX lobe of a numerical\n"
     << "#   fit (relative RMSE " << maps.lobe_error_mean << " mean, " << maps.lobe_error_max << " max; " << maps.identity_error_mean << " with alpha_GGX = alpha_Ward);\n"

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include "formats/install_layout.hpp"
 #include "formats/photo_plugin.h"
 #include "spectral/error.hpp"
 
@@ -22,18 +23,11 @@ struct Plugin {
   std::string problem;  // why it could not be loaded
 };
 
-std::filesystem::path executable_folder() {
-  std::error_code ec;
-  return std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
-}
-
-// $SPAX_PHOTO_PLUGIN, else beside the executable (the build tree), else ../lib/spax/ (installed).
+// $SPAX_PHOTO_PLUGIN, else lib/spax/ beside the spax library (build tree and install alike).
 Plugin load_plugin() {
   std::vector<std::filesystem::path> candidates;
   if (const char* env = std::getenv("SPAX_PHOTO_PLUGIN"); env && *env) candidates.emplace_back(env);
-  const std::filesystem::path exe = executable_folder();
-  candidates.push_back(exe / "libspax_photo.so");
-  candidates.push_back(exe.parent_path() / "lib" / "spax" / "libspax_photo.so");
+  candidates.push_back(spax_plugin_folder() / "libspax_photo.so");
   Plugin p;
   for (const auto& c : candidates) {
     if (!std::filesystem::exists(c)) continue;

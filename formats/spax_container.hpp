@@ -13,10 +13,11 @@
 #include "formats/atomic_file.hpp"
 #include "formats/sha256.hpp"
 #include "formats/xml_tree.hpp"
+#include "spax/version.hpp"
 
 namespace spax {
 
-inline constexpr std::uint16_t kSpaxMajor = 1, kSpaxMinor = 0;
+inline constexpr std::uint16_t kSpaxMajor = SPAX_FORMAT_VERSION_MAJOR, kSpaxMinor = SPAX_FORMAT_VERSION_MINOR;
 
 enum class Dtype : std::uint8_t { F32, F16, U8, U16 };
 std::size_t dtype_size(Dtype dtype);

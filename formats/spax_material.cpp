@@ -11,11 +11,8 @@
 #include "render/btf_representation.hpp"
 #include "render/dichromatic.hpp"
 #include "render/svbrdf_ward.hpp"
+#include "spax/version.hpp"
 #include "spectral/error.hpp"
-
-#ifndef SPAX_VERSION
-#define SPAX_VERSION "unknown"
-#endif
 
 namespace spax {
 namespace {
@@ -132,7 +129,7 @@ std::shared_ptr<const Representation> read_btf_representation(const SpaxReader& 
 
 }  // namespace
 
-std::string spax_version_string() { return "spax " SPAX_VERSION; }
+std::string spax_version_string() { return "spax " SPAX_VERSION_STRING; }
 
 void write_spax(const std::filesystem::path& path, const Material& material, const SpaxWriteOptions& options) {
   const auto* svbrdf = dynamic_cast<const SvbrdfWard*>(&material.primary());

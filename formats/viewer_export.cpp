@@ -44,7 +44,7 @@ void write_viewer(const std::filesystem::path& dir, const Material& material, co
   std::vector<SampledSpectrum> spds;
   for (const std::string& name : options.illuminants) spds.push_back(illuminant_by_name(name));
   if (!std::filesystem::is_regular_file(options.three_js))
-    throw InputError(options.three_js.string() + ": three.js (three.min.js) not found; run scripts/setup (npm), or set SPAX_THREE_JS");
+    throw InputError(options.three_js.string() + ": three.js (three.min.js) not found: this spax is installed without its share/spax/ folder, or was built before npm installed three (scripts/setup); SPAX_THREE_JS may name a three.min.js (r160)");
   const std::string three = detail::read_text_file(options.three_js);
   AtomicFolder folder(dir);
   const std::filesystem::path& work = folder.path();

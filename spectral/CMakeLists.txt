@@ -1,8 +1,11 @@
 add_library(spax_spectral
   wavelength_grid.cpp spectrum.cpp embedded_data.cpp ${CMAKE_BINARY_DIR}/generated/embedded_data.cpp
   observer.cpp illuminant.cpp colorimetry.cpp color_spaces.cpp rgb_space.cpp reflectance_rgb.cpp
-  chromatic_adaptation.cpp delta_e.cpp cct.cpp upsampling.cpp linear_basis.cpp sensor.cpp hdr_merge.cpp camera_response.cpp spectral_reconstruction.cpp photon_transfer.cpp colour_correction.cpp)
-target_include_directories(spax_spectral PUBLIC ${CMAKE_SOURCE_DIR})
+  chromatic_adaptation.cpp delta_e.cpp cct.cpp upsampling.cpp linear_basis.cpp sensor.cpp hdr_merge.cpp camera_response.cpp spectral_reconstruction.cpp photon_transfer.cpp colour_correction.cpp version.cpp)
+# In the build tree, headers are included as "spectral/x.hpp" from the source root; installed,
+# they are include/spax/spectral/x.hpp, and users include <spax/spectral/x.hpp> (docs/api.md).
+target_include_directories(spax_spectral PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/spax>)
 target_link_libraries(spax_spectral PUBLIC Eigen3::Eigen)
 # The merge kernel's branch-free loops need the compiler to evaluate both sides of a select
 # (no floating-point traps or errno are used anywhere in spax).
