@@ -76,6 +76,7 @@ add_subdirectory(fit)
 add_subdirectory(formats)
 add_subdirectory(cli)
 add_subdirectory(bench)
+add_subdirectory(python)
 include(cmake/Install.cmake)
 
 enable_testing()

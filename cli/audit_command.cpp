@@ -23,22 +23,21 @@ const char* kAuditHelp =
     "the material whose filtered texels lie in one region (elsewhere a pixel mixes regions or background).\n";
 }
 
-int run_audit(const std::vector<std::string>& argv, const std::string& shown_as) {
+std::vector<OptionSpec> audit_option_specs() {
   std::vector<OptionSpec> specs = {{"--illuminants", true}, {"--rgb-space", true}, {"--rgb-method", true},
                                    {"--size", true},        {"--light-theta", true}, {"--filter", true}, {"--spp", true}, {"--quiet", false}, output_option("-o", OutputKind::Folder)};
   for (const auto& s : material_options()) specs.push_back(s);
-  const Args args(argv, 2, specs, "spax audit");
-  if (args.help()) return std::cout << kAuditHelp, 0;
-  if (args.positional().size() != 1) throw InputError("spax audit: give one MATERIAL (see --help)");
-  const std::string out = args.required("-o");
+  return specs;
+}
 
-  std::vector<SampledSpectrum> illuminants;
+AuditJob parse_audit_job(const Args& args) {
+  AuditJob job;
   for (const std::string& name : split_list(args.get_or("--illuminants", "A,D65,F4,HP1,LED-B3")))
-    illuminants.push_back(illuminant_from_argument(name));
-  AuditOptions options;
+    job.illuminants.push_back(illuminant_from_argument(name));
+  AuditOptions& options = job.options;
   options.rgb_space = &RgbSpace::by_name(args.get_or("--rgb-space", "srgb"));
-  const std::string method = args.get_or("--rgb-method", "naive");
-  options.rgb_method = parse_rgb_method(method);
+  job.rgb_method = args.get_or("--rgb-method", "naive");
+  options.rgb_method = parse_rgb_method(job.rgb_method);
   options.camera = parse_camera(args, 400);
   RenderOptions sampling;
   parse_sampling(args, sampling, 4);
@@ -48,12 +47,25 @@ int run_audit(const std::vector<std::string>& argv, const std::string& shown_as)
     if (!(deg >= 0 && deg < 90)) throw InputError("--light-theta " + *t + ": the light must be above the horizon, in [0, 90)");
     options.light_theta = deg * M_PI / 180;
   }
+  return job;
+}
 
+AuditReport audit_report(const Material& material, const std::string& shown_as, bool patches, const AuditJob& job) {
+  return {shown_as, job.options.rgb_space->name, job.rgb_method, patches, job.options.light_theta * 180 / M_PI, 0.0,
+          audit_material(material, job.illuminants, job.options)};
+}
+
+int run_audit(const std::vector<std::string>& argv, const std::string& shown_as) {
+  const Args args(argv, 2, audit_option_specs(), "spax audit");
+  if (args.help()) return std::cout << kAuditHelp, 0;
+  if (args.positional().size() != 1) throw InputError("spax audit: give one MATERIAL (see --help)");
+  const std::string out = args.required("-o");
+
+  AuditJob job = parse_audit_job(args);
   const Material material = load_material(args.positional()[0], args);
   Progress progress("auditing", args.flag("--quiet"));
-  options.progress = [&](double f) { progress.update(f); };
-  AuditReport report{shown_as.empty() ? args.positional()[0] : shown_as, options.rgb_space->name, method, args.positional()[0] == "builtin:chart",
-                     options.light_theta * 180 / M_PI, 0.0, audit_material(material, illuminants, options)};
+  job.options.progress = [&](double f) { progress.update(f); };
+  const AuditReport report = audit_report(material, shown_as.empty() ? args.positional()[0] : shown_as, args.positional()[0] == "builtin:chart", job);
   write_audit_report(out, report);
   if (!args.flag("--quiet"))
     for (const auto& a : report.illuminants)

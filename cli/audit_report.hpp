@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
 #include "render/audit.hpp"
 
 namespace spax::cli {
@@ -18,6 +19,17 @@ struct AuditReport {
 };
 
 std::string audit_json(const AuditReport& report);
+
+// `spax audit`'s options and their parsing, shared with the Python module's audit().
+struct AuditJob {
+  std::vector<SampledSpectrum> illuminants;
+  AuditOptions options;
+  std::string rgb_method;  // as given
+};
+std::vector<OptionSpec> audit_option_specs();
+AuditJob parse_audit_job(const Args& args);
+// The audit of a material; `patches` for charts (the JSON says "patches" rather than "regions").
+AuditReport audit_report(const Material& material, const std::string& shown_as, bool patches, const AuditJob& job);
 void write_audit_report(const std::filesystem::path& directory, const AuditReport& report);
 
 }  // namespace spax::cli

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "formats/spectral_exr.hpp"
 #include "render/renderer.hpp"
 
 namespace spax::cli {
@@ -36,6 +37,17 @@ RgbMethod parse_rgb_method(const std::string& text);
 Camera parse_camera(const Args& args, std::size_t default_size);
 // --filter bilinear|nearest and --spp N (1..256) into options; default_spp when --spp is not given.
 void parse_sampling(const Args& args, RenderOptions& options, unsigned default_spp);
+
+// `spax render`'s options, their parsing (what the Python module's render() shares: the same
+// options and messages), and the EXR's channels: X, Y, Z and, with alpha, A (the share of rays that hit).
+struct RenderJob {
+  std::vector<Light> lights;
+  Camera camera;
+  RenderOptions options;
+};
+std::vector<OptionSpec> render_option_specs();
+RenderJob parse_render_job(const Args& args, unsigned default_spp);
+ChannelImage render_channels(const RenderResult& result, bool alpha);
 
 // Shared text of `spax help`.
 std::string overview_help();

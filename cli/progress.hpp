@@ -1,12 +1,21 @@
 // A one-line progress display on stderr for long commands: shown only on a terminal and
-// without --quiet, so logs and pipes stay clean.
+// without --quiet, so logs and pipes stay clean. A listener, when set (the Python module's
+// progress callbacks), receives every update instead.
 #pragma once
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include <unistd.h>
 
 namespace spax::cli {
+
+using ProgressListener = std::function<void(const std::string& label, double fraction)>;
+// Set around one command by its caller (single-threaded set and reset; updates may come from workers).
+inline ProgressListener& progress_listener() {
+  static ProgressListener listener;
+  return listener;
+}
 
 class Progress {
 public:
@@ -15,6 +24,7 @@ public:
     if (enabled_ && shown_) std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size() + 12), "");
   }
   void update(double fraction) {
+    if (const ProgressListener& listener = progress_listener()) return listener(label_, fraction);
     if (!enabled_) return;
     std::fprintf(stderr, "\r%s %5.1f %%", label_.c_str(), 100.0 * fraction);
     std::fflush(stderr);

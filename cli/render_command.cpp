@@ -90,47 +90,58 @@ Camera parse_camera(const Args& args, std::size_t default_size) {
   return camera;
 }
 
-int run_render(const std::vector<std::string>& argv) {
+std::vector<OptionSpec> render_option_specs() {
   std::vector<OptionSpec> specs = {{"--illuminant", true}, {"--light", true},     {"--intensity", true}, {"--view", true},
                                    {"--camera", true},     {"--mode", true},      {"--rgb-space", true}, {"--rgb-method", true},
                                    {"--size", true},       {"--filter", true},    {"--spp", true},       {"--no-shadows", false},
                                    {"--no-adapt", false},  {"--quiet", false},
                                    output_option("-o", OutputKind::File)};
   for (const auto& s : material_options()) specs.push_back(s);
-  const Args args(argv, 2, specs, "spax render");
+  return specs;
+}
+
+RenderJob parse_render_job(const Args& args, unsigned default_spp) {
+  RenderJob job;
+  const SampledSpectrum spd = illuminant_from_argument(args.required("--illuminant"));
+  const double intensity = args.get("--intensity") ? parse_real(*args.get("--intensity"), "--intensity") : 1.0;
+  job.lights = {parse_light(args.get_or("--light", "dir:45,0"), spd, intensity)};
+  job.camera = parse_camera(args, 512);
+  const std::string mode = args.get_or("--mode", "spectral");
+  if (mode == "rgb") job.options.mode = RenderMode::Rgb;
+  else if (mode != "spectral") throw InputError("--mode '" + mode + "': use spectral or rgb");
+  job.options.rgb_space = &RgbSpace::by_name(args.get_or("--rgb-space", "srgb"));
+  job.options.rgb_method = parse_rgb_method(args.get_or("--rgb-method", "naive"));
+  job.options.shadows = !args.flag("--no-shadows");
+  parse_sampling(args, job.options, default_spp);
+  return job;
+}
+
+ChannelImage render_channels(const RenderResult& result, bool alpha) {
+  ChannelImage image{result.width, result.height, alpha ? std::vector<std::string>{"X", "Y", "Z", "A"} : std::vector<std::string>{"X", "Y", "Z"}, {}};
+  image.values.reserve(result.xyz.size() * (alpha ? 4 : 3));
+  for (std::size_t i = 0; i < result.xyz.size(); ++i) {
+    const Eigen::Vector3f& p = result.xyz[i];
+    image.values.insert(image.values.end(), {p.x(), p.y(), p.z()});
+    if (alpha) image.values.push_back(result.coverage[i]);
+  }
+  return image;
+}
+
+int run_render(const std::vector<std::string>& argv) {
+  const Args args(argv, 2, render_option_specs(), "spax render");
   if (args.help()) return std::cout << kRenderHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax render: give one MATERIAL (see --help)");
   const std::string out = args.required("-o");
   const std::string ext = std::filesystem::path(out).extension().string();
   if (ext != ".png" && ext != ".exr") throw InputError("spax render: -o " + out + ": the output must end in .png or .exr");
 
-  const SampledSpectrum spd = illuminant_from_argument(args.required("--illuminant"));
-  const double intensity = args.get("--intensity") ? parse_real(*args.get("--intensity"), "--intensity") : 1.0;
-  const std::vector<Light> lights = {parse_light(args.get_or("--light", "dir:45,0"), spd, intensity)};
-  const Camera camera = parse_camera(args, 512);
-  RenderOptions options;
-  const std::string mode = args.get_or("--mode", "spectral");
-  if (mode == "rgb") options.mode = RenderMode::Rgb;
-  else if (mode != "spectral") throw InputError("--mode '" + mode + "': use spectral or rgb");
-  options.rgb_space = &RgbSpace::by_name(args.get_or("--rgb-space", "srgb"));
-  options.rgb_method = parse_rgb_method(args.get_or("--rgb-method", "naive"));
-  options.shadows = !args.flag("--no-shadows");
-  parse_sampling(args, options, ext == ".png" ? 4 : 1);
-
+  RenderJob job = parse_render_job(args, ext == ".png" ? 4 : 1);
   const Material material = load_material(args.positional()[0], args);
   Progress progress("rendering", args.flag("--quiet"));
-  options.progress = [&](double f) { progress.update(f); };
-  const RenderResult result = render(material, camera, lights, options);
+  job.options.progress = [&](double f) { progress.update(f); };
+  const RenderResult result = render(material, job.camera, job.lights, job.options);
   if (ext == ".exr") {
-    const bool alpha = options.samples_per_pixel > 1;
-    ChannelImage image{result.width, result.height, alpha ? std::vector<std::string>{"X", "Y", "Z", "A"} : std::vector<std::string>{"X", "Y", "Z"}, {}};
-    image.values.reserve(result.xyz.size() * (alpha ? 4 : 3));
-    for (std::size_t i = 0; i < result.xyz.size(); ++i) {
-      const Eigen::Vector3f& p = result.xyz[i];
-      image.values.insert(image.values.end(), {p.x(), p.y(), p.z()});
-      if (alpha) image.values.push_back(result.coverage[i]);
-    }
-    write_channel_exr(out, image);
+    write_channel_exr(out, render_channels(result, job.options.samples_per_pixel > 1));
   } else {
     const DisplayTransform display;
     write_png(out, result.width, result.height, display_pixels(result, display, !args.flag("--no-adapt")));

@@ -45,3 +45,14 @@ add_executable(spax_btf_memory_check btf_memory_check.cpp)
 target_link_libraries(spax_btf_memory_check PRIVATE spax_fit spax_render spax_spectral)
 add_test(NAME btf.memory COMMAND spax_btf_memory_check)
 set_tests_properties(btf.memory PROPERTIES SKIP_RETURN_CODE 77)
+
+# The Python module (python3-pytest): tests/python/, against the module in the build tree.
+if(TARGET spax_python)
+  add_test(NAME python.module COMMAND ${SPAX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SPAX_PYTHON_DIR};SPAX=$<TARGET_FILE:spax>;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# Installing: a moved `cmake --install` prefix used by examples/ through find_package(spax) and by
+# Python; the Debian package unpacked into a scratch root.
+add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/find_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
