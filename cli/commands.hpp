@@ -30,6 +30,7 @@ int run_fit_images(const std::vector<std::string>& argv);
 int run_lights(const std::vector<std::string>& argv);
 int run_export(const std::vector<std::string>& argv);
 int run_view(const std::vector<std::string>& argv);
+int run_fit_brdf(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
 Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);

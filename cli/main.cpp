@@ -35,6 +35,7 @@ std::string overview_help() {
          "  scan              a capture → measured spectral SVBRDF (.spax): HDR, calibration, geometry, fit\n"
          "  lights            light directions (and intensities) from a mirror sphere in dome images\n"
          "  fit-images        single-view multi-light images (dome, RTI) → normals and a material\n"
+         "  fit-brdf          a measured BRDF (gonioreflectometer points, MERL table) → a fitted material\n"
          "  export            a material for another renderer: glTF 2.0 (mesh, textures, Ward as fitted GGX)\n"
          "  view              a static web page that relights the material spectrally (WebGL, three.js)\n"
          "  demo              builtin:tile → simulate → scan → audit → compare with the truth (report.json, index.html)\n"
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
     if (args[1] == "lights") return spax::cli::run_lights(args);
     if (args[1] == "export") return spax::cli::run_export(args);
     if (args[1] == "view") return spax::cli::run_view(args);
+    if (args[1] == "fit-brdf") return spax::cli::run_fit_brdf(args);
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {

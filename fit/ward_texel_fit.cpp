@@ -248,13 +248,24 @@ WardTexelFit fit_ward_texel(const WardObservations& obs, const WardShape& start,
   bool converged = false;
   const double lo = std::log(set.min_alpha), hi = std::log(set.max_alpha);
   for (; it < set.max_iterations && !converged; ++it) {
+    // Isotropic: ln αy moves with ln αx, so the step is taken in θ = P u (P adds u3 to θ4).
     Mat6 h = ev.hessian;
-    if (!set.fresnel) h(5, 5) = 1, h.row(5).head<5>().setZero(), h.col(5).head<5>().setZero();
+    Vec6 gradient = ev.gradient;
+    if (set.isotropic) {
+      Mat6 p = Mat6::Identity();
+      p(4, 3) = 1, p(4, 4) = 0;
+      h = p.transpose() * h * p, gradient = p.transpose() * gradient;
+    }
+    auto freeze = [&](int j) { h.row(j).setZero(), h.col(j).setZero(), h(j, j) = 1, gradient(j) = 0; };
+    if (!set.fresnel) freeze(5);
+    if (!set.fit_normal) freeze(0), freeze(1);
+    if (set.isotropic) freeze(2), freeze(4);
     bool stepped = false;
     while (lambda < 1e12) {
       Mat6 damped = h;
       for (int j = 0; j < kParams; ++j) damped(j, j) += lambda * std::max(h(j, j), 1e-9) + 1e-12;
-      const Vec6 delta = damped.ldlt().solve(-ev.gradient);
+      Vec6 delta = damped.ldlt().solve(-gradient);
+      if (set.isotropic) delta(4) = delta(3);
       if (!delta.allFinite()) {
         lambda *= 10;
         continue;

@@ -46,6 +46,11 @@ struct WardFitSettings {
   // components in the lobe's frame, ≈ the angle between them in radians).
   double normal_prior_weight = 0;
   Eigen::Vector3d prior_normal = Eigen::Vector3d::UnitZ();
+  // The normal held at the start's (a gonioreflectometer's sample is flat and aligned); the
+  // lobe may still turn about it.
+  bool fit_normal = true;
+  // αy tied to αx (one ln α), the turn about the normal frozen: an isotropic lobe.
+  bool isotropic = false;
 };
 
 // One texel's samples laid out for the fit (structure of arrays, reused between texels).

@@ -119,7 +119,7 @@ void bind_commands(py::module_& m) {
 
   m.def("run", [](const std::string& command, const std::vector<std::string>& argv, py::object progress) {
           static const std::map<std::string, int (*)(const std::vector<std::string>&)> commands = {
-              {"scan", cli::run_scan}, {"fit-images", cli::run_fit_images}, {"simulate", cli::run_simulate}, {"view", cli::run_view},
+              {"scan", cli::run_scan}, {"fit-images", cli::run_fit_images}, {"fit-brdf", cli::run_fit_brdf}, {"simulate", cli::run_simulate}, {"view", cli::run_view},
               {"export", cli::run_export}, {"lights", cli::run_lights}, {"hdr", cli::run_hdr}, {"geometry", cli::run_geometry}};
           const auto it = commands.find(command);
           if (it == commands.end()) throw InputError("spax.run: '" + command + "' is not a command run from Python");

@@ -195,9 +195,9 @@ def audit(material: MaterialLike, illuminants: Optional[Sequence[str]] = None, o
     return Audit(json.loads(text), images)
 
 
-class Scan(NamedTuple):
+class Fitted(NamedTuple):
     material: Material
-    report: dict  #: what --report writes: each stage's figures and times
+    report: dict  #: what the command's --report writes
 
 
 def _with_report(command: str, argv: list, report: Optional[PathLike], progress: Optional[Progress]) -> dict:
@@ -209,13 +209,24 @@ def _with_report(command: str, argv: list, report: Optional[PathLike], progress:
 
 
 def scan(capture: PathLike, output: PathLike, report: Optional[PathLike] = None, progress: Optional[Progress] = None,
-         **options: Any) -> Scan:
+         **options: Any) -> Fitted:
     """`spax scan CAPTURE -o OUTPUT`: the whole measurement to a material, written to output and
     returned. Options as spax scan's: model, fresnel, threads, clusters, pitch, tile_texels,
     fill_outliers, btf_components, btf_sampling. progress(label, fraction) follows the stages."""
     argv = [os.fspath(capture)] + _options(output=output, **options)
     result = _with_report("scan", argv, report, progress)
-    return Scan(read(os.fspath(output)), result)
+    return Fitted(read(os.fspath(output)), result)
+
+
+def fit_brdf(measurement: PathLike, output: PathLike, report: Optional[PathLike] = None, **options: Any) -> Fitted:
+    """`spax fit-brdf MEASUREMENT -o OUTPUT`: a gonioreflectometer's point list (ASTM E1392-style)
+    or a MERL table fitted by one uniform material (Lambert + Ward, or Blinn-Phong), written to
+    output and returned with the fit's report (model, metric, rel_rmse per band, params).
+    Options as spax fit-brdf's: model ("ward-gm", "ward-duer", "ward", "blinn-phong", "all"),
+    fresnel, isotropic, epsilon, html."""
+    argv = [os.fspath(measurement)] + _options(output=output, **options)
+    result = _with_report("fit-brdf", argv, report, None)
+    return Fitted(read(os.fspath(output)), result)
 
 
 def fit_images(output: PathLike, images: PathLike, lights: PathLike, progress: Optional[Progress] = None,
@@ -234,6 +245,6 @@ def simulate(output: PathLike, material: str = "builtin:tile", progress: Optiona
 
 
 def run(command: str, *arguments: PathLike, progress: Optional[Progress] = None, **options: Any) -> int:
-    """Any of scan, fit-images, simulate, view, export, lights, hdr, geometry, in this process:
+    """Any of scan, fit-images, fit-brdf, simulate, view, export, lights, hdr, geometry, in this process:
     run("view", "m.spax", output="page") is `spax view m.spax -o page`."""
     return _spax.run(command, [os.fspath(a) for a in arguments] + _options(**options), progress)

@@ -191,3 +191,13 @@ def test_fit_images_of_a_lambertian_hemisphere(tmp_path):
     # The texel rows run up the image (texel row 0 at the image's bottom): flip to compare.
     err = np.degrees(np.arccos(np.clip((m.maps["normal"][::-1] * N).sum(-1), -1, 1)))[inside]
     assert np.median(err) < 0.5, np.median(err)
+
+
+def test_fit_brdf_of_a_gonioreflectometer_file(tmp_path):
+    data = HERE.parent / "data" / "gonio" / "krylon_blue.astm"
+    fitted = spax.fit_brdf(data, tmp_path / "k.spax", model="blinn-phong")
+    assert fitted.report["model"] == "blinn-phong" and fitted.report["points"] == 1439
+    assert fitted.material.representation == "dichromatic-blinn-phong"
+    assert fitted.material.maps["exponent"][0, 0] == pytest.approx(fitted.report["params"]["exponent"], rel=1e-6)
+    with pytest.raises(spax.InputError, match="--model 'phong'"):
+        spax.fit_brdf(data, tmp_path / "x.spax", model="phong")

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# spax fit-brdf on the real Cornell gonioreflectometer files (tests/data/gonio): the report's
+# fields; the fit at least as good as an independent multi-start fit of the same model and
+# metric in scipy (tests/gonio/independent_fit.py), both printed; --model all's table; the page;
+# the fitted material renders and audits; a MERL table written by numpy is read; refused input.
+. "$(dirname "$0")/lib.bash"
+HERE=$(cd "$(dirname "$0")/.." && pwd)
+DATA=$HERE/data/gonio
+
+for name in acryl_blue krylon_blue; do
+  "$SPAX" fit-brdf "$DATA/$name.astm" -o "$T/$name.spax" --report "$T/$name.json" --html "$T/$name.html" --quiet || fail "fit-brdf $name"
+  json_check "$T/$name.json" 'j["model"] == "ward-gm" and j["fresnel"] == "none" and j["points"] == 1439 and j["bands"][0] == 400 and len(j["bands"]) == 31 and len(j["rel_rmse_per_band"]) == 31 and len(j["params"]["kd"]) == 31 and "eps = 0.01" in j["metric"]'
+  "$PY" "$HERE/gonio/independent_fit.py" "$DATA/$name.astm" >"$T/$name.scipy.json" || fail "the independent fit of $name"
+  "$PY" - "$T/$name.json" "$T/$name.scipy.json" "$name" <<'PY' || fail "$name: spax's fit is worse than scipy's"
+import json, sys
+s, r = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+print(f"{sys.argv[3]}: ward-gm relative RMSE spax {s['rel_rmse']:.6f} (alpha {s['params']['alpha_x']:.4f}, {s['params']['alpha_y']:.4f}), "
+      f"scipy multi-start {r['rel_rmse']:.6f} (alpha {r['alpha_x']:.4f}, {r['alpha_y']:.4f})")
+assert s["rel_rmse"] <= r["rel_rmse"] * (1 + 1e-6), (s["rel_rmse"], r["rel_rmse"])
+PY
+  grep -q "<svg" "$T/$name.html" || fail "$name.html has no plot"
+done
+
+"$SPAX" fit-brdf "$DATA/krylon_blue.astm" -o "$T/all.spax" --model all --report "$T/all.json" >"$T/all.log" || fail "fit-brdf --model all"
+json_check "$T/all.json" 'len(j["models"]) == 7 and j["rel_rmse"] == min(m["rel_rmse"] for m in j["models"]) and {m["model"] for m in j["models"]} == {"ward-gm", "ward-duer", "ward", "blinn-phong"}'
+grep -q "blinn-phong: relative RMSE" "$T/all.log" || fail "--model all prints no table"
+"$SPAX" fit-brdf "$DATA/acryl_blue.astm" -o "$T/iso.spax" --isotropic --fresnel schlick --report "$T/iso.json" --quiet || fail "--isotropic"
+json_check "$T/iso.json" 'j["isotropic"] and j["params"]["alpha_x"] == j["params"]["alpha_y"] and j["fresnel"] == "schlick"'
+
+# The fit is a material like any other.
+"$SPAX" info "$T/krylon_blue.spax" >/dev/null || fail "spax info of the fit"
+"$SPAX" render "$T/krylon_blue.spax" --illuminant D65 --light dir:30,0 --view 30,180 --size 64x64 -o "$T/k.png" --quiet || fail "render the fit"
+"$SPAX" audit "$T/krylon_blue.spax" --illuminants A,D65,F11 --size 64x64 -o "$T/audit" --quiet || fail "audit the fit"
+json_check "$T/audit/audit.json" 'len(j["illuminants"]) == 3 and j["illuminants"][0]["deltaE00"]["mean"] > 0'
+
+# A MERL table made in numpy from a Lambertian (ρ = 0.5, 0.4, 0.3): read, fitted to kd = ρ.
+"$PY" - "$T/lambert.binary" <<'PY' || fail "writing a MERL table"
+import sys, numpy as np
+v = np.empty((3, 90, 90, 180))
+for c, rho in enumerate((0.5, 0.4, 0.3)):
+    v[c] = rho / np.pi / (1.0, 1.15, 1.66)[c] * 1500
+with open(sys.argv[1], "wb") as f:
+    np.array([90, 90, 180], np.int32).tofile(f); v.tofile(f)
+PY
+"$SPAX" fit-brdf "$T/lambert.binary" -o "$T/lambert.spax" --report "$T/lambert.json" --quiet || fail "fit-brdf of a MERL table"
+json_check "$T/lambert.json" 'j["format"] == "merl" and j["bands"] == ["R", "G", "B"] and all(abs(k - r) < 1e-9 for k, r in zip(j["params"]["kd"], (0.5, 0.4, 0.3))) and j["rel_rmse"] < 1e-9'
+
+# Refused input: the file and the line or offset, exit 2, nothing written.
+printf 'VARS theta_i,phi_i,theta_s,phi_s,500nm\n0.5,0,0.5\n' >"$T/short.astm"
+expect_error 2 "short.astm:2: 3 values, but VARS names 5 columns" -- "$SPAX" fit-brdf "$T/short.astm" -o "$T/x.spax"
+printf 'VARS theta_i,phi_i,theta_s,phi_s,500nm\n0.5,0,0.5,3,-1\n' >"$T/neg.astm"
+expect_error 2 "neg.astm:2: 500nm: BRDF -1 is negative" -- "$SPAX" fit-brdf "$T/neg.astm" -o "$T/x.spax"
+printf 'VARS theta_i,phi_i,theta_s,phi_s,500nm\n2.0,0,0.5,3,1\n' >"$T/out.astm"
+expect_error 2 "out.astm:2: theta_i 2, theta_s 0.5: a direction outside the hemisphere" -- "$SPAX" fit-brdf "$T/out.astm" -o "$T/x.spax"
+head -c 4000 "$T/lambert.binary" >"$T/cut.binary"
+expect_error 2 "cut.binary: 4000 bytes, not the 34992012 of a MERL table" -- "$SPAX" fit-brdf "$T/cut.binary" -o "$T/x.spax"
+expect_error 2 "--model 'phong': use ward-gm, ward-duer, ward, blinn-phong or all" -- "$SPAX" fit-brdf "$DATA/acryl_blue.astm" -o "$T/x.spax" --model phong
+expect_error 2 "--fresnel schlick applies to the Ward models" -- "$SPAX" fit-brdf "$DATA/acryl_blue.astm" -o "$T/x.spax" --model blinn-phong --fresnel schlick
+[ ! -e "$T/x.spax" ] || fail "a refused fit left x.spax behind"
+finish
