@@ -15,16 +15,23 @@
 #include "spectral/colorimetry.hpp"
 #include "spectral/delta_e.hpp"
 #include "spectral/error.hpp"
+#include "spectral/reflectance_integration.hpp"
 
 namespace spax::cli {
 namespace {
 
 const char* kLabHelp =
-    "usage: spax color lab --in SPECTRA [--illuminant NAME|FILE] [--observer 1931|1964] [--grid 380:780:5] [--json]\n\n"
+    "usage: spax color lab --in SPECTRA [--illuminant NAME|FILE] [--observer 1931|1964]\n"
+    "                      [--method auto|cie015|astm-e308|astm-e308-bandpass] [--grid 380:780:5] [--json]\n\n"
     "XYZ (perfect white Y = 100) and L*a*b* (reference white: the illuminant's) of each reflectance\n"
     "spectrum in SPECTRA (.csv: wavelength column then one column per spectrum; or CGATS .sp/.ti3/.cie).\n"
-    "Sums run at the grid's step (CIE 015); a reflectance is extended by its end values, an illuminant\n"
-    "is zero outside its table. Defaults: D65, 1931, 380:780:5.\n";
+    "Spectra measured at 10 or 20 nm (a regular interval above 5 nm on the grid through 360 nm) are\n"
+    "summed at their own wavelengths with ASTM E308's weighting factors, derived as ASTM E2022 does from\n"
+    "the 1 nm CMFs and illuminant (astm-e308; astm-e308-bandpass also corrects for a triangular bandpass\n"
+    "equal to the interval, for data not corrected by the instrument); other spectra are interpolated\n"
+    "to the grid and summed there (cie015: CIE 015, default grid 380:780:5). Either way a reflectance is\n"
+    "extended by its end values and an illuminant is zero outside its table. --method auto (default)\n"
+    "chooses; the output names the method. Defaults: D65, 1931.\n";
 
 const char* kDeltaEHelp =
     "usage: spax color delta-e --in PAIRS.csv [--formula 76|94|94t|cmc|cmc11|2000] [--json]\n\n"
@@ -40,23 +47,31 @@ const char* kIlluminantHelp =
 
 
 int color_lab(const std::vector<std::string>& argv) {
-  const Args args(argv, 3, {{"--in", true}, {"--illuminant", true}, {"--observer", true}, {"--grid", true}, {"--json", false}},
+  const Args args(argv, 3, {{"--in", true}, {"--illuminant", true}, {"--observer", true}, {"--method", true}, {"--grid", true}, {"--json", false}},
                   "spax color lab");
   if (args.help()) return std::cout << kLabHelp, 0;
   const SampledSpectrum illuminant = illuminant_from_argument(args.get_or("--illuminant", "D65"));
   const Observer& observer = Observer::by_name(args.get_or("--observer", "1931"));
-  const WavelengthGrid grid = args.get("--grid") ? WavelengthGrid::parse(*args.get("--grid")) : kDefaultIntegrationGrid;
-  const SpectralTable spectra = read_spectra(args.required("--in"));
-  const TristimulusWeights weights = TristimulusWeights::for_reflectance(observer, illuminant, grid);
+  std::optional<WavelengthGrid> grid;
+  if (auto g = args.get("--grid")) grid = WavelengthGrid::parse(*g);
+  const std::string path = args.required("--in");
+  const SpectralTable spectra = read_spectra(path);
+  ReflectanceIntegration integration;
+  try {
+    integration = reflectance_integration(observer, illuminant, spectra.wavelengths, args.get_or("--method", "auto"), grid);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
 
   Json json;
-  json.begin_object().key("illuminant").value(illuminant.name).key("observer").value(observer.name);
-  json.key("grid").value(grid.to_string()).key("white").numbers(weights.white.data(), 3).key("samples").begin_array();
-  std::string text = "# illuminant " + illuminant.name + ", observer " + observer.name + ", grid " + grid.to_string() + "\n";
+  json.begin_object().key("illuminant").value(illuminant.name).key("observer").value(observer.name).key("method").value(integration.method);
+  if (grid || integration.method.starts_with("cie015")) json.key("grid").value((grid ? *grid : kDefaultIntegrationGrid).to_string());
+  json.key("white").numbers(integration.white.data(), 3).key("samples").begin_array();
+  std::string text = "# illuminant " + illuminant.name + ", observer " + observer.name + ", method " + integration.method + "\n";
   text += "name,X,Y,Z,L,a,b\n";
   for (std::size_t i = 0; i < spectra.size(); ++i) {
-    const Eigen::Vector3d xyz = weights.xyz(spectra.spectrum(i));
-    const Eigen::Vector3d lab = xyz_to_lab(xyz, weights.white);
+    const Eigen::Vector3d xyz = integration.xyz(spectra.columns[i]);
+    const Eigen::Vector3d lab = xyz_to_lab(xyz, integration.white);
     json.begin_object().key("name").value(spectra.names[i]).key("XYZ").numbers(xyz.data(), 3);
     json.key("Lab").numbers(lab.data(), 3).end_object();
     text += spectra.names[i];

@@ -5,6 +5,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "cli/spectrum_source.hpp"
 #include "formats/spectra_file.hpp"
@@ -16,6 +17,7 @@
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 #include "spectral/observer.hpp"
+#include "spectral/reflectance_integration.hpp"
 #include "spectral/wavelength_grid.hpp"
 
 namespace py = pybind11;
@@ -102,20 +104,23 @@ void bind_colour(py::module_& m) {
           write_spectra(path, t, emission ? SpectraKind::Emission : SpectraKind::Reflectance);
         }, py::arg("path"), py::arg("names"), py::arg("wavelengths"), py::arg("values"), py::arg("emission") = false);
 
-  // Reflectances (rows of values on wavelengths) → XYZ (Y = 100 for the perfect diffuser) and the white.
-  m.def("reflectance_xyz", [](const Doubles& wavelengths, const Doubles& values, const std::string& illuminant, const std::string& observer, const std::string& grid) {
-          const TristimulusWeights w = TristimulusWeights::for_reflectance(Observer::by_name(observer), cli::illuminant_from_argument(illuminant),
-                                                                           grid.empty() ? kDefaultIntegrationGrid : WavelengthGrid::parse(grid));
+  // Reflectances (rows of values on wavelengths) → XYZ (Y = 100 for the perfect diffuser), the
+  // white and the method, as spax color lab computes them.
+  m.def("reflectance_xyz", [](const Doubles& wavelengths, const Doubles& values, const std::string& illuminant, const std::string& observer,
+                              const std::string& method, const std::string& grid) {
           const std::vector<double> at = wavelength_list(wavelengths);
           if (values.ndim() != 2 || values.shape(1) != wavelengths.size()) throw InputError("reflectance values must be (count, len(wavelengths))");
+          std::optional<WavelengthGrid> g;
+          if (!grid.empty()) g = WavelengthGrid::parse(grid);
+          const ReflectanceIntegration integration = reflectance_integration(Observer::by_name(observer), cli::illuminant_from_argument(illuminant), at, method, g);
           py::array_t<double> out({values.shape(0), py::ssize_t{3}});
           for (py::ssize_t i = 0; i < values.shape(0); ++i) {
-            const Eigen::Vector3d xyz = w.xyz(SampledSpectrum{"", at, {values.data(i, 0), values.data(i, 0) + values.shape(1)}});
+            const Eigen::Vector3d xyz = integration.xyz(std::vector<double>(values.data(i, 0), values.data(i, 0) + values.shape(1)));
             for (int k = 0; k < 3; ++k) *out.mutable_data(i, k) = xyz[k];
           }
-          return py::make_tuple(out, py::array_t<double>(3, w.white.data()));
-        }, py::arg("wavelengths"), py::arg("values"), py::arg("illuminant"), py::arg("observer"), py::arg("grid") = "",
-        "CIE 015 sums at the grid's step (default 380:780:5, as spax color lab); reflectances extended by their end values");
+          return py::make_tuple(out, py::array_t<double>(3, integration.white.data()), integration.method);
+        }, py::arg("wavelengths"), py::arg("values"), py::arg("illuminant"), py::arg("observer"), py::arg("method") = "auto", py::arg("grid") = "",
+        "ASTM E308 weights at 10 or 20 nm data's own wavelengths (ASTM E2022), else CIE 015 sums on the grid (default 380:780:5)");
 
   m.def("xyz_to_lab", [](const Doubles& xyz, const Doubles& white) {
           const Eigen::Vector3d w = vector3(white, "white");

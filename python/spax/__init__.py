@@ -96,26 +96,33 @@ def _reflectances(reflectance) -> tuple:
     return np.asarray(wavelengths, float), np.atleast_2d(values), values.ndim == 1
 
 
-def xyz(reflectance, illuminant: str = "D65", observer: str = "1931", grid: str = "") -> np.ndarray:
-    """CIE XYZ (Y = 100 for the perfect diffuser) of reflectances: CIE 015:2004 sums of illuminant x
-    reflectance x CMF at the grid's step ("START:END:STEP" nm, default 380:780:5, as spax color lab);
-    a reflectance is extended by its end values.
+def xyz(reflectance, illuminant: str = "D65", observer: str = "1931", method: str = "auto", grid: str = "") -> np.ndarray:
+    """CIE XYZ (Y = 100 for the perfect diffuser) of reflectances, as spax color lab computes it:
+    data measured at 10 or 20 nm summed at their own wavelengths with ASTM E308's weights (derived
+    as ASTM E2022 does; method "astm-e308", or "astm-e308-bandpass" for data not corrected for a
+    triangular bandpass), other data interpolated to a grid ("START:END:STEP" nm, default
+    380:780:5) and summed there as CIE 015 does ("cie015"); "auto" chooses. A reflectance is
+    extended by its end values.
 
     reflectance: a Spectrum, a list of Spectrum on one grid, or (wavelengths, values) with values
     of shape (n,) or (count, n). Returns (3,) or (count, 3)."""
     wavelengths, values, single = _reflectances(reflectance)
-    result, _ = _spax.reflectance_xyz(wavelengths, values, os.fspath(illuminant), observer, grid)
+    result, _, _ = _spax.reflectance_xyz(wavelengths, values, os.fspath(illuminant), observer, method, grid)
     return result[0] if single else result
 
 
 def white(illuminant: str = "D65", observer: str = "1931", grid: str = "") -> np.ndarray:
-    """XYZ of the perfect reflecting diffuser under the illuminant (Y = 100)."""
-    return _spax.reflectance_xyz(np.array([300.0, 900.0]), np.ones((1, 2)), os.fspath(illuminant), observer, grid)[1]
+    """XYZ of the perfect reflecting diffuser under the illuminant (Y = 100), CIE 015 on the grid."""
+    return _spax.reflectance_xyz(np.array([300.0, 900.0]), np.ones((1, 2)), os.fspath(illuminant), observer, "cie015", grid)[1]
 
 
-def lab(reflectance, illuminant: str = "D50", observer: str = "1931", grid: str = "") -> np.ndarray:
-    """CIELAB of reflectances under the illuminant, relative to its perfect diffuser (CIE 015:2004 §8.2.1)."""
-    return xyz_to_lab(xyz(reflectance, illuminant, observer, grid), white(illuminant, observer, grid))
+def lab(reflectance, illuminant: str = "D50", observer: str = "1931", method: str = "auto", grid: str = "") -> np.ndarray:
+    """CIELAB of reflectances under the illuminant, relative to its perfect diffuser summed the same
+    way (CIE 015:2004 §8.2.1; the method as in xyz)."""
+    wavelengths, values, single = _reflectances(reflectance)
+    result, white_xyz, _ = _spax.reflectance_xyz(wavelengths, values, os.fspath(illuminant), observer, method, grid)
+    out = xyz_to_lab(result, white_xyz)
+    return out[0] if single else out
 
 
 _FORMULAS = {

@@ -65,4 +65,30 @@ expect_error 2 "expected START:END:STEP" -- "$SPAX" color illuminant A --grid 38
 "$SPAX" color illuminant A -o "$T/no/such/dir/x.csv" && [ -s "$T/no/such/dir/x.csv" ] || fail "an output under missing folders (made as mkdir -p would)"
 expect_error 2 "y.csv: cannot be written: .*/x.csv is a file, not a folder" -- "$SPAX" color illuminant A -o "$T/no/such/dir/x.csv/y.csv"
 expect_error 2 "unknown command" -- "$SPAX" colour
+# Spectra measured at 10 nm: ASTM E308's weights at their own wavelengths by default (the method
+# named in the JSON), closer to the 5 nm data's own integral than interpolating to 5 nm first.
+TCS=$(dirname "$0")/../../data/cie_tcs_5nm.csv
+"$PY" - "$TCS" "$T/tcs10.csv" <<'PY' || fail "subsampling the CIE test colour samples"
+import sys
+rows = [l for l in open(sys.argv[1]) if l.strip() and not l.startswith("#")]
+open(sys.argv[2], "w").write(rows[0] + "".join(r for r in rows[1:] if float(r.split(",")[0]) % 10 == 0))
+PY
+"$SPAX" color lab --in "$TCS" --illuminant D50 --method astm-e308 --json >"$T/tcs5.json" || fail "color lab --method astm-e308 of 5 nm data"
+"$SPAX" color lab --in "$T/tcs10.csv" --illuminant D50 --json >"$T/tcs10.json" || fail "color lab of 10 nm data"
+"$SPAX" color lab --in "$T/tcs10.csv" --illuminant D50 --method cie015 --json >"$T/tcs10c.json" || fail "color lab --method cie015"
+json_check "$T/tcs10.json" 'j["method"].startswith("astm-e308 (ASTM E2022 weights at 10 nm, 380-780 nm") and "grid" not in j'
+json_check "$T/tcs10c.json" 'j["method"].startswith("cie015") and j["grid"] == "380:780:5"'
+"$PY" - "$T/tcs5.json" "$T/tcs10.json" "$T/tcs10c.json" <<'PY' || fail "ASTM E308 weights are not closer than interpolating to 5 nm"
+import json, sys, numpy as np
+ref, e308, cie = ([s["Lab"] for s in json.load(open(p))["samples"]] for p in sys.argv[1:4])
+d = lambda x: np.linalg.norm(np.array(x) - np.array(ref), axis=1).mean()
+print(f"CIE TCS at 10 nm under D50, mean ΔE76 to the 5 nm data's integral: ASTM E308 {d(e308):.3f}, interpolated to 5 nm {d(cie):.3f}")
+assert d(e308) < 0.9 * d(cie), (d(e308), d(cie))
+PY
+expect_error 2 "--grid applies to the cie015 method" -- "$SPAX" color lab --in "$T/tcs10.csv" --method astm-e308 --grid 380:780:5
+expect_error 2 "--method 'astm': use auto, cie015, astm-e308 or astm-e308-bandpass" -- "$SPAX" color lab --in "$T/tcs10.csv" --method astm
+printf 'wavelength_nm,a\n385,0.5\n395,0.5\n405,0.5\n415,0.6\n' >"$T/off.csv"
+expect_error 2 "off.csv: ASTM E308 weights need data at a regular whole-nm interval on the grid through 360 nm" -- "$SPAX" color lab --in "$T/off.csv" --method astm-e308
+"$SPAX" color lab --in "$T/off.csv" --json >"$T/off.json" || fail "color lab of 385-415 nm data"
+json_check "$T/off.json" 'j["method"].startswith("cie015")'
 finish
