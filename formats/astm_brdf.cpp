@@ -5,6 +5,7 @@
 
 #include "formats/brdf_measurement.hpp"
 #include "formats/merl_brdf.hpp"
+#include "formats/rgl_brdf.hpp"
 #include "formats/text_lines.hpp"
 #include "spectral/error.hpp"
 
@@ -117,6 +118,7 @@ BrdfMeasurement read_astm_brdf(const std::filesystem::path& path) {
 
 BrdfMeasurement read_brdf_measurement(const std::filesystem::path& path) {
   if (looks_like_merl(path)) return merl_measurement(read_merl(path), path.string());
+  if (looks_like_rgl(path)) return rgl_measurement(RglBrdf(path), path.string());
   return read_astm_brdf(path);
 }
 

@@ -14,7 +14,7 @@ namespace spax {
 struct BrdfMeasurement {
   std::string source;                 // the file
   std::string name;                   // the sample's name, when the file gives one
-  std::string format;                 // "astm-e1392", "merl"
+  std::string format;                 // "astm-e1392", "merl", "rgl-epfl"
   std::vector<std::string> channels;  // "400nm", ..., or "R", "G", "B", or "Y"
   std::vector<double> wavelengths;    // nm per channel when the channels are bands, else empty
   std::vector<Eigen::Vector3d> wi, wo;  // unit directions in the sample's frame (z = its normal)
@@ -30,7 +30,8 @@ struct BrdfMeasurement {
 // missing column, a direction outside the hemisphere, a negative or non-finite value.
 BrdfMeasurement read_astm_brdf(const std::filesystem::path& path);
 
-// By content: an ASTM point list, or a MERL table (sampled onto points, merl_brdf.hpp).
+// By content: an ASTM point list, a MERL table or an RGL-EPFL tensor file (both sampled onto
+// points: merl_brdf.hpp, rgl_brdf.hpp).
 BrdfMeasurement read_brdf_measurement(const std::filesystem::path& path);
 
 }  // namespace spax

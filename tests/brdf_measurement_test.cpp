@@ -11,6 +11,7 @@
 #include "fit/brdf_material.hpp"
 #include "formats/brdf_measurement.hpp"
 #include "formats/merl_brdf.hpp"
+#include "formats/rgl_brdf.hpp"
 #include "render/blinn_phong.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "render/ward.hpp"
@@ -167,4 +168,43 @@ TEST_CASE("fit-brdf's fit recovers the Ward lobe of a MERL table made from it, a
   const auto& s = dynamic_cast<const SvbrdfWard&>(m.primary());
   CHECK(s.alpha_x[5] == Approx(ax).epsilon(1e-5));
   CHECK(s.phi[0] == Approx(fit.phi).epsilon(1e-6));
+}
+
+TEST_CASE("RGL-EPFL tensor files: the real white paper is a plausible BRDF; malformed files name the offset or field") {
+  const std::filesystem::path paper = test::source_path("tests/data/gonio/paper_white_rgb.bsdf");
+  REQUIRE(looks_like_rgl(paper));
+  const RglBrdf brdf(paper);
+  CHECK_THAT(brdf.description(), Contains("paper"));
+  // Directional albedo ∫ f cos θv dω at 30° incidence, by the midpoint rule: white paper reflects
+  // most of the light, and no measured BRDF more than all of it.
+  const Eigen::Vector3d light(std::sin(M_PI / 6), 0, std::cos(M_PI / 6));
+  Eigen::Vector3d albedo = Eigen::Vector3d::Zero();
+  const int nt = 90, np = 180;
+  for (int i = 0; i < nt; ++i)
+    for (int j = 0; j < np; ++j) {
+      const double t = (i + 0.5) / nt * M_PI / 2, p = (j + 0.5) / np * 2 * M_PI;
+      const Eigen::Vector3d view(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+      albedo += brdf.brdf(light, view) * std::cos(t) * std::sin(t) * (M_PI / 2 / nt) * (2 * M_PI / np);
+    }
+  for (int c = 0; c < 3; ++c) {
+    CHECK(albedo[c] > 0.6);
+    CHECK(albedo[c] < 1.0);
+  }
+  // Nothing below the horizon; the measurement's points are its lookups.
+  CHECK(brdf.brdf(light, Eigen::Vector3d(0.1, 0, -1).normalized()).isZero());
+  const BrdfMeasurement m = rgl_measurement(brdf, "paper");
+  CHECK(m.channels == std::vector<std::string>{"R", "G", "B"});
+  CHECK(m.at(100, 1) == Approx(brdf.brdf(m.wi[100], m.wo[100])[1]));
+
+  test::TempDir dir;
+  const std::string bytes = test::read_text(paper);
+  test::write_text(dir / "cut_rgb.bsdf", bytes.substr(0, 600));
+  CHECK_THROWS_WITH(RglBrdf(dir / "cut_rgb.bsdf"), Contains("cut_rgb.bsdf: field") && Contains("runs past the end of the file"));
+  std::string renamed = bytes;
+  const std::size_t at = renamed.find("vndf");
+  renamed.replace(at, 4, "vnxf");
+  test::write_text(dir / "renamed_rgb.bsdf", renamed);
+  CHECK_THROWS_WITH(RglBrdf(dir / "renamed_rgb.bsdf"), Contains("renamed_rgb.bsdf: no field 'vndf'"));
+  test::write_text(dir / "x_spec.bsdf", bytes);
+  CHECK_THROWS_WITH(RglBrdf(dir / "x_spec.bsdf"), Contains("a spectral RGL file"));
 }

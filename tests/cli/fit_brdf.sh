@@ -2,7 +2,8 @@
 # spax fit-brdf on the real Cornell gonioreflectometer files (tests/data/gonio): the report's
 # fields; the fit at least as good as an independent multi-start fit of the same model and
 # metric in scipy (tests/gonio/independent_fit.py), both printed; --model all's table; the page;
-# the fitted material renders and audits; a MERL table written by numpy is read; refused input.
+# the fitted material renders and audits; a MERL table written by numpy and a real RGL-EPFL file
+# are read; refused input.
 . "$(dirname "$0")/lib.bash"
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 DATA=$HERE/data/gonio
@@ -44,6 +45,12 @@ with open(sys.argv[1], "wb") as f:
 PY
 "$SPAX" fit-brdf "$T/lambert.binary" -o "$T/lambert.spax" --report "$T/lambert.json" --quiet || fail "fit-brdf of a MERL table"
 json_check "$T/lambert.json" 'j["format"] == "merl" and j["bands"] == ["R", "G", "B"] and all(abs(k - r) < 1e-9 for k, r in zip(j["params"]["kd"], (0.5, 0.4, 0.3))) and j["rel_rmse"] < 1e-9'
+
+# A real RGL-EPFL measurement (white paper): read, sampled, fitted.
+"$SPAX" fit-brdf "$DATA/paper_white_rgb.bsdf" -o "$T/paper.spax" --report "$T/paper.json" --quiet || fail "fit-brdf of an RGL file"
+json_check "$T/paper.json" 'j["format"] == "rgl-epfl" and j["points"] == 10421 and j["bands"] == ["R", "G", "B"] and 0 < j["rel_rmse"] < 1 and j["model"] == "ward-gm"'
+head -c 700 "$DATA/paper_white_rgb.bsdf" >"$T/cut_rgb.bsdf"
+expect_error 2 "cut_rgb.bsdf: field '.*' at offset [0-9]+ .* runs past the end of the file" -- "$SPAX" fit-brdf "$T/cut_rgb.bsdf" -o "$T/x.spax"
 
 # Refused input: the file and the line or offset, exit 2, nothing written.
 printf 'VARS theta_i,phi_i,theta_s,phi_s,500nm\n0.5,0,0.5\n' >"$T/short.astm"

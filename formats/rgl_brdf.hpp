@@ -1,0 +1,38 @@
+// RGL-EPFL's measured isotropic RGB BRDFs (Dupuy & Jakob 2018, "An Adaptive Parameterization for
+// Efficient Material Acquisition and Rendering"): Mitsuba tensor files (`*_rgb.bsdf`, version
+// 1.0) holding the NDF, the projected area σ, the visible-NDF warp and the RGB slices over the
+// warped domain, evaluated as the authors' reader powitacq_rgb does; sampled onto points for
+// fit-brdf. Anisotropic and spectral (`*_spec.bsdf`) files are refused by name.
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "formats/brdf_measurement.hpp"
+
+namespace spax {
+
+class RglBrdf {
+public:
+  // InputError naming the file and the field or offset for anything malformed.
+  explicit RglBrdf(const std::filesystem::path& path);
+  ~RglBrdf();
+  RglBrdf(RglBrdf&&) noexcept;
+  // f_r (1/sr, linear sRGB) for light direction `light` and view direction `view` (z = normal).
+  Eigen::Vector3d brdf(const Eigen::Vector3d& light, const Eigen::Vector3d& view) const;
+  const std::string& description() const;
+
+private:
+  struct Data;
+  std::unique_ptr<Data> data_;
+};
+
+bool looks_like_rgl(const std::filesystem::path& path);  // starts with "tensor_file\0"
+
+// The BRDF on a grid of points: lights at θ = 0°, 5°, ..., 80° (φ = 0: the BRDF is isotropic),
+// views at θ = 0°, 5°, ..., 85° and φ every 10°.
+BrdfMeasurement rgl_measurement(const RglBrdf& brdf, const std::string& source);
+
+}  // namespace spax
