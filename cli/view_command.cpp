@@ -7,23 +7,23 @@
 #include "cli/material_source.hpp"
 #include "formats/install_layout.hpp"
 #include "formats/viewer_export.hpp"
-#include "render/nearest_svbrdf.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {
 namespace {
 
 const char* kViewHelp =
-    "usage: spax view MATERIAL.spax -o DIR [--illuminants NAME,NAME,...] [--approximate] [--quiet]\n\n"
+    "usage: spax view MATERIAL.spax -o DIR [--illuminants NAME,NAME,...] [--quiet]\n\n"
     "Writes a self-contained static page (open DIR/index.html; no network) that draws the material\n"
-    "with WebGL: the displaced heightfield, Lambert + Ward + Schlick as spax renders them, the light\n"
-    "dragged with the mouse, an illuminant menu (default D65,A,FL4,HP1,LED-B3) carrying the renderer's\n"
+    "with WebGL: the displaced heightfield, Lambert + Ward + Schlick or the dichromatic Blinn-Phong\n"
+    "model as spax renders them, the light dragged with the mouse, an illuminant menu (default\n"
+    "D65,A,FL4,HP1,LED-B3) carrying the renderer's\n"
     "exact per-texel XYZ triples for each, so switching light is exact spectral relighting; and the RGB\n"
     "pipeline's result with a ΔE00 map beside it. URL parameters fix a view for links and tests:\n"
     "?illuminant=A&light=THETA,PHI&view=THETA,PHI&size=WxH&mode=spectral|rgb|compare&filter=bilinear|nearest\n"
     "(degrees; texels filtered as spax render --filter, one ray per pixel as --spp 1).\n"
     "three.js is this installation's share/spax/three.min.js, or the one SPAX_THREE_JS names.\n"
-    "Lambert + Ward SVBRDFs only; --approximate shows a dichromatic material as its nearest one (see spax export --help).\n";
+    "Lambert + Ward SVBRDFs and dichromatic materials, each exactly (BTFs are not viewed yet).\n";
 
 }  // namespace
 
@@ -47,8 +47,9 @@ int run_view(const std::vector<std::string>& argv) {
   }
   const char* env = std::getenv("SPAX_THREE_JS");
   options.three_js = env && *env ? std::filesystem::path(env) : spax_data_folder() / "three.min.js";
-  Material material = load_material(args.positional()[0], args);
-  if (args.flag("--approximate")) material = nearest_svbrdf(material);
+  if (args.flag("--approximate"))
+    throw InputError("--approximate: spax view shows a dichromatic material exactly; the Ward approximation is for the exports (spax export --approximate)");
+  const Material material = load_material(args.positional()[0], args);
   write_viewer(out, material, options);
   if (!args.flag("--quiet")) std::cout << out << "/index.html: " << material.name << " under " << options.illuminants.size() << " illuminants\n";
   return 0;

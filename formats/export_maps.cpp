@@ -16,14 +16,18 @@
 
 namespace spax {
 
+void check_export_grid(const Material& material, const Representation& maps, const std::filesystem::path& out) {
+  if (material.heightfield.width() != maps.width() || material.heightfield.height() != maps.height())
+    throw InputError(out.string() + ": the material's maps and heightfield differ in size");
+  if (maps.width() < 2 || maps.height() < 2) throw InputError(out.string() + ": an exported grid mesh needs at least 2 × 2 texels");
+}
+
 const SvbrdfWard& exportable_svbrdf(const Material& material, const std::filesystem::path& out, const std::string& target) {
   const auto* s = dynamic_cast<const SvbrdfWard*>(&material.primary());
   if (!s)
     throw InputError(out.string() + ": " + target + " takes Lambert + Ward SVBRDFs only; this material's '" + material.primary().type() +
                      "' representation would be lost");
-  if (material.heightfield.width() != s->width() || material.heightfield.height() != s->height())
-    throw InputError(out.string() + ": the material's maps and heightfield differ in size");
-  if (s->width() < 2 || s->height() < 2) throw InputError(out.string() + ": an exported grid mesh needs at least 2 × 2 texels");
+  check_export_grid(material, *s, out);
   return *s;
 }
 

@@ -46,8 +46,10 @@ struct ExportReport {
   std::vector<std::string> files;
 };
 
+// InputError unless the maps and the heightfield agree in size and make a grid mesh (≥ 2 × 2).
+void check_export_grid(const Material& material, const Representation& maps, const std::filesystem::path& out);
 // The Lambert + Ward SVBRDF of a material an export of `target` to `out` can hold; InputError
-// naming what would be lost otherwise (and if maps and heightfield differ in size).
+// naming what would be lost otherwise (and check_export_grid's).
 const SvbrdfWard& exportable_svbrdf(const Material& material, const std::filesystem::path& out, const std::string& target);
 
 enum class LobeFit { Ggx, None };  // None: targets that take Ward's own α (the GGX maps stay empty)

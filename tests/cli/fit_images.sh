@@ -115,8 +115,9 @@ expect_error 2 "glTF takes Lambert \+ Ward SVBRDFs only; this material.s .dichro
 [ -e "$T/bp-gltf" ] && fail "a refused export left $T/bp-gltf"
 "$SPAX" export "$T/bp.spax" --to gltf --approximate -o "$T/bp-gltf" --quiet || fail "export --approximate of the blinn-phong fit"
 json_check "$T/bp-gltf/material.gltf" 'j["asset"]["extras"]["spax"]["approximated_from"].startswith("dichromatic-blinn-phong (Ward alpha = sqrt(2 / (Ke + 2))")'
-"$SPAX" view "$T/bp.spax" --approximate -o "$T/bp-view" --quiet || fail "view --approximate of the blinn-phong fit"
-expect_error 2 "the viewer takes Lambert \+ Ward SVBRDFs only; this material.s .dichromatic-blinn-phong. representation would be lost" -- "$SPAX" view "$T/bp.spax" -o "$T/bp-view2"
+"$SPAX" view "$T/bp.spax" -o "$T/bp-view" --quiet || fail "view of the blinn-phong fit"
+grep -q '"variant":3' "$T/bp-view/material.js" || fail "the page does not draw the blinn-phong fit as itself"
+expect_error 2 "--approximate: spax view shows a dichromatic material exactly" -- "$SPAX" view "$T/bp.spax" --approximate -o "$T/bp-view2"
 [ ! -e "$T/bp-view2" ] || fail "a refused view left its folder"
 
 # Refused input.

@@ -2,7 +2,7 @@
 # spax view: the page loads in headless Chromium (no network) without a console error, and its
 # canvas for a fixed view and light matches spax render of the same (mean CIEDE2000 < 0.15, computed
 # here in numpy from the two 8-bit PNGs), spectral and RGB pipeline alike, filtered bilinearly or
-# not, with and without normal maps; bad input is refused.
+# not, with and without normal maps, Ward and dichromatic Blinn-Phong; bad input is refused.
 . "$(dirname "$0")/lib.bash"
 SHOT="$(dirname "$0")/../tools/view_screenshot.mjs"
 
@@ -43,6 +43,21 @@ done <<'LIST'
 D65 40,30 0,0 spectral bilinear
 A 30,120 0,0 spectral nearest
 D65 40,30 25,200 spectral bilinear
+LIST
+# A dichromatic Blinn-Phong scan, drawn exactly (kd/π + Ks (n·h)^Ke with its own spectra).
+"$SPAX" simulate --material builtin:tile --material-resolution 64 --resolution 64 --turntable-steps 1 --white-leds 12 --filtered-leds 1 --filters 3 \
+  --exposures 1 -o "$T/bpcap" --quiet || fail "simulate for the dichromatic scan"
+"$SPAX" scan "$T/bpcap" -o "$T/bp.spax" --model blinn-phong --pitch 2 --quiet || fail "scan --model blinn-phong"
+"$SPAX" view "$T/bp.spax" -o "$T/vbp" >"$T/log" 2>&1 || fail "spax view of the dichromatic scan: $(cat "$T/log")"
+while read -r ill light view; do
+  name="bp-$ill-${light/,/_}-${view/,/_}-spectral"
+  node "$SHOT" "$T/vbp/index.html" "illuminant=$ill&light=$light&view=$view&size=192x192&mode=spectral" "$T/page-$name.png" >"$T/console" 2>&1 ||
+    fail "page ($name): $(cat "$T/console")"
+  "$SPAX" render "$T/bp.spax" --illuminant "$ill" --light "dir:$light" --view "$view" --size 192x192 --spp 1 -o "$T/render-$name.png" --quiet || fail "spax render ($name)"
+done <<'LIST'
+D65 35,60 0,0
+A 50,200 0,0
+FL4 30,120 20,45
 LIST
 "$PY" - "$T" <<'PY' || fail "page against spax render"
 import sys, glob, os, numpy as np, OpenImageIO as oiio
