@@ -195,14 +195,18 @@ double phi_to_u(double phi) { return (phi + M_PI) / (2 * M_PI); }
 }  // namespace
 
 struct RglBrdf::Data {
-  Tabulated2D ndf, sigma, vndf, rgb;
-  bool isotropic = true;
+  Tabulated2D ndf, sigma, vndf, slices;  // slices: rgb (channel index 0, 1, 2) or spectra (by wavelength)
+  bool isotropic = true, rgb = true;
   std::string description;
+  std::vector<std::string> channels;
+  std::vector<double> wavelengths, channel_params;
 };
 
 RglBrdf::~RglBrdf() = default;
 RglBrdf::RglBrdf(RglBrdf&&) noexcept = default;
 const std::string& RglBrdf::description() const { return data_->description; }
+const std::vector<std::string>& RglBrdf::channels() const { return data_->channels; }
+const std::vector<double>& RglBrdf::wavelengths() const { return data_->wavelengths; }
 
 bool looks_like_rgl(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -213,32 +217,46 @@ bool looks_like_rgl(const std::filesystem::path& path) {
 
 RglBrdf::RglBrdf(const std::filesystem::path& path) : data_(std::make_unique<Data>()) {
   const std::string file = path.string();
-  if (path.filename().string().find("_spec") != std::string::npos)
-    throw InputError(file + ": a spectral RGL file; spax reads the RGB ones (*_rgb.bsdf)");
   const auto t = read_tensor_file(path);
+  data_->rgb = t.count("rgb") > 0;
+  if (!data_->rgb && !(t.count("spectra") && t.count("wavelengths")))
+    throw InputError(file + ": neither an rgb field nor spectra and wavelengths (not an RGL-EPFL BRDF)");
   const std::vector<double> theta_i = floats(file, t, "theta_i", 1), phi_i = floats(file, t, "phi_i", 1);
-  const std::vector<double> ndf = floats(file, t, "ndf", 2), sigma = floats(file, t, "sigma", 2), vndf = floats(file, t, "vndf", 4), rgb = floats(file, t, "rgb", 5);
+  const std::vector<double> ndf = floats(file, t, "ndf", 2), sigma = floats(file, t, "sigma", 2), vndf = floats(file, t, "vndf", 4);
+  const std::string slice_field = data_->rgb ? "rgb" : "spectra";
+  const std::vector<double> slices = floats(file, t, slice_field, 5);
   const auto& sn = t.at("ndf").shape;
   const auto& ss = t.at("sigma").shape;
   const auto& sv = t.at("vndf").shape;
-  const auto& sr = t.at("rgb").shape;
-  if (sv[0] != phi_i.size() || sv[1] != theta_i.size() || sr[0] != phi_i.size() || sr[1] != theta_i.size() || sr[2] != 3 || theta_i.size() < 2 ||
-      sn[0] < 2 || sn[1] < 2 || ss[0] < 2 || ss[1] < 2 || sv[2] < 2 || sv[3] < 2 || sr[3] < 2 || sr[4] < 2)
-    throw InputError(file + ": the fields' shapes do not fit together (vndf and rgb must be phi_i x theta_i x ..., rgb with 3 channels)");
+  const auto& sr = t.at(slice_field).shape;
+  if (data_->rgb) {
+    data_->channels = {"R", "G", "B"}, data_->channel_params = {0, 1, 2};
+  } else {
+    data_->wavelengths = data_->channel_params = floats(file, t, "wavelengths", 1);
+    for (std::size_t i = 0; i < data_->wavelengths.size(); ++i) {
+      if (i && !(data_->wavelengths[i] > data_->wavelengths[i - 1])) throw InputError(file + ": the wavelengths do not ascend");
+      data_->channels.push_back(format_number(data_->wavelengths[i]) + "nm");
+    }
+  }
+  if (sv[0] != phi_i.size() || sv[1] != theta_i.size() || sr[0] != phi_i.size() || sr[1] != theta_i.size() || sr[2] != data_->channels.size() ||
+      theta_i.size() < 2 || sn[0] < 2 || sn[1] < 2 || ss[0] < 2 || ss[1] < 2 || sv[2] < 2 || sv[3] < 2 || sr[3] < 2 || sr[4] < 2)
+    throw InputError(file + ": the fields' shapes do not fit together (vndf and " + slice_field + " must be phi_i x theta_i x ..., " + slice_field + " with " +
+                     std::to_string(data_->channels.size()) + " channels)");
   data_->isotropic = phi_i.size() <= 2;
   if (!data_->isotropic) throw InputError(file + ": an anisotropic RGL BRDF (" + std::to_string(phi_i.size()) + " values of phi_i); spax reads the isotropic ones");
   if (auto d = t.find("description"); d != t.end()) data_->description = d->second.bytes.c_str();
   data_->ndf = Tabulated2D(sn[1], sn[0], ndf, {}, false);
   data_->sigma = Tabulated2D(ss[1], ss[0], sigma, {}, false);
   data_->vndf = Tabulated2D(sv[3], sv[2], vndf, {phi_i, theta_i}, true);
-  data_->rgb = Tabulated2D(sr[4], sr[3], rgb, {phi_i, theta_i, {0, 1, 2}}, false);
+  data_->slices = Tabulated2D(sr[4], sr[3], slices, {phi_i, theta_i, data_->channel_params}, false);
 }
 
-Eigen::Vector3d RglBrdf::brdf(const Eigen::Vector3d& light, const Eigen::Vector3d& view) const {
+Eigen::VectorXd RglBrdf::brdf(const Eigen::Vector3d& light, const Eigen::Vector3d& view) const {
   // The authors' convention: wi toward the viewer, and their eval gives f_r cos θ of the light.
   const Eigen::Vector3d& wi = view;
   const Eigen::Vector3d& wo = light;
-  if (wi.z() <= 0 || wo.z() <= 0) return Eigen::Vector3d::Zero();
+  const auto n = static_cast<Eigen::Index>(data_->channels.size());
+  if (wi.z() <= 0 || wo.z() <= 0) return Eigen::VectorXd::Zero(n);
   const Eigen::Vector3d wm = (wi + wo).normalized();
   const double theta_i = std::acos(std::clamp(wi.z(), -1.0, 1.0)), phi_i = std::atan2(wi.y(), wi.x());
   const double theta_m = std::acos(std::clamp(wm.z(), -1.0, 1.0)), phi_m = std::atan2(wm.y(), wm.x());
@@ -248,26 +266,27 @@ Eigen::Vector3d RglBrdf::brdf(const Eigen::Vector3d& light, const Eigen::Vector3
   const double params[3] = {phi_i, theta_i, 0};
   const Eigen::Vector2d sample = data_->vndf.invert(u_wm, params);
   const double scale = data_->ndf.eval(u_wm, params) / (4 * data_->sigma.eval(u_wi, params));
-  Eigen::Vector3d f;
-  for (int c = 0; c < 3; ++c) {
-    const double p[3] = {phi_i, theta_i, static_cast<double>(c)};
-    f[c] = std::max(0.0, data_->rgb.eval(sample, p)) * scale;  // negative: out of the sRGB gamut, clipped as the authors do
+  Eigen::VectorXd f(n);
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const double p[3] = {phi_i, theta_i, data_->channel_params[static_cast<std::size_t>(c)]};
+    const double v = data_->slices.eval(sample, p);
+    f[c] = (data_->rgb ? std::max(0.0, v) : v) * scale;  // RGB: negative = out of the sRGB gamut, clipped as the authors do
   }
   return f / wo.z();
 }
 
 BrdfMeasurement rgl_measurement(const RglBrdf& brdf, const std::string& source) {
   BrdfMeasurement m;
-  m.source = source, m.format = "rgl-epfl", m.name = brdf.description(), m.channels = {"R", "G", "B"};
+  m.source = source, m.format = "rgl-epfl", m.name = brdf.description(), m.channels = brdf.channels(), m.wavelengths = brdf.wavelengths();
   auto dir = [](double t, double p) { return Eigen::Vector3d(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)); };
   const double deg = M_PI / 180;
   for (int ti = 0; ti <= 80; ti += 5)
     for (int tv = 0; tv <= 85; tv += 5)
       for (int pv = 0; pv < 360; pv += (tv == 0 ? 360 : 10)) {
         const Eigen::Vector3d light = dir(ti * deg, 0), view = dir(tv * deg, pv * deg);
-        const Eigen::Vector3d f = brdf.brdf(light, view);
+        const Eigen::VectorXd f = brdf.brdf(light, view);
         m.wi.push_back(light), m.wo.push_back(view);
-        m.brdf.insert(m.brdf.end(), {f[0], f[1], f[2]});
+        m.brdf.insert(m.brdf.end(), f.data(), f.data() + f.size());
       }
   return m;
 }

@@ -1,12 +1,14 @@
-// RGL-EPFL's measured isotropic RGB BRDFs (Dupuy & Jakob 2018, "An Adaptive Parameterization for
-// Efficient Material Acquisition and Rendering"): Mitsuba tensor files (`*_rgb.bsdf`, version
-// 1.0) holding the NDF, the projected area σ, the visible-NDF warp and the RGB slices over the
-// warped domain, evaluated as the authors' reader powitacq_rgb does; sampled onto points for
-// fit-brdf. Anisotropic and spectral (`*_spec.bsdf`) files are refused by name.
+// RGL-EPFL's measured isotropic BRDFs (Dupuy & Jakob 2018, "An Adaptive Parameterization for
+// Efficient Material Acquisition and Rendering"): Mitsuba tensor files (version 1.0) holding the
+// NDF, the projected area σ, the visible-NDF warp and the slices over the warped domain, RGB
+// (`*_rgb.bsdf`, field rgb) or spectral (`*_spec.bsdf`, fields spectra and wavelengths),
+// evaluated as the authors' readers powitacq_rgb and powitacq do; sampled onto points for
+// fit-brdf. Anisotropic files are refused.
 #pragma once
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -20,9 +22,12 @@ public:
   explicit RglBrdf(const std::filesystem::path& path);
   ~RglBrdf();
   RglBrdf(RglBrdf&&) noexcept;
-  // f_r (1/sr, linear sRGB) for light direction `light` and view direction `view` (z = normal).
-  Eigen::Vector3d brdf(const Eigen::Vector3d& light, const Eigen::Vector3d& view) const;
+  // f_r (1/sr) per channel for light direction `light` and view direction `view` (z = normal):
+  // linear sRGB (negative values, out of gamut, clipped as the authors do) or per wavelength.
+  Eigen::VectorXd brdf(const Eigen::Vector3d& light, const Eigen::Vector3d& view) const;
   const std::string& description() const;
+  const std::vector<std::string>& channels() const;  // R, G, B or "<λ>nm"
+  const std::vector<double>& wavelengths() const;    // empty for RGB
 
 private:
   struct Data;

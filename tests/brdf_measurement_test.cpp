@@ -205,6 +205,8 @@ TEST_CASE("RGL-EPFL tensor files: the real white paper is a plausible BRDF; malf
   renamed.replace(at, 4, "vnxf");
   test::write_text(dir / "renamed_rgb.bsdf", renamed);
   CHECK_THROWS_WITH(RglBrdf(dir / "renamed_rgb.bsdf"), Contains("renamed_rgb.bsdf: no field 'vndf'"));
-  test::write_text(dir / "x_spec.bsdf", bytes);
-  CHECK_THROWS_WITH(RglBrdf(dir / "x_spec.bsdf"), Contains("a spectral RGL file"));
+  std::string neither = bytes;
+  neither.replace(neither.find("rgb"), 3, "xyz");
+  test::write_text(dir / "neither.bsdf", neither);
+  CHECK_THROWS_WITH(RglBrdf(dir / "neither.bsdf"), Contains("neither an rgb field nor spectra and wavelengths"));
 }

@@ -49,6 +49,38 @@ json_check "$T/lambert.json" 'j["format"] == "merl" and j["bands"] == ["R", "G",
 # A real RGL-EPFL measurement (white paper): read, sampled, fitted.
 "$SPAX" fit-brdf "$DATA/paper_white_rgb.bsdf" -o "$T/paper.spax" --report "$T/paper.json" --quiet || fail "fit-brdf of an RGL file"
 json_check "$T/paper.json" 'j["format"] == "rgl-epfl" and j["points"] == 10421 and j["bands"] == ["R", "G", "B"] and 0 < j["rel_rmse"] < 1 and j["model"] == "ward-gm"'
+# The same measurement as a spectral RGL file (fields spectra and wavelengths, written here in
+# numpy with its channels as bands at 450, 550, 650 nm in reverse order): the same fit, per band.
+"$PY" - "$DATA/paper_white_rgb.bsdf" "$T/paper_spec.bsdf" <<'PY' || fail "writing a spectral RGL file"
+import sys, struct, numpy as np
+b = open(sys.argv[1], "rb").read(); n, = struct.unpack("<I", b[14:18]); p = 18; fields = []
+for _ in range(n):
+    nl, = struct.unpack("<H", b[p:p + 2]); p += 2; name = b[p:p + nl].decode(); p += nl
+    nd, dt = struct.unpack("<HB", b[p:p + 3]); p += 3; off, = struct.unpack("<Q", b[p:p + 8]); p += 8
+    shape = struct.unpack("<" + "Q" * nd, b[p:p + 8 * nd]); p += 8 * nd
+    size = int(np.prod(shape)) * {1: 1, 5: 2, 10: 4}[dt]
+    fields.append([name, dt, shape, b[off:off + size]])
+out = []
+for name, dt, shape, data in fields:
+    if name == "rgb":
+        a = np.frombuffer(data, np.float32).reshape(shape)[:, :, ::-1]  # R G B as bands at 650, 550, 450 nm, ascending
+        out += [["spectra", dt, shape, np.ascontiguousarray(a).tobytes()], ["wavelengths", 10, (3,), np.array([450, 550, 650], np.float32).tobytes()]]
+    else:
+        out.append([name, dt, shape, data])
+header = 18 + sum(2 + len(f[0]) + 2 + 1 + 8 + 8 * len(f[2]) for f in out)
+blob, table, off = b"", b"", header
+for name, dt, shape, data in out:
+    table += struct.pack("<H", len(name)) + name.encode() + struct.pack("<HBQ", len(shape), dt, off) + struct.pack("<" + "Q" * len(shape), *shape)
+    blob += data; off += len(data)
+open(sys.argv[2], "wb").write(b"tensor_file\0" + bytes([1, 0]) + struct.pack("<I", len(out)) + table + blob)
+PY
+"$SPAX" fit-brdf "$T/paper_spec.bsdf" -o "$T/paper_spec.spax" --report "$T/paper_spec.json" --quiet || fail "fit-brdf of a spectral RGL file"
+"$PY" - "$T/paper.json" "$T/paper_spec.json" <<'PY' || fail "the spectral RGL file's fit differs from the RGB one's"
+import json, sys
+rgb, spec = (json.load(open(p)) for p in sys.argv[1:3])
+assert spec["bands"] == [450, 550, 650] and abs(spec["rel_rmse"] - rgb["rel_rmse"]) < 1e-9 * rgb["rel_rmse"], (spec["bands"], spec["rel_rmse"], rgb["rel_rmse"])
+assert all(abs(a - b) < 1e-9 for a, b in zip(spec["params"]["kd"], rgb["params"]["kd"][::-1]))
+PY
 head -c 700 "$DATA/paper_white_rgb.bsdf" >"$T/cut_rgb.bsdf"
 expect_error 2 "cut_rgb.bsdf: field '.*' at offset [0-9]+ .* runs past the end of the file" -- "$SPAX" fit-brdf "$T/cut_rgb.bsdf" -o "$T/x.spax"
 
