@@ -2,6 +2,7 @@
 // by one uniform material (fit/brdf_fit.hpp), with a report, a page, and a table of models.
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -86,9 +87,9 @@ BrdfPoints points_of(const BrdfMeasurement& m) {
 
 // The measured values the page draws in the plane of incidence: the points there, or for a
 // table its lookups along the plane at θi = 0°, 30°, 45°, 60°, 75°.
-BrdfMeasurement plane_of(const BrdfMeasurement& m, const std::filesystem::path& path) {
-  if (m.format != "merl") return m;
-  const MerlTable table = read_merl(path);
+BrdfMeasurement plane_of(const BrdfMeasurement& m, const MerlTable* merl) {
+  if (!merl) return m;
+  const MerlTable& table = *merl;
   BrdfMeasurement plane = m;
   plane.wi.clear(), plane.wo.clear(), plane.brdf.clear();
   for (double ti : {0.0, 30.0, 45.0, 60.0, 75.0})
@@ -129,7 +130,10 @@ int run_fit_brdf(const std::vector<std::string>& argv) {
   const std::string out = args.required("-o");
   const std::vector<ModelChoice> choices = models_to_fit(args);
   const std::filesystem::path in = args.positional()[0];
-  const BrdfMeasurement m = read_brdf_measurement(in);
+  // A MERL table is read once: sampled for the fit, looked up along the plane for the page.
+  std::optional<MerlTable> merl;
+  if (looks_like_merl(in)) merl = read_merl(in);
+  const BrdfMeasurement m = merl ? merl_measurement(*merl, in.string()) : read_brdf_measurement(in);
   const BrdfPoints points = points_of(m);
 
   std::vector<FittedModel> fits;
@@ -157,7 +161,7 @@ int run_fit_brdf(const std::vector<std::string>& argv) {
     j.end_array();
   }
   j.end_object();
-  const std::string html = args.get("--html") ? fit_brdf_page(plane_of(m, in), m, points, fits) : "";
+  const std::string html = args.get("--html") ? fit_brdf_page(plane_of(m, merl ? &*merl : nullptr), m, points, fits) : "";
 
   write_spax(out, material);
   if (auto report = args.get("--report")) write_file_atomically(*report, j.str() + "\n");

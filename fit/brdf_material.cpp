@@ -5,21 +5,13 @@
 
 #include "render/dichromatic.hpp"
 #include "render/svbrdf_ward.hpp"
-#include "spectral/colorimetry.hpp"
-#include "spectral/illuminant.hpp"
 #include "spectral/linear_basis.hpp"
-#include "spectral/observer.hpp"
-#include "spectral/reflectance_rgb.hpp"
-#include "spectral/rgb_space.hpp"
 
 namespace spax {
 
 Eigen::MatrixXd channel_spectra(const std::vector<std::string>& channels, const std::vector<double>& wavelengths, const WavelengthGrid& grid) {
   if (!wavelengths.empty()) return hat_basis(wavelengths, grid);
-  if (channels.size() == 3 && channels[0] == "R" && channels[1] == "G" && channels[2] == "B") {
-    const auto weights = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), grid);
-    return smooth_rgb_basis(ReflectanceToRgb::make(RgbSpace::by_name("srgb"), weights));
-  }
+  if (channels.size() == 3 && channels[0] == "R" && channels[1] == "G" && channels[2] == "B") return srgb_channel_basis(grid);
   if (channels.size() == 1) return Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(grid.count), 1);
   throw std::invalid_argument("channel_spectra: channels are neither bands, R G B, nor one Y");
 }

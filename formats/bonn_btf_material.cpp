@@ -7,12 +7,8 @@
 #include "formats/text_lines.hpp"
 #include "formats/xml_tree.hpp"
 #include "render/btf_representation.hpp"
-#include "spectral/colorimetry.hpp"
 #include "spectral/error.hpp"
-#include "spectral/illuminant.hpp"
 #include "spectral/linear_basis.hpp"
-#include "spectral/observer.hpp"
-#include "spectral/rgb_space.hpp"
 
 namespace spax {
 namespace {
@@ -93,8 +89,7 @@ Material material_from_bonn(DfmfBtf btf, const std::string& source) {
       basis = hat_basis(wavelengths, grid).cast<float>();
       m.metadata["spectra"] = "hat functions at the channels' wavelengths";
     } else if (n == 3) {
-      const auto weights = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), grid);
-      basis = smooth_rgb_basis(ReflectanceToRgb::make(RgbSpace::by_name("srgb"), weights)).cast<float>();
+      basis = srgb_channel_basis(grid).cast<float>();
       m.metadata["spectra"] = "RGB channels as the smoothest spectra with those sRGB (D65) primaries";
     } else {
       throw InputError(source + ": " + std::to_string(n) + " channels that are neither R, G, B nor wavelengths: spax cannot tell their spectra");

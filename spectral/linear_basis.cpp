@@ -5,6 +5,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "spectral/colorimetry.hpp"
+#include "spectral/illuminant.hpp"
+#include "spectral/observer.hpp"
+#include "spectral/rgb_space.hpp"
+
 namespace spax {
 
 Eigen::MatrixXd smooth_rgb_basis(const ReflectanceToRgb& to_rgb) {
@@ -18,6 +23,11 @@ Eigen::MatrixXd smooth_rgb_basis(const ReflectanceToRgb& to_rgb) {
   const Eigen::LDLT<Eigen::MatrixXd> factor(h);
   const Eigen::MatrixXd hm = factor.solve(m.transpose());
   return hm * (m * hm).inverse();
+}
+
+Eigen::MatrixXd srgb_channel_basis(const WavelengthGrid& grid) {
+  const auto weights = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), grid);
+  return smooth_rgb_basis(ReflectanceToRgb::make(RgbSpace::by_name("srgb"), weights));
 }
 
 Eigen::MatrixXd hat_basis(const std::vector<double>& w, const WavelengthGrid& grid) {

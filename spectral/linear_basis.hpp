@@ -13,6 +13,8 @@
 namespace spax {
 
 Eigen::MatrixXd smooth_rgb_basis(const ReflectanceToRgb& to_rgb);  // grid × 3
+// smooth_rgb_basis for sRGB under D65 (CIE 1931): what channels known only as R, G, B stand for.
+Eigen::MatrixXd srgb_channel_basis(const WavelengthGrid& grid);
 Eigen::MatrixXd hat_basis(const std::vector<double>& wavelengths_nm, const WavelengthGrid& grid);  // grid × channels; ascending wavelengths
 
 }  // namespace spax

@@ -43,7 +43,8 @@ for c, rho in enumerate((0.5, 0.4, 0.3)):
 with open(sys.argv[1], "wb") as f:
     np.array([90, 90, 180], np.int32).tofile(f); v.tofile(f)
 PY
-"$SPAX" fit-brdf "$T/lambert.binary" -o "$T/lambert.spax" --report "$T/lambert.json" --quiet || fail "fit-brdf of a MERL table"
+"$SPAX" fit-brdf "$T/lambert.binary" -o "$T/lambert.spax" --report "$T/lambert.json" --html "$T/lambert.html" --quiet || fail "fit-brdf of a MERL table"
+grep -q "<circle" "$T/lambert.html" || fail "the MERL fit's page plots no measured values in the plane"
 json_check "$T/lambert.json" 'j["format"] == "merl" and j["bands"] == ["R", "G", "B"] and all(abs(k - r) < 1e-9 for k, r in zip(j["params"]["kd"], (0.5, 0.4, 0.3))) and j["rel_rmse"] < 1e-9'
 
 # A real RGL-EPFL measurement (white paper): read, sampled, fitted.
