@@ -89,7 +89,9 @@ bool Heightfield::intersect_cell(const Ray& ray, std::size_t i, std::size_t j, d
       if (n == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
     }
   }
-  const double slack = 1e-9 * (std::abs(t0) + std::abs(t1) + 1.0);
+  // Relative to the finite ends only: a vertical ray to a light at infinity has t1 = ∞, and an
+  // infinite slack would take a root behind the origin for a hit.
+  const double slack = 1e-9 * (std::abs(t0) + (std::isfinite(t1) ? std::abs(t1) : 0.0) + 1.0);
   for (int k = 0; k < n; ++k) {
     if (roots[k] >= t0 - slack && roots[k] <= t1 + slack) {
       t = std::clamp(roots[k], t0, t1);

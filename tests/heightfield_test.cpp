@@ -107,3 +107,17 @@ TEST_CASE("shadows: a wall casts one") {
   CHECK(hf.occluded({Vec3(7, 10, 1e-4), to_light}, 1e-4, 1e9));      // behind the ridge
   CHECK_FALSE(hf.occluded({Vec3(15, 10, 1e-4), to_light}, 1e-4, 1e9));  // in front of it
 }
+
+TEST_CASE("a ray straight up to a light at infinity leaves the surface unshadowed") {
+  // A directional light overhead: the ray meets no cell boundary, so it ends only at t = ∞, and
+  // the patch's tolerance must not grow with that end (it did: every pixel came out shadowed).
+  const Heightfield hf = sampled(33, 0.5, bumps);
+  for (const Vec3 p : {Vec3(3.3, 4.1, 0), Vec3(8.0, 8.0, 0), Vec3(0.2, 15.7, 0)}) {
+    const double z = hf.height_at(p.x() / 0.5, p.y() / 0.5);
+    CHECK_FALSE(hf.occluded({Vec3(p.x(), p.y(), z + 1e-4), Vec3::UnitZ()}, 1e-4, INFINITY));
+    // and straight down from above it still hits the surface, where it is
+    const auto hit = hf.intersect({Vec3(p.x(), p.y(), 50), -Vec3::UnitZ()}, 0, INFINITY);
+    REQUIRE(hit);
+    CHECK(hit->position.z() == Approx(z).margin(1e-6));
+  }
+}
