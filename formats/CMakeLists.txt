@@ -10,7 +10,7 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 add_library(spax_formats atomic_file.cpp output_path.cpp text_lines.cpp numeric_csv.cpp spectra_csv.cpp cgats.cpp spectra_file.cpp
   image_output.cpp display_transform.cpp sha256.cpp xml_tree.cpp spax_container.cpp spax_material.cpp
-  spectral_exr.cpp exr_maps.cpp capture_manifest.cpp frame_tiff.cpp image_input.cpp photo_input.cpp colour_matrix.cpp ply.cpp json.cpp grid_mesh.cpp export_maps.cpp xml_writer.cpp gltf_export.cpp mtlx_export.cpp mitsuba_export.cpp pbrt_export.cpp viewer_page.cpp viewer_export.cpp bonn_btf.cpp bonn_btf_material.cpp install_layout.cpp astm_brdf.cpp merl_brdf.cpp rgl_brdf.cpp)
+  spectral_exr.cpp exr_maps.cpp capture_manifest.cpp frame_tiff.cpp image_input.cpp photo_input.cpp colour_matrix.cpp ply.cpp json.cpp grid_mesh.cpp export_maps.cpp xml_writer.cpp gltf_export.cpp mtlx_export.cpp mitsuba_export.cpp pbrt_export.cpp viewer_page.cpp viewer_data.cpp viewer_btf.cpp viewer_export.cpp bonn_btf.cpp bonn_btf_material.cpp install_layout.cpp astm_brdf.cpp merl_brdf.cpp rgl_brdf.cpp)
 # Run-time files relative to the code that looks for them (formats/install_layout.cpp): the
 # library in a shared build, the executable in a static one.
 if(BUILD_SHARED_LIBS)

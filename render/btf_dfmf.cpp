@@ -97,6 +97,27 @@ void DfmfBtf::decode(std::size_t t, std::size_t v, std::size_t l, float* out) co
   recorrelate(colour_model, ch, n, out);
 }
 
+double truncated_decode_error(const DfmfBtf& btf, std::size_t components) {
+  const std::size_t n = btf.channels.size(), texels = btf.texels(), rows = btf.rows();
+  const std::size_t t_step = std::max<std::size_t>(1, texels / 256), r_step = std::max<std::size_t>(1, rows / 256);
+  std::vector<float> full_c(n), kept_c(n), full(n), kept(n);
+  double error = 0, total = 0;
+  for (std::size_t t = 0; t < texels; t += t_step)
+    for (std::size_t r = 0; r < rows; r += r_step) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const DfmfChannel& f = btf.channels[i];
+        const auto k = std::min<Eigen::Index>(f.S.size(), static_cast<Eigen::Index>(components));
+        const auto u = f.U.row(static_cast<Eigen::Index>(r)), v = f.SxV.row(static_cast<Eigen::Index>(t));
+        kept_c[i] = u.head(k).dot(v.head(k));
+        full_c[i] = kept_c[i] + u.tail(f.S.size() - k).dot(v.tail(f.S.size() - k));
+      }
+      recorrelate(btf.colour_model, full_c.data(), n, full.data());
+      recorrelate(btf.colour_model, kept_c.data(), n, kept.data());
+      for (std::size_t i = 0; i < n; ++i) error += double(kept[i] - full[i]) * (kept[i] - full[i]), total += double(full[i]) * full[i];
+    }
+  return total > 0 ? std::sqrt(error / total) : 0.0;
+}
+
 void DfmfBtf::validate(const std::string& where) const {
   if (width == 0 || height == 0 || views.empty() || lights.empty()) throw InputError(where + ": a BTF needs texels, views and lights");
   if (channels.size() != channel_names.size() || channels.empty()) throw InputError(where + ": " + std::to_string(channels.size()) + " factorised channels for " +

@@ -46,6 +46,11 @@ struct DfmfBtf {
   void validate(const std::string& where) const;
 };
 
+// What keeping only the first `components` of each channel's factors (the largest singular
+// values) costs: the relative RMS of the decoded values, √(Σ (v_k − v)² / Σ v²), over a grid of
+// up to 256 texels × 256 direction pairs spread evenly over the BTF.
+double truncated_decode_error(const DfmfBtf& btf, std::size_t components);
+
 // Decorrelation of one sample (RGB or N bands) into the model's channels, and back.
 void decorrelate(int colour_model, const float* values, std::size_t n, float* channels);
 void recorrelate(int colour_model, const float* channels, std::size_t n, float* values);

@@ -34,6 +34,9 @@ public:
   const DirectionInterpolation& light_sampling() const { return lights_; }
   // grid.count × channels
   const Eigen::MatrixXf& spectral_basis() const { return basis_; }
+  // The factor each sampled light's decoded values are multiplied by: 1 / cos θ when the data
+  // include the cosine, else 1.
+  const std::vector<float>& light_scales() const { return light_cosine_; }
   // The decoded channel values at texel t for directions in the local frame (π f, not yet / π).
   void values(std::size_t t, const Vec3& wi, const Vec3& wo, std::span<double> out) const;
 

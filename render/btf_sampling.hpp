@@ -43,11 +43,14 @@ public:
   // For a direction in the local frame; outside the rings' inclinations, on the nearest ring.
   DirectionWeights weights(const Vec3& direction) const;
 
-private:
   struct Ring {
     double theta = 0;
-    std::vector<std::pair<double, std::uint32_t>> by_phi;  // sorted azimuths in [0, 2π)
+    std::vector<std::pair<double, std::uint32_t>> by_phi;  // sorted azimuths in [0, 2π), direction index
   };
+  // By rising inclination (the viewer's shader walks the same tables).
+  const std::vector<Ring>& rings() const { return rings_; }
+
+private:
   void ring_weights(const Ring& ring, double phi, float scale, DirectionWeights& out) const;
   std::vector<Ring> rings_;
 };

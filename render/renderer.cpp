@@ -142,6 +142,30 @@ std::vector<Eigen::Vector3f> texel_triples(const Representation& rep, const std:
   return triples;
 }
 
+namespace {
+
+// Texel (0, 0) of a representation as a whole one-texel representation.
+class FirstTexel final : public Representation {
+public:
+  explicit FirstTexel(const Representation& r) : r_(r) {}
+  std::string type() const override { return r_.type(); }
+  const WavelengthGrid& grid() const override { return r_.grid(); }
+  std::size_t width() const override { return 1; }
+  std::size_t height() const override { return 1; }
+  std::size_t basis_count() const override { return r_.basis_count(); }
+  std::span<const float> basis(std::size_t, std::size_t, std::size_t j) const override { return r_.basis(0, 0, j); }
+  void weights(std::size_t, std::size_t, const Vec3& wi, const Vec3& wo, std::span<double> c) const override { r_.weights(0, 0, wi, wo, c); }
+
+private:
+  const Representation& r_;
+};
+
+}  // namespace
+
+std::vector<Eigen::Vector3f> shared_basis_triples(const Representation& rep, const std::vector<SampledSpectrum>& spds, const RenderOptions& options) {
+  return texel_triples(FirstTexel(rep), spds, options);
+}
+
 Eigen::Vector3d light_white(const SampledSpectrum& spd, const WavelengthGrid& grid, const Observer& observer) {
   return spd_weights(spd, grid, observer).white;
 }

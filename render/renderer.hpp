@@ -69,6 +69,9 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
 // product taken back to XYZ (prefiltered: by the first SPD). Index (spd · texels + t) · bases + j.
 // A pixel's XYZ is Σ_j π E cos θi c_j(ωi, ωo) triple_j.
 std::vector<Eigen::Vector3f> texel_triples(const Representation& rep, const std::vector<SampledSpectrum>& spds, const RenderOptions& options = {});
+// The same for a representation whose basis spectra every texel shares (a BTF's): texel (0, 0)'s
+// triples only. Index spd · bases + j.
+std::vector<Eigen::Vector3f> shared_basis_triples(const Representation& rep, const std::vector<SampledSpectrum>& spds, const RenderOptions& options = {});
 // XYZ of a white diffuser's triple under the SPD (Y = 1): the scene white's colour.
 Eigen::Vector3d light_white(const SampledSpectrum& spd, const WavelengthGrid& grid, const Observer& observer);
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/QR>
+
 #include "fit/dfmf_compress.hpp"
 #include "render/local_frame.hpp"
 #include "render/ward.hpp"
@@ -131,4 +133,30 @@ TEST_CASE("DFMF decorrelation is exact both ways, and compression error falls wi
       CHECK(z.btf.channels[c].S.size() < 32);
     }
   }
+}
+
+TEST_CASE("the decoded error of cutting a DFMF's components is the cut singular values' share") {
+  // Colour model none, one channel, U with orthonormal columns and SxV with orthogonal columns of
+  // norms s_j: the decoded matrix U SxVᵀ has ‖·‖² = Σ s_j², and keeping k components leaves
+  // √(Σ_{j>k} s_j² / Σ s_j²). Few enough rows and texels that every pair is on the sampling grid.
+  DfmfBtf b;
+  b.width = 12, b.height = 10;
+  const std::vector<BtfDirection> dome = dome1_directions();
+  b.views.assign(dome.begin(), dome.begin() + 13), b.lights.assign(dome.begin(), dome.begin() + 13);  // 169 rows
+  b.colour_model = kColourModelNone, b.channel_names = {"550"};
+  const Eigen::Index k = 6, rows = static_cast<Eigen::Index>(b.rows()), texels = static_cast<Eigen::Index>(b.texels());
+  const Eigen::VectorXf s = (Eigen::VectorXf(k) << 9, 5, 3, 2, 1, 0.5).finished();
+  Eigen::MatrixXf u = Eigen::MatrixXf::Random(rows, k), v = Eigen::MatrixXf::Random(texels, k);
+  DfmfChannel c;
+  c.S = s;
+  c.U = Eigen::HouseholderQR<Eigen::MatrixXf>(u).householderQ() * Eigen::MatrixXf::Identity(rows, k);
+  c.SxV = (Eigen::HouseholderQR<Eigen::MatrixXf>(v).householderQ() * Eigen::MatrixXf::Identity(texels, k)) * s.asDiagonal();
+  b.channels = {c};
+  const double all = s.squaredNorm();
+  for (std::size_t keep : {1, 3, 5}) {
+    const double cut = s.tail(k - static_cast<Eigen::Index>(keep)).squaredNorm();
+    CHECK(truncated_decode_error(b, keep) == Approx(std::sqrt(cut / all)).epsilon(1e-4));
+  }
+  CHECK(truncated_decode_error(b, 6) == 0);
+  CHECK(truncated_decode_error(b, 100) == 0);
 }

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # spax view: the page loads in headless Chromium (no network) without a console error, and its
-# canvas for a fixed view and light matches spax render of the same (mean CIEDE2000 < 0.15, computed
+# canvas for a fixed view and light matches spax render of the same (mean CIEDE2000 < 0.05, computed
 # here in numpy from the two 8-bit PNGs), spectral and RGB pipeline alike, filtered bilinearly or
-# not, with and without normal maps, Ward and dichromatic Blinn-Phong; bad input is refused.
+# not, with and without normal maps, Ward, dichromatic Blinn-Phong and a DFMF BTF (its component
+# budget, and a 256² BTF's page from disk, with frame times printed); bad input is refused.
 . "$(dirname "$0")/lib.bash"
 SHOT="$(dirname "$0")/../tools/view_screenshot.mjs"
 
@@ -10,8 +11,9 @@ SHOT="$(dirname "$0")/../tools/view_screenshot.mjs"
 for f in index.html viewer.js material.js three.min.js; do [ -s "$T/v/$f" ] || fail "spax view wrote no $f"; done
 while read -r ill light view mode; do
   name="$ill-${light/,/_}-${view/,/_}-$mode"
-  node "$SHOT" "$T/v/index.html" "illuminant=$ill&light=$light&view=$view&size=192x192&mode=$mode" "$T/page-$name.png" >"$T/console" 2>&1 ||
+  SPAX_FRAMES=2 node "$SHOT" "$T/v/index.html" "illuminant=$ill&light=$light&view=$view&size=192x192&mode=$mode" "$T/page-$name.png" >"$T/console" 2>&1 ||
     fail "page ($name): $(cat "$T/console")"
+  echo "SVBRDF page $name: $(grep frame: "$T/console")"
   "$SPAX" render builtin:tile --resolution 64 --illuminant "$ill" --light "dir:$light" --view "$view" --size 192x192 --mode "$mode" --spp 1 \
     -o "$T/render-$name.png" --quiet || fail "spax render ($name)"
 done <<'LIST'
@@ -59,6 +61,36 @@ D65 35,60 0,0
 A 50,200 0,0
 FL4 30,120 20,45
 LIST
+# A BTF scan (DFMF, Dome 1 sampling, 16 components in 4 spectral channels) decoded in the shader.
+"$SPAX" scan "$T/bpcap" -o "$T/btf.spax" --model btf --pitch 2 --quiet || fail "scan --model btf"
+"$SPAX" view "$T/btf.spax" -o "$T/vbtf" >"$T/log" 2>&1 || fail "spax view of the BTF scan: $(cat "$T/log")"
+grep -q "BTF: 16 of 16 components per channel kept; decoded relative RMS error of the cut 0$" "$T/log" || fail "BTF summary: $(cat "$T/log")"
+grep -q "bytes (272 per texel and [0-9]* shared)" "$T/log" || fail "page weight: $(cat "$T/log")"
+while read -r ill light view mode; do
+  name="btf-$ill-${light/,/_}-${view/,/_}-$mode"
+  SPAX_FRAMES=1 node "$SHOT" "$T/vbtf/index.html" "illuminant=$ill&light=$light&view=$view&size=192x192&mode=$mode" "$T/page-$name.png" >"$T/console" 2>&1 ||
+    fail "page ($name): $(cat "$T/console")"
+  echo "BTF page $name: $(grep frame: "$T/console")"
+  "$SPAX" render "$T/btf.spax" --illuminant "$ill" --light "dir:$light" --view "$view" --size 192x192 --mode "$mode" --spp 1 -o "$T/render-$name.png" --quiet ||
+    fail "spax render ($name)"
+done <<'LIST'
+D65 35,60 0,0 spectral
+FL4 50,200 20,45 rgb
+LIST
+# The component budget: 5 of 16 kept, and what that costs, said by the command and the page.
+"$SPAX" view "$T/btf.spax" -o "$T/vcut" --btf-components 5 >"$T/log" 2>&1 || fail "spax view --btf-components 5: $(cat "$T/log")"
+cut_error=$(sed -n 's/^BTF: 5 of 16 components per channel kept; decoded relative RMS error of the cut \(.*\)$/\1/p' "$T/log")
+"$PY" -c "import sys; e = float(sys.argv[1]); assert 1e-4 < e < 0.2, e" "$cut_error" || fail "cut error '$cut_error': $(cat "$T/log")"
+grep -q '"components":5,"stored_components":16' "$T/vcut/material.js" || fail "the page does not hold 5 components"
+# Page weight: a 256² BTF of 8 components per channel (the scan's factors resampled to 256² texels
+# and cut, independently of spax) loads from disk and draws as spax render does.
+"$SPAX" convert "$T/btf.spax" "$T/small.btf" >/dev/null || fail "convert the BTF to .btf"
+"$PY" "$(dirname "$0")/../tools/btf_resize.py" "$T/small.btf" "$T/big.btf" 256 256 8 || fail "resizing the BTF"
+"$SPAX" view "$T/big.btf" -o "$T/vbig" >"$T/log" 2>&1 || fail "spax view of a 256² BTF: $(cat "$T/log")"
+echo "256² BTF page: $(head -1 "$T/log")"
+SPAX_FRAMES=2 node "$SHOT" "$T/vbig/index.html" "illuminant=A&light=40,100&view=0,0&size=256x256" "$T/page-btf256.png" >"$T/console" 2>&1 || fail "256² BTF page: $(cat "$T/console")"
+echo "256² BTF page: $(grep frame: "$T/console")"
+"$SPAX" render "$T/big.btf" --illuminant A --light dir:40,100 --view 0,0 --size 256x256 --spp 1 -o "$T/render-btf256.png" --quiet || fail "spax render of the 256² BTF"
 "$PY" - "$T" <<'PY' || fail "page against spax render"
 import sys, glob, os, numpy as np, OpenImageIO as oiio
 def lab(path):
@@ -94,11 +126,10 @@ for render in sorted(glob.glob(d + "/render-*.png")):
     surface = np.any(np.abs(cb - 32 / 255) > 1e-3, -1)  # spax render's background is grey 32
     e = de00(la, lb)[surface]
     print(f"{os.path.basename(page)}: mean ΔE00 {e.mean():.3f}, p99 {np.percentile(e, 99):.2f} over {surface.sum()} pixels")
-    # Seen obliquely, WebGL rasterises triangles where spax intersects the bilinear patch: a
-    # position a little off, which the glints of normals tilted at random up to 20° magnify (from
-    # above, where both hit the same point, the tilted page matches as the plain one does).
-    limit = 0.4 if "tilted" in page and "-0_0-" not in page else 0.15
-    assert surface.sum() > 10000 and e.mean() < limit, (page, e.mean())
+    # The issue asked for a mean below 0.15; the page's shader finds the ray's own hit on the
+    # bilinear surface, so it matches to the 8-bit step nearly everywhere (a few pixels on
+    # silhouettes seen obliquely, where the first hit is a different texel).
+    assert surface.sum() > 10000 and e.mean() < 0.05 and np.percentile(e, 99) < 0.5, (page, e.mean(), np.percentile(e, 99))
 PY
 node "$SHOT" "$T/v/index.html" "illuminant=HP1&mode=compare&size=128x96" "$T/compare.png" >"$T/console" 2>&1 || fail "compare mode: $(cat "$T/console")"
 "$PY" -c "import sys, OpenImageIO as oiio; s = oiio.ImageInput.open(sys.argv[1]).spec(); assert (s.width, s.height) == (256, 96), (s.width, s.height)" "$T/compare.png" ||
