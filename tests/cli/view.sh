@@ -137,6 +137,7 @@ node "$SHOT" "$T/v/index.html" "illuminant=HP1&mode=compare&size=128x96" "$T/com
 
 expect_error 2 "already exists" -- "$SPAX" view builtin:tile --resolution 16 -o "$T/v"
 expect_error 2 "illuminant" -- "$SPAX" view builtin:tile --resolution 16 --illuminants D65,NOPE -o "$T/x"
+expect_error 2 "--btf-components 0: give 1 to 1024" -- "$SPAX" view "$T/btf.spax" --btf-components 0 -o "$T/x"
 expect_error 2 "--illuminants 'D65,': an empty name" -- "$SPAX" view builtin:tile --resolution 16 --illuminants D65, -o "$T/x"
 SPAX_THREE_JS=/nonexistent/three.min.js expect_error 2 "/nonexistent/three.min.js: three.js .three.min.js. not found" -- "$SPAX" view builtin:tile --resolution 16 -o "$T/x"
 [ -e "$T/x" ] && fail "a refused view left $T/x"
