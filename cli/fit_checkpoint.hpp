@@ -15,11 +15,14 @@ public:
   FitCheckpoint callbacks();
   void remove();  // after the output is written
   std::size_t loaded() const { return loaded_; }
+  std::size_t mismatched() const { return mismatched_; }  // tile files there of another key, or damaged
+
+
 
 private:
   std::filesystem::path folder_;
   std::string key_;
-  std::size_t loaded_ = 0;
+  std::size_t loaded_ = 0, mismatched_ = 0;
 };
 
 }  // namespace spax::cli

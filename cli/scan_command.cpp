@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli/args.hpp"
 #include "cli/fit_checkpoint.hpp"
@@ -24,7 +25,8 @@ namespace {
 
 const char* kScanHelp =
     "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
-    "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n\n"
+    "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n"
+    "                 [--shard I/N | --assemble]\n\n"
     "The whole measurement: the capture's brackets merged and calibrated against its reflectance\n"
     "standards, the heightfield from its Gray-code frames (--pitch, default 1 mm), every lit frame\n"
     "projected onto it (visibility and shadows by the heightfield), photometric-stereo normals,\n"
@@ -40,7 +42,45 @@ const char* kScanHelp =
     "--report writes what each stage measured and its time as JSON. --threads sets the worker count.\n"
     "The fit streams the sample store in tiles of whole rows (--tile-texels, default 65536 texels), so\n"
     "memory stays bounded; each finished tile is saved in MATERIAL.spax.fit-tiles/, and a scan that\n"
-    "was interrupted restarts from them (same capture and options), then removes the folder.\n";
+    "was interrupted restarts from them (same capture and options), then removes the folder.\n"
+    "Job arrays (docs/cluster.md): --shard I/N fits only the tiles t with t mod N = I into that folder\n"
+    "and writes no .spax; --assemble, when every shard has run (same capture, options and -o), joins\n"
+    "them into MATERIAL.spax, the same bytes as one scan, or names the tiles still missing.\n";
+
+struct Shard {
+  std::size_t index = 0, count = 1;
+};
+
+// --shard I/N: this run fits the tiles t with t mod N = I (and refuses what cannot be sharded).
+std::optional<Shard> parse_shard(const Args& args, ScanOptions& options) {
+  const auto v = args.get("--shard");
+  if (!v) {
+    if (args.flag("--assemble") && (options.btf || options.dichromatic)) throw InputError("--assemble applies to the Ward models, whose fit is tiled");
+    return std::nullopt;
+  }
+  if (args.flag("--assemble")) throw InputError("--shard and --assemble: a run is one shard or the assembly, not both");
+  if (options.btf || options.dichromatic) throw InputError("--shard applies to the Ward models, whose fit is tiled");
+  if (args.get("--report")) throw InputError("--report: a shard fits tiles only; ask the assembly (--assemble) for the report");
+  const std::size_t slash = v->find('/');
+  if (slash == std::string::npos) throw InputError("--shard '" + *v + "': give I/N, shard I (from 0) of N");
+  Shard s{parse_count(v->substr(0, slash), "--shard"), parse_count(v->substr(slash + 1), "--shard")};
+  if (s.count == 0 || s.count > 1000000) throw InputError("--shard " + *v + ": the shard count must be 1 to 1000000");
+  if (s.index >= s.count) throw InputError("--shard " + *v + ": the index must be below the count (0 to " + std::to_string(s.count - 1) + ")");
+  options.checkpoint.assigned = [s](std::size_t tile) { return tile % s.count == s.index; };
+  return s;
+}
+
+// "0, 3-5, 9": tile numbers, runs joined.
+std::string tile_list(const std::vector<std::size_t>& tiles) {
+  std::string out;
+  for (std::size_t i = 0; i < tiles.size();) {
+    std::size_t j = i;
+    while (j + 1 < tiles.size() && tiles[j + 1] == tiles[j] + 1) ++j;
+    out += (out.empty() ? "" : ", ") + std::to_string(tiles[i]) + (j > i ? "-" + std::to_string(tiles[j]) : "");
+    i = j + 1;
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -89,7 +129,8 @@ ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, boo
 int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
-                   output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--fill-outliers", false}, {"--quiet", false}},
+                   output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--fill-outliers", false}, {"--quiet", false},
+                   {"--shard", true}, {"--assemble", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax scan: give one capture folder (spax scan CAPTURE -o MATERIAL.spax)");
@@ -114,7 +155,23 @@ int run_scan(const std::vector<std::string>& argv) {
   const Sha256Digest digest = hash.finish();
   FitCheckpointFolder checkpoint(out.string() + ".fit-tiles", to_hex(digest));
   options.checkpoint = checkpoint.callbacks();
+  const std::optional<Shard> shard = parse_shard(args, options);
+  const bool assemble = args.flag("--assemble");
+  if (assemble) options.checkpoint.assigned = [](std::size_t) { return false; };
   const ScanResult scan = scan_folder(in, options, args.flag("--quiet"));
+  if (shard) {
+    std::vector<std::size_t> mine;
+    for (std::size_t t = shard->index; t < scan.tiles; t += shard->count) mine.push_back(t);
+    if (!args.flag("--quiet"))
+      std::printf("shard %zu/%zu: %s of %zu in %s.fit-tiles; when every shard has run, the same command with --assemble for --shard joins them\n",
+                  shard->index, shard->count, mine.empty() ? "no tile (more shards than tiles)" : ((mine.size() == 1 ? "tile " : "tiles ") + tile_list(mine)).c_str(),
+                  scan.tiles, out.string().c_str());
+    return 0;
+  }
+  if (!scan.complete())
+    throw InputError(out.string() + ".fit-tiles: the assembly lacks tile" + (scan.fit.tiles_left.size() > 1 ? "s " : " ") + tile_list(scan.fit.tiles_left) +
+                     " of " + std::to_string(scan.tiles) + (checkpoint.mismatched() ? " (" + std::to_string(checkpoint.mismatched()) + " tile files there are of another capture or other options, or damaged)" : "") +
+                     ": run the shards that fit them (spax scan --shard I/N, same capture, options and -o) on a folder every job shares");
   write_spax(out, scan.material);
   checkpoint.remove();
   if (checkpoint.loaded() && !args.flag("--quiet")) std::printf("resumed: %zu of %zu tiles were read from %s.fit-tiles\n", checkpoint.loaded(), scan.tiles, out.string().c_str());

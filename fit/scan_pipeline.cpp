@@ -97,6 +97,7 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
                        o.checkpoint);
     r.seconds["fit"] = clock.lap();
     cached.reset();
+    if (!r.fit.tiles_left.empty()) return r;  // a shard: the other tiles are other runs' (ScanResult::complete)
     r.material = svbrdf_material(r.fit, raster, band_sensitivities(capture, r.bands, o.grid), o.fit.ward, o.grid, o.fill_outliers);
     r.material.metadata["model"] = ward_variant_name(o.fit.ward.variant) + (o.fit.ward.fresnel ? " + schlick" : "");
   }

@@ -43,6 +43,9 @@ struct ScanResult {
   std::size_t samples = 0, frames = 0;   // in the fit's store; calibrated lit frames used
   std::size_t tiles = 1, largest_tile_samples = 0;
   std::map<std::string, double> seconds; // per stage: calibration, geometry, samples, fit, material
+  // False when the fit left tiles to other runs (FitCheckpoint::assigned, fit.tiles_left): then
+  // there is no material, and the finished tiles are in the checkpoint.
+  bool complete() const { return fit.tiles_left.empty(); }
 };
 
 ScanResult scan_capture(const Capture& capture, const FrameReader& read, const ScanOptions& options);

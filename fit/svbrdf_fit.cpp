@@ -428,6 +428,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
 
   // Pass 3: per texel, tile by tile; a tile finished by an interrupted run is read back.
   std::size_t done = 0;
+  bool previous_in_r = true;  // the tile above is in r (fitted or read back), as its last row's lobes are needed
   for (std::size_t tile = 0; tile < samples.tiles(); ++tile) {
     const auto [row_begin, row_end] = tile_rows(tile);
     const std::size_t first = row_begin * width, count = (row_end - row_begin) * width;
@@ -435,7 +436,19 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     if (checkpoint.load && checkpoint.load(tile, slice)) {
       if (slice.width != width || slice.height != row_end - row_begin || slice.bands != bands || slice.shape.size() != count)
         throw InputError("SVBRDF fit: the saved tile " + std::to_string(tile) + " does not match this fit; remove the checkpoint folder");
+    } else if (checkpoint.assigned && !checkpoint.assigned(tile)) {
+      r.tiles_left.push_back(tile);  // another shard's
+      done += count, previous_in_r = false;
+      continue;
     } else {
+      if (!previous_in_r) {
+        // Another shard fits the tile above: its last row's first-pass lobes (what fit_tile's
+        // neighbour pass reads) are fitted again here, the same bytes, so any sharding gives the
+        // serial result.
+        const std::size_t row = row_begin - 1;
+        const SvbrdfFitResult last = fit_tile(*samples.build(row, row_begin), row * width, r.seeds, seeds_of_cluster, clusters.label, ps, options, r, {});
+        for (std::size_t x = 0; x < width; ++x) r.shape[row * width + x] = last.shape[x], r.flag[row * width + x] = last.flag[x];
+      }
       const auto store = tile_store(tile);
       slice = fit_tile(*store, first, r.seeds, seeds_of_cluster, clusters.label, ps, options, r, [&](std::size_t d) {
         if (progress) progress(done + d, texels);
@@ -447,7 +460,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
       r.cluster[first + t] = slice.cluster[t];
       for (std::size_t b = 0; b < bands; ++b) r.kd[(first + t) * bands + b] = slice.kd[t * bands + b], r.ks[(first + t) * bands + b] = slice.ks[t * bands + b];
     }
-    done += count;
+    done += count, previous_in_r = true;
     if (progress) progress(done, texels);
   }
   return r;

@@ -69,6 +69,7 @@ struct SvbrdfFitResult {
   std::vector<std::uint8_t> flag;    // TexelFitFlag
   std::vector<std::int32_t> cluster; // per texel, the seed it was fitted from (an index into seeds); −1: none
   std::vector<ClusterSeed> seeds;
+  std::vector<std::size_t> tiles_left;  // neither saved before nor assigned to this run (FitCheckpoint::assigned)
 };
 
 // Rows of texels with their samples, built on demand, so the fit streams the sample store in
@@ -83,9 +84,12 @@ struct TiledSamples {
 
 // Finished tiles of an interrupted fit: load returns true (and fills the tile's slice, a
 // width × rows result) for a tile done before; save is called as each tile finishes.
+// `assigned`, when set, says which tiles not saved yet this run fits (a shard's share; none for
+// an assembly); the others are left unfitted and listed in SvbrdfFitResult::tiles_left.
 struct FitCheckpoint {
   std::function<bool(std::size_t tile, SvbrdfFitResult& slice)> load;
   std::function<void(std::size_t tile, const SvbrdfFitResult& slice)> save;
+  std::function<bool(std::size_t tile)> assigned;
 };
 
 // Three passes over the tiles: photometric stereo and features (then clusters over all

@@ -46,7 +46,7 @@ TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe
   CHECK(differ == 0);
 }
 
-TEST_CASE("SVBRDF fit in tiles: the same as one tile, and an interrupted fit resumes from its finished tiles") {
+TEST_CASE("SVBRDF fit in tiles: the same as one tile, an interrupted fit resumes from its finished tiles, and shards assemble to it") {
   Tac7Options o;
   o.resolution = 64, o.turntable_steps = 2, o.white_leds = 10, o.filtered_leds = 0, o.exposures = 2, o.shortest_exposure_s = 0.001;
   const test::VirtualScan scan = test::virtual_scan(o, true, 128);
@@ -87,6 +87,26 @@ TEST_CASE("SVBRDF fit in tiles: the same as one tile, and an interrupted fit res
   };
   CHECK(same(fit_svbrdf(tiled, options, {}, resume)));
   CHECK(loaded == std::vector<std::size_t>{0, 1, 2});
+
+  // Shards: each fits its tiles only (t mod 3) and lists the rest; the assembly of what they
+  // saved is the unsharded fit, though a tile's first row reads lobes of the tile above.
+  std::map<std::size_t, SvbrdfFitResult> shards;
+  for (std::size_t shard : {2, 0, 1}) {
+    FitCheckpoint part;
+    part.save = [&](std::size_t tile, const SvbrdfFitResult& s) { shards[tile] = s; };
+    part.assigned = [shard](std::size_t tile) { return tile % 3 == shard; };
+    const SvbrdfFitResult r = fit_svbrdf(tiled, options, {}, part);
+    std::vector<std::size_t> others;
+    for (std::size_t t = 0; t < tiled.tiles(); ++t)
+      if (t % 3 != shard) others.push_back(t);
+    CHECK(r.tiles_left == others);
+  }
+  FitCheckpoint assembly;
+  assembly.load = [&](std::size_t tile, SvbrdfFitResult& s) { return shards.count(tile) ? (s = shards[tile], true) : false; };
+  assembly.assigned = [](std::size_t) { return false; };
+  const SvbrdfFitResult joined = fit_svbrdf(tiled, options, {}, assembly);
+  CHECK(joined.tiles_left.empty());
+  CHECK(same(joined));
 }
 
 TEST_CASE("each Ward variant recovers its own truth on the virtual tile, and fits the others' worse") {
