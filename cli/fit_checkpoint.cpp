@@ -61,7 +61,7 @@ FitCheckpoint FitCheckpointFolder::callbacks() {
     std::stringstream buffer;
     buffer << file.rdbuf();
     const std::string in = buffer.str();
-    ++mismatched_;  // until it reads back whole
+    mismatched_.insert(tile);  // until it reads back whole
     std::size_t pos = std::strlen(kMagic);
     std::uint64_t key_size = 0, saved_tile = 0, width = 0, height = 0, bands = 0;
     if (in.compare(0, pos, kMagic) != 0 || !get(in, pos, key_size) || key_size != key_.size() || in.compare(pos, key_size, key_) != 0) return false;
@@ -78,7 +78,7 @@ FitCheckpoint FitCheckpointFolder::callbacks() {
     if (!get_all(in, pos, s.kd, n * bands) || !get_all(in, pos, s.ks, n * bands) || !get_all(in, pos, s.rel_rms, n) || !get_all(in, pos, s.iterations, n) ||
         !get_all(in, pos, s.flag, n) || !get_all(in, pos, s.cluster, n) || pos != in.size())
       return false;
-    --mismatched_, ++loaded_;
+    mismatched_.erase(tile), ++loaded_;
     return true;
   };
   return c;

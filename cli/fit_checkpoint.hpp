@@ -3,6 +3,7 @@
 // options; a file with another key, or damaged, is ignored and its tile fitted again.
 #pragma once
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "fit/svbrdf_fit.hpp"
@@ -15,14 +16,15 @@ public:
   FitCheckpoint callbacks();
   void remove();  // after the output is written
   std::size_t loaded() const { return loaded_; }
-  std::size_t mismatched() const { return mismatched_; }  // tile files there of another key, or damaged
+  std::size_t mismatched() const { return mismatched_.size(); }  // tile files there of another key, or damaged
 
 
 
 private:
   std::filesystem::path folder_;
   std::string key_;
-  std::size_t loaded_ = 0, mismatched_ = 0;
+  std::size_t loaded_ = 0;
+  std::set<std::size_t> mismatched_;
 };
 
 }  // namespace spax::cli

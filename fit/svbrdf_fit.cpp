@@ -426,43 +426,50 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     }
   }
 
-  // Pass 3: per texel, tile by tile; a tile finished by an interrupted run is read back.
+  // Pass 3: per texel, tile by tile. A tile saved before (by an interrupted run, or a shard) is
+  // read back; of the others, this run fits those assigned to it, then (after the barrier, when
+  // every rank has saved its own) reads back the rest, or leaves them in tiles_left.
   std::size_t done = 0;
-  bool previous_in_r = true;  // the tile above is in r (fitted or read back), as its last row's lobes are needed
-  for (std::size_t tile = 0; tile < samples.tiles(); ++tile) {
+  std::vector<char> in_r(samples.tiles(), 0);
+  auto place = [&](std::size_t tile, const SvbrdfFitResult& slice) {
     const auto [row_begin, row_end] = tile_rows(tile);
     const std::size_t first = row_begin * width, count = (row_end - row_begin) * width;
-    SvbrdfFitResult slice;
-    if (checkpoint.load && checkpoint.load(tile, slice)) {
-      if (slice.width != width || slice.height != row_end - row_begin || slice.bands != bands || slice.shape.size() != count)
-        throw InputError("SVBRDF fit: the saved tile " + std::to_string(tile) + " does not match this fit; remove the checkpoint folder");
-    } else if (checkpoint.assigned && !checkpoint.assigned(tile)) {
-      r.tiles_left.push_back(tile);  // another shard's
-      done += count, previous_in_r = false;
-      continue;
-    } else {
-      if (!previous_in_r) {
-        // Another shard fits the tile above: its last row's first-pass lobes (what fit_tile's
-        // neighbour pass reads) are fitted again here, the same bytes, so any sharding gives the
-        // serial result.
-        const std::size_t row = row_begin - 1;
-        const SvbrdfFitResult last = fit_tile(*samples.build(row, row_begin), row * width, r.seeds, seeds_of_cluster, clusters.label, ps, options, r, {});
-        for (std::size_t x = 0; x < width; ++x) r.shape[row * width + x] = last.shape[x], r.flag[row * width + x] = last.flag[x];
-      }
-      const auto store = tile_store(tile);
-      slice = fit_tile(*store, first, r.seeds, seeds_of_cluster, clusters.label, ps, options, r, [&](std::size_t d) {
-        if (progress) progress(done + d, texels);
-      });
-      if (checkpoint.save) checkpoint.save(tile, slice);
-    }
+    if (slice.width != width || slice.height != row_end - row_begin || slice.bands != bands || slice.shape.size() != count)
+      throw InputError("SVBRDF fit: the saved tile " + std::to_string(tile) + " does not match this fit; remove the checkpoint folder");
     for (std::size_t t = 0; t < count; ++t) {
       r.shape[first + t] = slice.shape[t], r.rel_rms[first + t] = slice.rel_rms[t], r.iterations[first + t] = slice.iterations[t], r.flag[first + t] = slice.flag[t];
       r.cluster[first + t] = slice.cluster[t];
       for (std::size_t b = 0; b < bands; ++b) r.kd[(first + t) * bands + b] = slice.kd[t * bands + b], r.ks[(first + t) * bands + b] = slice.ks[t * bands + b];
     }
-    done += count, previous_in_r = true;
+    in_r[tile] = 1, done += count;
     if (progress) progress(done, texels);
+  };
+  auto read_back = [&](std::size_t tile) {
+    SvbrdfFitResult slice;
+    if (!checkpoint.load || !checkpoint.load(tile, slice)) return false;
+    place(tile, slice);
+    return true;
+  };
+  for (std::size_t tile = 0; tile < samples.tiles(); ++tile) {
+    if (read_back(tile) || (checkpoint.assigned && !checkpoint.assigned(tile))) continue;
+    const auto [row_begin, row_end] = tile_rows(tile);
+    if (tile > 0 && !in_r[tile - 1]) {
+      // Another run fits the tile above: its last row's first-pass lobes (what fit_tile's
+      // neighbour pass reads) are fitted again here, the same bytes, so any sharing out of the
+      // tiles gives the serial result.
+      const std::size_t row = row_begin - 1;
+      const SvbrdfFitResult last = fit_tile(*samples.build(row, row_begin), row * width, r.seeds, seeds_of_cluster, clusters.label, ps, options, r, {});
+      for (std::size_t x = 0; x < width; ++x) r.shape[row * width + x] = last.shape[x], r.flag[row * width + x] = last.flag[x];
+    }
+    const SvbrdfFitResult slice = fit_tile(*tile_store(tile), row_begin * width, r.seeds, seeds_of_cluster, clusters.label, ps, options, r, [&](std::size_t d) {
+      if (progress) progress(done + d, texels);
+    });
+    if (checkpoint.save) checkpoint.save(tile, slice);
+    place(tile, slice);
   }
+  if (checkpoint.barrier) checkpoint.barrier();
+  for (std::size_t tile = 0; tile < samples.tiles(); ++tile)
+    if (!in_r[tile] && !read_back(tile)) r.tiles_left.push_back(tile);
   return r;
 }
 

@@ -84,12 +84,15 @@ struct TiledSamples {
 
 // Finished tiles of an interrupted fit: load returns true (and fills the tile's slice, a
 // width × rows result) for a tile done before; save is called as each tile finishes.
-// `assigned`, when set, says which tiles not saved yet this run fits (a shard's share; none for
-// an assembly); the others are left unfitted and listed in SvbrdfFitResult::tiles_left.
+// `assigned`, when set, says which tiles not saved yet this run fits (a shard's or rank's share;
+// none for an assembly); `barrier`, when set, is called once this run's own tiles are saved (MPI:
+// waits for every rank's), then the others are read back, and those still missing are left
+// unfitted and listed in SvbrdfFitResult::tiles_left.
 struct FitCheckpoint {
   std::function<bool(std::size_t tile, SvbrdfFitResult& slice)> load;
   std::function<void(std::size_t tile, const SvbrdfFitResult& slice)> save;
   std::function<bool(std::size_t tile)> assigned;
+  std::function<void()> barrier;
 };
 
 // Three passes over the tiles: photometric stereo and features (then clusters over all
