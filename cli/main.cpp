@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/ranks.hpp"
 #include "spax/version.hpp"
 #include "spectral/error.hpp"
 
@@ -45,9 +46,23 @@ std::string overview_help() {
 
 }  // namespace spax::cli
 
+namespace {
+
+// Under mpirun, an error on one rank ends them all (the others would wait at the next barrier).
+int fail(int code) {
+  spax::cli::abort_ranks(code);
+  return code;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv, argv + argc);
   try {
+    // Under mpirun only spax scan shares its work out; any other command would run N times over.
+    if (spax::cli::launched_by_mpi() && !(args.size() > 1 && args[1] == "scan") && spax::cli::ranks().size > 1)
+      throw spax::InputError("spax " + (args.size() > 1 ? args[1] : std::string()) +
+                             ": only spax scan shares its work over MPI ranks (docs/cluster.md); run this command without mpirun");
     if (args.size() < 2 || args[1] == "help" || args[1] == "--help" || args[1] == "-h") {
       std::cout << spax::cli::overview_help();
       return args.size() < 2 ? 2 : 0;
@@ -77,13 +92,13 @@ int main(int argc, char** argv) {
     std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
     return 2;
   } catch (const spax::InputError& e) {
-    std::cerr << "spax: error: " << e.what() << "\n";
-    return 2;
+    std::cerr << std::string("spax: error: ") + e.what() + "\n";  // one write: under mpirun, ranks' lines stay whole
+    return fail(2);
   } catch (const std::bad_alloc&) {
     std::cerr << "spax: error: out of memory\n";
-    return 1;
+    return fail(1);
   } catch (const std::exception& e) {
-    std::cerr << "spax: internal error: " << e.what() << "\n";
-    return 1;
+    std::cerr << std::string("spax: internal error: ") + e.what() + "\n";
+    return fail(1);
   }
 }

@@ -5,12 +5,14 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include "cli/args.hpp"
 #include "cli/fit_checkpoint.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
+#include "cli/ranks.hpp"
 #include "cli/scan_report.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/capture_manifest.hpp"
@@ -68,6 +70,43 @@ std::optional<Shard> parse_shard(const Args& args, ScanOptions& options) {
   if (s.index >= s.count) throw InputError("--shard " + *v + ": the index must be below the count (0 to " + std::to_string(s.count - 1) + ")");
   options.checkpoint.assigned = [s](std::size_t tile) { return tile % s.count == s.index; };
   return s;
+}
+
+// Under mpirun -n N: rank r fits the tiles t with t mod N = r, every rank having checked that all
+// read the same capture with the same options; rank 0 reads the others' tiles back after the
+// barrier. Threads: the machine's cores shared among its ranks, unless --threads says.
+void share_over_ranks(const Args& args, const std::string& key, ScanOptions& options) {
+  const Ranks& world = ranks();
+  if (args.get("--shard") || args.flag("--assemble"))
+    throw InputError("--shard and --assemble: under mpirun the ranks share the tiles out themselves; give neither");
+  if (options.btf || options.dichromatic)
+    throw InputError("--model " + args.get_or("--model", "") + ": under mpirun only the Ward models' fit is shared out (its tiles); run the BTF and dichromatic backends without mpirun");
+  const std::vector<std::string> keys = all_gather(key);
+  for (std::size_t r = 1; r < keys.size(); ++r)
+    if (keys[r] != keys[0])
+      throw InputError("rank " + std::to_string(r) + " of " + std::to_string(world.size) +
+                       " sees another capture or other options than rank 0 (their checksums of the manifest and options differ): every rank must read the same capture with the same command");
+  options.checkpoint.assigned = [world](std::size_t tile) { return tile % world.size == world.rank; };
+  options.checkpoint.barrier = [] { barrier(); };
+  if (!args.get("--threads") && !std::getenv("SPAX_THREADS")) {
+    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+    ::setenv("SPAX_THREADS", std::to_string(std::max<std::size_t>(1, cores / world.local_size)).c_str(), 1);
+  }
+}
+
+// For the fault tests only: SPAX_TEST_EXIT_AFTER_TILES=R:K makes rank R exit at once (status 70,
+// no clean-up, as a killed process) right after saving its K-th tile.
+void inject_exit_for_tests(FitCheckpoint& checkpoint, std::size_t rank) {
+  const char* e = std::getenv("SPAX_TEST_EXIT_AFTER_TILES");
+  if (!e || !*e) return;
+  const std::string v(e);
+  const std::size_t colon = v.find(':');
+  if (colon == std::string::npos || parse_count(v.substr(0, colon), "SPAX_TEST_EXIT_AFTER_TILES") != rank) return;
+  const std::size_t after = parse_count(v.substr(colon + 1), "SPAX_TEST_EXIT_AFTER_TILES");
+  checkpoint.save = [save = checkpoint.save, after, saved = std::size_t{0}](std::size_t tile, const SvbrdfFitResult& slice) mutable {
+    save(tile, slice);
+    if (++saved == after) std::_Exit(70);
+  };
 }
 
 // "0, 3-5, 9": tile numbers, runs joined.
@@ -158,7 +197,12 @@ int run_scan(const std::vector<std::string>& argv) {
   const std::optional<Shard> shard = parse_shard(args, options);
   const bool assemble = args.flag("--assemble");
   if (assemble) options.checkpoint.assigned = [](std::size_t) { return false; };
-  const ScanResult scan = scan_folder(in, options, args.flag("--quiet"));
+  const Ranks& world = ranks();  // MPI starts here under mpirun
+  if (world.size > 1) share_over_ranks(args, to_hex(digest), options);
+  inject_exit_for_tests(options.checkpoint, world.rank);
+  const bool quiet = args.flag("--quiet") || world.rank != 0;
+  const ScanResult scan = scan_folder(in, options, quiet);
+  if (world.rank != 0) return finalize_ranks(), 0;  // rank 0 read their tiles back and writes the file
   if (shard) {
     std::vector<std::size_t> mine;
     for (std::size_t t = shard->index; t < scan.tiles; t += shard->count) mine.push_back(t);
@@ -174,9 +218,11 @@ int run_scan(const std::vector<std::string>& argv) {
                      ": run the shards that fit them (spax scan --shard I/N, same capture, options and -o) on a folder every job shares");
   write_spax(out, scan.material);
   checkpoint.remove();
-  if (checkpoint.loaded() && !args.flag("--quiet")) std::printf("resumed: %zu of %zu tiles were read from %s.fit-tiles\n", checkpoint.loaded(), scan.tiles, out.string().c_str());
+  if (world.size > 1 && !quiet) std::printf("mpirun: %zu ranks shared the fit's %zu tiles (rank r the tiles t with t mod %zu = r)\n", world.size, scan.tiles, world.size);
+  else if (checkpoint.loaded() && !quiet) std::printf("resumed: %zu of %zu tiles were read from %s.fit-tiles\n", checkpoint.loaded(), scan.tiles, out.string().c_str());
   if (auto report = args.get("--report")) write_file_atomically(*report, scan_report_json(scan).str() + "\n");
-  if (!args.flag("--quiet")) print_scan_summary(scan, out);
+  if (!quiet) print_scan_summary(scan, out);
+  finalize_ranks();
   return 0;
 }
 
