@@ -87,6 +87,7 @@ int run_demo(const std::vector<std::string>& argv) {
   }
   options.fit.ward.fresnel = true;  // the tile's glaze and metal have Fresnel
   options.hold_out = [&](const CalibratedFrame& f) { return held_out.count(f.light) > 0; };
+  options.scratch_folder = work;  // as spax scan: the calibrated frames wait on disk
   const ScanResult scan = scan_folder(work / "capture", options, quiet);
   write_spax(work / "material.spax", scan.material);
   const double scan_s = seconds_since(t);

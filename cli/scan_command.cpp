@@ -42,9 +42,10 @@ const char* kScanHelp =
     "agreeing with none of its 8 neighbours in colour and lobe; kept as fitted, or with --fill-outliers\n"
     "filled from the nearest texel that is not one) and fit_cluster.\n"
     "--report writes what each stage measured and its time as JSON. --threads sets the worker count.\n"
-    "The fit streams the sample store in tiles of whole rows (--tile-texels, default 65536 texels), so\n"
-    "memory stays bounded; each finished tile is saved in MATERIAL.spax.fit-tiles/, and a scan that\n"
-    "was interrupted restarts from them (same capture and options), then removes the folder.\n"
+    "The fit streams the sample store in tiles of whole rows (--tile-texels, default 16384 texels), and\n"
+    "the calibrated frames wait in a scratch file beside MATERIAL.spax (removed as it is made), so\n"
+    "memory follows the tile, not the capture; each finished tile is saved in MATERIAL.spax.fit-tiles/,\n"
+    "and a scan that was interrupted restarts from them (same capture and options), then removes the folder.\n"
     "Job arrays (docs/cluster.md): --shard I/N fits only the tiles t with t mod N = I into that folder\n"
     "and writes no .spax; --assemble, when every shard has run (same capture, options and -o), joins\n"
     "them into MATERIAL.spax, the same bytes as one scan, or names the tiles still missing.\n";
@@ -201,6 +202,9 @@ int run_scan(const std::vector<std::string>& argv) {
   if (world.size > 1) share_over_ranks(args, to_hex(digest), options);
   inject_exit_for_tests(options.checkpoint, world.rank);
   const bool quiet = args.flag("--quiet") || world.rank != 0;
+  // The calibrated frames wait on disk beside the output (its filesystem has room for what is
+  // written there; the capture's may be read-only), read back per tile.
+  options.scratch_folder = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
   const ScanResult scan = scan_folder(in, options, quiet);
   if (world.rank != 0) return finalize_ranks(), 0;  // rank 0 read their tiles back and writes the file
   if (shard) {

@@ -98,7 +98,19 @@ std::string calibrated_frame_name(const CalibratedFrame& f) {
   return name;
 }
 
-CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, const std::function<void(double)>& progress) {
+FramePixels frame_pixels(const CalibratedFrame& f, FramePixelBuffer& buffer) {
+  if (!f.spill) return {f.value.data(), f.variance.data(), f.flags.data()};
+  f.spill->read(f.spill_at, std::size_t(f.width) * f.height, f.spill_scale, buffer.value, buffer.variance, buffer.flags);
+  return {buffer.value.data(), buffer.variance.data(), buffer.flags.data()};
+}
+
+CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, const std::function<void(double)>& progress, const CalibrationOptions& options) {
+  // A lit frame's pixels to the spill once its standards are read (the scale is applied later).
+  auto spill = [&](CalibratedFrame& cf) {
+    if (!options.spill) return;
+    cf.spill_at = options.spill->write(cf.value, cf.variance, cf.flags), cf.spill = options.spill;
+    cf.value = {}, cf.variance = {}, cf.flags = {};
+  };
   CaptureCalibration out;
   // Dark levels per camera and exposure time: the mean of every dark frame's pixels.
   std::map<std::pair<std::string, double>, std::pair<double, std::size_t>> dark;  // sum of means, count
@@ -225,7 +237,10 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
       cf.value[p] /= view.falloff[p];
       cf.variance[p] /= view.falloff[p] * view.falloff[p];
     }
-    if (first.pattern >= 0) continue;
+    if (first.pattern >= 0) {
+      if (!options.pattern_pixels) cf.value = {}, cf.variance = {}, cf.flags = {};
+      continue;
+    }
 
     // Scale from the standards: each standard's pixels give value / geometry; a trimmed mean
     // per standard, then K by weighted least squares of those means against the band reflectances.
@@ -262,6 +277,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     if (!(cf.scale > 0)) {
       unscaled.push_back({gi, "capture: " + names.front() + " (camera " + cam.id + ", light " + light.id + (filter ? ", filter " + filter->id : "") +
                                   "): no reflectance standard in view, and no other camera saw one under this light, so the frame cannot be calibrated"});
+      spill(cf);
       continue;
     }
     for (std::size_t s = 0; s < c.standards.size(); ++s) {
@@ -271,6 +287,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     }
     cf.band_correction = cf.scale / (band.total * light.intensity);  // normalised below, against the white LEDs
     cf.calibrated = true;
+    spill(cf);
     if (progress) progress(static_cast<double>(gi + 1) / static_cast<double>(groups.size()));
   }
   // A camera that sees no standard whole (a steep one at low resolution) borrows the scale of the
@@ -295,6 +312,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   for (CalibratedFrame& cf : out.frames) {
     if (!cf.calibrated) continue;
     const float inverse = static_cast<float>(1.0 / cf.scale);
+    if (cf.spill) cf.spill_scale = inverse;  // FrameSpill::read multiplies the same way
     for (std::size_t p = 0; p < cf.value.size(); ++p) cf.value[p] *= inverse, cf.variance[p] *= inverse * inverse;
   }
 

@@ -11,24 +11,27 @@ namespace spax {
 GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& o) {
   if (!capture.projector) throw InputError("geometry: the capture has no projector, so there is no structured light to decode");
   const GrayCodePatterns patterns(capture.projector->width, capture.projector->height);
-  // Only the pattern and dark frames are needed: calibrate those (no standards involved).
-  Capture only = capture;
-  std::vector<std::size_t> source;
-  only.frames.clear();
+  // Only the pattern and dark frames are needed: calibrate those (no standards involved), one
+  // view (camera, turntable step) at a time with its camera's dark frames, so that memory holds
+  // one view's patterns, not the capture's.
+  std::map<std::pair<std::string, std::uint32_t>, std::vector<std::size_t>> view_frames;
   for (std::size_t i = 0; i < capture.frames.size(); ++i)
-    if (capture.frames[i].pattern >= 0 || capture.frames[i].dark) only.frames.push_back(capture.frames[i]), source.push_back(i);
-  if (only.frames.empty()) throw InputError("geometry: the capture has no pattern frames");
-  const CaptureCalibration cal = calibrate_capture(only, [&](std::size_t i) { return read(source[i]); });
-
-  std::map<std::pair<std::string, std::uint32_t>, std::vector<const CalibratedFrame*>> views;
-  for (const CalibratedFrame& f : cal.frames) {
-    auto& slots = views[{f.camera, f.step}];
-    slots.resize(patterns.count(), nullptr);
-    if (f.pattern >= 0 && static_cast<std::size_t>(f.pattern) < patterns.count()) slots[static_cast<std::size_t>(f.pattern)] = &f;
-  }
+    if (capture.frames[i].pattern >= 0) view_frames[{capture.frames[i].camera, capture.frames[i].step}].push_back(i);
+  if (view_frames.empty()) throw InputError("geometry: the capture has no pattern frames");
   GeometryResult out;
   std::vector<SurfacePoint> all;
-  for (const auto& [view, slots] : views) {
+  for (const auto& [view, pattern_frames] : view_frames) {
+    Capture only = capture;
+    std::vector<std::size_t> source;
+    only.frames.clear();
+    only.cameras = {capture_item(capture.cameras, view.first, "camera")};
+    for (std::size_t i = 0; i < capture.frames.size(); ++i)
+      if (capture.frames[i].camera == view.first && (capture.frames[i].dark || (capture.frames[i].pattern >= 0 && capture.frames[i].step == view.second)))
+        only.frames.push_back(capture.frames[i]), source.push_back(i);
+    const CaptureCalibration cal = calibrate_capture(only, [&](std::size_t i) { return read(source[i]); });
+    std::vector<const CalibratedFrame*> slots(patterns.count(), nullptr);
+    for (const CalibratedFrame& f : cal.frames)
+      if (f.pattern >= 0 && static_cast<std::size_t>(f.pattern) < patterns.count()) slots[static_cast<std::size_t>(f.pattern)] = &f;
     std::vector<PatternFrame> frames;
     for (std::size_t i = 0; i < slots.size(); ++i) {
       if (!slots[i])

@@ -109,15 +109,21 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   if (frames.empty()) throw InputError("sample store: the calibration holds no lit frame");
 
   // Per texel, every frame that sees it lit: sampled bilinearly where all four pixels are clean.
+  // Frame by frame (a spilled frame is read back once per tile), each texel's samples in frame order.
+  std::vector<Eigen::Vector3d> points(texels);
+  for (std::size_t t = 0; t < texels; ++t) points[t] = point_of(t);
+  // Room for a sample from every frame: no regrowth, whose doubling would be the tile's peak.
   std::vector<std::vector<Sample>> per_texel(texels);
-  parallel_for(texels, [&](std::size_t b, std::size_t e) {
-    for (std::size_t t = b; t < e; ++t) {
-      const Eigen::Vector3d p = point_of(t);
-      for (const LitFrame& lf : frames) {
-        const CalibratedFrame& f = *lf.frame;
-        const Toward &view = *lf.view, &lit = *lf.lit;
+  for (auto& v : per_texel) v.reserve(frames.size());
+  FramePixelBuffer buffer;
+  for (const LitFrame& lf : frames) {
+    const CalibratedFrame& f = *lf.frame;
+    const FramePixels px = frame_pixels(f, buffer);
+    const Toward &view = *lf.view, &lit = *lf.lit;
+    parallel_for(texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) {
         if (!view.clear[t] || !lit.clear[t]) continue;
-        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, p, lf.theta);
+        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, points[t], lf.theta);
         if (!pixel) continue;
         const double x = pixel->x() - 0.5, y = pixel->y() - 0.5;
         const long x0 = static_cast<long>(std::floor(x)), y0 = static_cast<long>(std::floor(y));
@@ -129,20 +135,20 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
           for (int i = 0; i < 2 && clean; ++i) {
             const std::size_t q = static_cast<std::size_t>(y0 + j) * f.width + static_cast<std::size_t>(x0 + i);
             const double w = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
-            clean = f.flags[q] == 0 || f.flags[q] == 4;  // 4: some exposures dropped, the rest merged
-            value += w * f.value[q], variance += w * w * f.variance[q];
+            clean = px.flags[q] == 0 || px.flags[q] == 4;  // 4: some exposures dropped, the rest merged
+            value += w * px.value[q], variance += w * w * px.variance[q];
           }
         if (!clean || !(variance > 0) || !std::isfinite(variance)) continue;
         const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
         per_texel[t].push_back({lit.direction[t], view.direction[t], static_cast<float>(value * falloff),
                                 static_cast<float>(1.0 / (variance * falloff * falloff)), lf.band});
       }
-    }
-  });
+    });
+  }
   store.offsets.resize(texels + 1, 0);
   for (std::size_t t = 0; t < texels; ++t) store.offsets[t + 1] = store.offsets[t] + per_texel[t].size();
   store.samples.reserve(store.offsets.back());
-  for (auto& v : per_texel) store.samples.insert(store.samples.end(), v.begin(), v.end());
+  for (auto& v : per_texel) store.samples.insert(store.samples.end(), v.begin(), v.end()), std::vector<Sample>().swap(v);  // freed as copied
   return store;
 }
 

@@ -35,7 +35,11 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
   report("geometry", 0);
   r.geometry = reconstruct_geometry(capture, read, o.geometry);
   r.seconds["geometry"] = clock.lap();
-  const CaptureCalibration calibration = calibrate_capture(capture, read, [&](double f) { report("calibration", f); });
+  CalibrationOptions calibration_options;
+  calibration_options.pattern_pixels = false;  // the geometry decoded them
+  if (!o.scratch_folder.empty()) calibration_options.spill = std::make_shared<FrameSpill>(o.scratch_folder);
+  const CaptureCalibration calibration = calibrate_capture(capture, read, [&](double f) { report("calibration", f); }, calibration_options);
+  if (calibration_options.spill) r.spilled_bytes = calibration_options.spill->bytes();
   r.seconds["calibration"] = clock.lap();
 
   report("samples", 0);

@@ -1,6 +1,7 @@
 // `spax scan` as a library call: a capture → calibrated HDR frames → geometry → the sample store
 // → the SVBRDF fit → a Material, with what each stage measured and how long it took.
 #pragma once
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -23,8 +24,13 @@ struct ScanOptions {
   BtfScanOptions btf_options;
   bool keep_store = false;   // BTF backend: keep the whole sample store in ScanResult::store
   bool fill_outliers = false;  // Ward fit: texels agreeing with no neighbour filled from the nearest that does (svbrdf_material)
-  // The Ward fit streams the sample store in tiles of about this many texels (whole rows).
-  std::size_t tile_texels = 65536;
+  // The Ward fit streams the sample store in tiles of about this many texels (whole rows): a
+  // tile's samples (about 450 of 36 bytes per texel for the demo's capture) are what the memory
+  // follows.
+  std::size_t tile_texels = 16384;
+  // A folder for the calibrated frames' scratch file (FrameSpill), read back per tile, so memory
+  // does not grow with the capture; empty: the frames stay in memory.
+  std::filesystem::path scratch_folder;
   FitCheckpoint checkpoint;  // finished tiles of an interrupted fit (Ward models)
   WavelengthGrid grid = WavelengthGrid::range(380, 780, 10);  // of the material's spectra
   // Frames for which this is true stay out of the fit; their samples are kept aside (ScanResult::held_out).
@@ -42,6 +48,7 @@ struct ScanResult {
   std::vector<SampleBand> bands;         // of the fit's store
   std::size_t samples = 0, frames = 0;   // in the fit's store; calibrated lit frames used
   std::size_t tiles = 1, largest_tile_samples = 0;
+  std::uint64_t spilled_bytes = 0;       // the calibrated frames' scratch file (ScanOptions::scratch_folder)
   std::map<std::string, double> seconds; // per stage: calibration, geometry, samples, fit, material
   // False when the fit left tiles to other runs (FitCheckpoint::assigned, fit.tiles_left): then
   // there is no material, and the finished tiles are in the checkpoint.

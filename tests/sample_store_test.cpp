@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <cstring>
+#include <filesystem>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -65,6 +68,30 @@ TEST_CASE("sample store and photometric stereo on the virtual tile: normals and 
     for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) differ += a[k].value != b[k].value || a[k].wi != b[k].wi || a[k].band != b[k].band;
   }
   CHECK(differ == 0);
+
+  // Frames spilled to a scratch file as they are calibrated (nothing of it left in the folder),
+  // read back per tile: the same samples, bit for bit, and no pixels left in memory.
+  const std::filesystem::path scratch = std::filesystem::temp_directory_path() / "spax_spill_test";
+  std::filesystem::remove_all(scratch), std::filesystem::create_directories(scratch);
+  CalibrationOptions spilling;
+  spilling.spill = std::make_shared<FrameSpill>(scratch);
+  spilling.pattern_pixels = false;
+  const CaptureCalibration spilled = calibrate_capture(c, read, {}, spilling);
+  CHECK(std::filesystem::is_empty(scratch));
+  std::size_t in_memory = 0, lit = 0;
+  for (const CalibratedFrame& f : spilled.frames) in_memory += f.value.size(), lit += f.calibrated;
+  CHECK(in_memory == 0);
+  CHECK(spilling.spill->bytes() == lit * 9 * std::size_t(c.cameras[0].width) * c.cameras[0].height);  // value, variance, flags
+  const SampleStore from_disk = build_sample_store(c, spilled, g.raster, {}, row_begin, row_end);
+  REQUIRE(from_disk.samples.size() == rows.samples.size());
+  CHECK(from_disk.offsets == rows.offsets);
+  std::size_t unequal = 0;  // field by field (a Sample has padding bytes)
+  for (std::size_t k = 0; k < rows.samples.size(); ++k) {
+    const Sample &a = from_disk.samples[k], &b = rows.samples[k];
+    unequal += a.wi != b.wi || a.wo != b.wo || std::memcmp(&a.value, &b.value, sizeof(float)) != 0 || std::memcmp(&a.weight, &b.weight, sizeof(float)) != 0 || a.band != b.band;
+  }
+  CHECK(unequal == 0);
+  std::filesystem::remove_all(scratch);
 
   const PhotometricNormals ps = photometric_stereo(store, 0);
   // Truth: the heightfield's normal at each texel (the tile's normal maps are flat where it is diffuse).
