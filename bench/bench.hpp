@@ -13,6 +13,7 @@ int hdr(int argc, char** argv);
 int geometry(int argc, char** argv);
 int fit(int argc, char** argv);
 int btf(int argc, char** argv);
+int scan(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

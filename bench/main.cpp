@@ -23,6 +23,8 @@ const Entry kBenches[] = {
      spax::bench::fit},
     {"btf", "BTF resampling onto Dome 1, hole filling and DFMF compression in texel·direction pairs/s per core (synthetic TAC7-like capture), against Bonn's published pipeline",
      spax::bench::btf},
+    {"scan", "end-to-end spax scan at 128² and 256² cameras (or the given sizes): texels/s, peak RSS, each stage's share, against the frames kept in memory",
+     spax::bench::scan},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace

@@ -28,7 +28,7 @@ namespace {
 const char* kScanHelp =
     "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
     "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n"
-    "                 [--shard I/N | --assemble]\n\n"
+    "                 [--shard I/N | --assemble] [--keep-frames]\n\n"
     "The whole measurement: the capture's brackets merged and calibrated against its reflectance\n"
     "standards, the heightfield from its Gray-code frames (--pitch, default 1 mm), every lit frame\n"
     "projected onto it (visibility and shadows by the heightfield), photometric-stereo normals,\n"
@@ -44,7 +44,8 @@ const char* kScanHelp =
     "--report writes what each stage measured and its time as JSON. --threads sets the worker count.\n"
     "The fit streams the sample store in tiles of whole rows (--tile-texels, default 16384 texels), and\n"
     "the calibrated frames wait in a scratch file beside MATERIAL.spax (removed as it is made), so\n"
-    "memory follows the tile, not the capture; each finished tile is saved in MATERIAL.spax.fit-tiles/,\n"
+    "memory follows the tile, not the capture (--keep-frames holds them in memory instead: no scratch\n"
+    "file, for a capture that fits); each finished tile is saved in MATERIAL.spax.fit-tiles/,\n"
     "and a scan that was interrupted restarts from them (same capture and options), then removes the folder.\n"
     "Job arrays (docs/cluster.md): --shard I/N fits only the tiles t with t mod N = I into that folder\n"
     "and writes no .spax; --assemble, when every shard has run (same capture, options and -o), joins\n"
@@ -170,7 +171,7 @@ int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
                    output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--fill-outliers", false}, {"--quiet", false},
-                   {"--shard", true}, {"--assemble", false}},
+                   {"--shard", true}, {"--assemble", false}, {"--keep-frames", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax scan: give one capture folder (spax scan CAPTURE -o MATERIAL.spax)");
@@ -204,7 +205,7 @@ int run_scan(const std::vector<std::string>& argv) {
   const bool quiet = args.flag("--quiet") || world.rank != 0;
   // The calibrated frames wait on disk beside the output (its filesystem has room for what is
   // written there; the capture's may be read-only), read back per tile.
-  options.scratch_folder = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
+  if (!args.flag("--keep-frames")) options.scratch_folder = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
   const ScanResult scan = scan_folder(in, options, quiet);
   if (world.rank != 0) return finalize_ranks(), 0;  // rank 0 read their tiles back and writes the file
   if (shard) {

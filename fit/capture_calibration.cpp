@@ -98,6 +98,13 @@ std::string calibrated_frame_name(const CalibratedFrame& f) {
   return name;
 }
 
+namespace {
+// Frees a frame's pixels (assigning {} would keep the vectors' capacity).
+void release_pixels(CalibratedFrame& f) {
+  std::vector<float>().swap(f.value), std::vector<float>().swap(f.variance), std::vector<std::uint8_t>().swap(f.flags);
+}
+}  // namespace
+
 FramePixels frame_pixels(const CalibratedFrame& f, FramePixelBuffer& buffer) {
   if (!f.spill) return {f.value.data(), f.variance.data(), f.flags.data()};
   f.spill->read(f.spill_at, std::size_t(f.width) * f.height, f.spill_scale, buffer.value, buffer.variance, buffer.flags);
@@ -109,7 +116,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   auto spill = [&](CalibratedFrame& cf) {
     if (!options.spill) return;
     cf.spill_at = options.spill->write(cf.value, cf.variance, cf.flags), cf.spill = options.spill;
-    cf.value = {}, cf.variance = {}, cf.flags = {};
+    release_pixels(cf);
   };
   CaptureCalibration out;
   // Dark levels per camera and exposure time: the mean of every dark frame's pixels.
@@ -238,7 +245,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
       cf.variance[p] /= view.falloff[p] * view.falloff[p];
     }
     if (first.pattern >= 0) {
-      if (!options.pattern_pixels) cf.value = {}, cf.variance = {}, cf.flags = {};
+      if (!options.pattern_pixels) release_pixels(cf);
       continue;
     }
 

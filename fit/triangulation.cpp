@@ -67,24 +67,30 @@ std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& point
 
   // Mean distance to the k nearest within the 27 cells around (points with fewer neighbours there
   // get the cell size as their distance for the missing ones: isolated points score high).
+  // Only the k smallest are needed: partial selection, then those k in order (the same sum as a
+  // full sort gave), over the points in parallel (each score is its own).
   std::vector<double> score(points.size());
-  std::vector<double> dist;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    dist.clear();
-    const Eigen::Vector3i c3 = cell_of(points[i].position);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          auto it = grid.find(key_of_cell(c3 + Eigen::Vector3i(dx, dy, dz)));
-          if (it == grid.end()) continue;
-          for (std::uint32_t j : it->second)
-            if (j != i) dist.push_back((points[j].position - points[i].position).norm());
-        }
-    std::sort(dist.begin(), dist.end());
-    double sum = 0;
-    for (std::size_t n = 0; n < k; ++n) sum += n < dist.size() ? std::min(dist[n], 2 * cell) : 2 * cell;
-    score[i] = sum / static_cast<double>(k);
-  }
+  parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
+    std::vector<double> dist;
+    for (std::size_t i = begin; i < end; ++i) {
+      dist.clear();
+      const Eigen::Vector3i c3 = cell_of(points[i].position);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            auto it = grid.find(key_of_cell(c3 + Eigen::Vector3i(dx, dy, dz)));
+            if (it == grid.end()) continue;
+            for (std::uint32_t j : it->second)
+              if (j != i) dist.push_back((points[j].position - points[i].position).norm());
+          }
+      const std::size_t nearest = std::min(k, dist.size());
+      std::nth_element(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(nearest) - (nearest > 0), dist.end());
+      std::sort(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(nearest));
+      double sum = 0;
+      for (std::size_t n = 0; n < k; ++n) sum += n < dist.size() ? std::min(dist[n], 2 * cell) : 2 * cell;
+      score[i] = sum / static_cast<double>(k);
+    }
+  });
   std::vector<double> sorted = score;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
   const double median = sorted[sorted.size() / 2];
