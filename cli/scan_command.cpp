@@ -205,7 +205,11 @@ int run_scan(const std::vector<std::string>& argv) {
   const bool quiet = args.flag("--quiet") || world.rank != 0;
   // The calibrated frames wait on disk beside the output (its filesystem has room for what is
   // written there; the capture's may be read-only), read back per tile.
-  if (!args.flag("--keep-frames")) options.scratch_folder = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
+  if (!args.flag("--keep-frames")) {  // the output's folder, or its nearest existing parent (the output's folders are made when it is written)
+    std::filesystem::path folder = std::filesystem::absolute(out).parent_path();
+    while (!std::filesystem::is_directory(folder) && folder.has_parent_path() && folder != folder.parent_path()) folder = folder.parent_path();
+    options.scratch_folder = folder;
+  }
   const ScanResult scan = scan_folder(in, options, quiet);
   if (world.rank != 0) return finalize_ranks(), 0;  // rank 0 read their tiles back and writes the file
   if (shard) {
