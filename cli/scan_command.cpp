@@ -76,7 +76,8 @@ std::optional<Shard> parse_shard(const Args& args, ScanOptions& options) {
 
 // Under mpirun -n N: rank r fits the tiles t with t mod N = r, every rank having checked that all
 // read the same capture with the same options; rank 0 reads the others' tiles back after the
-// barrier. Threads: the machine's cores shared among its ranks, unless --threads says.
+// barrier. Threads: the machine's cores shared among its ranks, then all of them for rank 0 after
+// the barrier, unless --threads says.
 void share_over_ranks(const Args& args, const std::string& key, ScanOptions& options) {
   const Ranks& world = ranks();
   if (args.get("--shard") || args.flag("--assemble"))
@@ -93,6 +94,11 @@ void share_over_ranks(const Args& args, const std::string& key, ScanOptions& opt
   if (!args.get("--threads") && !std::getenv("SPAX_THREADS")) {
     const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
     ::setenv("SPAX_THREADS", std::to_string(std::max<std::size_t>(1, cores / world.local_size)).c_str(), 1);
+    // After the barrier only rank 0 works on (reading the tiles back, the material): all its cores.
+    options.checkpoint.barrier = [world, cores] {
+      barrier();
+      if (world.rank == 0) ::setenv("SPAX_THREADS", std::to_string(cores).c_str(), 1);
+    };
   }
 }
 
