@@ -18,8 +18,6 @@ public:
   std::size_t loaded() const { return loaded_; }
   std::size_t mismatched() const { return mismatched_.size(); }  // tile files there of another key, or damaged
 
-
-
 private:
   std::filesystem::path folder_;
   std::string key_;

@@ -55,6 +55,14 @@ struct Shard {
   std::size_t index = 0, count = 1;
 };
 
+// This run's share of the tiles, t mod count = index (a shard's, or an MPI rank's). It reads back
+// only those too (a resumed share): the other tiles stay left, so the scan stops after the fit
+// instead of reading every tile and building a material nobody writes.
+void share_tiles(FitCheckpoint& checkpoint, Shard share) {
+  checkpoint.assigned = [share](std::size_t tile) { return tile % share.count == share.index; };
+  checkpoint.load = [load = checkpoint.load, share](std::size_t tile, SvbrdfFitResult& slice) { return tile % share.count == share.index && load(tile, slice); };
+}
+
 // --shard I/N: this run fits the tiles t with t mod N = I (and refuses what cannot be sharded).
 std::optional<Shard> parse_shard(const Args& args, ScanOptions& options) {
   const auto v = args.get("--shard");
@@ -70,13 +78,13 @@ std::optional<Shard> parse_shard(const Args& args, ScanOptions& options) {
   Shard s{parse_count(v->substr(0, slash), "--shard"), parse_count(v->substr(slash + 1), "--shard")};
   if (s.count == 0 || s.count > 1000000) throw InputError("--shard " + *v + ": the shard count must be 1 to 1000000");
   if (s.index >= s.count) throw InputError("--shard " + *v + ": the index must be below the count (0 to " + std::to_string(s.count - 1) + ")");
-  options.checkpoint.assigned = [s](std::size_t tile) { return tile % s.count == s.index; };
+  share_tiles(options.checkpoint, s);
   return s;
 }
 
 // Under mpirun -n N: rank r fits the tiles t with t mod N = r, every rank having checked that all
 // read the same capture with the same options; rank 0 reads the others' tiles back after the
-// barrier. Threads: the machine's cores shared among its ranks, then all of them for rank 0 after
+// barrier, the other ranks stop there. Threads: the machine's cores shared among its ranks, then all of them for rank 0 after
 // the barrier, unless --threads says.
 void share_over_ranks(const Args& args, const std::string& key, ScanOptions& options) {
   const Ranks& world = ranks();
@@ -89,7 +97,9 @@ void share_over_ranks(const Args& args, const std::string& key, ScanOptions& opt
     if (keys[r] != keys[0])
       throw InputError("rank " + std::to_string(r) + " of " + std::to_string(world.size) +
                        " sees another capture or other options than rank 0 (their checksums of the manifest and options differ): every rank must read the same capture with the same command");
-  options.checkpoint.assigned = [world](std::size_t tile) { return tile % world.size == world.rank; };
+  // Rank 0 reads every tile back after the barrier; the others, only their own.
+  if (world.rank == 0) options.checkpoint.assigned = [world](std::size_t tile) { return tile % world.size == 0; };
+  else share_tiles(options.checkpoint, {world.rank, world.size});
   options.checkpoint.barrier = [] { barrier(); };
   if (!args.get("--threads") && !std::getenv("SPAX_THREADS")) {
     const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());

@@ -39,6 +39,9 @@ Json scan_report_json(const ScanResult& scan) {
   for (const SampleBand& b : scan.bands) j.value(b.filter.empty() ? b.light_kind : b.filter);
   j.end_array();
   j.key("frames").value(static_cast<double>(scan.frames)).key("samples").value(static_cast<double>(scan.samples));
+  // What the memory follows: the largest tile's samples, and the frames waiting on disk instead.
+  j.key("tiles").value(static_cast<double>(scan.tiles)).key("largest_tile_samples").value(static_cast<double>(scan.largest_tile_samples));
+  j.key("spilled_frame_bytes").value(static_cast<double>(scan.spilled_bytes));
   j.key("fit").begin_object();
   j.key("model").value(scan.material.metadata.count("model") ? scan.material.metadata.at("model") : std::string());
   j.key("fitted").value(static_cast<double>(c.fitted)).key("filled").value(static_cast<double>(c.filled)).key("unseen").value(static_cast<double>(c.unseen));
