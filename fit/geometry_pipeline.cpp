@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <set>
 
 #include "spectral/error.hpp"
 
@@ -14,13 +14,13 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
   // Only the pattern and dark frames are needed: calibrate those (no standards involved), one
   // view (camera, turntable step) at a time with its camera's dark frames, so that memory holds
   // one view's patterns, not the capture's.
-  std::map<std::pair<std::string, std::uint32_t>, std::vector<std::size_t>> view_frames;
-  for (std::size_t i = 0; i < capture.frames.size(); ++i)
-    if (capture.frames[i].pattern >= 0) view_frames[{capture.frames[i].camera, capture.frames[i].step}].push_back(i);
-  if (view_frames.empty()) throw InputError("geometry: the capture has no pattern frames");
+  std::set<std::pair<std::string, std::uint32_t>> views;  // in the order the points are joined
+  for (const CaptureFrame& f : capture.frames)
+    if (f.pattern >= 0) views.insert({f.camera, f.step});
+  if (views.empty()) throw InputError("geometry: the capture has no pattern frames");
   GeometryResult out;
   std::vector<SurfacePoint> all;
-  for (const auto& [view, pattern_frames] : view_frames) {
+  for (const auto& view : views) {
     Capture only = capture;
     std::vector<std::size_t> source;
     only.frames.clear();

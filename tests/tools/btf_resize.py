@@ -47,7 +47,7 @@ colour = b[pos:pos + 48]
 pos += 48
 rows = views * lights
 
-# The texel grid: nearest source texel for each new one, and the XML's heights and pitch likewise.
+# The texel grid: the nearest source texel for each new one (the heights: bilinear, below).
 ix = np.minimum(np.round(np.arange(width) * (w0 - 1) / max(width - 1, 1)).astype(int), w0 - 1)
 iy = np.minimum(np.round(np.arange(height) * (h0 - 1) / max(height - 1, 1)).astype(int), h0 - 1)
 source = (iy[:, None] * w0 + ix[None, :]).ravel()
