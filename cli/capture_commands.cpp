@@ -12,6 +12,7 @@
 #include "formats/frame_tiff.hpp"
 #include "formats/spax_material.hpp"
 #include "render/builtin_materials.hpp"
+#include "render/device_tolerance.hpp"
 #include "render/tac7.hpp"
 #include "render/virtual_scanner.hpp"
 #include "spectral/error.hpp"
@@ -23,14 +24,21 @@ const char* kSimulateHelp =
     "usage: spax simulate --material builtin:tile|FILE.spax --device builtin:tac7|MANIFEST.xml -o DIR\n"
     "                     [--resolution N] [--turntable-steps K] [--exposures N] [--shortest-exposure S] [--seed S]\n"
     "                     [--noise on|off] [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off] [--vignetting on|off]\n"
-    "                     [--dark-frames on|off] [--material-resolution N] [--material-variant ward-gm|ward-duer|ward] [--quiet]\n\n"
+    "                     [--dark-frames on|off] [--material-resolution N] [--material-variant ward-gm|ward-duer|ward]\n"
+    "                     [--markers on|off] [--device-tolerance MM,DEG[,FRACTION]] [--quiet]\n\n"
     "Renders every frame of the device's plan from the material with the device's geometry, light\n"
     "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
     "turntable step, and DIR/truth.spax (the material that was simulated). --resolution is the\n"
     "cameras' (builtin:tac7, default 64); the white LEDs' brackets are --exposures times ×4 apart from\n"
     "--shortest-exposure (default 0.004 s; shorter keeps highlights unclipped). builtin:tac7 also takes one dark frame per view and\n"
     "exposure time (--dark-frames off to leave them out). --material-variant gives builtin:tile's\n"
-    "lobes another Ward variant (default ward-gm). DIR must not exist yet.\n";
+    "lobes another Ward variant (default ward-gm). --markers on puts twelve ArUco markers (DICT_4X4_50)\n"
+    "on a 200 mm holder around the sample for spax calibrate. --device-tolerance MM,DEG[,FRACTION]\n"
+    "renders with a device as built, not as drawn: every camera's and the projector's position moved\n"
+    "by up to MM, turned by up to DEG, focal lengths by up to FRACTION (default 0.01) and principal\n"
+    "points by up to FRACTION of the width; the turntable axis tilted by up to DEG and moved by up to\n"
+    "MM, its angles off by up to DEG/10 (seeded by --seed). manifest.xml then holds the nominal device\n"
+    "(a factory file) and truth/manifest.xml the true one; it implies --markers on. DIR must not exist yet.\n";
 const char* kCheckHelp =
     "usage: spax capture check DIR\n\n"
     "Reads DIR/manifest.xml and every frame it lists; reports every problem in one message (exit 2)\n"
@@ -43,7 +51,7 @@ int run_simulate(const std::vector<std::string>& argv) {
                   {{"--material", true}, {"--device", true}, output_option("-o", OutputKind::NewFolder), {"--resolution", true}, {"--turntable-steps", true},
                    {"--exposures", true}, {"--shortest-exposure", true}, {"--seed", true}, {"--noise", true}, {"--material-resolution", true}, {"--quiet", false},
                    {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true}, {"--projector", true}, {"--vignetting", true},
-                   {"--dark-frames", true}, {"--material-variant", true}},
+                   {"--dark-frames", true}, {"--material-variant", true}, {"--markers", true}, {"--device-tolerance", true}},
                   "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
   const std::filesystem::path out = args.required("-o");
@@ -75,10 +83,14 @@ int run_simulate(const std::vector<std::string>& argv) {
     const std::string dark = args.get_or("--dark-frames", "on");
     if (dark != "on" && dark != "off") throw InputError("--dark-frames '" + dark + "': use on or off");
     o.dark_frames = dark == "on";
+    const std::string markers = args.get_or("--markers", args.get("--device-tolerance") ? "on" : "off");
+    if (markers != "on" && markers != "off") throw InputError("--markers '" + markers + "': use on or off");
+    o.markers = markers == "on";
+    if (o.markers) o.holder_mm = 200;  // room for the markers around builtin:tile's 120 mm
     capture = tac7_capture_plan(o);
   } else {
     for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--shortest-exposure", "--white-leds", "--filtered-leds", "--filters", "--projector",
-                               "--vignetting", "--dark-frames"})
+                               "--vignetting", "--dark-frames", "--markers"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7; a device file fixes it");
     capture = read_capture_manifest(device);
   }
@@ -95,6 +107,9 @@ int run_simulate(const std::vector<std::string>& argv) {
   SimulationOptions options;
   options.noise = noise == "on";
   if (auto s = args.get("--seed")) options.seed = parse_count(*s, "--seed");
+  // The frames come from the device as it is; manifest.xml describes it as drawn.
+  const Capture nominal = capture;
+  if (auto t = args.get("--device-tolerance")) capture = perturbed_device(nominal, parse_device_tolerance(*t), options.seed);
   Progress progress("simulating " + std::to_string(capture.frames.size()) + " frames", args.flag("--quiet"));
   options.progress = [&](double f) { progress.update(f); };
   const auto frames = simulate_frames(material, capture, options);
@@ -114,8 +129,15 @@ int run_simulate(const std::vector<std::string>& argv) {
   }
   for (const auto& [file, stack] : stacks) write_frame_stack(work / file, stack);
   write_spax(work / "truth.spax", material);
-  capture.truth = "truth.spax";
-  write_capture_manifest(work / "manifest.xml", capture);
+  capture.truth = "../truth.spax";
+  capture.frames_folder = "..";
+  if (args.get("--device-tolerance")) {
+    std::filesystem::create_directory(work / "truth");
+    write_capture_manifest(work / "truth" / "manifest.xml", capture);
+  }
+  Capture manifest = args.get("--device-tolerance") ? nominal : capture;
+  manifest.truth = "truth.spax", manifest.frames_folder.clear();
+  write_capture_manifest(work / "manifest.xml", manifest);
   folder.commit();
   if (!args.flag("--quiet"))
     std::cout << out.string() << ": " << capture.frames.size() << " frames from " << capture.cameras.size() << " cameras × "

@@ -25,6 +25,7 @@ int run_hdr(const std::vector<std::string>& argv);
 int run_geometry(const std::vector<std::string>& argv);
 int run_color_calibrate(const std::vector<std::string>& argv);  // spax color calibrate
 int run_scan(const std::vector<std::string>& argv);
+int run_calibrate(const std::vector<std::string>& argv);
 int run_demo(const std::vector<std::string>& argv);
 int run_fit_images(const std::vector<std::string>& argv);
 int run_lights(const std::vector<std::string>& argv);

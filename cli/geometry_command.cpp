@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
+#include "fit/device_calibration.hpp"
 #include "fit/geometry_pipeline.hpp"
 #include "fit/height_comparison.hpp"
 #include "formats/atomic_file.hpp"
@@ -23,7 +24,7 @@ namespace spax::cli {
 namespace {
 
 const char* kGeometryHelp =
-    "usage: spax geometry CAPTURE -o HEIGHT.exr [--points POINTS.ply] [--pitch MM] [--extent MM] [--quiet]\n\n"
+    "usage: spax geometry CAPTURE -o HEIGHT.exr [--points POINTS.ply] [--pitch MM] [--extent MM] [--no-calibrate] [--quiet]\n\n"
     "Decodes the Gray-code frames of every camera and turntable step (on HDR frames: a shadow mask\n"
     "from white and black, each bit from a pattern and its inverse, pixels with an uncertain bit\n"
     "left out), triangulates camera against projector rays into the holder frame, removes outliers,\n"
@@ -32,12 +33,14 @@ const char* kGeometryHelp =
     "HEIGHT.exr has channels height (mm above the holder), confidence (1 measured, falling across\n"
     "gaps, 0 filled from the nearest cell) and normal.x/y/z, with attributes spax:pitch_mm and\n"
     "spax:origin_mm. --points writes the cloud as binary PLY (x, y, z in mm; quality = ray gap).\n"
-    "When the capture names its ground truth (a simulated one), the errors against it are printed.\n";
+    "When the capture names its ground truth (a simulated one), the errors against it are printed.\n"
+    "CAPTURE is a folder or a manifest file; a capture with holder markers is self-calibrated first\n"
+    "(as spax calibrate; --no-calibrate trusts the manifest's geometry).\n";
 
 }  // namespace
 
 int run_geometry(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {output_option("-o", OutputKind::File), output_option("--points", OutputKind::File), {"--pitch", true}, {"--extent", true}, {"--quiet", false}}, "spax geometry");
+  const Args args(argv, 2, {output_option("-o", OutputKind::File), output_option("--points", OutputKind::File), {"--pitch", true}, {"--extent", true}, {"--no-calibrate", false}, {"--quiet", false}}, "spax geometry");
   if (args.help()) return std::cout << kGeometryHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax geometry: give one capture folder (spax geometry CAPTURE -o HEIGHT.exr)");
   const std::filesystem::path in = args.positional()[0], out = args.required("-o");
@@ -45,9 +48,14 @@ int run_geometry(const std::vector<std::string>& argv) {
   if (auto v = args.get("--pitch")) o.pitch_mm = parse_real(*v, "--pitch");
   if (auto v = args.get("--extent")) o.extent_mm = parse_real(*v, "--extent");
   if (!(o.pitch_mm > 0)) throw InputError("--pitch " + format_number(o.pitch_mm) + ": must be positive");
-  const Capture capture = read_capture_manifest(in / "manifest.xml");
-  auto read = [&](std::size_t i) { return read_capture_frame(in, capture, i); };
+  const std::filesystem::path manifest = manifest_path(in);
+  const Capture nominal = read_capture_manifest(manifest);
+  const std::filesystem::path frames = frames_folder(manifest, nominal);
+  auto read = [&](std::size_t i) { return read_capture_frame(frames, nominal, i); };
   Progress progress("structured light", args.flag("--quiet"));
+  std::optional<DeviceCalibration> device;
+  if (!nominal.markers.empty() && !args.flag("--no-calibrate")) device = calibrate_device(nominal, read);
+  const Capture& capture = device ? device->capture : nominal;
   const GeometryResult g = reconstruct_geometry(capture, read, o);
   const HeightRaster& r = g.raster;
 
@@ -80,8 +88,10 @@ int run_geometry(const std::vector<std::string>& argv) {
     std::printf("%zu views: %zu pixels decoded, %zu shadowed, %zu with an uncertain bit; %zu points (%zu outliers removed)\n", g.views.size(),
                 decoded, shadowed, uncertain, g.points.size(), g.outliers);
     std::printf("height raster %zux%zu at %s mm in %s\n", r.width, r.height, format_fixed(r.pitch_mm, 3).c_str(), out.string().c_str());
-    if (!capture.truth.empty() && std::filesystem::exists(in / capture.truth)) {
-      const HeightComparison e = compare_heights(r, read_spax(in / capture.truth).heightfield);
+    if (device)
+      std::printf("device calibrated: marker RMS %.3f px (%.2f px with the manifest's geometry)\n", device->marker_rms_px, device->marker_rms_nominal_px);
+    if (!capture.truth.empty() && std::filesystem::exists(manifest.parent_path() / capture.truth)) {
+      const HeightComparison e = compare_heights(r, read_spax(manifest.parent_path() / capture.truth).heightfield);
       std::printf("against %s: height RMSE %s mm (median |error| %s mm), median normal error %s° over %zu cells\n", capture.truth.c_str(),
                   format_fixed(e.rmse_mm, 4).c_str(), format_fixed(e.median_abs_mm, 4).c_str(), format_fixed(e.median_normal_deg, 2).c_str(), e.cells);
     }

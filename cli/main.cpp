@@ -33,6 +33,7 @@ std::string overview_help() {
          "  hdr               a capture folder to calibrated HDR frames (spax hdr CAPTURE -o DIR)\n"
          "  hdr merge         merge exposure brackets of a photograph into a linear HDR EXR\n"
          "  geometry          structured light → height raster in mm (+ confidence, normals, PLY points)\n"
+         "  calibrate         a capture → its device's geometry from the holder's markers and the structured light (Ceres)\n"
          "  scan              a capture → measured spectral SVBRDF (.spax): HDR, calibration, geometry, fit\n"
          "  lights            light directions (and intensities) from a mirror sphere in dome images\n"
          "  fit-images        single-view multi-light images (dome, RTI) → normals and a material\n"
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
     if (args[1] == "hdr") return spax::cli::run_hdr(args);
     if (args[1] == "geometry") return spax::cli::run_geometry(args);
     if (args[1] == "scan") return spax::cli::run_scan(args);
+    if (args[1] == "calibrate") return spax::cli::run_calibrate(args);
     if (args[1] == "demo") return spax::cli::run_demo(args);
     if (args[1] == "fit-images") return spax::cli::run_fit_images(args);
     if (args[1] == "lights") return spax::cli::run_lights(args);

@@ -28,7 +28,10 @@ namespace {
 const char* kScanHelp =
     "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
     "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n"
-    "                 [--shard I/N | --assemble] [--keep-frames]\n\n"
+    "                 [--shard I/N | --assemble] [--keep-frames] [--no-calibrate]\n\n"
+    "CAPTURE is a capture folder or a manifest file (e.g. spax calibrate's). A capture whose manifest names\n"
+    "holder markers is self-calibrated first, as spax calibrate does, and scanned with the device it\n"
+    "finds (--no-calibrate trusts the manifest's geometry); the report says what changed.\n"
     "The whole measurement: the capture's brackets merged and calibrated against its reflectance\n"
     "standards, the heightfield from its Gray-code frames (--pitch, default 1 mm), every lit frame\n"
     "projected onto it (visibility and shadows by the heightfield), photometric-stereo normals,\n"
@@ -173,8 +176,10 @@ void apply_threads(const Args& args) {
 }
 
 ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, bool quiet) {
-  const Capture capture = read_capture_manifest(in / "manifest.xml");
-  auto read = [&](std::size_t i) { return read_capture_frame(in, capture, i); };
+  const std::filesystem::path manifest = manifest_path(in);
+  const Capture capture = read_capture_manifest(manifest);
+  const std::filesystem::path frames = frames_folder(manifest, capture);
+  auto read = [&](std::size_t i) { return read_capture_frame(frames, capture, i); };
   Progress progress("scan", quiet);
   options.progress = [&](const std::string& stage, double f) {
     progress.set_label("scan: " + stage);
@@ -187,7 +192,7 @@ int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
                    output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--fill-outliers", false}, {"--quiet", false},
-                   {"--shard", true}, {"--assemble", false}, {"--keep-frames", false}},
+                   {"--shard", true}, {"--assemble", false}, {"--keep-frames", false}, {"--no-calibrate", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax scan: give one capture folder (spax scan CAPTURE -o MATERIAL.spax)");
@@ -197,6 +202,7 @@ int run_scan(const std::vector<std::string>& argv) {
   if (auto v = args.get("--clusters")) options.fit.clusters = parse_count(*v, "--clusters");
   if (options.fit.clusters == 0) throw InputError("--clusters 0: give at least 1");
   options.fill_outliers = args.flag("--fill-outliers");
+  options.calibrate_device = !args.flag("--no-calibrate");
   if (options.fill_outliers && (options.btf || options.dichromatic)) throw InputError("--fill-outliers applies to the Ward models");
   if (auto v = args.get("--pitch")) options.geometry.pitch_mm = parse_real(*v, "--pitch");
   if (!(options.geometry.pitch_mm > 0)) throw InputError("--pitch: must be positive");
@@ -205,7 +211,7 @@ int run_scan(const std::vector<std::string>& argv) {
   if (auto v = args.get("--tile-texels")) options.tile_texels = parse_count(*v, "--tile-texels");
   if (options.tile_texels == 0) throw InputError("--tile-texels 0: give at least 1");
   // Finished tiles survive an interruption beside the output, keyed by the capture and the options.
-  std::string key = spax_version_string() + "\n" + detail::read_text_file(in / "manifest.xml") + "\n";
+  std::string key = spax_version_string() + "\n" + detail::read_text_file(manifest_path(in)) + "\n";
   for (const char* option : {"--model", "--fresnel", "--clusters", "--pitch", "--tile-texels", "--btf-components", "--btf-sampling"}) key += std::string(option) + "=" + args.get_or(option, "") + ";";
   Sha256 hash;
   hash.update(std::span(reinterpret_cast<const std::uint8_t*>(key.data()), key.size()));

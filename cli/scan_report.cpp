@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "cli/calibration_report.hpp"
 #include "cli/number_arguments.hpp"
 #include "spectral/median.hpp"
 
@@ -42,6 +43,10 @@ Json scan_report_json(const ScanResult& scan) {
   // What the memory follows: the largest tile's samples, and the frames waiting on disk instead.
   j.key("tiles").value(static_cast<double>(scan.tiles)).key("largest_tile_samples").value(static_cast<double>(scan.largest_tile_samples));
   j.key("spilled_frame_bytes").value(static_cast<double>(scan.spilled_bytes));
+  if (scan.device) {  // what the self-calibration changed (spax calibrate --report has the rest)
+    j.key("device_calibration");
+    calibration_report_json(j, *scan.device, scan.device->capture, std::nullopt);
+  }
   j.key("fit").begin_object();
   j.key("model").value(scan.material.metadata.count("model") ? scan.material.metadata.at("model") : std::string());
   j.key("fitted").value(static_cast<double>(c.fitted)).key("filled").value(static_cast<double>(c.filled)).key("unseen").value(static_cast<double>(c.unseen));
@@ -87,6 +92,12 @@ void print_scan_summary(const ScanResult& scan, const std::filesystem::path& out
   for (const auto& [stage, s] : scan.seconds) total += s;
   std::printf("%s: %zux%zu texels at %s mm, %zu bands, %zu samples from %zu lit frames\n", out.string().c_str(), r.width, r.height,
               format_fixed(r.pitch_mm, 3).c_str(), scan.bands.size(), scan.samples, scan.frames);
+  if (scan.device) {
+    const DeviceCalibration& d = *scan.device;
+    std::printf("device calibrated from %zu marker corners and %zu Gray-code pairs (RMS %.3f px; %.2f px with the manifest's geometry): cameras moved up to %.2f mm and %.3f°, the projector %.2f mm and %.3f°\n",
+                d.marker_corners, d.correspondences, d.marker_rms_px, d.marker_rms_nominal_px, d.change.camera_position_mm_max(), d.change.camera_rotation_deg_max(),
+                d.change.projector.position_mm, d.change.projector.rotation_deg);
+  }
   if (!scan.btf.compression.btf.channels.empty())
     std::printf("btf: %zu × %zu direction pairs, %zu channels, up to %zu components, luminance error %s; %zu texels seen, %zu unseen; %s s\n",
                 scan.btf.compression.btf.views.size(), scan.btf.compression.btf.lights.size(), scan.btf.compression.btf.channels.size(),

@@ -49,16 +49,16 @@ struct ViewGeometry {
   std::vector<int> standard;
 };
 
-ViewGeometry view_geometry(const Capture& c, const CaptureCamera& cam, double theta) {
+ViewGeometry view_geometry(const Capture& c, const CaptureCamera& cam, const StepFrame& step) {
   ViewGeometry g;
   const std::size_t n = std::size_t(cam.width) * cam.height;
   g.point.assign(n, Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
   g.falloff.resize(n), g.standard.assign(n, -1);
-  auto plane_point = [&](double x, double y, Eigen::Vector3d& q) { return hit_holder_plane(camera_ray(cam, x, y, theta), q); };
+  auto plane_point = [&](double x, double y, Eigen::Vector3d& q) { return hit_holder_plane(camera_ray(cam, x, y, step), q); };
   for (std::uint32_t py = 0; py < cam.height; ++py)
     for (std::uint32_t px = 0; px < cam.width; ++px) {
       const std::size_t i = std::size_t(py) * cam.width + px;
-      const PixelRay ray = camera_ray(cam, px + 0.5, py + 0.5, theta);
+      const PixelRay ray = camera_ray(cam, px + 0.5, py + 0.5, step);
       g.falloff[i] = static_cast<float>(ray.falloff);
       Eigen::Vector3d q, qx, qy;
       if (!hit_holder_plane(ray, q) || !plane_point(px + 1.5, py + 0.5, qx) || !plane_point(px + 0.5, py + 1.5, qy)) continue;
@@ -211,7 +211,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
   for (const auto& g : groups) {
     const CaptureFrame& f = c.frames[g.front()];
     if (!views.count({f.camera, f.step}))
-      views.emplace(std::make_pair(f.camera, f.step), view_geometry(c, capture_item(c.cameras, f.camera, "camera"), c.turntable_deg.at(f.step) * M_PI / 180.0));
+      views.emplace(std::make_pair(f.camera, f.step), view_geometry(c, capture_item(c.cameras, f.camera, "camera"), step_frame(c, f.step)));
   }
 
   out.frames.resize(groups.size());
@@ -254,7 +254,7 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     const CaptureLight& light = capture_item(c.lights, first.light, "light");
     const CaptureFilter* filter = first.filter.empty() ? nullptr : &capture_item(c.filters, first.filter, "filter");
     const Band band = band_of(light, filter, cam);
-    const Eigen::Vector3d source = to_turned_frame(light.position, c.turntable_deg.at(first.step) * M_PI / 180.0);
+    const Eigen::Vector3d source = step_frame(c, first.step).point(light.position);
     std::vector<std::vector<double>> ratios(c.standards.size());
     for (std::size_t p = 0; p < n; ++p) {
       if (view.standard[p] < 0 || cf.flags[p] & (kHdrSaturated | kHdrDark)) continue;

@@ -30,6 +30,11 @@ struct GeometryResult {
   std::size_t outliers = 0;
 };
 
+// One view's (camera, turntable step) Gray code decoded: only its pattern frames and its camera's
+// dark frames are calibrated (no standards involved). InputError when the capture has no
+// projector or the view lacks a pattern frame (named).
+DecodedView decode_view(const Capture& capture, const FrameReader& read, const std::string& camera, std::uint32_t step, const DecodeOptions& options = {});
+
 // InputError when the capture has no projector, a view lacks a pattern frame (named), or no
 // pixel decodes anywhere.
 GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& options = {});

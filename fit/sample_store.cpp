@@ -87,7 +87,7 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   struct LitFrame {
     const CalibratedFrame* frame;
     const CaptureCamera* camera;
-    double theta;
+    StepFrame step;
     const Toward *view, *lit;
     std::uint16_t band;
   };
@@ -101,10 +101,10 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
       store.bands.push_back({light.kind, f.filter, f.filter.empty() ? 0.0 : capture_item(c.filters, f.filter, "filter").centre_nm});
     }
     const CaptureCamera& camera = capture_item(c.cameras, f.camera, "camera");
-    const double theta = c.turntable_deg.at(f.step) * M_PI / 180.0;
-    if (!cameras.count({f.camera, f.step})) cameras.emplace(std::make_pair(f.camera, f.step), compute_toward(to_turned_frame(camera.pose.translation, theta)));
-    if (!lights.count({f.light, f.step})) lights.emplace(std::make_pair(f.light, f.step), compute_toward(to_turned_frame(light.position, theta)));
-    frames.push_back({&f, &camera, theta, &cameras.at({f.camera, f.step}), &lights.at({f.light, f.step}), band_of.at(key)});
+    const StepFrame step = step_frame(c, f.step);
+    if (!cameras.count({f.camera, f.step})) cameras.emplace(std::make_pair(f.camera, f.step), compute_toward(step.point(camera.pose.translation)));
+    if (!lights.count({f.light, f.step})) lights.emplace(std::make_pair(f.light, f.step), compute_toward(step.point(light.position)));
+    frames.push_back({&f, &camera, step, &cameras.at({f.camera, f.step}), &lights.at({f.light, f.step}), band_of.at(key)});
   }
   if (frames.empty()) throw InputError("sample store: the calibration holds no lit frame");
 
@@ -123,7 +123,7 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
     parallel_for(texels, [&](std::size_t b, std::size_t e) {
       for (std::size_t t = b; t < e; ++t) {
         if (!view.clear[t] || !lit.clear[t]) continue;
-        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, points[t], lf.theta);
+        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, points[t], lf.step);
         if (!pixel) continue;
         const double x = pixel->x() - 0.5, y = pixel->y() - 0.5;
         const long x0 = static_cast<long>(std::floor(x)), y0 = static_cast<long>(std::floor(y));

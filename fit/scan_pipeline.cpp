@@ -26,12 +26,19 @@ private:
 
 }  // namespace
 
-ScanResult scan_capture(const Capture& capture, const FrameReader& read, const ScanOptions& o) {
+ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const ScanOptions& o) {
   auto report = [&](const std::string& stage, double f) {
     if (o.progress) o.progress(stage, f);
   };
   ScanResult r;
   StageClock clock;
+  if (o.calibrate_device && !nominal.markers.empty()) {
+    DeviceCalibrationOptions device_options;
+    device_options.progress = [&](double f) { report("device calibration", f); };
+    r.device = calibrate_device(nominal, read, device_options);
+    r.seconds["device_calibration"] = clock.lap();
+  }
+  const Capture& capture = r.device ? r.device->capture : nominal;
   report("geometry", 0);
   r.geometry = reconstruct_geometry(capture, read, o.geometry);
   r.seconds["geometry"] = clock.lap();

@@ -5,10 +5,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "fit/btf_scan.hpp"
 #include "fit/capture_calibration.hpp"
+#include "fit/device_calibration.hpp"
 #include "fit/geometry_pipeline.hpp"
 #include "fit/sample_store.hpp"
 #include "fit/svbrdf_fit.hpp"
@@ -17,6 +19,9 @@
 namespace spax {
 
 struct ScanOptions {
+  // A capture whose manifest names holder markers is self-calibrated first (fit/device_calibration)
+  // and scanned with the device so found; false trusts the manifest's geometry.
+  bool calibrate_device = true;
   GeometryOptions geometry;
   SvbrdfFitOptions fit;
   bool dichromatic = false;  // the dichromatic (Blinn-Phong) backend instead of the Ward fit
@@ -40,6 +45,7 @@ struct ScanOptions {
 
 struct ScanResult {
   Material material;
+  std::optional<DeviceCalibration> device;  // when the scan calibrated the device first
   GeometryResult geometry;
   SvbrdfFitResult fit;  // for the dichromatic and BTF backends, only the flags (the rest zero)
   BtfScanResult btf;    // the BTF backend's measurements

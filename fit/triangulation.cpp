@@ -15,8 +15,8 @@ namespace spax {
 std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera& cam, std::uint32_t step, const DecodedView& d, double max_gap) {
   if (!c.projector) throw InputError("triangulation: the capture has no projector");
   const CaptureProjector& pr = *c.projector;
-  const double theta = c.turntable_deg.at(step) * M_PI / 180.0;
-  const Eigen::Vector3d projector_origin = to_turned_frame(pr.pose.translation, theta);
+  const StepFrame frame = step_frame(c, step);
+  const Eigen::Vector3d projector_origin = frame.point(pr.pose.translation);
   // Pixels in parallel into one slot each (huge pages: page faults dominated a vector per row),
   // then compacted in pixel order: the same cloud for any thread count.
   BigBuffer<SurfacePoint> slot(std::size_t(cam.width) * cam.height);
@@ -26,11 +26,10 @@ std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera
       for (std::uint32_t px = 0; px < cam.width; ++px) {
         const std::size_t i = py * cam.width + px;
         if (d.state[i] != kDecoded) continue;
-        const PixelRay ray = camera_ray(cam, px + 0.5, static_cast<double>(py) + 0.5, theta);
-        const Eigen::Vector3d pd = to_turned_frame(pr.pose.rotation * Eigen::Vector3d((d.column[i] + 0.5 - pr.cx) / pr.focal_px,
-                                                                                      (d.row[i] + 0.5 - pr.cy) / pr.focal_px, 1.0),
-                                                   theta)
-                                       .normalized();
+        const PixelRay ray = camera_ray(cam, px + 0.5, static_cast<double>(py) + 0.5, frame);
+        const Eigen::Vector3d pd =
+            frame.direction(pr.pose.rotation * Eigen::Vector3d((d.column[i] + 0.5 - pr.cx) / pr.focal_px, (d.row[i] + 0.5 - pr.cy) / pr.focal_px, 1.0))
+                .normalized();
         // Closest points of o1 + s d1 and o2 + t d2.
         const Eigen::Vector3d w = ray.origin - projector_origin;
         const double b = ray.direction.dot(pd), dd = ray.direction.dot(w), e = pd.dot(w), denom = 1 - b * b;

@@ -11,6 +11,7 @@
 #include "formats/text_lines.hpp"
 #include "formats/xml_tree.hpp"
 #include "render/gray_code.hpp"
+#include "render/holder_markers.hpp"
 #include "spectral/error.hpp"
 
 namespace spax {
@@ -157,7 +158,8 @@ private:
 std::string capture_manifest_xml(const Capture& c) {
   std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<capture major=\"" + std::to_string(kCaptureMajor) + "\" minor=\"" +
                   std::to_string(kCaptureMinor) + "\" device=\"" + xml_escape(c.device) + "\" holder_mm=\"" + shortest_number(c.holder_mm) + "\"" +
-                  (c.truth.empty() ? "" : " truth=\"" + xml_escape(c.truth) + "\"") + ">\n";
+                  (c.truth.empty() ? "" : " truth=\"" + xml_escape(c.truth) + "\"") +
+                  (c.frames_folder.empty() ? "" : " frames=\"" + xml_escape(c.frames_folder) + "\"") + ">\n";
   for (const CaptureCamera& k : c.cameras) {
     x += "  <camera id=\"" + xml_escape(k.id) + "\" width=\"" + std::to_string(k.width) + "\" height=\"" + std::to_string(k.height) +
          "\" focal_px=\"" + shortest_number(k.focal_px) + "\" cx=\"" + shortest_number(k.cx) + "\" cy=\"" + shortest_number(k.cy) +
@@ -171,7 +173,10 @@ std::string capture_manifest_xml(const Capture& c) {
          "\" full_well_e=\"" + shortest_number(s.full_well) + "\" adc_bits=\"" + std::to_string(s.adc_bits) + "\"/>\n";
     x += "    " + spectrum_xml("qe", k.qe) + "\n  </camera>\n";
   }
-  x += "  <turntable angles_deg=\"" + numbers(c.turntable_deg) + "\"/>\n";
+  x += "  <turntable angles_deg=\"" + numbers(c.turntable_deg) + "\"";
+  if (c.turntable_axis.point != Eigen::Vector3d::Zero() || c.turntable_axis.direction != Eigen::Vector3d::UnitZ())
+    x += " axis_point_mm=\"" + numbers(c.turntable_axis.point.data(), 3) + "\" axis_direction=\"" + numbers(c.turntable_axis.direction.data(), 3) + "\"";
+  x += "/>\n";
   for (const CaptureLight& l : c.lights)
     x += "  <light id=\"" + xml_escape(l.id) + "\" kind=\"" + xml_escape(l.kind) + "\" position_mm=\"" + numbers(l.position.data(), 3) +
          "\" intensity=\"" + shortest_number(l.intensity) + "\">" + spectrum_xml("spd", l.spd) + "</light>\n";
@@ -185,6 +190,13 @@ std::string capture_manifest_xml(const Capture& c) {
   for (const CaptureStandard& s : c.standards)
     x += "  <standard id=\"" + xml_escape(s.id) + "\" x_mm=\"" + shortest_number(s.x_mm) + "\" y_mm=\"" + shortest_number(s.y_mm) +
          "\" size_mm=\"" + shortest_number(s.size_mm) + "\">" + spectrum_xml("reflectance", s.reflectance) + "</standard>\n";
+  if (!c.markers.empty()) {
+    x += "  <markers dictionary=\"" + xml_escape(c.marker_dictionary) + "\">\n";
+    for (const CaptureMarker& m : c.markers)
+      x += "    <marker id=\"" + std::to_string(m.id) + "\" x_mm=\"" + shortest_number(m.x_mm) + "\" y_mm=\"" + shortest_number(m.y_mm) + "\" size_mm=\"" +
+           shortest_number(m.size_mm) + "\"/>\n";
+    x += "  </markers>\n";
+  }
   for (const CaptureFrame& f : c.frames)
     x += "  <frame file=\"" + xml_escape(f.file) + "\" subimage=\"" + std::to_string(f.subimage) + "\" camera=\"" + xml_escape(f.camera) +
          "\" step=\"" + std::to_string(f.step) + "\" light=\"" + xml_escape(f.light) + "\" filter=\"" + xml_escape(f.filter) +
@@ -203,6 +215,7 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
   if (const std::string* d = root.attribute("device")) c.device = *d;
   if (root.attribute("holder_mm")) c.holder_mm = check.real(root, "holder_mm", "capture", 0, 1e4, true);
   if (const std::string* t = root.attribute("truth")) c.truth = *t;
+  if (const std::string* f = root.attribute("frames")) c.frames_folder = *f;
 
   std::set<std::string> camera_ids, light_ids, filter_ids, standard_ids;
   for (const XmlNode* n : root.children_named("camera")) {
@@ -245,6 +258,14 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
   if (const XmlNode* t = root.child("turntable")) {
     c.turntable_deg = check.list(*t, "angles_deg", "turntable");
     if (c.turntable_deg.empty()) check.problem(*t, "turntable: no angles");
+    if (t->attribute("axis_point_mm") || t->attribute("axis_direction")) {
+      const std::vector<double> p = check.list(*t, "axis_point_mm", "turntable", 3), d = check.list(*t, "axis_direction", "turntable", 3);
+      if (p.size() == 3) c.turntable_axis.point = Eigen::Vector3d(p[0], p[1], p[2]);
+      if (d.size() == 3) {
+        c.turntable_axis.direction = Eigen::Vector3d(d[0], d[1], d[2]);
+        if (std::abs(c.turntable_axis.direction.norm() - 1) > 1e-6) check.problem(*t, "turntable: axis_direction is not a unit vector");
+      }
+    }
   } else {
     check.problem(root, "no <turntable>");
   }
@@ -296,6 +317,22 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     s.reflectance = check.spectrum(*n, "reflectance", who, 0, 1);
     c.standards.push_back(std::move(s));
   }
+  if (const XmlNode* n = root.child("markers")) {
+    c.marker_dictionary = check.text(*n, "dictionary", "markers");
+    for (const XmlNode* m : n->children_named("marker")) {
+      CaptureMarker marker;
+      const double id = check.real(*m, "id", "marker", 0, 1e6);
+      marker.id = std::isfinite(id) ? static_cast<int>(id) : 0;
+      const std::string who = "marker " + std::to_string(marker.id);
+      marker.x_mm = check.real(*m, "x_mm", who, -1e4, 1e4);
+      marker.y_mm = check.real(*m, "y_mm", who, -1e4, 1e4);
+      marker.size_mm = check.real(*m, "size_mm", who, 0, 1e4, true);
+      c.markers.push_back(marker);
+    }
+    if (c.markers.empty()) check.problem(*n, "markers: no <marker>");
+    else if (!c.marker_dictionary.empty())
+      for (const std::string& problem : marker_layout_problems(c)) check.problem(*n, problem);
+  }
   const std::size_t patterns =
       c.projector && c.projector->width > 0 && c.projector->height > 0 ? GrayCodePatterns(c.projector->width, c.projector->height).count() : 0;
   for (const XmlNode* n : root.children_named("frame")) {
@@ -335,6 +372,14 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
 
 void write_capture_manifest(const std::filesystem::path& path, const Capture& capture) {
   write_file_atomically(path, capture_manifest_xml(capture));
+}
+
+std::filesystem::path manifest_path(const std::filesystem::path& capture) {
+  return std::filesystem::is_directory(capture) ? capture / "manifest.xml" : capture;
+}
+
+std::filesystem::path frames_folder(const std::filesystem::path& manifest, const Capture& capture) {
+  return capture.frames_folder.empty() ? manifest.parent_path() : manifest.parent_path() / capture.frames_folder;
 }
 
 Capture read_capture_manifest(const std::filesystem::path& path) {

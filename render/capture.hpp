@@ -60,6 +60,21 @@ struct CaptureStandard {
   double x_mm = 0, y_mm = 0, size_mm = 0;  // square patch centred at (x, y) on the holder
 };
 
+// A square ArUco marker printed on the holder (holder frame, z = 0), on a white square one cell
+// wider on every side (the quiet zone detection needs on a dark holder). Its bitmap's columns run
+// along +x and its rows along −y, so a camera looking down sees it unmirrored.
+struct CaptureMarker {
+  int id = 0;
+  double x_mm = 0, y_mm = 0, size_mm = 0;  // centre and side of the marker's black border
+};
+
+// The turntable's axis in the device frame, which is the holder frame at angle 0: the holder
+// turns about the line through `point` along `direction` (nominally the holder's own z axis).
+struct TurntableAxis {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+};
+
 struct CaptureFrame {
   std::string file;
   std::uint32_t subimage = 0;
@@ -75,12 +90,18 @@ struct Capture {
   double holder_mm = 140;  // the square sample holder on the turntable, centred on its axis
   std::vector<CaptureCamera> cameras;
   std::vector<double> turntable_deg;
+  TurntableAxis turntable_axis;
   std::vector<CaptureLight> lights;
   std::vector<CaptureFilter> filters;
   std::optional<CaptureProjector> projector;
   std::vector<CaptureStandard> standards;
+  std::string marker_dictionary;  // an OpenCV predefined dictionary (e.g. DICT_4X4_50); empty: no markers
+  std::vector<CaptureMarker> markers;
   std::vector<CaptureFrame> frames;
   std::string truth;  // ground-truth material file of a simulated capture, relative to the folder
+  // The folder the frame files are in, relative to the manifest's folder (empty: that folder):
+  // a calibrated manifest written elsewhere still finds its capture's frames.
+  std::string frames_folder;
 };
 
 // The camera, light or filter with this id; InputError naming the kind and id otherwise.

@@ -2,11 +2,24 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace spax {
 
 Eigen::Vector3d to_turned_frame(const Eigen::Vector3d& v, double turntable_rad) {
   const double c = std::cos(-turntable_rad), s = std::sin(-turntable_rad);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
+}
+
+StepFrame step_frame(double turntable_rad, const TurntableAxis& axis) {
+  StepFrame f;
+  f.rotation = Eigen::AngleAxisd(-turntable_rad, axis.direction.normalized()).toRotationMatrix();
+  f.translation = axis.point - f.rotation * axis.point;
+  return f;
+}
+
+StepFrame step_frame(const Capture& capture, std::uint32_t step) {
+  return step_frame(capture.turntable_deg.at(step) * M_PI / 180.0, capture.turntable_axis);
 }
 
 Eigen::Vector2d undistort(double xd, double yd, double k1, double k2) {
@@ -22,18 +35,18 @@ Eigen::Vector2d undistort(double xd, double yd, double k1, double k2) {
   return {x, y};
 }
 
-PixelRay camera_ray(const CaptureCamera& cam, double x, double y, double turntable_rad) {
+PixelRay camera_ray(const CaptureCamera& cam, double x, double y, const StepFrame& step) {
   const Eigen::Vector2d xy = undistort((x - cam.cx) / cam.focal_px, (y - cam.cy) / cam.focal_px, cam.k1, cam.k2);
   PixelRay ray;
-  ray.origin = to_turned_frame(cam.pose.translation, turntable_rad);
-  ray.direction = to_turned_frame(cam.pose.rotation * Eigen::Vector3d(xy.x(), xy.y(), 1.0), turntable_rad).normalized();
+  ray.origin = step.point(cam.pose.translation);
+  ray.direction = step.direction(cam.pose.rotation * Eigen::Vector3d(xy.x(), xy.y(), 1.0)).normalized();
   ray.falloff = 1.0 - cam.vignetting * (1.0 - std::pow(1.0 / (1.0 + xy.squaredNorm()), 2));
   return ray;
 }
 
-std::optional<Eigen::Vector2d> project_to_camera(const CaptureCamera& cam, const Eigen::Vector3d& point, double turntable_rad) {
-  // The inverse of camera_ray: back to the device frame (turn by +θ), into the camera's axes.
-  const Eigen::Vector3d local = cam.pose.rotation.transpose() * (to_turned_frame(point, -turntable_rad) - cam.pose.translation);
+std::optional<Eigen::Vector2d> project_to_camera(const CaptureCamera& cam, const Eigen::Vector3d& point, const StepFrame& step) {
+  // The inverse of camera_ray: back to the device frame, into the camera's axes.
+  const Eigen::Vector3d local = cam.pose.rotation.transpose() * (step.device_point(point) - cam.pose.translation);
   if (local.z() <= 0) return std::nullopt;
   const double x = local.x() / local.z(), y = local.y() / local.z(), r2 = x * x + y * y;
   const double factor = 1 + cam.k1 * r2 + cam.k2 * r2 * r2;

@@ -108,6 +108,16 @@ Capture tac7_capture_plan(const Tac7Options& o) {
     c.standards.push_back({id, {id, {380, 780}, {reflectances[k], reflectances[k]}}, corners[k][0] * corner, corners[k][1] * corner, 8});
   }
 
+  if (o.markers) {
+    c.marker_dictionary = "DICT_4X4_50";
+    const double size = 0.12 * o.holder_mm, half_white = 0.5 * size * 8 / 6;  // 4 × 4 bits, a border cell and a quiet-zone cell each side
+    const double r = 0.5 * o.holder_mm - half_white - 0.02 * o.holder_mm;
+    int id = 0;
+    for (const bool along_y : {true, false})
+      for (const double side : {-1.0, 1.0})
+        for (const double along : {-0.5, 0.0, 0.5}) c.markers.push_back({id++, along_y ? side * r : along * r, along_y ? along * r : side * r, size});
+  }
+
   // The frame plan: per camera and turntable step, one file with every frame of that view.
   for (std::uint32_t s = 0; s < o.turntable_steps; ++s)
     for (const CaptureCamera& cam : c.cameras) {

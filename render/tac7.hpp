@@ -1,7 +1,9 @@
 // builtin:tac7 — a TAC7-style scanner as data: four cameras on an arc (5°, 22.5°, 45°, 67.5°),
 // a turntable, white LEDs on the hemisphere, LEDs behind a filter wheel across 400–700 nm, a
 // Gray-code projector, reflectance standards on a 14 cm holder, and the plan of every frame.
-// Every count and resolution is an option so a demo capture can be small.
+// Every count and resolution is an option so a demo capture can be small. With markers, twelve
+// ArUco markers of 0.12 × the holder sit on the holder's rim, three along each edge, clear of
+// the standards; the square inside them (0.63 × the holder) is the sample's.
 #pragma once
 #include "render/capture.hpp"
 
@@ -20,6 +22,7 @@ struct Tac7Options {
   bool vignetting = false;             // the cameras' natural cos⁴ fall-off
   bool dark_frames = true;             // one dark frame per view and exposure time
   double holder_mm = 140;
+  bool markers = false;                // ArUco markers (DICT_4X4_50) around the sample area, for self-calibration
 };
 
 // The device and the frame plan (frames in cam<C>_step<S>.tif, one page per frame).

@@ -7,6 +7,7 @@
 
 #include "render/capture_geometry.hpp"
 #include "render/gray_code.hpp"
+#include "render/holder_markers.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
 
@@ -15,7 +16,7 @@ namespace {
 
 constexpr double kLedRadius = 400;         // mm: intensity 1 gives the reference irradiance here
 constexpr double kReferenceExposure = 0.004;  // s
-constexpr double kHolderReflectance = 0.05;   // black anodised aluminium
+constexpr int kMarkerSubpixels = 8;  // marker pixels average 8 × 8 rays over their area
 
 }  // namespace
 
@@ -65,21 +66,43 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
 
   // Everything in the heightfield's frame: the turntable turned the sample by θ, so the device
   // turns by −θ; the sample is centred on the turntable axis.
-  const double theta = capture.turntable_deg[frame.step] * M_PI / 180.0;
+  const StepFrame step = step_frame(capture, frame.step);
   const Vec3 offset(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), 0.0);
-  auto to_sample = [&](const Vec3& holder_point) -> Vec3 { return to_turned_frame(holder_point, theta) + offset; };
+  auto to_sample = [&](const Vec3& device_point) -> Vec3 { return step.point(device_point) + offset; };
   const bool projected = !light;
   const Vec3 source = projected ? to_sample(capture.projector->pose.translation) : to_sample(light->position);
   const double intensity = projected ? 1.0 : light->intensity;
   std::optional<GrayCodePatterns> patterns;
   if (projected) patterns.emplace(capture.projector->width, capture.projector->height);
 
+  const HolderPrint print(capture);
+  // A real pixel integrates over its area: where a pixel's centre lands near a marker, the
+  // print is averaged over sub-pixel rays to the holder plane, so edges fall between pixels as
+  // they would on a sensor (the markers' corners are then found to a fraction of a pixel).
+  auto print_reflectance = [&](std::uint32_t px, std::uint32_t py, const Vec3& q) -> std::optional<double> {
+    if (print.empty()) return std::nullopt;
+    double footprint = 0;  // mm per pixel here, from the neighbouring pixels' hits
+    for (const auto& [dx, dy] : {std::pair{1.5, 0.5}, std::pair{0.5, 1.5}}) {
+      Vec3 n;
+      footprint = hit_holder_plane(camera_ray(cam, px + dx, py + dy, step), n) ? std::max(footprint, (n - q).norm()) : INFINITY;
+    }
+    if (!print.near(q.x(), q.y(), std::min(footprint, 0.1 * capture.holder_mm))) return std::nullopt;
+    double sum = 0;
+    for (int sy = 0; sy < kMarkerSubpixels; ++sy)
+      for (int sx = 0; sx < kMarkerSubpixels; ++sx) {
+        const PixelRay sub = camera_ray(cam, px + (sx + 0.5) / kMarkerSubpixels, py + (sy + 0.5) / kMarkerSubpixels, step);
+        Vec3 p;
+        sum += hit_holder_plane(sub, p) ? print.reflectance(p.x(), p.y()).value_or(kHolderReflectance) : kHolderReflectance;
+      }
+    return sum / (kMarkerSubpixels * kMarkerSubpixels);
+  };
+
   const double epsilon = 1e-4 * hf.pitch();
   std::vector<double> out(std::size_t(cam.width) * cam.height, 0.0);
   std::vector<double> c(rep.basis_count());
   for (std::uint32_t py = 0; py < cam.height; ++py)
     for (std::uint32_t px = 0; px < cam.width; ++px) {
-      const PixelRay pixel = camera_ray(cam, px + 0.5, py + 0.5, theta);
+      const PixelRay pixel = camera_ray(cam, px + 0.5, py + 0.5, step);
       const Vec3 eye = pixel.origin + offset, direction = pixel.direction;
       const Ray ray{eye, direction};
       Vec3 point, normal(0, 0, 1);
@@ -97,7 +120,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
         point = eye - eye.z() / direction.z() * direction;  // the holder plane z = 0
         const Vec3 q = point - offset;
         if (std::abs(q.x()) > 0.5 * capture.holder_mm || std::abs(q.y()) > 0.5 * capture.holder_mm) continue;
-        plane_response = kHolderReflectance * flat_response;
+        plane_response = print_reflectance(px, py, q).value_or(kHolderReflectance) * flat_response;
         for (std::size_t s = 0; s < capture.standards.size(); ++s) {
           const CaptureStandard& st = capture.standards[s];
           if (std::abs(q.x() - st.x_mm) <= 0.5 * st.size_mm && std::abs(q.y() - st.y_mm) <= 0.5 * st.size_mm) plane_response = standard_response[s];
@@ -132,7 +155,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
       if (projected) {
         // Which projector pixel lights this point, and is it on in this pattern?
         const CaptureProjector& p = *capture.projector;
-        const Vec3 local = p.pose.rotation.transpose() * (to_turned_frame(point - offset, -theta) - p.pose.translation);
+        const Vec3 local = p.pose.rotation.transpose() * (step.device_point(point - offset) - p.pose.translation);
         if (local.z() <= 0) continue;
         const double u = p.focal_px * local.x() / local.z() + p.cx, v = p.focal_px * local.y() / local.z() + p.cy;
         if (u < 0 || v < 0 || u >= p.width || v >= p.height) continue;
