@@ -73,6 +73,7 @@ std::vector<DetectedMarker> detect_markers(std::span<const float> image, std::ui
   // around that (no more: the sample's edge or its shadow may lie beyond).
   const int bits = dict->markerSize, white_cells = bits + 4;
   constexpr int kPixelsPerCell = 8, kMargin = kPixelsPerCell / 2;
+  constexpr double kMinCorrelation = 0.75;  // ECC's correlation coefficient; clean markers reach 0.85-0.95
   const int side = white_cells * kPixelsPerCell + 2 * kMargin;
   const float holder = static_cast<float>(kHolderReflectance / kMarkerWhite);
   std::vector<DetectedMarker> out;
@@ -93,14 +94,18 @@ std::vector<DetectedMarker> detect_markers(std::span<const float> image, std::ui
     cv::Mat warp = cv::getPerspectiveTransform(at, corners[m]);
     warp.convertTo(warp, CV_32F);
     bool aligned = true;
+    double score = 0;
     try {
-      cv::findTransformECC(picture, linear, warp, cv::MOTION_HOMOGRAPHY, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-7),
+      score = cv::findTransformECC(picture, linear, warp, cv::MOTION_HOMOGRAPHY, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-7),
                            cv::noArray(), 1);
     } catch (const cv::Exception&) {
       aligned = false;  // ECC did not converge: keep the detector's corners
     }
     std::vector<cv::Point2f> refined = corners[m];
     if (aligned) cv::perspectiveTransform(at, refined, warp);
+    // A marker its picture does not match (partly hidden, or shadowed across) is left out: its
+    // corners would pull the adjustment by more than the others' noise.
+    if (!aligned || score < kMinCorrelation) continue;
     DetectedMarker d;
     d.id = ids[m];
     for (int j = 0; j < 4; ++j) d.corners[j] = Eigen::Vector2d(refined[j].x + 0.5, refined[j].y + 0.5);  // OpenCV's pixel centres are at integers

@@ -111,7 +111,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
   if (o.markers) {
     c.marker_dictionary = "DICT_4X4_50";
     const double size = 0.12 * o.holder_mm, half_white = 0.5 * size * 8 / 6;  // 4 × 4 bits, a border cell and a quiet-zone cell each side
-    const double r = 0.5 * o.holder_mm - half_white - 0.02 * o.holder_mm;
+    const double r = 0.3 * o.holder_mm + 1 + half_white;  // the square inside is 0.6 × the holder
     int id = 0;
     for (const bool along_y : {true, false})
       for (const double side : {-1.0, 1.0})

@@ -87,13 +87,16 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
       footprint = hit_holder_plane(camera_ray(cam, px + dx, py + dy, step), n) ? std::max(footprint, (n - q).norm()) : INFINITY;
     }
     if (!print.near(q.x(), q.y(), std::min(footprint, 0.1 * capture.holder_mm))) return std::nullopt;
+    auto at = [&](double x, double y) {
+      Vec3 p;
+      return hit_holder_plane(camera_ray(cam, x, y, step), p) ? print.reflectance(p.x(), p.y()).value_or(kHolderReflectance) : kHolderReflectance;
+    };
+    // Cells are larger than pixels: a pixel whose corners all see one value lies inside a cell.
+    const double centre = at(px + 0.5, py + 0.5);
+    if (at(px, py) == centre && at(px + 1, py) == centre && at(px, py + 1) == centre && at(px + 1, py + 1) == centre) return centre;
     double sum = 0;
     for (int sy = 0; sy < kMarkerSubpixels; ++sy)
-      for (int sx = 0; sx < kMarkerSubpixels; ++sx) {
-        const PixelRay sub = camera_ray(cam, px + (sx + 0.5) / kMarkerSubpixels, py + (sy + 0.5) / kMarkerSubpixels, step);
-        Vec3 p;
-        sum += hit_holder_plane(sub, p) ? print.reflectance(p.x(), p.y()).value_or(kHolderReflectance) : kHolderReflectance;
-      }
+      for (int sx = 0; sx < kMarkerSubpixels; ++sx) sum += at(px + (sx + 0.5) / kMarkerSubpixels, py + (sy + 0.5) / kMarkerSubpixels);
     return sum / (kMarkerSubpixels * kMarkerSubpixels);
   };
 
