@@ -129,6 +129,23 @@ struct IntrinsicsPrior {
   }
 };
 
+// The pose's distance from the nominal one: the centre's offset over σ_mm (3 residuals) and the
+// angle-axis vector of R·R₀ᵀ over σ_rad (3).
+struct PosePrior {
+  double nominal_rotation[3], nominal_centre[3], sigma_mm, sigma_rad;
+  template <typename T>
+  bool operator()(const T* rotation, const T* centre, T* residual) const {
+    T q[4], q0_inverse[4], d[4];
+    ceres::AngleAxisToQuaternion(rotation, q);
+    const T r0[3] = {T(-nominal_rotation[0]), T(-nominal_rotation[1]), T(-nominal_rotation[2])};
+    ceres::AngleAxisToQuaternion(r0, q0_inverse);
+    ceres::QuaternionProduct(q, q0_inverse, d);
+    ceres::QuaternionToAngleAxis(d, residual + 3);
+    for (int i = 0; i < 3; ++i) residual[i] = (centre[i] - T(nominal_centre[i])) / T(sigma_mm), residual[3 + i] /= T(sigma_rad);
+    return true;
+  }
+};
+
 double rotation_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return Eigen::AngleAxisd(a.transpose() * b).angle() / kDeg; }
 
 std::string view_name(const std::string& camera, std::uint32_t step) { return "camera " + camera + ", turntable step " + std::to_string(step); }
@@ -312,16 +329,23 @@ DeviceCalibration calibrate_device(const Capture& nominal, const FrameReader& re
   }
   out.correspondences = sl_blocks.size();
 
-  // Weak priors: the factory's tolerance on the intrinsics.
-  auto add_prior = [&](double* block, const std::vector<double>& nominal_values, const std::vector<double>& sigma) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IntrinsicsPrior, 5, 5>(new IntrinsicsPrior{nominal_values, sigma}), nullptr, block);
+  // Priors: the factory's tolerance on every pose and on the intrinsics. The marker field is one
+  // plane, so each camera keeps a near-degenerate family (focal length against distance, principal
+  // point against lateral position) that the data cannot pin; without priors the noise walks the
+  // solution along it, up to 6 mm from an exact nominal device.
+  const DeviceTolerance& tol = o.tolerance;
+  auto add_priors = [&](Optic& optic, const Pose& pose, const std::vector<double>& nominal_values, double width, double distortion_sigma) {
+    const std::vector<double> sigma = {tol.intrinsics * nominal_values[0], tol.intrinsics * width, tol.intrinsics * width, distortion_sigma, distortion_sigma};
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IntrinsicsPrior, 5, 5>(new IntrinsicsPrior{nominal_values, sigma}), nullptr, optic.intrinsics);
+    const Optic at = optic_of(0, 0, 0, 0, 0, pose);
+    auto* prior = new PosePrior{{at.rotation[0], at.rotation[1], at.rotation[2]}, {at.centre[0], at.centre[1], at.centre[2]}, tol.position_mm, tol.rotation_deg * kDeg};
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PosePrior, 6, 3, 3>(prior), nullptr, optic.rotation, optic.centre);
   };
   for (const CaptureCamera& cam : nominal.cameras)
-    add_prior(optics.at(cam.id).intrinsics, {cam.focal_px, cam.cx, cam.cy, cam.k1, cam.k2},
-              {o.focal_prior * cam.focal_px, o.centre_prior * cam.width, o.centre_prior * cam.width, o.distortion_prior, o.distortion_prior});
+    add_priors(optics.at(cam.id), cam.pose, {cam.focal_px, cam.cx, cam.cy, cam.k1, cam.k2}, cam.width, o.distortion_prior);
   if (nominal.projector) {
     const CaptureProjector& p = *nominal.projector;
-    add_prior(projector.intrinsics, {p.focal_px, p.cx, p.cy, 0, 0}, {o.focal_prior * p.focal_px, o.centre_prior * p.width, o.centre_prior * p.width, 1, 1});
+    add_priors(projector, p.pose, {p.focal_px, p.cx, p.cy, 0, 0}, p.width, 1);
   }
 
   auto rms = [&](const std::vector<ceres::ResidualBlockId>& blocks, std::size_t width) {

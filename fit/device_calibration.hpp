@@ -4,7 +4,8 @@
 // and pose, the turntable's axis and angles, and the projector's pose and intrinsics, over the
 // marker corners (reprojection error, px) and the decoded Gray-code correspondences (the
 // distance, in projector pixels, of the projector pixel a camera pixel saw from that pixel's
-// epipolar line), with Huber losses and a weak prior on the intrinsics (a factory's tolerance).
+// epipolar line), with Huber losses and priors on every pose and intrinsic (the device's
+// stated tolerance: a planar marker field leaves each camera a near-degenerate family).
 // The gauge is the holder's: markers in millimetres, the device frame the holder's at angle 0.
 #pragma once
 #include <functional>
@@ -13,6 +14,7 @@
 
 #include "fit/capture_calibration.hpp"
 #include "render/capture.hpp"
+#include "render/device_tolerance.hpp"
 
 namespace spax {
 
@@ -20,8 +22,11 @@ struct DeviceCalibrationOptions {
   std::size_t correspondences_per_view = 3000;  // Gray-code pairs per view in the adjustment (a regular subset)
   std::size_t min_markers = 3;                  // a camera must see this many in some step
   double max_change_mm = 25, max_change_deg = 10;  // from the nominal pose: more is not this device
-  double focal_prior = 0.05, centre_prior = 0.05;  // σ of the intrinsics' prior, relative to focal length and width
-  double distortion_prior = 0.1;                   // σ of k1 and k2
+  // The device's stated tolerance, the σ of the priors that hold each pose and intrinsic near
+  // the nominal where the data cannot decide: 2 mm, 1°, focal length 1 % and principal point 1 %
+  // of the width (what spax simulate --device-tolerance 2,1 builds to).
+  DeviceTolerance tolerance{2, 1, 0.01};
+  double distortion_prior = 0.1;  // σ of k1 and k2
   std::function<void(double)> progress;
 };
 

@@ -44,7 +44,7 @@ private:
 
 }  // namespace
 
-DeviceTolerance parse_device_tolerance(const std::string& text) {
+DeviceTolerance parse_device_tolerance(const std::string& text, const std::string& option) {
   std::vector<double> v;
   std::stringstream in(text);
   std::string part;
@@ -57,12 +57,12 @@ DeviceTolerance parse_device_tolerance(const std::string& text) {
       used = 0;
     }
     if (used == 0 || used != part.size() || !std::isfinite(x) || x < 0)
-      throw InputError("--device-tolerance '" + text + "': '" + part + "' is not a non-negative number (MM,DEG or MM,DEG,FRACTION)");
+      throw InputError(option + " '" + text + "': '" + part + "' is not a non-negative number (MM,DEG or MM,DEG,FRACTION)");
     v.push_back(x);
   }
-  if (v.size() < 2 || v.size() > 3) throw InputError("--device-tolerance '" + text + "': give MM,DEG or MM,DEG,FRACTION (e.g. 2,1 or 2,1,0.01)");
+  if (v.size() < 2 || v.size() > 3) throw InputError(option + " '" + text + "': give MM,DEG or MM,DEG,FRACTION (e.g. 2,1 or 2,1,0.01)");
   if (v[0] > 50 || v[1] > 10 || (v.size() == 3 && v[2] > 0.2))
-    throw InputError("--device-tolerance '" + text + "': at most 50 mm, 10° and a fraction of 0.2 (beyond that a device is not the one its file describes)");
+    throw InputError(option + " '" + text + "': at most 50 mm, 10° and a fraction of 0.2 (beyond that a device is not the one its file describes)");
   DeviceTolerance t;
   t.position_mm = v[0], t.rotation_deg = v[1];
   if (v.size() == 3) t.intrinsics = v[2];

@@ -18,8 +18,9 @@ struct DeviceTolerance {
   double angle_fraction = 0.1;
 };
 
-// Parses "MM,DEG" or "MM,DEG,FRACTION" (--device-tolerance); InputError naming the option.
-DeviceTolerance parse_device_tolerance(const std::string& text);
+// Parses "MM,DEG" or "MM,DEG,FRACTION" (simulate's --device-tolerance, calibrate's
+// --tolerance); InputError naming the option.
+DeviceTolerance parse_device_tolerance(const std::string& text, const std::string& option = "--device-tolerance");
 
 // The device as it really is: every camera's and the projector's pose and intrinsics, the
 // turntable's axis and angles perturbed by seeded uniform amounts within the tolerance.
