@@ -14,6 +14,7 @@ int geometry(int argc, char** argv);
 int fit(int argc, char** argv);
 int btf(int argc, char** argv);
 int scan(int argc, char** argv);
+int calibrate(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

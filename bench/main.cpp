@@ -25,6 +25,8 @@ const Entry kBenches[] = {
      spax::bench::btf},
     {"scan", "end-to-end spax scan at 128² and 256² cameras (or the given sizes): texels/s, peak RSS, each stage's share, against the frames kept in memory",
      spax::bench::scan},
+    {"calibrate", "camera calibration from holder-marker corners (256², 8 steps): Ceres against OpenCV's calibrateCamera, same corners, same model",
+     spax::bench::calibrate},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace
