@@ -375,7 +375,9 @@ void write_capture_manifest(const std::filesystem::path& path, const Capture& ca
 }
 
 std::filesystem::path manifest_path(const std::filesystem::path& capture) {
-  return std::filesystem::is_directory(capture) ? capture / "manifest.xml" : capture;
+  // A folder, or anything not named .xml (a missing folder is then reported by its manifest).
+  const bool file = !std::filesystem::is_directory(capture) && capture.extension() == ".xml";
+  return file ? capture : capture / "manifest.xml";
 }
 
 std::filesystem::path frames_folder(const std::filesystem::path& manifest, const Capture& capture) {
