@@ -27,16 +27,20 @@ namespace {
 
 const char* kDemoHelp =
     "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward|btf] [--btf-components K]\n"
-    "                 [--btf-sampling dome1|RINGS] [--threads N] [--quiet]\n\n"
+    "                 [--btf-sampling dome1|RINGS] [--device-tolerance MM,DEG[,FRACTION]|exact] [--threads N] [--quiet]\n\n"
     "The main job on built-in data: builtin:tile (a glazed relief tile with a brushed-metal band)\n"
-    "captured by the virtual builtin:tac7 with sensor noise (small: 192² cameras, 2 turntable steps,\n"
-    "exposures of 0.25, 1 and 4 ms, 30 white LEDs, 4 LEDs behind 10 filters; medium: 320², 3 steps), scanned with every\n"
+    "captured by the virtual builtin:tac7 with sensor noise (small: 272² cameras, 2 turntable steps,\n"
+    "exposures of 0.25, 1 and 4 ms, 30 white LEDs, 4 LEDs behind 10 filters; medium: 448², 3 steps), scanned with every\n"
     "sixth white LED held out, audited, and compared with the truth: median normal, roughness and\n"
     "anisotropy-axis errors, kd ΔE00 under D65, height RMSE, and the held-out samples' relative\n"
     "RMSE; and by what a person sees: renders of the scan against renders of the truth resampled to the\n"
     "scan's texel pitch (and at its own), ΔE00 on display sRGB under D65 and A. Writes DIR (default\n"
     "spax-demo; must not exist) with capture/, material.spax, audit/, report.json and index.html, and\n"
-    "prints the table.\n\n"
+    "prints the table. The device is built to tolerances, as a real one is (--device-tolerance,\n"
+    "default 2,1: cameras and projector moved by up to 2 mm and turned by up to 1°, focal lengths\n"
+    "and principal points off by up to 1 %, the turntable's axis tilted; see spax simulate), with\n"
+    "ArUco markers on its holder, so the scan self-calibrates it first; exact renders with the\n"
+    "manifest's geometry and no markers.\n\n"
     "--model btf scans it with the BTF backend instead (--btf-components, --btf-sampling as spax scan) and\n"
     "reports the held-out error with and without hole filling, with all samples and 30 % removed, per\n"
     "region and against the sampling floor, and the error against component count (about 9 minutes).\n";
@@ -50,7 +54,7 @@ struct Goal {
 }  // namespace
 
 int run_demo(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
+  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--device-tolerance", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
   if (args.help()) return std::cout << kDemoHelp, 0;
   const std::filesystem::path out = args.get_or("-o", "spax-demo");
   if (!args.get("-o")) check_output(out, OutputKind::NewFolder);  // Args checked a given -o
@@ -67,9 +71,12 @@ int run_demo(const std::vector<std::string>& argv) {
   // 1. The virtual capture, through the same command a user runs.
   auto t = std::chrono::steady_clock::now();
   const bool small = size == "small";
-  run_simulate({"spax", "simulate", "--material", "builtin:tile", "--device", "builtin:tac7", "-o", (work / "capture").string(), "--resolution",
-                small ? "192" : "320", "--turntable-steps", small ? "2" : "3", "--exposures", "3", "--shortest-exposure", "0.00025", "--material-resolution", small ? "256" : "512",
-                "--quiet"});
+  std::vector<std::string> simulate = {"spax", "simulate", "--material", "builtin:tile", "--device", "builtin:tac7", "-o", (work / "capture").string(), "--resolution",
+                small ? "272" : "448", "--turntable-steps", small ? "2" : "3", "--exposures", "3", "--shortest-exposure", "0.00025", "--material-resolution", small ? "256" : "512",
+                "--quiet"};
+  const std::string tolerance = args.get_or("--device-tolerance", "2,1");
+  if (tolerance != "exact") simulate.insert(simulate.end(), {"--device-tolerance", tolerance});
+  run_simulate(simulate);
   const double simulate_s = seconds_since(t);
 
   // 2. The scan, every sixth white LED held out of the fit.
@@ -101,7 +108,7 @@ int run_demo(const std::vector<std::string>& argv) {
   // 4. Against the truth: the parameters, held-out samples, and renders as a person sees them.
   const Material truth = read_spax(work / "capture" / "truth.spax");
   const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, scan.geometry.raster, truth);
-  const SvbrdfComparison comparison = compare_svbrdf(scan, truth, capture);
+  const SvbrdfComparison comparison = compare_svbrdf(scan, truth, scan.device ? scan.device->capture : capture);
   const SvbrdfRecovery& rec = comparison.smooth;
   const std::vector<Goal> goals = {
       {"normal_deg_median", "median normal error, deg", rec.normal_deg_median, 1.0},
