@@ -196,6 +196,8 @@ DeviceDifference device_difference(const Capture& from, const Capture& to) {
 DeviceCalibration calibrate_device(const Capture& nominal, const FrameReader& read, const DeviceCalibrationOptions& o) {
   if (nominal.markers.empty()) throw InputError("calibrate: the capture's manifest names no holder markers (<markers>), so there is nothing to calibrate against");
   for (const std::string& problem : marker_layout_problems(nominal)) throw InputError("calibrate: " + problem);
+  if (!(o.tolerance.position_mm > 0 && o.tolerance.rotation_deg > 0 && o.tolerance.intrinsics > 0))
+    throw InputError("calibrate: the device's tolerance must be above 0 in every part (it is the priors' σ)");
   auto report = [&](double f) {
     if (o.progress) o.progress(f);
   };
