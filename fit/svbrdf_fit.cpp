@@ -303,8 +303,15 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
           if (g.cost < f.cost || !std::isfinite(f.cost)) f = std::move(g), chosen = index;
         }
         const ClusterSeed& seed = seeds[chosen];
-        f = options.robust_outliers ? fitter.without_outliers(std::move(f), set_of[chosen], options.outlier_sigmas)
-                                    : fitter.without_unseen_shadows(std::move(f), set_of[chosen]);
+        WardFitSettings set = set_of[chosen];
+        // ks on its bound with Fresnel while the data want a brighter lobe than ks ≤ 1 allows at
+        // the seed's F0: the seed is another material's (a metal texel in a glaze cluster), and
+        // its F0 and ks priors would hold the lobe too dim everywhere. Fit once more without them.
+        if (options.ward.fresnel && lobe_held_by_bound(fitter.obs, f, set)) {
+          set.f0_prior_weight = 0, set.ks_prior_weight = 0;
+          if (WardTexelFit g = fit_ward_texel(fitter.obs, f.shape, set, fitter.work); std::isfinite(g.cost) && g.rel_rms <= f.rel_rms) f = std::move(g);
+        }
+        f = options.robust_outliers ? fitter.without_outliers(std::move(f), set, options.outlier_sigmas) : fitter.without_unseen_shadows(std::move(f), set);
         r.flag[i] = kTexelFitted, r.cluster[i] = static_cast<std::int32_t>(chosen);
         if (!plausible(f, normal) || f.rel_rms > 4 * seed.rel_rms + 0.02) {
           fitter.obs.assign(store.of(i), bands, options.ward.epsilon);

@@ -322,4 +322,18 @@ Eigen::Matrix3d ward_frame(const Eigen::Vector3d& normal, double phi) {
   return m;
 }
 
+bool lobe_held_by_bound(const WardObservations& obs, const WardTexelFit& f, const WardFitSettings& set) {
+  std::vector<double> num(f.ks.size(), 0.0), den(f.ks.size(), 0.0);
+  for (std::size_t k = 0; k < obs.size(); ++k) {
+    const std::size_t b = obs.band[k];
+    if (f.ks[b] < set.max_ks * (1 - 1e-9) || obs.scale[k] <= 0) continue;
+    const double s = ward_model_value(f.shape, 0, 1, set, obs.wi[k], obs.wo[k]), a = ward_model_value(f.shape, 1, 0, set, obs.wi[k], obs.wo[k]);
+    const double w2 = obs.scale[k] * obs.scale[k];
+    num[b] += w2 * s * (obs.value[k] - f.kd[b] * a), den[b] += w2 * s * s;
+  }
+  for (std::size_t b = 0; b < f.ks.size(); ++b)
+    if (den[b] > 0 && num[b] / den[b] > 1.05 * set.max_ks) return true;
+  return false;
+}
+
 }  // namespace spax

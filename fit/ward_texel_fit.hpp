@@ -89,6 +89,12 @@ WardTexelFit fit_ward_texel(const WardObservations& obs, const WardShape& start,
 // The data cost and per-band kd, ks of a fixed shape (no iterations): for seeding and filling.
 WardTexelFit evaluate_ward_shape(const WardObservations& obs, const WardShape& shape, const WardFitSettings& settings, WardFitWorkspace& work);
 
+// Whether some band's ks sits on its bound (settings.max_ks) while its samples want a brighter
+// lobe: the ks least squares would give that band for the fit's shape and kd is over 5 % above
+// the bound (a glaze's ks of 1 that the samples agree with does not count). Under Fresnel it is
+// the sign of an F0 prior holding a brighter material's lobe too dim.
+bool lobe_held_by_bound(const WardObservations& obs, const WardTexelFit& fit, const WardFitSettings& settings);
+
 // The model value π f cos θi (holder-frame directions) of a fitted texel in one band.
 double ward_model_value(const WardShape& shape, double kd, double ks, const WardFitSettings& settings, const Eigen::Vector3d& wi,
                         const Eigen::Vector3d& wo);

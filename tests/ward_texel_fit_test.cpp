@@ -111,3 +111,38 @@ TEST_CASE("Ward texel fit: kd and ks stay non-negative, and a texel with no samp
     CHECK(fit.kd[b] == Approx(t.kd[b]).epsilon(0.02));
   }
 }
+
+TEST_CASE("Ward texel fit: a glaze's F0 prior holds a metal's lobe at ks = 1, which lobe_held_by_bound sees; without it the metal is recovered") {
+  WardFitSettings set;
+  set.fresnel = true, set.max_iterations = 200;
+  std::mt19937_64 rng(11);
+  WardObservations obs;
+  WardFitWorkspace work;
+  // The tile's brushed metal (αx 0.05, αy 0.3, F0 0.85, ks 0.67) and glaze (α 0.07, F0 0.04, ks 1).
+  SyntheticTexel metal, glaze;
+  metal.shape.frame = ward_frame(Eigen::Vector3d(0.05, -0.03, 1).normalized(), 0.4), metal.shape.alpha_x = 0.05, metal.shape.alpha_y = 0.3;
+  metal.shape.f0 = 0.85, metal.kd = {0.03}, metal.ks = {0.67};
+  glaze.shape.frame = ward_frame(Eigen::Vector3d(0, 0, 1), 0), glaze.shape.alpha_x = glaze.shape.alpha_y = 0.07;
+  glaze.shape.f0 = 0.04, glaze.kd = {0.12}, glaze.ks = {1.0};
+  WardFitSettings glaze_prior = set;  // the empirical-Bayes pull of a glaze cluster's seed
+  glaze_prior.prior = glaze.shape, glaze_prior.f0_prior_weight = 3, glaze_prior.prior_ks = {1.0}, glaze_prior.ks_prior_weight = 0.13;
+
+  obs.assign(synthetic_samples(metal, set, 300, 0.01, rng), 1, set.epsilon);
+  WardShape start = metal.shape;
+  start.f0 = 0.04;
+  const WardTexelFit held = fit_ward_texel(obs, start, glaze_prior, work);
+  INFO("under the glaze's prior: ks " << held.ks[0] << ", F0 " << held.shape.f0);
+  CHECK(held.ks[0] == Approx(glaze_prior.max_ks));
+  CHECK(held.shape.f0 < 0.7);
+  CHECK(lobe_held_by_bound(obs, held, glaze_prior));
+  const WardTexelFit free = fit_ward_texel(obs, held.shape, set, work);
+  CHECK(free.shape.f0 == Approx(0.85).margin(0.03));
+  CHECK(free.ks[0] == Approx(0.67).margin(0.03));
+  CHECK(free.rel_rms < 0.5 * held.rel_rms);
+
+  // A glaze at ks = 1 that its samples agree with is not held.
+  obs.assign(synthetic_samples(glaze, set, 300, 0.01, rng), 1, set.epsilon);
+  const WardTexelFit own = fit_ward_texel(obs, glaze.shape, glaze_prior, work);
+  CHECK(own.ks[0] == Approx(1.0).margin(0.03));
+  CHECK_FALSE(lobe_held_by_bound(obs, own, glaze_prior));
+}
