@@ -3,8 +3,8 @@
 // Gray-code projector, reflectance standards on a 14 cm holder, and the plan of every frame.
 // Every count and resolution is an option so a demo capture can be small. With markers, twelve
 // ArUco markers of 0.12 × the holder sit on the holder's rim, three along each edge, clear of
-// the standards; the square inside them (0.6 × the holder: 120 mm on the 200 mm holder simulate gives them) is the
-// sample's.
+// the standards; the square inside them (0.6 × the holder: 120 mm on the 200 mm holder that
+// simulate gives them) is the sample's.
 #pragma once
 #include "render/capture.hpp"
 
