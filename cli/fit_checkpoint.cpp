@@ -1,47 +1,59 @@
 #include "cli/fit_checkpoint.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "formats/atomic_file.hpp"
+#include "spectral/bytes.hpp"
+#include "spectral/error.hpp"
 
 namespace spax::cli {
 namespace {
 
 constexpr char kMagic[] = "SPAXFIT2";  // 2: with each texel's seed (cluster)
 
-template <typename T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
-}
-template <typename T>
-void put_all(std::string& out, const std::vector<T>& values) {
-  out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-}
-
-// Reads sizeof(T) bytes at `pos`; false past the end.
-template <typename T>
-bool get(const std::string& in, std::size_t& pos, T& value) {
-  if (pos + sizeof(T) > in.size()) return false;
-  std::memcpy(&value, in.data() + pos, sizeof(T)), pos += sizeof(T);
-  return true;
-}
-template <typename T>
-bool get_all(const std::string& in, std::size_t& pos, std::vector<T>& values, std::size_t count) {
-  if (pos + count * sizeof(T) > in.size()) return false;
-  values.resize(count);
-  std::memcpy(values.data(), in.data() + pos, count * sizeof(T)), pos += count * sizeof(T);
-  return true;
-}
-
 }  // namespace
 
 FitCheckpointFolder::FitCheckpointFolder(std::filesystem::path folder, std::string key) : folder_(std::move(folder)), key_(std::move(key)) {}
 
+std::filesystem::path FitCheckpointFolder::file_of(std::size_t tile) const { return folder_ / ("tile" + std::to_string(tile) + ".bin"); }
+
+bool FitCheckpointFolder::saved(std::size_t tile) const {
+  std::ifstream file(file_of(tile), std::ios::binary);
+  std::string head(std::strlen(kMagic) + sizeof(std::uint64_t) + key_.size(), '\0');
+  if (!file.read(head.data(), static_cast<std::streamsize>(head.size()))) return false;
+  std::size_t pos = std::strlen(kMagic);
+  std::uint64_t key_size = 0;
+  return head.compare(0, pos, kMagic) == 0 && get(head, pos, key_size) && key_size == key_.size() && head.compare(pos, key_size, key_) == 0;
+}
+
+bool FitCheckpointFolder::claim(std::size_t tile, const std::string& run) {
+  std::filesystem::create_directories(folder_);
+  const std::filesystem::path file = folder_ / ("claim-" + run + "-" + std::to_string(tile));
+  const int fd = ::open(file.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+  if (fd < 0) {
+    if (errno == EEXIST) return false;
+    throw InputError(file.string() + ": cannot create the tile's claim (" + std::strerror(errno) + ")");
+  }
+  ::close(fd);
+  return true;
+}
+
+std::size_t FitCheckpointFolder::claims(const std::string& run) const {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder_, ec)) n += entry.path().filename().string().starts_with("claim-" + run + "-");
+  return n;
+}
+
 FitCheckpoint FitCheckpointFolder::callbacks() {
   FitCheckpoint c;
-  auto file_of = [this](std::size_t tile) { return folder_ / ("tile" + std::to_string(tile) + ".bin"); };
+  auto file_of = [this](std::size_t tile) { return this->file_of(tile); };
   c.save = [this, file_of](std::size_t tile, const SvbrdfFitResult& s) {
     std::filesystem::create_directories(folder_);
     std::string out(kMagic);

@@ -14,11 +14,19 @@ class FitCheckpointFolder {
 public:
   FitCheckpointFolder(std::filesystem::path folder, std::string key);
   FitCheckpoint callbacks();
+  // Whether a tile file with this key is there (its header read, not the tile).
+  bool saved(std::size_t tile) const;
+  // Takes the tile for this run (`run`: the same word on every rank of one job) by creating its
+  // claim file exclusively (O_EXCL, which local filesystems, NFS v3 and later and the cluster
+  // filesystems honour): true for exactly one rank of the job. Other runs' claims are ignored.
+  bool claim(std::size_t tile, const std::string& run);
+  std::size_t claims(const std::string& run) const;  // the tiles that run claimed
   void remove();  // after the output is written
   std::size_t loaded() const { return loaded_; }
   std::size_t mismatched() const { return mismatched_.size(); }  // tile files there of another key, or damaged
 
 private:
+  std::filesystem::path file_of(std::size_t tile) const;
   std::filesystem::path folder_;
   std::string key_;
   std::size_t loaded_ = 0;

@@ -3,6 +3,9 @@
 
 #include <mpi.h>
 
+#include <climits>
+#include <vector>
+
 extern "C" {
 
 int spax_mpi_version(void) { return SPAX_MPI_PLUGIN_VERSION; }
@@ -24,6 +27,19 @@ int spax_mpi_barrier(void) { return MPI_Barrier(MPI_COMM_WORLD); }
 
 int spax_mpi_all_gather(const void* mine, size_t bytes, void* all) {
   return MPI_Allgather(mine, static_cast<int>(bytes), MPI_BYTE, all, static_cast<int>(bytes), MPI_BYTE, MPI_COMM_WORLD);
+}
+
+int spax_mpi_all_gather_v(const void* mine, const size_t* counts, void* all) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::vector<int> sizes(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
+  std::size_t offset = 0;
+  for (int r = 0; r < size; ++r) {
+    if (counts[r] > static_cast<std::size_t>(INT_MAX) || offset > static_cast<std::size_t>(INT_MAX)) return MPI_ERR_COUNT;
+    sizes[static_cast<std::size_t>(r)] = static_cast<int>(counts[r]), offsets[static_cast<std::size_t>(r)] = static_cast<int>(offset), offset += counts[r];
+  }
+  return MPI_Allgatherv(mine, sizes[static_cast<std::size_t>(rank)], MPI_BYTE, all, sizes.data(), offsets.data(), MPI_BYTE, MPI_COMM_WORLD);
 }
 
 void spax_mpi_abort(int code) { MPI_Abort(MPI_COMM_WORLD, code); }

@@ -19,8 +19,18 @@ struct Ranks {
 // not launched by MPI.
 const Ranks& ranks();
 void barrier();
-// Every rank's bytes (the same count on each), by rank.
+// Every rank's bytes (any count on each), by rank.
 std::vector<std::string> all_gather(const std::string& mine);
+// Collective. How many threads this rank should run while every rank works: its cores (its CPU
+// affinity, which mpirun or srun may have bound it to) over the ranks of its machine whose
+// cores overlap them. `machine`: the cores of all its machine's ranks together.
+struct RankCores {
+  std::size_t threads = 1, machine = 1;
+};
+RankCores share_cores();
+// After share_cores, for a rank that works on alone while its machine's other ranks idle:
+// this process may run on all their cores (threads started after this inherit it).
+void take_machine_cores();
 // Ends every rank with this exit code when MPI is running with more than one; else returns.
 void abort_ranks(int code);
 // Before a normal exit, when MPI was initialised.

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <random>
 #include <thread>
 
 #include "cli/args.hpp"
@@ -58,7 +59,7 @@ struct Shard {
   std::size_t index = 0, count = 1;
 };
 
-// This run's share of the tiles, t mod count = index (a shard's, or an MPI rank's). It reads back
+// A shard's share of the tiles, t mod count = index. It reads back
 // only those too (a resumed share): the other tiles stay left, so the scan stops after the fit
 // instead of reading every tile and building a material nobody writes.
 void share_tiles(FitCheckpoint& checkpoint, Shard share) {
@@ -85,11 +86,14 @@ std::optional<Shard> parse_shard(const Args& args, ScanOptions& options) {
   return s;
 }
 
-// Under mpirun -n N: rank r fits the tiles t with t mod N = r, every rank having checked that all
-// read the same capture with the same options; rank 0 reads the others' tiles back after the
-// barrier, the other ranks stop there. Threads: the machine's cores shared among its ranks, then all of them for rank 0 after
-// the barrier, unless --threads says.
-void share_over_ranks(const Args& args, const std::string& key, ScanOptions& options) {
+// Under mpirun -n N: the ranks share the geometry's views and the fit's first two passes by tile
+// (fit/rank_share), then take the fit's tiles in turn as each finishes one, costliest first (a
+// claim file per tile in the shared tile folder, so a slow tile does not hold up the others), every
+// rank having checked that all read the same capture with the same options; rank 0 reads the
+// others' tiles back after the barrier, the other ranks stop there. Threads: each rank's cores (as mpirun or srun bound it)
+// shared with the ranks bound to the same ones, then all its machine's ranks' cores for rank 0
+// after the barrier, unless --threads says.
+std::string share_over_ranks(const Args& args, const std::string& key, FitCheckpointFolder& folder, ScanOptions& options) {
   const Ranks& world = ranks();
   if (args.get("--shard") || args.flag("--assemble"))
     throw InputError("--shard and --assemble: under mpirun the ranks share the tiles out themselves; give neither");
@@ -100,34 +104,47 @@ void share_over_ranks(const Args& args, const std::string& key, ScanOptions& opt
     if (keys[r] != keys[0])
       throw InputError("rank " + std::to_string(r) + " of " + std::to_string(world.size) +
                        " sees another capture or other options than rank 0 (their checksums of the manifest and options differ): every rank must read the same capture with the same command");
-  // Rank 0 reads every tile back after the barrier; the others, only their own.
-  if (world.rank == 0) options.checkpoint.assigned = [world](std::size_t tile) { return tile % world.size == 0; };
-  else share_tiles(options.checkpoint, {world.rank, world.size});
+  // This job's word for its claims, rank 0's: a rerun after a dead rank ignores the old claims.
+  char run[17];
+  std::snprintf(run, sizeof run, "%016llx", static_cast<unsigned long long>(std::random_device{}()) << 32 ^ std::random_device{}());
+  const std::string job = all_gather(run)[0];
+  options.checkpoint.assigned = [&folder, job](std::size_t tile) { return folder.claim(tile, job); };
+  if (world.rank != 0) {  // reads no tile back: one saved before is skipped, not fitted again
+    options.checkpoint.load = [](std::size_t, SvbrdfFitResult&) { return false; };
+    options.checkpoint.assigned = [&folder, job](std::size_t tile) { return !folder.saved(tile) && folder.claim(tile, job); };
+  }
+  options.checkpoint.costliest_first = true;
+  options.share = {world.rank, world.size, [](const std::string& mine) { return all_gather(mine); }};
   options.checkpoint.barrier = [] { barrier(); };
+  const RankCores cores = share_cores();
   if (!args.get("--threads") && !std::getenv("SPAX_THREADS")) {
-    const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-    ::setenv("SPAX_THREADS", std::to_string(std::max<std::size_t>(1, cores / world.local_size)).c_str(), 1);
-    // After the barrier only rank 0 works on (reading the tiles back, the material): all its cores.
+    ::setenv("SPAX_THREADS", std::to_string(cores.threads).c_str(), 1);
+    // After the barrier only rank 0 works on (reading the tiles back, the material): its
+    // machine's cores, which mpirun may have bound its ranks to one each of.
     options.checkpoint.barrier = [world, cores] {
       barrier();
-      if (world.rank == 0) ::setenv("SPAX_THREADS", std::to_string(cores).c_str(), 1);
+      if (world.rank != 0) return;
+      take_machine_cores();
+      ::setenv("SPAX_THREADS", std::to_string(cores.machine).c_str(), 1);
     };
   }
+  return job;
 }
 
-// For the fault tests only: SPAX_TEST_EXIT_AFTER_TILES=R:K makes rank R exit at once (status 70,
-// no clean-up, as a killed process) right after saving its K-th tile.
+// For the fault tests only: SPAX_TEST_EXIT_AFTER_TILES=R:K[,R:K...] makes rank R exit at once
+// (status 70, no clean-up, as a killed process) right after saving its K-th tile.
 void inject_exit_for_tests(FitCheckpoint& checkpoint, std::size_t rank) {
   const char* e = std::getenv("SPAX_TEST_EXIT_AFTER_TILES");
   if (!e || !*e) return;
-  const std::string v(e);
-  const std::size_t colon = v.find(':');
-  if (colon == std::string::npos || parse_count(v.substr(0, colon), "SPAX_TEST_EXIT_AFTER_TILES") != rank) return;
-  const std::size_t after = parse_count(v.substr(colon + 1), "SPAX_TEST_EXIT_AFTER_TILES");
-  checkpoint.save = [save = checkpoint.save, after, saved = std::size_t{0}](std::size_t tile, const SvbrdfFitResult& slice) mutable {
-    save(tile, slice);
-    if (++saved == after) std::_Exit(70);
-  };
+  for (const std::string& v : split_list(e)) {
+    const std::size_t colon = v.find(':');
+    if (colon == std::string::npos || parse_count(v.substr(0, colon), "SPAX_TEST_EXIT_AFTER_TILES") != rank) continue;
+    const std::size_t after = parse_count(v.substr(colon + 1), "SPAX_TEST_EXIT_AFTER_TILES");
+    checkpoint.save = [save = checkpoint.save, after, saved = std::size_t{0}](std::size_t tile, const SvbrdfFitResult& slice) mutable {
+      save(tile, slice);
+      if (++saved == after) std::_Exit(70);
+    };
+  }
 }
 
 // "0, 3-5, 9": tile numbers, runs joined.
@@ -136,7 +153,9 @@ std::string tile_list(const std::vector<std::size_t>& tiles) {
   for (std::size_t i = 0; i < tiles.size();) {
     std::size_t j = i;
     while (j + 1 < tiles.size() && tiles[j + 1] == tiles[j] + 1) ++j;
-    out += (out.empty() ? "" : ", ") + std::to_string(tiles[i]) + (j > i ? "-" + std::to_string(tiles[j]) : "");
+    if (!out.empty()) out += ", ";
+    out += std::to_string(tiles[i]);
+    if (j > i) out.append(1, '-').append(std::to_string(tiles[j]));
     i = j + 1;
   }
   return out;
@@ -222,7 +241,7 @@ int run_scan(const std::vector<std::string>& argv) {
   const bool assemble = args.flag("--assemble");
   if (assemble) options.checkpoint.assigned = [](std::size_t) { return false; };
   const Ranks& world = ranks();  // MPI starts here under mpirun
-  if (world.size > 1) share_over_ranks(args, to_hex(digest), options);
+  const std::string job = world.size > 1 ? share_over_ranks(args, to_hex(digest), checkpoint, options) : "";
   inject_exit_for_tests(options.checkpoint, world.rank);
   const bool quiet = args.flag("--quiet") || world.rank != 0;
   // The calibrated frames wait on disk beside the output (its filesystem has room for what is
@@ -247,9 +266,11 @@ int run_scan(const std::vector<std::string>& argv) {
     throw InputError(out.string() + ".fit-tiles: the assembly lacks tile" + (scan.fit.tiles_left.size() > 1 ? "s " : " ") + tile_list(scan.fit.tiles_left) +
                      " of " + std::to_string(scan.tiles) + (checkpoint.mismatched() ? " (" + std::to_string(checkpoint.mismatched()) + " tile files there are of another capture or other options, or damaged)" : "") +
                      ": run the shards that fit them (spax scan --shard I/N, same capture, options and -o) on a folder every job shares");
+  const std::size_t claimed = world.size > 1 ? checkpoint.claims(job) : 0;
   write_spax(out, scan.material);
   checkpoint.remove();
-  if (world.size > 1 && !quiet) std::printf("mpirun: %zu ranks shared the fit's %zu tiles (rank r the tiles t with t mod %zu = r)\n", world.size, scan.tiles, world.size);
+  if (world.size > 1 && !quiet)
+    std::printf("mpirun: %zu ranks fitted %zu of the fit's %zu tiles (the others were saved before)\n", world.size, claimed, scan.tiles);
   else if (checkpoint.loaded() && !quiet) std::printf("resumed: %zu of %zu tiles were read from %s.fit-tiles\n", checkpoint.loaded(), scan.tiles, out.string().c_str());
   if (auto report = args.get("--report")) write_file_atomically(*report, scan_report_json(scan).str() + "\n");
   if (!quiet) print_scan_summary(scan, out);

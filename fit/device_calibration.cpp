@@ -11,7 +11,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <thread>
 
 #include "fit/geometry_pipeline.hpp"
 #include "fit/marker_detection.hpp"
@@ -369,7 +368,7 @@ DeviceCalibration calibrate_device(const Capture& nominal, const FrameReader& re
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = 200;
   so.function_tolerance = 1e-12, so.parameter_tolerance = 1e-12, so.gradient_tolerance = 1e-12;
-  so.num_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  so.num_threads = 1;  // its sums in one order: the same device on every machine (MPI ranks each calibrate it)
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   out.iterations = static_cast<int>(summary.iterations.size());

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "render/holder_markers.hpp"
+#include "spectral/bytes.hpp"
 #include "spectral/error.hpp"
 
 namespace spax {
@@ -33,7 +34,7 @@ DecodedView decode_view(const Capture& capture, const FrameReader& read, const s
   return decode_gray_code(patterns, frames, options);
 }
 
-GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& o) {
+GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& o, const RankShare& share) {
   if (!capture.projector) throw InputError("geometry: the capture has no projector, so there is no structured light to decode");
   // One view (camera, turntable step) at a time, so that memory holds one view's patterns.
   std::set<std::pair<std::string, std::uint32_t>> views;  // in the order the points are joined
@@ -42,15 +43,29 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
   if (views.empty()) throw InputError("geometry: the capture has no pattern frames");
   GeometryResult out;
   std::vector<SurfacePoint> all;
-  for (const auto& view : views) {
-    const DecodedView decoded = decode_view(capture, read, view.first, view.second, o.decode);
-    const std::vector<SurfacePoint> points =
-        triangulate_view(capture, capture_item(capture.cameras, view.first, "camera"), view.second, decoded, o.max_gap_mm);
-    GeometryResult::View stats{view.first, view.second, decoded.decoded, 0, 0, points.size()};
-    for (std::uint8_t s : decoded.state) stats.shadowed += s == kShadowed, stats.uncertain += s == kUncertainBit;
+  const std::vector<std::pair<std::string, std::uint32_t>> list(views.begin(), views.end());
+  auto compute = [&](std::size_t i) {
+    const auto& [camera, step] = list[i];
+    const DecodedView decoded = decode_view(capture, read, camera, step, o.decode);
+    const std::vector<SurfacePoint> points = triangulate_view(capture, capture_item(capture.cameras, camera, "camera"), step, decoded, o.max_gap_mm);
+    std::uint64_t shadowed = 0, uncertain = 0;
+    for (std::uint8_t s : decoded.state) shadowed += s == kShadowed, uncertain += s == kUncertainBit;
+    std::string bytes;
+    for (std::uint64_t v : {static_cast<std::uint64_t>(decoded.decoded), shadowed, uncertain, static_cast<std::uint64_t>(points.size())}) put(bytes, v);
+    for (const SurfacePoint& p : points) put(bytes, p.position.x()), put(bytes, p.position.y()), put(bytes, p.position.z()), put(bytes, p.gap_mm);
+    return bytes;
+  };
+  share_items(share, list.size(), compute, [&](std::size_t i, const std::string& bytes) {
+    ByteReader in(bytes);
+    GeometryResult::View stats{list[i].first, list[i].second, 0, 0, 0, 0};
+    stats.decoded = in.get<std::uint64_t>(), stats.shadowed = in.get<std::uint64_t>(), stats.uncertain = in.get<std::uint64_t>(), stats.points = in.get<std::uint64_t>();
     out.views.push_back(stats);
-    all.insert(all.end(), points.begin(), points.end());
-  }
+    for (std::size_t k = 0; k < stats.points; ++k) {
+      SurfacePoint p;
+      p.position.x() = in.get<double>(), p.position.y() = in.get<double>(), p.position.z() = in.get<double>(), p.gap_mm = in.get<float>();
+      all.push_back(p);
+    }
+  });
   std::size_t decoded = 0;
   for (const auto& v : out.views) decoded += v.decoded;
   if (decoded == 0) throw InputError("geometry: no camera pixel decoded to a projector pixel (is the projector lighting the sample?)");

@@ -7,6 +7,7 @@
 #include "fit/capture_calibration.hpp"
 #include "fit/gray_code_decode.hpp"
 #include "fit/height_from_points.hpp"
+#include "fit/rank_share.hpp"
 #include "fit/triangulation.hpp"
 
 namespace spax {
@@ -36,7 +37,8 @@ struct GeometryResult {
 DecodedView decode_view(const Capture& capture, const FrameReader& read, const std::string& camera, std::uint32_t step, const DecodeOptions& options = {});
 
 // InputError when the capture has no projector, a view lacks a pattern frame (named), or no
-// pixel decodes anywhere.
-GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& options = {});
+// pixel decodes anywhere. `share`: the views decoded and triangulated by the ranks in turn, the
+// points joined in view order on every rank (the same result for any rank count).
+GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& options = {}, const RankShare& share = {});
 
 }  // namespace spax

@@ -40,7 +40,7 @@ ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const S
   }
   const Capture& capture = r.device ? r.device->capture : nominal;
   report("geometry", 0);
-  r.geometry = reconstruct_geometry(capture, read, o.geometry);
+  r.geometry = reconstruct_geometry(capture, read, o.geometry, o.share);
   r.seconds["geometry"] = clock.lap();
   CalibrationOptions calibration_options;
   calibration_options.pattern_pixels = false;  // the geometry decoded them
@@ -105,7 +105,7 @@ ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const S
     r.material.metadata["model"] = "dichromatic blinn-phong";
   } else {
     r.fit = fit_svbrdf(tiled, o.fit, [&](std::size_t done, std::size_t total) { report("fit", static_cast<double>(done) / static_cast<double>(total)); },
-                       o.checkpoint);
+                       o.checkpoint, o.share);
     r.seconds["fit"] = clock.lap();
     cached.reset();
     if (!r.fit.tiles_left.empty()) return r;  // a shard: the other tiles are other runs' (ScanResult::complete)

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 
 #include "fit/photometric_stereo.hpp"
+#include "spectral/bytes.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
 #include "spectral/median.hpp"
@@ -358,7 +360,7 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
 }  // namespace
 
 SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& options, const std::function<void(std::size_t, std::size_t)>& progress,
-                           const FitCheckpoint& checkpoint) {
+                           const FitCheckpoint& checkpoint, const RankShare& share) {
   if (samples.bands.empty()) throw InputError("SVBRDF fit: the sample store has no bands");
   const std::size_t width = samples.width, texels = samples.width * samples.height, bands = samples.bands.size();
   SvbrdfFitResult r;
@@ -382,20 +384,39 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
                         std::vector<std::uint8_t>(texels, 0), std::vector<float>(texels, 0.0f), std::vector<float>(texels, 0.0f)};
   std::vector<float> features;
   std::vector<std::uint8_t> valid(texels, 0);
+  std::vector<std::uint32_t> sample_count(texels, 0);
   std::size_t dims = 0, valid_count = 0;
   const std::uint16_t white = white_band(samples.bands);
-  for (std::size_t tile = 0; tile < samples.tiles(); ++tile) {
+  // Each tile's per-texel results, as bytes a rank hands the others (RankShare).
+  auto pass1 = [&](std::size_t tile) {
     const auto store = tile_store(tile);
-    const std::size_t first = tile_rows(tile).first * width;
     const PhotometricNormals tp = photometric_stereo(*store, white);
-    const std::vector<float> tf = texel_features(*store, tp, white, dims);
-    features.insert(features.end(), tf.begin(), tf.end());
+    std::size_t tile_dims = 0;
+    const std::vector<float> tf = texel_features(*store, tp, white, tile_dims);
+    std::string bytes;
+    put(bytes, static_cast<std::uint64_t>(tile_dims));
     for (std::size_t t = 0; t < store->texels(); ++t) {
-      ps.normal[first + t] = tp.normal[t], ps.albedo[first + t] = tp.albedo[t], ps.solved[first + t] = tp.solved[t];
-      ps.residual[first + t] = tp.residual[t], ps.normal_sigma[first + t] = tp.normal_sigma[t];
-      valid_count += valid[first + t] = tp.solved[t] && store->of(t).size() >= options.min_samples;
+      put(bytes, tp.normal[t].x()), put(bytes, tp.normal[t].y()), put(bytes, tp.normal[t].z());
+      put(bytes, tp.albedo[t]), put(bytes, tp.solved[t]), put(bytes, tp.residual[t]), put(bytes, tp.normal_sigma[t]);
+      put(bytes, static_cast<std::uint32_t>(store->of(t).size()));
     }
-  }
+    put_all(bytes, tf);
+    return bytes;
+  };
+  share_items(share, samples.tiles(), pass1, [&](std::size_t tile, const std::string& bytes) {
+    const auto [row_begin, row_end] = tile_rows(tile);
+    const std::size_t first = row_begin * width, count = (row_end - row_begin) * width;
+    ByteReader in(bytes);
+    dims = in.get<std::uint64_t>();
+    for (std::size_t t = first; t < first + count; ++t) {
+      ps.normal[t].x() = in.get<float>(), ps.normal[t].y() = in.get<float>(), ps.normal[t].z() = in.get<float>();
+      ps.albedo[t] = in.get<float>(), ps.solved[t] = in.get<std::uint8_t>(), ps.residual[t] = in.get<float>(), ps.normal_sigma[t] = in.get<float>();
+      sample_count[t] = in.get<std::uint32_t>();
+      valid_count += valid[t] = ps.solved[t] && sample_count[t] >= options.min_samples;
+    }
+    const std::vector<float> tf = in.get_all<float>(count * dims);
+    features.insert(features.end(), tf.begin(), tf.end());
+  });
   if (valid_count == 0) throw InputError("SVBRDF fit: no texel has " + std::to_string(options.min_samples) + " samples and a photometric-stereo normal");
   const TexelClusters clusters = cluster_texels(features, dims, valid, std::min(options.clusters, valid_count));
   const std::size_t k = clusters.sizes.size();
@@ -409,19 +430,46 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     for (std::size_t t : seed_candidates(members[c], features, dims, 2 * options.seed_texels)) candidates.push_back(t);
   std::sort(candidates.begin(), candidates.end());
   std::vector<std::optional<SeedFit>> candidate_fits(candidates.size());
+  struct CandidateTile {
+    std::size_t tile, begin, end;  // candidates [begin, end) lie in the tile
+  };
+  std::vector<CandidateTile> holding;
   for (std::size_t tile = 0, i = 0; tile < samples.tiles() && i < candidates.size(); ++tile) {
-    const auto [row_begin, row_end] = tile_rows(tile);
-    const std::size_t first = row_begin * width, last = row_end * width;
     std::size_t j = i;
-    while (j < candidates.size() && candidates[j] < last) ++j;
-    if (j == i) continue;
-    const auto store = tile_store(tile);
-    parallel_for_dynamic(j - i, 1, [&](std::size_t b, std::size_t e) {
-      TexelFitter fitter{*store, first, options, {}, {}};
-      for (std::size_t q = i + b; q < i + e; ++q) candidate_fits[q] = seed_fit(candidates[q], ps.normal[candidates[q]].cast<double>(), fitter);
-    });
+    while (j < candidates.size() && candidates[j] < tile_rows(tile).second * width) ++j;
+    if (j > i) holding.push_back({tile, i, j});
     i = j;
   }
+  auto pass2 = [&](std::size_t h) {
+    const CandidateTile& c = holding[h];
+    const auto store = tile_store(c.tile);
+    std::vector<std::optional<SeedFit>> fits(c.end - c.begin);
+    parallel_for_dynamic(fits.size(), 1, [&](std::size_t b, std::size_t e) {
+      TexelFitter fitter{*store, tile_rows(c.tile).first * width, options, {}, {}};
+      for (std::size_t q = b; q < e; ++q) fits[q] = seed_fit(candidates[c.begin + q], ps.normal[candidates[c.begin + q]].cast<double>(), fitter);
+    });
+    std::string bytes;
+    for (const std::optional<SeedFit>& f : fits) {
+      put(bytes, static_cast<std::uint8_t>(f.has_value()));
+      if (!f) continue;
+      put_all(bytes, std::vector<double>(f->shape.frame.data(), f->shape.frame.data() + 9));
+      put(bytes, f->shape.alpha_x), put(bytes, f->shape.alpha_y), put(bytes, f->shape.f0), put(bytes, f->rel_rms);
+      put(bytes, static_cast<std::uint64_t>(f->ks.size())), put_all(bytes, f->ks);
+    }
+    return bytes;
+  };
+  share_items(share, holding.size(), pass2, [&](std::size_t h, const std::string& bytes) {
+    ByteReader in(bytes);
+    for (std::size_t q = holding[h].begin; q < holding[h].end; ++q) {
+      if (!in.get<std::uint8_t>()) continue;
+      SeedFit f;
+      const std::vector<double> frame = in.get_all<double>(9);
+      std::copy(frame.begin(), frame.end(), f.shape.frame.data());
+      f.shape.alpha_x = in.get<double>(), f.shape.alpha_y = in.get<double>(), f.shape.f0 = in.get<double>(), f.rel_rms = in.get<double>();
+      f.ks = in.get_all<double>(in.get<std::uint64_t>());
+      candidate_fits[q] = std::move(f);
+    }
+  });
   std::vector<std::vector<std::size_t>> seeds_of_cluster(k);
   for (std::size_t c = 0; c < k; ++c) {
     std::vector<SeedFit> fits;
@@ -457,7 +505,17 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     place(tile, slice);
     return true;
   };
-  for (std::size_t tile = 0; tile < samples.tiles(); ++tile) {
+  std::vector<std::size_t> order(samples.tiles());
+  std::iota(order.begin(), order.end(), 0);
+  if (checkpoint.costliest_first) {
+    // A texel's fit costs about its samples times its cluster's seeds (each fitted from its starts).
+    std::vector<double> cost(samples.tiles(), 0.0);
+    for (std::size_t t = 0; t < texels; ++t)
+      if (clusters.label[t] >= 0)
+        cost[t / width / samples.rows_per_tile] += static_cast<double>(sample_count[t]) * static_cast<double>(seeds_of_cluster[static_cast<std::size_t>(clusters.label[t])].size());
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  }
+  for (std::size_t tile : order) {
     if (read_back(tile) || (checkpoint.assigned && !checkpoint.assigned(tile))) continue;
     const auto [row_begin, row_end] = tile_rows(tile);
     if (tile > 0 && !in_r[tile - 1]) {

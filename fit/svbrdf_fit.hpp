@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "fit/rank_share.hpp"
 #include "fit/sample_store.hpp"
 #include "fit/texel_clustering.hpp"
 #include "fit/ward_texel_fit.hpp"
@@ -93,13 +94,20 @@ struct FitCheckpoint {
   std::function<void(std::size_t tile, const SvbrdfFitResult& slice)> save;
   std::function<bool(std::size_t tile)> assigned;
   std::function<void()> barrier;
+  // Walk the tiles in order of their estimated fitting cost, largest first, not by index: for
+  // ranks that take tiles in turn (`assigned` a claim), the longest-processing-time rule that
+  // keeps them finishing together. The result is the same either way.
+  bool costliest_first = false;
 };
 
 // Three passes over the tiles: photometric stereo and features (then clusters over all
 // texels), the seeding fits of each cluster's candidates, and the per-texel fit of each tile.
 // progress(done, total) counts texels of the last pass, called from the calling thread.
+// `share`: the first two passes' tiles computed by the ranks in turn and joined on every rank
+// (the third's are shared through `checkpoint`); the same result for any rank count.
 SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& options,
-                           const std::function<void(std::size_t, std::size_t)>& progress = {}, const FitCheckpoint& checkpoint = {});
+                           const std::function<void(std::size_t, std::size_t)>& progress = {}, const FitCheckpoint& checkpoint = {},
+                           const RankShare& share = {});
 // The same on a store held whole (one tile).
 SvbrdfFitResult fit_svbrdf(const SampleStore& store, const SvbrdfFitOptions& options,
                            const std::function<void(std::size_t, std::size_t)>& progress = {});

@@ -9,16 +9,29 @@
 #include <exception>
 #include <thread>
 #include <vector>
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 namespace spax {
 
-// All cores, or $SPAX_THREADS when set to a positive number (for shared machines and benchmarks).
+// The cores this process may run on (its CPU affinity: taskset, a Slurm allocation, mpirun's
+// binding), which can be fewer than the machine's.
+inline unsigned usable_cores() {
+#ifdef __linux__
+  cpu_set_t cores;
+  if (sched_getaffinity(0, sizeof cores, &cores) == 0 && CPU_COUNT(&cores) > 0) return static_cast<unsigned>(CPU_COUNT(&cores));
+#endif
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+// All usable cores, or $SPAX_THREADS when set to a positive number (for shared machines and benchmarks).
 inline unsigned default_thread_count() {
   if (const char* env = std::getenv("SPAX_THREADS")) {
     const long n = std::strtol(env, nullptr, 10);
     if (n > 0 && n <= 4096) return static_cast<unsigned>(n);
   }
-  return std::max(1u, std::thread::hardware_concurrency());
+  return usable_cores();
 }
 
 template <typename Body>

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <condition_variable>
 #include <map>
+#include <mutex>
+#include <set>
+#include <thread>
 
 #include "fit/geometry_pipeline.hpp"
 #include "fit/svbrdf_comparison.hpp"
@@ -13,6 +17,37 @@
 #include "virtual_scan.hpp"
 
 using namespace spax;
+
+namespace {
+
+// Threads standing in for the ranks of an MPI job: an all-gather that waits for all of them.
+class ThreadRanks {
+public:
+  explicit ThreadRanks(std::size_t n) : n_(n), slots_(n) {}
+  std::vector<std::string> all_gather(std::size_t rank, const std::string& mine) {
+    std::unique_lock lock(mutex_);
+    const std::size_t round = round_;
+    slots_[rank] = mine;
+    if (++arrived_ == n_) {
+      result_ = slots_, arrived_ = 0, ++round_;
+      done_.notify_all();
+    } else {
+      done_.wait(lock, [&] { return round_ != round; });
+    }
+    return result_;  // not overwritten before every rank has left: the next round needs them all
+  }
+  RankShare share(std::size_t rank) {
+    return {rank, n_, [this, rank](const std::string& mine) { return all_gather(rank, mine); }};
+  }
+
+private:
+  std::size_t n_, arrived_ = 0, round_ = 0;
+  std::vector<std::string> slots_, result_;
+  std::mutex mutex_;
+  std::condition_variable done_;
+};
+
+}  // namespace
 
 TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe against the truth, the same for any thread count") {
   Tac7Options o;
@@ -46,7 +81,7 @@ TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe
   CHECK(differ == 0);
 }
 
-TEST_CASE("SVBRDF fit in tiles: the same as one tile, an interrupted fit resumes from its finished tiles, and shards assemble to it") {
+TEST_CASE("SVBRDF fit in tiles: the same as one tile, an interrupted fit resumes from its finished tiles, shards assemble to it, ranks sharing it give it") {
   Tac7Options o;
   o.resolution = 64, o.turntable_steps = 2, o.white_leds = 10, o.filtered_leds = 0, o.exposures = 2, o.shortest_exposure_s = 0.001;
   const test::VirtualScan scan = test::virtual_scan(o, true, 128);
@@ -107,7 +142,45 @@ TEST_CASE("SVBRDF fit in tiles: the same as one tile, an interrupted fit resumes
   const SvbrdfFitResult joined = fit_svbrdf(tiled, options, {}, assembly);
   CHECK(joined.tiles_left.empty());
   CHECK(same(joined));
+
+  // Ranks of an MPI job (threads here) sharing the geometry's views and the first two passes
+  // by tile, then taking the third's tiles in turn as spax scan does under mpirun.
+  for (std::size_t n : {2, 3}) {
+    ThreadRanks world(n);
+    std::vector<GeometryResult> geometry(n);
+    std::vector<SvbrdfFitResult> fits(n);
+    std::map<std::size_t, SvbrdfFitResult> finished;
+    std::set<std::size_t> claimed;
+    std::vector<std::size_t> fitted_by(tiled.tiles(), n);
+    std::mutex m;
+    std::vector<std::thread> ranks;
+    for (std::size_t rank = 0; rank < n; ++rank)
+      ranks.emplace_back([&, rank] {
+        const RankShare share = world.share(rank);
+        geometry[rank] = reconstruct_geometry(scan.capture, read, go, share);
+        FitCheckpoint c;  // as spax scan under mpirun: claims, costliest first, rank 0 reads the rest back
+        c.costliest_first = true;
+        c.save = [&, rank](std::size_t tile, const SvbrdfFitResult& s) { std::lock_guard l(m); finished[tile] = s, fitted_by[tile] = rank; };
+        c.assigned = [&](std::size_t tile) { std::lock_guard l(m); return !finished.count(tile) && claimed.insert(tile).second; };
+        if (rank == 0) c.load = [&](std::size_t tile, SvbrdfFitResult& s) { std::lock_guard l(m); return finished.count(tile) ? (s = finished[tile], true) : false; };
+        c.barrier = [&, rank] { world.all_gather(rank, ""); };
+        fits[rank] = fit_svbrdf(tiled, options, {}, c, share);
+      });
+    for (std::thread& t : ranks) t.join();
+    INFO(n << " ranks");
+    for (const GeometryResult& r : geometry) {
+      CHECK(r.raster.height_mm == g.raster.height_mm);
+      CHECK(r.points.size() == g.points.size());
+      CHECK(r.views.size() == g.views.size());
+    }
+    CHECK(fits[0].tiles_left.empty());
+    CHECK(same(fits[0]));
+    CHECK(fits[0].seeds.size() == reference.seeds.size());
+    CHECK(std::set<std::size_t>(fitted_by.begin(), fitted_by.end()).size() > 1);  // the tiles really were shared
+    for (std::size_t rank = 1; rank < n; ++rank) CHECK(!fits[rank].tiles_left.empty());
+  }
 }
+
 
 TEST_CASE("each Ward variant recovers its own truth on the virtual tile, and fits the others' worse") {
   Tac7Options o;

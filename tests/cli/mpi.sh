@@ -17,15 +17,18 @@ for n in 1 2 3; do
   cmp -s "$T/serial.spax" "$T/m$n.spax" || fail "mpirun -n $n wrote other bytes than the serial scan"
   [ -e "$T/m$n.spax.fit-tiles" ] && fail "mpirun -n $n left its tile folder"
 done
-grep -q "mpirun: 3 ranks shared the fit's 6 tiles" "$T/log" || fail "summary under mpirun: $(cat "$T/log")"
+grep -q "mpirun: 3 ranks fitted 6 of the fit's 6 tiles" "$T/log" || fail "summary under mpirun: $(cat "$T/log")"
 
-# Rank 1 dies after its first tile (as a killed process): the job ends, no .spax, rank 0's tiles
-# and rank 1's first stay; three ranks then fit the three missing tiles only, to the same bytes.
-SPAX_TEST_EXIT_AFTER_TILES=1:1 run -n 2 "$SPAX" "${args[@]}" -o "$T/k.spax" --quiet >"$T/log" 2>&1 && fail "a dead rank did not end the job"
+# Rank 0 dies after its second tile, rank 1 after its first (as killed processes): the job ends,
+# no .spax, the tiles finished by then stay (which ones depends on timing: the ranks take tiles
+# in turn); three ranks then fit only the missing ones, to the same bytes.
+SPAX_TEST_EXIT_AFTER_TILES=0:2,1:1 run -n 2 "$SPAX" "${args[@]}" -o "$T/k.spax" --quiet >"$T/log" 2>&1 && fail "a dead rank did not end the job"
 [ -e "$T/k.spax" ] && fail "a job with a dead rank wrote the .spax"
-[ "$(ls "$T/k.spax.fit-tiles" | sort | tr '\n' ' ')" = "tile0.bin tile1.bin tile2.bin tile4.bin " ] || fail "tiles after the fault: $(ls "$T/k.spax.fit-tiles")"
+kept=$(ls "$T/k.spax.fit-tiles" | grep -c '^tile[0-5]\.bin$')
+[ "$kept" -ge 1 ] && [ "$kept" -le 3 ] || fail "$kept tiles stayed after the fault: $(ls "$T/k.spax.fit-tiles")"
 run -n 3 "$SPAX" "${args[@]}" -o "$T/k.spax" >"$T/log" 2>&1 || fail "the rerun: $(tail -5 "$T/log")"
 cmp -s "$T/serial.spax" "$T/k.spax" || fail "the rerun after a dead rank wrote other bytes"
+grep -q "mpirun: 3 ranks fitted $((6 - kept)) of the fit's 6 tiles" "$T/log" || fail "the rerun fitted other than the $((6 - kept)) missing tiles: $(cat "$T/log")"
 
 # Refused: ranks with different options (MPMD), a command other than scan, --shard, the BTF backend.
 run -n 1 "$SPAX" "${args[@]}" -o "$T/x.spax" --quiet : -n 1 "$SPAX" "${args[@]}" -o "$T/x.spax" --clusters 4 --quiet >"$T/log" 2>&1 && fail "ranks with other options ran"
