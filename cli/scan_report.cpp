@@ -76,7 +76,7 @@ Json scan_report_json(const ScanResult& scan) {
     j.key("fill_training_error").value(scan.btf.fill_training_error).key("texel_direction_pairs").value(static_cast<double>(scan.btf.texel_directions));
     j.key("resample_seconds").value(scan.btf.resample_seconds).end_object();
   }
-  std::size_t points = scan.geometry.points.size();
+  std::size_t points = scan.geometry.point_count;
   j.key("geometry").begin_object().key("points").value(static_cast<double>(points)).key("outliers").value(static_cast<double>(scan.geometry.outliers)).end_object();
   j.key("seconds").begin_object();
   for (const auto& [stage, s] : scan.seconds) j.key(stage).value(s);

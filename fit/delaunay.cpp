@@ -32,16 +32,23 @@ std::uint32_t morton(std::uint32_t x, std::uint32_t y) {
   return spread(x) | (spread(y) << 1);
 }
 
+// A slot of the triangulation under construction. Slots of triangles a cavity removed are
+// reused (else Bowyer–Watson leaves about three dead triangles per point: 2.5 GB of them for the
+// 8 M points of a 1024² capture); `serial` keeps the order they were made in, which is the
+// order the result lists them.
 struct Triangle {
   std::array<std::uint32_t, 3> v;
-  std::array<long, 3> n;  // neighbour across the edge opposite v[k]
+  std::array<std::int32_t, 3> n;  // neighbour across the edge opposite v[k], −1 none
+  std::uint32_t serial = 0;
   bool alive = true;
 };
 
 }  // namespace
 
-DelaunayTriangulation::DelaunayTriangulation(const std::vector<Eigen::Vector2d>& input) {
+DelaunayTriangulation::DelaunayTriangulation(std::vector<Eigen::Vector2d> input) {
   if (input.size() < 3) throw InputError("Delaunay triangulation: " + std::to_string(input.size()) + " points; at least 3 are needed");
+  // Triangles made in all stay below 8 per point (serials and slots are 32-bit).
+  if (input.size() >= (std::size_t(1) << 28)) throw InputError("Delaunay triangulation: " + std::to_string(input.size()) + " points; at most 2^28 are supported");
   Eigen::Vector2d lo = input[0], hi = input[0];
   for (const auto& p : input) {
     if (!p.allFinite()) throw InputError("Delaunay triangulation: a point is not finite");
@@ -59,15 +66,24 @@ DelaunayTriangulation::DelaunayTriangulation(const std::vector<Eigen::Vector2d>&
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return code[a] < code[b]; });
 
   // Vertices: the input points, then a super-triangle far outside them.
-  points_ = input;
+  points_ = std::move(input);
   const Eigen::Vector2d centre = 0.5 * (lo + hi);
   const double big = 50 * extent;
   const std::uint32_t s0 = static_cast<std::uint32_t>(points_.size());
   points_.push_back(centre + Eigen::Vector2d(-big, -big));
   points_.push_back(centre + Eigen::Vector2d(big, -big));
   points_.push_back(centre + Eigen::Vector2d(0, big));
-  std::vector<Triangle> tris{{{s0, s0 + 1, s0 + 2}, {-1, -1, -1}, true}};
-  tris.reserve(input.size() * 8);
+  std::vector<Triangle> tris{{{s0, s0 + 1, s0 + 2}, {-1, -1, -1}, 0, true}};
+  tris.reserve(2 * s0 + 16);  // alive: about 2 per point
+  std::vector<std::int32_t> free_slots;
+  std::uint32_t made = 1;
+  auto make = [&](const Triangle& t) {
+    std::int32_t id;
+    if (free_slots.empty()) id = static_cast<std::int32_t>(tris.size()), tris.push_back(t);
+    else id = free_slots.back(), free_slots.pop_back(), tris[static_cast<std::size_t>(id)] = t;
+    tris[static_cast<std::size_t>(id)].serial = made++;
+    return id;
+  };
 
   // A triangle with one super vertex stands for one with a vertex at infinity: its circumcircle
   // is the open half-plane beyond its finite edge. Treating it so (rather than by the super
@@ -82,21 +98,21 @@ DelaunayTriangulation::DelaunayTriangulation(const std::vector<Eigen::Vector2d>&
     if (side != 0) return side > 0;
     return (d - a).dot(d - b) < 0;  // on the edge's line: inside only between a and b
   };
-  std::vector<long> bad, stack;
+  std::vector<std::int32_t> bad, stack, fresh;
   std::vector<char> is_bad;
   struct Edge {
     std::uint32_t a, b;
-    long outside;
+    std::int32_t outside;
   };
   std::vector<Edge> boundary;
-  long last = 0;
+  std::int32_t last = 0;
   for (std::uint32_t index : order) {
     const Eigen::Vector2d& p = points_[index];
     // Walk to the triangle containing p.
-    long t = last;
+    std::int32_t t = last;
     for (std::size_t steps = 0; steps < tris.size() + 3; ++steps) {
       const Triangle& tr = tris[static_cast<std::size_t>(t)];
-      long next = -1;
+      std::int32_t next = -1;
       for (int k = 0; k < 3 && next < 0; ++k)
         if (orient(points_[tr.v[(k + 1) % 3]], points_[tr.v[(k + 2) % 3]], p) < 0) next = tr.n[k];
       if (next < 0) break;
@@ -111,10 +127,10 @@ DelaunayTriangulation::DelaunayTriangulation(const std::vector<Eigen::Vector2d>&
     is_bad.resize(tris.size(), 0);
     is_bad[static_cast<std::size_t>(t)] = 1;
     while (!stack.empty()) {
-      const long c = stack.back();
+      const std::int32_t c = stack.back();
       stack.pop_back();
       bad.push_back(c);
-      for (long nb : tris[static_cast<std::size_t>(c)].n) {
+      for (std::int32_t nb : tris[static_cast<std::size_t>(c)].n) {
         if (nb < 0 || is_bad[static_cast<std::size_t>(nb)]) continue;
         if (in_cavity(tris[static_cast<std::size_t>(nb)], p)) {
           is_bad[static_cast<std::size_t>(nb)] = 1;
@@ -123,17 +139,18 @@ DelaunayTriangulation::DelaunayTriangulation(const std::vector<Eigen::Vector2d>&
       }
     }
     boundary.clear();
-    for (long c : bad) {
+    for (std::int32_t c : bad) {
       const Triangle& tr = tris[static_cast<std::size_t>(c)];
       for (int k = 0; k < 3; ++k)
         if (tr.n[k] < 0 || !is_bad[static_cast<std::size_t>(tr.n[k])]) boundary.push_back({tr.v[(k + 1) % 3], tr.v[(k + 2) % 3], tr.n[k]});
     }
-    for (long c : bad) tris[static_cast<std::size_t>(c)].alive = false, is_bad[static_cast<std::size_t>(c)] = 0;
+    // Their slots take the new triangles (made in the same order, so the same triangulation).
+    for (auto it = bad.rbegin(); it != bad.rend(); ++it) tris[static_cast<std::size_t>(*it)].alive = false, is_bad[static_cast<std::size_t>(*it)] = 0, free_slots.push_back(*it);
     // Fan the cavity's boundary to p: (a, b, p) for each boundary edge a → b.
-    const std::size_t first = tris.size();
+    fresh.clear();
     for (const Edge& e : boundary) {
-      const long id = static_cast<long>(tris.size());
-      tris.push_back({{e.a, e.b, index}, {-1, -1, e.outside}, true});
+      const std::int32_t id = make({{e.a, e.b, index}, {-1, -1, e.outside}, 0, true});
+      fresh.push_back(id);
       if (e.outside >= 0) {
         Triangle& o = tris[static_cast<std::size_t>(e.outside)];
         for (int k = 0; k < 3; ++k)
@@ -141,30 +158,30 @@ DelaunayTriangulation::DelaunayTriangulation(const std::vector<Eigen::Vector2d>&
       }
     }
     // New triangles meet along edges through p: (a, b, p) and (b, c, p) share b–p.
-    for (std::size_t i = first; i < tris.size(); ++i)
-      for (std::size_t j = first; j < tris.size(); ++j) {
+    for (std::int32_t i : fresh)
+      for (std::int32_t j : fresh) {
         if (i == j) continue;
-        if (tris[i].v[1] == tris[j].v[0]) tris[i].n[0] = static_cast<long>(j), tris[j].n[1] = static_cast<long>(i);
+        if (tris[static_cast<std::size_t>(i)].v[1] == tris[static_cast<std::size_t>(j)].v[0]) tris[static_cast<std::size_t>(i)].n[0] = j, tris[static_cast<std::size_t>(j)].n[1] = i;
       }
-    last = static_cast<long>(tris.size() - 1);
+    last = fresh.back();
     is_bad.resize(tris.size(), 0);
   }
 
-  // Keep the triangles of the input points only, renumbered, with their adjacency.
-  std::vector<long> renumber(tris.size(), -1);
+  // Keep the triangles of the input points only, in the order they were made, renumbered, with
+  // their adjacency.
+  std::vector<std::int32_t> kept;
   for (std::size_t i = 0; i < tris.size(); ++i) {
     const Triangle& tr = tris[i];
-    if (!tr.alive || tr.v[0] >= s0 || tr.v[1] >= s0 || tr.v[2] >= s0) continue;
-    renumber[i] = static_cast<long>(triangles_.size());
-    triangles_.push_back(tr.v);
+    if (tr.alive && tr.v[0] < s0 && tr.v[1] < s0 && tr.v[2] < s0) kept.push_back(static_cast<std::int32_t>(i));
   }
-  neighbours_.resize(triangles_.size());
-  for (std::size_t i = 0; i < tris.size(); ++i) {
-    if (renumber[i] < 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      const long nb = tris[i].n[k];
-      neighbours_[static_cast<std::size_t>(renumber[i])][k] = nb >= 0 ? renumber[static_cast<std::size_t>(nb)] : -1;
-    }
+  std::sort(kept.begin(), kept.end(), [&](std::int32_t a, std::int32_t b) { return tris[static_cast<std::size_t>(a)].serial < tris[static_cast<std::size_t>(b)].serial; });
+  std::vector<std::int32_t> renumber(tris.size(), -1);
+  for (std::size_t i = 0; i < kept.size(); ++i) renumber[static_cast<std::size_t>(kept[i])] = static_cast<std::int32_t>(i);
+  triangles_.resize(kept.size()), neighbours_.resize(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const Triangle& tr = tris[static_cast<std::size_t>(kept[i])];
+    triangles_[i] = tr.v;
+    for (int k = 0; k < 3; ++k) neighbours_[i][k] = tr.n[k] >= 0 ? renumber[static_cast<std::size_t>(tr.n[k])] : -1;
   }
   points_.resize(s0);
   if (triangles_.empty()) throw InputError("Delaunay triangulation: the points lie on one line");

@@ -14,7 +14,7 @@ class DelaunayTriangulation {
 public:
   // Duplicate points (closer than 1e-9 of the extent) are kept once. InputError for fewer than 3
   // distinct points or all of them on one line.
-  explicit DelaunayTriangulation(const std::vector<Eigen::Vector2d>& points);
+  explicit DelaunayTriangulation(std::vector<Eigen::Vector2d> points);
 
   // Triangles as indices into the input points, counter-clockwise.
   const std::vector<std::array<std::uint32_t, 3>>& triangles() const { return triangles_; }
@@ -28,7 +28,7 @@ public:
 private:
   std::vector<Eigen::Vector2d> points_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
-  std::vector<std::array<long, 3>> neighbours_;  // across the edge opposite vertex k, −1 on the hull
+  std::vector<std::array<std::int32_t, 3>> neighbours_;  // across the edge opposite vertex k, −1 on the hull
 };
 
 }  // namespace spax

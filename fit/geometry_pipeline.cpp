@@ -74,11 +74,15 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
                      format_number(o.max_gap_mm) + " mm: are the camera and projector poses in the manifest right?");
   out.points = remove_outliers(all);
   out.outliers = all.size() - out.points.size();
+  std::vector<SurfacePoint>().swap(all);  // 32 bytes a point: 256 MB at 1024² cameras
 
   double extent = o.extent_mm;
   if (extent <= 0) extent = sample_square_mm(capture);
+  out.point_count = out.points.size();
   std::vector<Eigen::Vector3d> xyz;
+  xyz.reserve(out.points.size());
   for (const SurfacePoint& p : out.points) xyz.push_back(p.position);
+  if (!o.keep_points) std::vector<SurfacePoint>().swap(out.points);
   out.raster = grid_heights(xyz, o.pitch_mm, extent);
   return out;
 }

@@ -17,11 +17,13 @@ struct GeometryOptions {
   double extent_mm = 0;  // 0: the square inside the reflectance standards (or the holder)
   double max_gap_mm = 1.0;
   DecodeOptions decode;
+  bool keep_points = true;  // false: GeometryResult::points left empty (a scan needs only the raster)
 };
 
 struct GeometryResult {
   HeightRaster raster;
-  std::vector<SurfacePoint> points;  // after outlier removal
+  std::vector<SurfacePoint> points;  // after outlier removal (GeometryOptions::keep_points)
+  std::size_t point_count = 0;       // of them, kept or not
   struct View {
     std::string camera;
     std::uint32_t step;

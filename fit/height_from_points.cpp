@@ -13,8 +13,10 @@ HeightRaster grid_heights(const std::vector<Eigen::Vector3d>& points, double pit
   if (!(pitch > 0) || !(extent > pitch) || extent / pitch > 16384)
     throw InputError("height raster: pitch " + format_number(pitch) + " mm over " + format_number(extent) + " mm makes no raster (1..16384 cells a side)");
   std::vector<Eigen::Vector2d> xy;
+  xy.reserve(points.size());
   for (const auto& p : points) xy.emplace_back(p.x(), p.y());
-  const DelaunayTriangulation d(xy);
+  const DelaunayTriangulation d(std::move(xy));  // its own copy would be 16 bytes a point more
+  auto xy_of = [&](std::uint32_t i) { return Eigen::Vector2d(points[i].x(), points[i].y()); };
   HeightRaster r;
   r.width = r.height = static_cast<std::size_t>(std::floor(extent / pitch));
   r.pitch_mm = pitch;
@@ -23,7 +25,7 @@ HeightRaster grid_heights(const std::vector<Eigen::Vector3d>& points, double pit
   // Point spacing: sqrt(area of the hull / points) from the triangles' total area.
   double area = 0;
   for (const auto& t : d.triangles())
-    area += 0.5 * std::abs((xy[t[1]] - xy[t[0]]).x() * (xy[t[2]] - xy[t[0]]).y() - (xy[t[1]] - xy[t[0]]).y() * (xy[t[2]] - xy[t[0]]).x());
+    area += 0.5 * std::abs((xy_of(t[1]) - xy_of(t[0])).x() * (xy_of(t[2]) - xy_of(t[0])).y() - (xy_of(t[1]) - xy_of(t[0])).y() * (xy_of(t[2]) - xy_of(t[0])).x());
   const double spacing = std::sqrt(area / static_cast<double>(points.size()));
   std::vector<char> measured(r.width * r.height, 0);
   long hint = 0;
@@ -38,7 +40,7 @@ HeightRaster grid_heights(const std::vector<Eigen::Vector3d>& points, double pit
       const Eigen::Vector3d w = d.barycentric(t, q);
       const std::size_t i = y * r.width + cx;
       r.height_mm[i] = static_cast<float>(w[0] * points[v[0]].z() + w[1] * points[v[1]].z() + w[2] * points[v[2]].z());
-      const double longest = std::max({(xy[v[0]] - xy[v[1]]).norm(), (xy[v[1]] - xy[v[2]]).norm(), (xy[v[2]] - xy[v[0]]).norm()});
+      const double longest = std::max({(xy_of(v[0]) - xy_of(v[1])).norm(), (xy_of(v[1]) - xy_of(v[2])).norm(), (xy_of(v[2]) - xy_of(v[0])).norm()});
       r.confidence[i] = static_cast<float>(std::min(1.0, 3 * spacing / longest));
       measured[i] = 1;
     }

@@ -40,7 +40,9 @@ ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const S
   }
   const Capture& capture = r.device ? r.device->capture : nominal;
   report("geometry", 0);
-  r.geometry = reconstruct_geometry(capture, read, o.geometry, o.share);
+  GeometryOptions geometry = o.geometry;
+  geometry.keep_points = false;  // the raster is what the scan uses
+  r.geometry = reconstruct_geometry(capture, read, geometry, o.share);
   r.seconds["geometry"] = clock.lap();
   CalibrationOptions calibration_options;
   calibration_options.pattern_pixels = false;  // the geometry decoded them

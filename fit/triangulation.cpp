@@ -49,47 +49,91 @@ std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera
   return out;
 }
 
-std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, std::size_t k, double sigmas, double link_mm, double min_fraction) {
-  if (points.size() <= k + 1) return points;
-  // A hash grid of cells about link_mm on a side.
-  const double cell = link_mm;
-  auto cell_of = [&](const Eigen::Vector3d& p) {
-    return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)), static_cast<int>(std::floor(p.z() / cell)));
-  };
-  auto key_of_cell = [](const Eigen::Vector3i& c3) {  // 21 bits per axis
-    return (static_cast<std::uint64_t>(c3.x() & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(c3.y() & 0x1FFFFF) << 21) |
-           static_cast<std::uint64_t>(c3.z() & 0x1FFFFF);
-  };
-  auto key = [&](const Eigen::Vector3d& p) { return key_of_cell(cell_of(p)); };
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
-  for (std::uint32_t i = 0; i < points.size(); ++i) grid[key(points[i].position)].push_back(i);
+namespace {
 
-  // Mean distance to the k nearest within the 27 cells around (points with fewer neighbours there
-  // get the cell size as their distance for the missing ones: isolated points score high).
-  // Only the k smallest are needed: partial selection, then those k in order (the same sum as a
-  // full sort gave), over the points in parallel (each score is its own).
+// A hash grid's cell of `cell` mm a side, and its key (21 bits per axis).
+Eigen::Vector3i cell_of(const Eigen::Vector3d& p, double cell) {
+  return Eigen::Vector3i(static_cast<int>(std::floor(p.x() / cell)), static_cast<int>(std::floor(p.y() / cell)), static_cast<int>(std::floor(p.z() / cell)));
+}
+std::uint64_t key_of_cell(const Eigen::Vector3i& c3) {
+  return (static_cast<std::uint64_t>(c3.x() & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(c3.y() & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(c3.z() & 0x1FFFFF);
+}
+
+}  // namespace
+
+// Dense clouds (a 1024² camera puts some 500 points in a square millimetre) are searched in m³
+// finer cells per cell, ring by ring outward from the point's own, stopping once the k-th nearest
+// so far is closer than anything the next ring can hold: the same k distances, sorted and summed
+// in the same order, as comparing every pair in the 27 cells, in a fraction of the time.
+std::vector<double> neighbour_scores(const std::vector<SurfacePoint>& points, std::size_t k, double cell) {
+  auto big_of = [&](const Eigen::Vector3d& p) { return cell_of(p, cell); };
+  const auto& key_of = key_of_cell;
+  std::unordered_map<std::uint64_t, std::uint32_t> occupied;
+  for (const SurfacePoint& p : points) ++occupied[key_of(big_of(p.position))];
+  // Fine cells: about 4 points each on a surface (m² of them per occupied cell).
+  const double per_cell = static_cast<double>(points.size()) / static_cast<double>(std::max<std::size_t>(occupied.size(), 1));
+  const int m = std::clamp(static_cast<int>(std::lround(std::sqrt(per_cell / 4))), 1, 64);
+  const double fine = cell / m;
+  // A point's fine cell: its cell's, subdivided (from the cell's own corner, so it nests exactly).
+  auto fine_of = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3i b = big_of(p);
+    Eigen::Vector3i f;
+    for (int a = 0; a < 3; ++a) f[a] = b[a] * m + std::clamp(static_cast<int>(std::floor((p[a] - b[a] * cell) / fine)), 0, m - 1);
+    return f;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i) keyed[i] = {key_of(fine_of(points[i].position)), i};
+  std::sort(keyed.begin(), keyed.end());
+  std::unordered_map<std::uint64_t, std::pair<std::uint32_t, std::uint32_t>> range;  // fine cell → [begin, end) in keyed
+  for (std::uint32_t i = 0; i < keyed.size();) {
+    std::uint32_t j = i;
+    while (j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
+    range.emplace(keyed[i].first, std::pair{i, j});
+    i = j;
+  }
+  const double cap = 2 * cell;
   std::vector<double> score(points.size());
   parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
-    std::vector<double> dist;
+    std::vector<double> dist, best;
     for (std::size_t i = begin; i < end; ++i) {
       dist.clear();
-      const Eigen::Vector3i c3 = cell_of(points[i].position);
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            auto it = grid.find(key_of_cell(c3 + Eigen::Vector3i(dx, dy, dz)));
-            if (it == grid.end()) continue;
-            for (std::uint32_t j : it->second)
-              if (j != i) dist.push_back((points[j].position - points[i].position).norm());
-          }
+      const Eigen::Vector3d& p = points[i].position;
+      const Eigen::Vector3i f = fine_of(p), lo = (big_of(p).array() - 1) * m, hi = (big_of(p).array() + 2) * m - 1;  // the 27 cells, in fine cells
+      for (int ring = 0;; ++ring) {
+        for (int z = std::max(f.z() - ring, lo.z()); z <= std::min(f.z() + ring, hi.z()); ++z)
+          for (int y = std::max(f.y() - ring, lo.y()); y <= std::min(f.y() + ring, hi.y()); ++y)
+            for (int x = std::max(f.x() - ring, lo.x()); x <= std::min(f.x() + ring, hi.x()); ++x) {
+              if (std::max({std::abs(x - f.x()), std::abs(y - f.y()), std::abs(z - f.z())}) != ring) continue;  // the ring's shell only
+              auto it = range.find(key_of({x, y, z}));
+              if (it == range.end()) continue;
+              for (std::uint32_t q = it->second.first; q < it->second.second; ++q)
+                if (keyed[q].second != i) dist.push_back((points[keyed[q].second].position - p).norm());
+            }
+        // Points beyond this ring are at least ring · fine away; the whole 27 cells are done past 2m.
+        const double beyond = ring * fine;
+        if (beyond >= cap || ring > 2 * m) break;
+        if (dist.size() >= k) {
+          std::nth_element(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(k) - 1, dist.end());
+          if (dist[k - 1] <= beyond) break;
+        }
+      }
       const std::size_t nearest = std::min(k, dist.size());
       std::nth_element(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(nearest) - (nearest > 0), dist.end());
       std::sort(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(nearest));
       double sum = 0;
-      for (std::size_t n = 0; n < k; ++n) sum += n < dist.size() ? std::min(dist[n], 2 * cell) : 2 * cell;
+      for (std::size_t n = 0; n < k; ++n) sum += n < dist.size() ? std::min(dist[n], cap) : cap;
       score[i] = sum / static_cast<double>(k);
     }
   });
+  return score;
+}
+
+std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, std::size_t k, double sigmas, double link_mm, double min_fraction) {
+  if (points.size() <= k + 1) return points;
+  // A hash grid of cells about link_mm on a side.
+  const double cell = link_mm;
+  auto key = [&](const Eigen::Vector3d& p) { return key_of_cell(cell_of(p, cell)); };
+  const std::vector<double> score = neighbour_scores(points, k, cell);
   std::vector<double> sorted = score;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
   const double median = sorted[sorted.size() / 2];
@@ -103,7 +147,7 @@ std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& point
   std::unordered_map<std::uint64_t, std::uint32_t> cell_index;
   std::vector<Eigen::Vector3i> cells;
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (keep[i] && cell_index.emplace(key(points[i].position), static_cast<std::uint32_t>(cells.size())).second) cells.push_back(cell_of(points[i].position));
+    if (keep[i] && cell_index.emplace(key(points[i].position), static_cast<std::uint32_t>(cells.size())).second) cells.push_back(cell_of(points[i].position, cell));
   std::vector<std::uint32_t> parent(cells.size());
   std::iota(parent.begin(), parent.end(), 0u);
   auto find = [&](std::uint32_t a) {

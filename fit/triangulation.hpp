@@ -20,6 +20,11 @@ struct SurfacePoint {
 std::vector<SurfacePoint> triangulate_view(const Capture& capture, const CaptureCamera& camera, std::uint32_t step, const DecodedView& decoded,
                                            double max_gap_mm = 1.0);
 
+// Each point's mean distance to its k nearest neighbours among the points of the 27 cells
+// (`cell_mm` a side, from the origin) around its own, each distance capped at 2 · cell_mm and
+// missing neighbours counted as 2 · cell_mm, so isolated points score high. In parallel.
+std::vector<double> neighbour_scores(const std::vector<SurfacePoint>& points, std::size_t k, double cell_mm);
+
 // Statistical outlier removal: a point goes when its mean distance to its k nearest neighbours
 // exceeds the median of that over all points by `sigmas` robust σ; then fragments (connected
 // within `link_mm`) holding under `min_fraction` of the points go too. Returns what stays.

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <random>
 
 #include "fit/geometry_pipeline.hpp"
 #include "fit/height_comparison.hpp"
+#include "fit/triangulation.hpp"
 #include "virtual_scan.hpp"
 #include "render/builtin_materials.hpp"
 #include "render/svbrdf_ward.hpp"
@@ -100,4 +102,39 @@ TEST_CASE("geometry: a tilted plane and a spherical cap against their closed for
   const double sphere_rmse = reconstructed_rmse(shaped(sphere), sphere, worst);
   INFO("sphere (R 150 mm, 8 mm cap): RMSE " << sphere_rmse << " mm, worst " << worst << " mm");
   CHECK(sphere_rmse < 0.08);  // measured 0.061
+}
+
+TEST_CASE("outlier scores of a dense cloud searched ring by ring equal every pair's in the 27 cells, bit for bit") {
+  // A wavy surface sampled as densely as a 1024² camera does (about 500 points per mm²) over
+  // 12 × 12 mm, 1 % of points thrown off it, and a sparse corner: both search depths at once.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SurfacePoint> points;
+  for (int i = 0; i < 60000; ++i) {
+    const double x = 12 * u(rng) - 6, y = 12 * u(rng) - 6;
+    double z = 0.3 * std::sin(x) * std::cos(0.7 * y) + 0.01 * (u(rng) - 0.5);
+    if (u(rng) < 0.01) z += 4 * (u(rng) - 0.5);
+    points.push_back({{x, y, z}, 0.0f});
+  }
+  for (int i = 0; i < 300; ++i) points.push_back({{20 + 6 * u(rng), 20 + 6 * u(rng), u(rng)}, 0.0f});
+  const std::size_t k = 8;
+  const double cell = 3;
+  const std::vector<double> fast = neighbour_scores(points, k, cell);
+  // The reference: every pair whose cells are neighbours.
+  auto cell_of = [&](const Eigen::Vector3d& p) { return Eigen::Vector3i(int(std::floor(p.x() / cell)), int(std::floor(p.y() / cell)), int(std::floor(p.z() / cell))); };
+  std::size_t differ = 0, checked = 0;
+  for (std::size_t i = 0; i < points.size(); i += 97) {  // a sample of points, sparse ones included
+    std::vector<double> dist;
+    const Eigen::Vector3i c = cell_of(points[i].position);
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (j != i && (cell_of(points[j].position) - c).cwiseAbs().maxCoeff() <= 1) dist.push_back((points[j].position - points[i].position).norm());
+    std::sort(dist.begin(), dist.end());
+    double sum = 0;
+    for (std::size_t n = 0; n < k; ++n) sum += n < dist.size() ? std::min(dist[n], 2 * cell) : 2 * cell;
+    differ += sum / static_cast<double>(k) != fast[i], ++checked;
+  }
+  CHECK(checked > 600);
+  CHECK(differ == 0);
+  // The sparse corner's points score well above the surface's.
+  CHECK(fast.back() > 5 * fast.front());
 }
