@@ -97,8 +97,8 @@ std::string share_over_ranks(const Args& args, const std::string& key, FitCheckp
   const Ranks& world = ranks();
   if (args.get("--shard") || args.flag("--assemble"))
     throw InputError("--shard and --assemble: under mpirun the ranks share the tiles out themselves; give neither");
-  if (options.btf || options.dichromatic)
-    throw InputError("--model " + args.get_or("--model", "") + ": under mpirun only the Ward models' fit is shared out (its tiles); run the BTF and dichromatic backends without mpirun");
+  if (options.dichromatic)
+    throw InputError("--model blinn-phong: under mpirun only the Ward models and the BTF backend share their work out; run the dichromatic backend (closed form, seconds) without mpirun");
   const std::vector<std::string> keys = all_gather(key);
   for (std::size_t r = 1; r < keys.size(); ++r)
     if (keys[r] != keys[0])

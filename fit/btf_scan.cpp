@@ -6,6 +6,7 @@
 #include <numeric>
 #include <random>
 
+#include "spectral/bytes.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
 #include "spectral/spectral_reconstruction.hpp"
@@ -79,25 +80,42 @@ BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, con
   for (const SampleBand& b : store.bands) source.channel_names.push_back(band_channel_name(b));
   source.colour_model = spectral_colour_model(store.bands.size());
   ResampledBlock block;
-  double confidence_sum = 0;
-  std::size_t confidence_texels = 0, reads = 0;
-  const std::size_t blocks_per_pass = (texels + o.block_texels - 1) / o.block_texels;
-  const double total_reads = static_cast<double>(blocks_per_pass) * (o.dfmf.svd.power_iterations + 2);
+  // Per block, its seen texels' mean confidence before filling, summed (the first time it is
+  // read), and how many: added up in block order at the end, whichever rank read it.
+  const std::size_t blocks = (texels + o.block_texels - 1) / o.block_texels;
+  std::vector<double> confidence_sum(blocks, 0.0), confidence_texels(blocks, 0.0);
+  std::vector<char> counted(blocks, 0);
+  std::size_t reads = 0;
+  const double total_reads = static_cast<double>(blocks) * (o.dfmf.svd.power_iterations + 2) / static_cast<double>(std::max<std::size_t>(o.dfmf.share.size, 1));
   source.read = [&](std::size_t first, std::size_t count, std::vector<float>& values) {
     const auto start = std::chrono::steady_clock::now();
     block.values.swap(values);  // resampled into the caller's buffer: one buffer of this size, not two
     resampler.resample(first, count, block);
-    if (reads < blocks_per_pass)  // the first pass: the confidence before filling
+    if (const std::size_t b = first / o.block_texels; !counted[b]) {
+      counted[b] = 1;
       for (std::size_t i = 0; i < count; ++i)
         if (store.offsets[first + i + 1] > store.offsets[first + i])
-          confidence_sum += std::accumulate(&block.confidence[i * rows], &block.confidence[(i + 1) * rows], 0.0) / static_cast<double>(rows), ++confidence_texels;
+          confidence_sum[b] += std::accumulate(&block.confidence[i * rows], &block.confidence[(i + 1) * rows], 0.0) / static_cast<double>(rows), ++confidence_texels[b];
+    }
     if (filler) filler->fill(block);
     values.swap(block.values);
     result.resample_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (progress) progress(std::min(1.0, static_cast<double>(++reads) / total_reads));
   };
   result.compression = compress_dfmf(source, o.dfmf);
-  result.mean_confidence = confidence_texels ? confidence_sum / static_cast<double>(confidence_texels) : 0.0;
+  if (o.dfmf.share.size > 1) {  // every rank's blocks (the others' are zero here)
+    std::string mine;
+    put_all(mine, confidence_sum), put_all(mine, confidence_texels);
+    for (const std::string& theirs : o.dfmf.share.all_gather(mine)) {
+      ByteReader in(theirs);
+      const std::vector<double> sums = in.get_all<double>(blocks), counts = in.get_all<double>(blocks);
+      for (std::size_t b = 0; b < blocks; ++b)
+        if (!counted[b]) confidence_sum[b] += sums[b], confidence_texels[b] += counts[b];
+    }
+  }
+  double sum = 0, seen = 0;
+  for (std::size_t b = 0; b < blocks; ++b) sum += confidence_sum[b], seen += confidence_texels[b];
+  result.mean_confidence = seen > 0 ? sum / seen : 0.0;
   return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
@@ -16,9 +17,10 @@ DfmfCompression compress_dfmf(const BtfSource& src, const DfmfOptions& options) 
   out.btf.colour_model = src.colour_model, out.btf.channel_names = src.channel_names;
   std::vector<float> raw;
   ColumnBlocks a;
-  a.rows = rows, a.cols = texels, a.block = src.block, a.matrices = n;
+  a.rows = rows, a.cols = texels, a.block = src.block, a.matrices = n, a.share = options.share;
+  std::set<std::size_t> firsts;  // the blocks this rank reads in a pass (all of them but under RankShare)
   a.read = [&](std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& blocks) {
-    ++out.passes;
+    ++out.passes, firsts.insert(first);
     src.read(first, count, raw);
     if (raw.size() != count * rows * n) throw InputError("DFMF: a block of " + std::to_string(count) + " texels read " + std::to_string(raw.size()) + " values");
     for (Eigen::MatrixXf& b : blocks) b.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(count));
@@ -32,8 +34,7 @@ DfmfCompression compress_dfmf(const BtfSource& src, const DfmfOptions& options) 
     });
   };
   std::vector<TruncatedSvd> svds = randomized_svd(a, options.components, options.svd);
-  const std::size_t blocks_per_pass = (texels + src.block - 1) / src.block;
-  out.passes /= blocks_per_pass;
+  out.passes /= std::max<std::size_t>(firsts.size(), 1);
   for (TruncatedSvd& svd : svds) {
     std::size_t k = static_cast<std::size_t>(svd.S.size());
     double error = svd.rel_error;

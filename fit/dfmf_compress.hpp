@@ -26,6 +26,7 @@ struct DfmfOptions {
   std::size_t components = 16;  // per channel, at most
   double error_target = 0;      // > 0: per channel, the fewest components whose relative error (of the decorrelated channel) is at most this
   RandomizedSvdOptions svd;
+  RankShare share;  // MPI ranks sharing the SVD's passes by groups of texel columns (randomized_svd)
 };
 
 struct DfmfCompression {

@@ -1,16 +1,19 @@
 // Truncated SVD of wide matrices A (rows × cols, e.g. directions × texels) that are read in
 // blocks of columns and never held whole: the randomized range finder of Halko, Martinsson and
 // Tropp (2011) with oversampling and power iterations, in the row space (rows ≪ cols), so
-// memory is O(rows × (k + oversampling)) per matrix plus one block. Several matrices of the same
-// shape (a BTF's decorrelated channels) are factorised in lockstep, so each pass reads the
-// source once for all of them: power_iterations + 2 passes in all. The result is what DFMF
-// stores: A ≈ U · SxVᵀ, U orthonormal (rows × k), SxV = V·S (cols × k).
+// memory is O(rows × (k + oversampling)) per matrix plus one block and one group's sums.
+// Several matrices of the same shape (a BTF's decorrelated channels) are factorised in
+// lockstep, so each pass reads the source once for all of them: power_iterations + 2 passes in
+// all. The result is what DFMF stores: A ≈ U · SxVᵀ, U orthonormal (rows × k), SxV = V·S
+// (cols × k).
 #pragma once
 #include <cstdint>
 #include <functional>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "fit/rank_share.hpp"
 
 namespace spax {
 
@@ -20,6 +23,9 @@ struct ColumnBlocks {
   // Fills out[m] (rows × count) of every matrix m with columns first … first + count − 1
   // (out has `matrices` entries; resize each).
   std::function<void(std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& out)> read;
+  // Ranks that share the passes: each reads and sums its groups of columns only (64 blocks
+  // each), the groups' sums all-gathered and added in group order; every rank gets the result.
+  RankShare share;
 };
 
 struct TruncatedSvd {

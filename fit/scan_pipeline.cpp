@@ -91,7 +91,9 @@ ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const S
     const Heightfield surface(raster.width, raster.height, raster.pitch_mm, raster.height_mm);
     if (o.keep_store) r.store = store;
     cached.reset();
-    r.btf = scan_btf(*store, surface, o.btf_options, [&](double f) { report("btf", f); });
+    BtfScanOptions btf_options = o.btf_options;
+    btf_options.dfmf.share = o.share;
+    r.btf = scan_btf(*store, surface, btf_options, [&](double f) { report("btf", f); });
     store.reset();
     r.seconds["btf"] = clock.lap();
     r.material = btf_material(r.btf.compression.btf, raster, band_sensitivities(capture, r.bands, o.grid), o.grid);

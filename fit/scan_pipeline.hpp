@@ -38,8 +38,9 @@ struct ScanOptions {
   // does not grow with the capture; empty: the frames stay in memory.
   std::filesystem::path scratch_folder;
   FitCheckpoint checkpoint;  // finished tiles of an interrupted fit (Ward models)
-  // The ranks of an MPI job, which share the geometry's views and the Ward fit's first two passes
-  // (the third's tiles through `checkpoint`); the result is the same for any rank count.
+  // The ranks of an MPI job, which share the geometry's views, the Ward fit's first two passes
+  // (the third's tiles through `checkpoint`) and the BTF backend's SVD passes; the result is the
+  // same for any rank count.
   RankShare share;
   WavelengthGrid grid = WavelengthGrid::range(380, 780, 10);  // of the material's spectra
   // Frames for which this is true stay out of the fit; their samples are kept aside (ScanResult::held_out).

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <thread>
 
 #include <Eigen/QR>
 
 #include "fit/blas_gemm.hpp"
 #include "fit/randomized_svd.hpp"
+#include "test_support.hpp"
 
 using namespace spax;
 
@@ -57,6 +59,37 @@ TEST_CASE("randomized SVD streamed in column blocks: within 1 % of the exact SVD
   const TruncatedSvd one = randomized_svd(blocks_of(a, 100), 8).front(), other = randomized_svd(blocks_of(a, 2500), 8).front();
   CHECK(one.rel_error == Approx(other.rel_error).epsilon(1e-6));  // block products are single precision
   CHECK((one.U * one.SxV.transpose() - other.U * other.SxV.transpose()).cwiseAbs().maxCoeff() < 1e-5f);
+}
+
+TEST_CASE("randomized SVD shared over ranks (threads for MPI ranks): each reads its groups of columns only, and all get one rank's result bit for bit") {
+  const Eigen::MatrixXf a = decaying(60, 40000);  // 64-block groups of 100 columns: 7 groups
+  const TruncatedSvd alone = randomized_svd(blocks_of(a, 100), 8).front();
+  for (std::size_t n : {2, 3, 8}) {
+    test::ThreadRanks world(n);
+    std::vector<TruncatedSvd> out(n);
+    std::vector<std::size_t> columns_read(n, 0);
+    std::vector<std::thread> ranks;
+    for (std::size_t rank = 0; rank < n; ++rank)
+      ranks.emplace_back([&, rank] {
+        ColumnBlocks b = blocks_of(a, 100);
+        b.share = world.share(rank);
+        const auto read = b.read;
+        b.read = [&, read, rank](std::size_t first, std::size_t count, std::vector<Eigen::MatrixXf>& m) { columns_read[rank] += count, read(first, count, m); };
+        out[rank] = randomized_svd(b, 8).front();
+      });
+    for (std::thread& t : ranks) t.join();
+    INFO(n << " ranks");
+    std::size_t total = 0;
+    for (std::size_t rank = 0; rank < n; ++rank) {
+      CHECK(out[rank].U == alone.U);
+      CHECK(out[rank].S == alone.S);
+      CHECK(out[rank].SxV == alone.SxV);
+      CHECK(out[rank].error_by_rank == alone.error_by_rank);
+      total += columns_read[rank];
+    }
+    CHECK(total == 5 * 40000);  // power iterations (3) + 2 passes, each column read once per pass in all
+    if (n == 8) CHECK(columns_read[7] == 0);  // more ranks than groups: the last reads nothing
+  }
 }
 
 TEST_CASE("randomized SVD of several matrices in lockstep: each as if alone, one read per pass") {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <set>
@@ -14,40 +13,11 @@
 #include "fit/svbrdf_fit.hpp"
 #include "render/svbrdf_ward.hpp"
 #include "spectral/median.hpp"
+#include "test_support.hpp"
 #include "virtual_scan.hpp"
 
 using namespace spax;
 
-namespace {
-
-// Threads standing in for the ranks of an MPI job: an all-gather that waits for all of them.
-class ThreadRanks {
-public:
-  explicit ThreadRanks(std::size_t n) : n_(n), slots_(n) {}
-  std::vector<std::string> all_gather(std::size_t rank, const std::string& mine) {
-    std::unique_lock lock(mutex_);
-    const std::size_t round = round_;
-    slots_[rank] = mine;
-    if (++arrived_ == n_) {
-      result_ = slots_, arrived_ = 0, ++round_;
-      done_.notify_all();
-    } else {
-      done_.wait(lock, [&] { return round_ != round; });
-    }
-    return result_;  // not overwritten before every rank has left: the next round needs them all
-  }
-  RankShare share(std::size_t rank) {
-    return {rank, n_, [this, rank](const std::string& mine) { return all_gather(rank, mine); }};
-  }
-
-private:
-  std::size_t n_, arrived_ = 0, round_ = 0;
-  std::vector<std::string> slots_, result_;
-  std::mutex mutex_;
-  std::condition_variable done_;
-};
-
-}  // namespace
 
 TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe against the truth, the same for any thread count") {
   Tac7Options o;
@@ -146,7 +116,7 @@ TEST_CASE("SVBRDF fit in tiles: the same as one tile, an interrupted fit resumes
   // Ranks of an MPI job (threads here) sharing the geometry's views and the first two passes
   // by tile, then taking the third's tiles in turn as spax scan does under mpirun.
   for (std::size_t n : {2, 3}) {
-    ThreadRanks world(n);
+    test::ThreadRanks world(n);
     std::vector<GeometryResult> geometry(n);
     std::vector<SvbrdfFitResult> fits(n);
     std::map<std::size_t, SvbrdfFitResult> finished;
