@@ -1,11 +1,13 @@
 #include "formats/bonn_btf.hpp"
 
+#include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "formats/atomic_file.hpp"
-#include "formats/text_lines.hpp"
 #include "spax/version.hpp"
 #include "spectral/error.hpp"
 
@@ -30,21 +32,38 @@ void put_factor(std::string& out, float v, bool half) {
   else put(out, v);
 }
 
+// The file read front to back through a 1 MiB buffer (a Bonn BTF runs to gigabytes, and the
+// factors it decodes to are all the memory a read should take), every read checked against the
+// file's size so a short file is named at the byte where it ends.
 class Reader {
 public:
-  Reader(std::string bytes, std::string path) : b_(std::move(bytes)), path_(std::move(path)) {}
+  explicit Reader(const std::filesystem::path& path) : path_(path.string()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path_ + ": is a directory, not a file");
+    file_.open(path, std::ios::binary);
+    if (!file_) throw InputError(path_ + ": cannot open: " + std::strerror(errno));
+    size_ = std::filesystem::file_size(path, ec);
+    if (ec) throw InputError(path_ + ": cannot read its size: " + ec.message());
+  }
   template <typename T>
   T get(const char* what) {
-    need(sizeof(T), what);
     T v;
-    std::memcpy(&v, b_.data() + pos_, sizeof(T)), pos_ += sizeof(T);
+    read(&v, sizeof(T), what);
     return v;
   }
   std::string text(std::size_t n, const char* what) {
     need(n, what);
-    std::string s = b_.substr(pos_, n);
-    pos_ += n;
+    std::string s(n, '\0');
+    read(s.data(), n, what);
     return s;
+  }
+  void skip(std::size_t n, const char* what) {
+    need(n, what);
+    const std::size_t buffered = std::min(n, end_ - at_);
+    at_ += buffered, pos_ += buffered, n -= buffered;
+    if (n == 0) return;
+    file_.seekg(static_cast<std::streamoff>(pos_ + n)), pos_ += n, at_ = end_ = 0;
+    if (!file_) fail(std::string("cannot seek past ") + what);
   }
   float factor(std::uint8_t size, const char* what) {
     if (size == 2) return static_cast<float>(Eigen::numext::bit_cast<Eigen::half>(get<std::uint16_t>(what)));
@@ -52,14 +71,31 @@ public:
   }
   [[noreturn]] void fail(const std::string& problem) const { throw InputError(path_ + ": at byte " + std::to_string(pos_) + ": " + problem); }
   std::size_t pos() const { return pos_; }
-  std::size_t left() const { return b_.size() - pos_; }
+  std::size_t left() const { return size_ - pos_; }
 
 private:
   void need(std::size_t n, const char* what) const {
-    if (n > b_.size() - pos_) fail(std::string("the file ends inside ") + what + " (" + std::to_string(b_.size()) + " bytes in all)");
+    if (n > size_ - pos_) fail(std::string("the file ends inside ") + what + " (" + std::to_string(size_) + " bytes in all)");
   }
-  std::string b_, path_;
-  std::size_t pos_ = 0;
+  void read(void* out, std::size_t n, const char* what) {
+    need(n, what);
+    auto* to = static_cast<char*>(out);
+    while (n > 0) {
+      if (at_ == end_) {
+        file_.read(buffer_.data(), static_cast<std::streamsize>(std::min<std::size_t>(buffer_.size(), size_ - pos_)));
+        at_ = 0, end_ = static_cast<std::size_t>(file_.gcount());
+        if (end_ == 0) fail(std::string("the file could not be read inside ") + what);
+      }
+      const std::size_t chunk = std::min(n, end_ - at_);
+      std::memcpy(to, buffer_.data() + at_, chunk);
+      at_ += chunk, pos_ += chunk, to += chunk, n -= chunk;
+    }
+  }
+  std::ifstream file_;
+  std::string path_;
+  std::size_t size_ = 0, pos_ = 0;  // pos_: the next byte's offset in the file
+  std::vector<char> buffer_ = std::vector<char>(std::size_t(1) << 20);
+  std::size_t at_ = 0, end_ = 0;     // buffer_[at_, end_) holds bytes pos_ onward
 };
 
 // An FMF body (one factorisation of all channels: U's row (view · nL + light) · channels + c),
@@ -73,7 +109,7 @@ void read_fmf_body(Reader& in, DfmfBtf& b, std::size_t channels) {
   if (header_version >= 2) {
     const auto hw = in.get<std::uint32_t>("the height map width"), hh = in.get<std::uint32_t>("the height map height");
     if (static_cast<double>(hw) * hh * 2 > static_cast<double>(in.left())) in.fail("a height map of " + std::to_string(hw) + " × " + std::to_string(hh) + " cannot fit in the file");
-    in.text(std::size_t(hw) * hh * 2, "the height map");
+    in.skip(std::size_t(hw) * hh * 2, "the height map");
   }
   in.get<std::uint32_t>("the component count");
   const auto size = in.get<std::uint8_t>("the scalar size");
@@ -145,7 +181,7 @@ void write_bonn_dfmf(const std::filesystem::path& path, const DfmfBtf& btf, bool
 }
 
 DfmfBtf read_bonn_btf(const std::filesystem::path& path) {
-  Reader in(detail::read_text_file(path, std::size_t(1) << 40), path.string());
+  Reader in(path);
   const std::string signature = in.text(kSignatureSize, "the signature");
   const bool fmf = signature == std::string(kFmfSignature, kSignatureSize);
   if (signature != std::string(kSignature, kSignatureSize) && !fmf)
@@ -153,7 +189,7 @@ DfmfBtf read_bonn_btf(const std::filesystem::path& path) {
   const std::size_t header_start = in.pos();
   const auto header_size = in.get<std::uint32_t>("the header size");
   const auto version = in.get<std::uint32_t>("the version");
-  in.text(240, "the setup, sensor and light source names");
+  in.skip(240, "the setup, sensor and light source names");
   DfmfBtf b;
   b.ppmm = in.get<float>("ppmm");
   for (int c = 0; c < 3; ++c) in.get<float>("the RGB scale");
@@ -188,7 +224,7 @@ DfmfBtf read_bonn_btf(const std::filesystem::path& path) {
   b.width = in.get<std::uint32_t>("the width"), b.height = in.get<std::uint32_t>("the height");
   const auto rotations = in.get<std::uint32_t>("the rotation count");
   if (rotations > in.left() / 36) in.fail(std::to_string(rotations) + " rotations cannot fit in the file");
-  in.text(static_cast<std::size_t>(rotations) * 36, "the rotations");
+  in.skip(static_cast<std::size_t>(rotations) * 36, "the rotations");
   if (fmf) {
     read_fmf_body(in, b, channels);
     b.validate(path.string());
@@ -196,7 +232,7 @@ DfmfBtf read_bonn_btf(const std::filesystem::path& path) {
   }
   in.get<std::uint32_t>("the component count");
   b.colour_model = in.get<std::int32_t>("the colour model");
-  in.text(48, "the colour mean and matrix");
+  in.skip(48, "the colour mean and matrix");
   for (std::size_t c = 0; c < channels; ++c) {
     const auto size = in.get<std::uint8_t>("a channel's scalar size");
     if (size != 2 && size != 4) in.fail("channel " + std::to_string(c) + ": scalar size " + std::to_string(size) + " (spax reads 2, half, and 4, float)");

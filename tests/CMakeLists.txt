@@ -44,7 +44,10 @@ add_test(NAME format.spec_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format
 add_executable(spax_btf_memory_check btf_memory_check.cpp)
 target_link_libraries(spax_btf_memory_check PRIVATE spax_fit spax_render spax_spectral)
 add_test(NAME btf.memory COMMAND spax_btf_memory_check)
-set_tests_properties(btf.memory PROPERTIES SKIP_RETURN_CODE 77)
+add_executable(spax_bonn_read_memory_check bonn_read_memory_check.cpp)
+target_link_libraries(spax_bonn_read_memory_check PRIVATE spax_formats spax_render spax_spectral)
+add_test(NAME btf.bonn_read_memory COMMAND spax_bonn_read_memory_check)
+set_tests_properties(btf.memory btf.bonn_read_memory PROPERTIES SKIP_RETURN_CODE 77)
 
 # The Python module (python3-pytest): tests/python/, against the module in the build tree.
 if(TARGET spax_python)
