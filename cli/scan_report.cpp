@@ -81,6 +81,10 @@ Json scan_report_json(const ScanResult& scan) {
   j.key("seconds").begin_object();
   for (const auto& [stage, s] : scan.seconds) j.key(stage).value(s);
   j.end_object();
+  // Parts of two stages, for the model of what a cluster shares (docs/cluster.md).
+  j.key("stage_parts").begin_object().key("geometry_views").value(scan.geometry.views_seconds).key("geometry_cloud").value(scan.geometry.cloud_seconds);
+  for (int p = 0; p < 3; ++p) j.key("fit_pass" + std::to_string(p + 1)).value(scan.fit.pass_seconds[static_cast<std::size_t>(p)]);
+  j.end_object();
   j.end_object();
   return j;
 }

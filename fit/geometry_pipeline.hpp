@@ -31,6 +31,7 @@ struct GeometryResult {
   };
   std::vector<View> views;
   std::size_t outliers = 0;
+  double views_seconds = 0, cloud_seconds = 0;  // decoding and triangulating the views; outlier removal and the raster
 };
 
 // One view's (camera, turntable step) Gray code decoded: only its pattern frames and its camera's

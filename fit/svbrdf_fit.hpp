@@ -5,6 +5,7 @@
 // over texels; every texel's result depends only on its own samples and its cluster's seeds, so
 // it is the same for any thread count.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -71,6 +72,7 @@ struct SvbrdfFitResult {
   std::vector<std::int32_t> cluster; // per texel, the seed it was fitted from (an index into seeds); −1: none
   std::vector<ClusterSeed> seeds;
   std::vector<std::size_t> tiles_left;  // neither saved before nor assigned to this run (FitCheckpoint::assigned)
+  std::array<double, 3> pass_seconds{};  // of the three passes (the third's until its barrier)
 };
 
 // Rows of texels with their samples, built on demand, so the fit streams the sample store in
