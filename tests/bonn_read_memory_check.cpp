@@ -17,10 +17,7 @@
 #include "under_asan.hpp"
 
 int main() {
-#ifdef SPAX_UNDER_ASAN  // exit 77: CTest reports the check as skipped
-  std::printf("skipped: resident memory is not measurable under AddressSanitizer\n");
-  return 77;
-#endif
+  SPAX_SKIP_MEMORY_CHECK_UNDER_ASAN();
   using namespace spax;
   const std::size_t side = 900, k = 16, channels = 4, directions = 16;
   const std::filesystem::path file = std::filesystem::temp_directory_path() / ("spax_bonn_read_" + std::to_string(getpid()) + ".btf");

@@ -12,10 +12,7 @@
 #include "under_asan.hpp"
 
 int main() {
-#ifdef SPAX_UNDER_ASAN  // exit 77: CTest reports the check as skipped
-  std::printf("skipped: resident memory is not measurable under AddressSanitizer\n");
-  return 77;
-#endif
+  SPAX_SKIP_MEMORY_CHECK_UNDER_ASAN();
   using namespace spax;
   const std::size_t side = 46, bands = 3;
   const double limit_mb = 380;
