@@ -1,13 +1,13 @@
 #include "fit/geometry_pipeline.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <set>
 
 #include "render/holder_markers.hpp"
 #include "spectral/bytes.hpp"
 #include "spectral/error.hpp"
+#include "spectral/stage_clock.hpp"
 
 namespace spax {
 
@@ -43,7 +43,7 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
     if (f.pattern >= 0) views.insert({f.camera, f.step});
   if (views.empty()) throw InputError("geometry: the capture has no pattern frames");
   GeometryResult out;
-  const auto start = std::chrono::steady_clock::now();
+  StageClock clock;
   std::vector<SurfacePoint> all;
   const std::vector<std::pair<std::string, std::uint32_t>> list(views.begin(), views.end());
   auto compute = [&](std::size_t i) {
@@ -74,8 +74,7 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
   if (all.size() < 3)
     throw InputError("geometry: " + std::to_string(decoded) + " pixels decoded, but no camera ray met its projector ray within " +
                      format_number(o.max_gap_mm) + " mm: are the camera and projector poses in the manifest right?");
-  const auto views_done = std::chrono::steady_clock::now();
-  out.views_seconds = std::chrono::duration<double>(views_done - start).count();
+  out.views_seconds = clock.lap();
   out.points = remove_outliers(all);
   out.outliers = all.size() - out.points.size();
   std::vector<SurfacePoint>().swap(all);  // 32 bytes a point: 256 MB at 1024² cameras
@@ -88,7 +87,7 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
   for (const SurfacePoint& p : out.points) xyz.push_back(p.position);
   if (!o.keep_points) std::vector<SurfacePoint>().swap(out.points);
   out.raster = grid_heights(xyz, o.pitch_mm, extent);
-  out.cloud_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - views_done).count();
+  out.cloud_seconds = clock.lap();
   return out;
 }
 

@@ -1,30 +1,14 @@
 #include "fit/scan_pipeline.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 
 #include "fit/dichromatic_material.hpp"
 #include "fit/svbrdf_material.hpp"
 #include "spectral/error.hpp"
+#include "spectral/stage_clock.hpp"
 
 namespace spax {
-namespace {
-
-class StageClock {
-public:
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return s;
-  }
-
-private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
-}  // namespace
 
 ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const ScanOptions& o) {
   auto report = [&](const std::string& stage, double f) {

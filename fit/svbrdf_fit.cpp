@@ -1,7 +1,6 @@
 #include "fit/svbrdf_fit.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -11,6 +10,7 @@
 #include "spectral/bytes.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
+#include "spectral/stage_clock.hpp"
 #include "spectral/median.hpp"
 
 namespace spax {
@@ -380,10 +380,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     return s;
   };
 
-  auto lap = [clock = std::chrono::steady_clock::now()](double& seconds) mutable {
-    const auto now = std::chrono::steady_clock::now();
-    seconds = std::chrono::duration<double>(now - clock).count(), clock = now;
-  };
+  StageClock clock;
   // Pass 1: photometric stereo and the clustering features, tile by tile.
   PhotometricNormals ps{std::vector<Eigen::Vector3f>(texels, Eigen::Vector3f::UnitZ()), std::vector<float>(texels, 0.0f),
                         std::vector<std::uint8_t>(texels, 0), std::vector<float>(texels, 0.0f), std::vector<float>(texels, 0.0f)};
@@ -423,7 +420,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     features.insert(features.end(), tf.begin(), tf.end());
   });
   if (valid_count == 0) throw InputError("SVBRDF fit: no texel has " + std::to_string(options.min_samples) + " samples and a photometric-stereo normal");
-  lap(r.pass_seconds[0]);
+  r.pass_seconds[0] = clock.lap();
   const TexelClusters clusters = cluster_texels(features, dims, valid, std::min(options.clusters, valid_count));
   const std::size_t k = clusters.sizes.size();
 
@@ -487,7 +484,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     }
   }
 
-  lap(r.pass_seconds[1]);  // with the clustering
+  r.pass_seconds[1] = clock.lap();  // with the clustering
   // Pass 3: per texel, tile by tile. A tile saved before (by an interrupted run, or a shard) is
   // read back; of the others, this run fits those assigned to it, then (after the barrier, when
   // every rank has saved its own) reads back the rest, or leaves them in tiles_left.
@@ -539,7 +536,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     if (checkpoint.save) checkpoint.save(tile, slice);
     place(tile, slice);
   }
-  lap(r.pass_seconds[2]);
+  r.pass_seconds[2] = clock.lap();
   if (checkpoint.barrier) checkpoint.barrier();
   for (std::size_t tile = 0; tile < samples.tiles(); ++tile)
     if (!in_r[tile] && !read_back(tile)) r.tiles_left.push_back(tile);
