@@ -23,13 +23,20 @@ FitCheckpointFolder::FitCheckpointFolder(std::filesystem::path folder, std::stri
 
 std::filesystem::path FitCheckpointFolder::file_of(std::size_t tile) const { return folder_ / ("tile" + std::to_string(tile) + ".bin"); }
 
+bool FitCheckpointFolder::has_key(const std::string& bytes, std::size_t& pos) const {
+  pos = std::strlen(kMagic);
+  std::uint64_t key_size = 0;
+  if (bytes.compare(0, pos, kMagic) != 0 || !get(bytes, pos, key_size) || key_size != key_.size() || bytes.compare(pos, key_size, key_) != 0) return false;
+  pos += key_size;
+  return true;
+}
+
 bool FitCheckpointFolder::saved(std::size_t tile) const {
   std::ifstream file(file_of(tile), std::ios::binary);
   std::string head(std::strlen(kMagic) + sizeof(std::uint64_t) + key_.size(), '\0');
   if (!file.read(head.data(), static_cast<std::streamsize>(head.size()))) return false;
-  std::size_t pos = std::strlen(kMagic);
-  std::uint64_t key_size = 0;
-  return head.compare(0, pos, kMagic) == 0 && get(head, pos, key_size) && key_size == key_.size() && head.compare(pos, key_size, key_) == 0;
+  std::size_t pos = 0;
+  return has_key(head, pos);
 }
 
 bool FitCheckpointFolder::claim(std::size_t tile, const std::string& run) {
@@ -74,10 +81,9 @@ FitCheckpoint FitCheckpointFolder::callbacks() {
     buffer << file.rdbuf();
     const std::string in = buffer.str();
     mismatched_.insert(tile);  // until it reads back whole
-    std::size_t pos = std::strlen(kMagic);
-    std::uint64_t key_size = 0, saved_tile = 0, width = 0, height = 0, bands = 0;
-    if (in.compare(0, pos, kMagic) != 0 || !get(in, pos, key_size) || key_size != key_.size() || in.compare(pos, key_size, key_) != 0) return false;
-    pos += key_size;
+    std::size_t pos = 0;
+    std::uint64_t saved_tile = 0, width = 0, height = 0, bands = 0;
+    if (!has_key(in, pos)) return false;
     if (!get(in, pos, saved_tile) || !get(in, pos, width) || !get(in, pos, height) || !get(in, pos, bands) || saved_tile != tile) return false;
     const std::size_t n = width * height;
     if (n > (std::size_t(1) << 32) || bands > 4096) return false;

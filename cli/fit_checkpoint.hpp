@@ -27,6 +27,8 @@ public:
 
 private:
   std::filesystem::path file_of(std::size_t tile) const;
+  // Whether `bytes` start with the magic and this key; `pos` then points past them.
+  bool has_key(const std::string& bytes, std::size_t& pos) const;
   std::filesystem::path folder_;
   std::string key_;
   std::size_t loaded_ = 0;
