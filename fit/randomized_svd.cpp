@@ -90,23 +90,22 @@ void for_blocks(const ColumnBlocks& a, std::vector<Eigen::MatrixXf>& blocks, std
   }
   // Shared: rank r sums the groups g with g mod N = r, a round of N groups at a time (memory: N
   // groups' sums), all-gathered and taken in group order.
-  for (std::size_t round = 0; round * a.share.size < groups; ++round) {
-    std::string mine;
-    if (const std::size_t g = round * a.share.size + a.share.rank; g < groups) {
-      const GroupSums group = compute(g);
-      for (const Eigen::MatrixXd& m : group.sums) put_matrix(mine, m);
-      for (const Eigen::MatrixXf& m : group.columns) put_matrix(mine, m);
-    }
-    const std::vector<std::string> all = a.share.all_gather(mine);
-    for (std::size_t r = 0; r < a.share.size && round * a.share.size + r < groups; ++r) {
-      ByteReader in(all[r]);
-      GroupSums group;
-      for (std::size_t i = 0; i < totals.size(); ++i) group.sums.push_back(get_matrix<Eigen::MatrixXd>(in));
-      if (columns)
-        for (std::size_t m = 0; m < columns->size(); ++m) group.columns.push_back(get_matrix<Eigen::MatrixXf>(in));
-      take(round * a.share.size + r, std::move(group));
-    }
-  }
+  auto bytes_of = [&](std::size_t g) {
+    const GroupSums group = compute(g);
+    std::string bytes;
+    for (const Eigen::MatrixXd& m : group.sums) put_matrix(bytes, m);
+    for (const Eigen::MatrixXf& m : group.columns) put_matrix(bytes, m);
+    return bytes;
+  };
+  auto take_bytes = [&](std::size_t g, const std::string& bytes) {
+    ByteReader in(bytes);
+    GroupSums group;
+    for (std::size_t i = 0; i < totals.size(); ++i) group.sums.push_back(get_matrix<Eigen::MatrixXd>(in));
+    if (columns)
+      for (std::size_t m = 0; m < columns->size(); ++m) group.columns.push_back(get_matrix<Eigen::MatrixXf>(in));
+    take(g, std::move(group));
+  };
+  share_items(a.share, groups, bytes_of, take_bytes, 1);
 }
 
 Eigen::MatrixXd orthonormal(const Eigen::MatrixXd& y) {

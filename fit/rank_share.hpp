@@ -4,6 +4,7 @@
 // rank count. The pipeline knows no MPI: cli/ranks gives it the all-gather.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -18,8 +19,10 @@ struct RankShare {
 
 // compute(i) on the rank that owns item i (i mod size = rank), then take(i, its bytes) on every
 // rank for every i in [0, count) in order. One rank: compute and take item by item, nothing
-// held. Collective: every rank must call it with the same count.
+// held. Shared: one all-gather of everything, or, with `per_round`, one per round of
+// per_round · size items, so only a round's bytes are held (large items: the BTF's group sums).
+// Collective: every rank must call it with the same count and per_round.
 void share_items(const RankShare& share, std::size_t count, const std::function<std::string(std::size_t)>& compute,
-                 const std::function<void(std::size_t, const std::string&)>& take);
+                 const std::function<void(std::size_t, const std::string&)>& take, std::size_t per_round = SIZE_MAX);
 
 }  // namespace spax
