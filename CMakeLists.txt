@@ -12,7 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # The build tree is laid out as an install is (bin/, lib/, lib/spax/, share/spax/), so the same
-# relative lookups (formats/install_layout.hpp) and RPATHs work in both, and an installed
+# relative lookups (formats/base/install_layout.hpp) and RPATHs work in both, and an installed
 # prefix can be moved.
 include(GNUInstallDirs)
 option(SPAX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

@@ -1,6 +1,6 @@
 // spax-bench btf: BTF resampling (Shepard onto Dome 1, with confidence), hole filling and DFMF
 // compression throughput in texel · direction pairs per second per core, on a synthetic
-// TAC7-like capture (fit/synthetic_btf_capture.hpp), against the Bonn pipeline's published
+// TAC7-like capture (fit/btf/synthetic_btf_capture.hpp), against the Bonn pipeline's published
 // figure (Schwartz et al. 2011: 25 h resampling + 8 h compression of 4.2 M texels × 22 801 pairs
 // on 8 cores, about 1 × 10⁵ per core-second for the two together).
 #include <algorithm>
@@ -9,10 +9,10 @@
 #include <string>
 
 #include "bench/bench.hpp"
-#include "fit/btf_hole_fill.hpp"
-#include "fit/btf_scan.hpp"
-#include "fit/synthetic_btf_capture.hpp"
-#include "render/heightfield.hpp"
+#include "fit/btf/btf_hole_fill.hpp"
+#include "fit/btf/btf_scan.hpp"
+#include "fit/btf/synthetic_btf_capture.hpp"
+#include "render/surface/heightfield.hpp"
 #include "spectral/parallel.hpp"
 
 namespace spax::bench {

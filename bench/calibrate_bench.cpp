@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "bench/bench.hpp"
-#include "render/capture_geometry.hpp"
-#include "render/device_tolerance.hpp"
-#include "render/holder_markers.hpp"
-#include "render/tac7.hpp"
+#include "render/device/capture_geometry.hpp"
+#include "render/device/device_tolerance.hpp"
+#include "render/device/holder_markers.hpp"
+#include "render/device/tac7.hpp"
 
 namespace spax::bench {
 namespace {

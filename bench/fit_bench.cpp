@@ -12,9 +12,9 @@
 #include <string>
 
 #include "bench/bench.hpp"
-#include "fit/dichromatic_fit.hpp"
-#include "fit/synthetic_texels.hpp"
-#include "fit/ward_texel_fit.hpp"
+#include "fit/dichromatic/dichromatic_fit.hpp"
+#include "fit/svbrdf/synthetic_texels.hpp"
+#include "fit/svbrdf/ward_texel_fit.hpp"
 #include "spectral/median.hpp"
 #include "spectral/parallel.hpp"
 

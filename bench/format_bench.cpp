@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "bench/bench.hpp"
-#include "formats/exr_maps.hpp"
-#include "formats/spax_material.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/svbrdf_ward.hpp"
+#include "formats/material/exr_maps.hpp"
+#include "formats/material/spax_material.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "spectral/big_buffer.hpp"
 #include "spectral/parallel.hpp"
 

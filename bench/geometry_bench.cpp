@@ -9,10 +9,10 @@
 #include <opencv2/structured_light/graycodepattern.hpp>
 
 #include "bench/bench.hpp"
-#include "fit/gray_code_decode.hpp"
-#include "fit/triangulation.hpp"
-#include "render/capture_geometry.hpp"
-#include "render/tac7.hpp"
+#include "fit/geometry/gray_code_decode.hpp"
+#include "fit/geometry/triangulation.hpp"
+#include "render/device/capture_geometry.hpp"
+#include "render/device/tac7.hpp"
 #include "spectral/parallel.hpp"
 
 namespace spax::bench {

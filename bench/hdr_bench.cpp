@@ -8,7 +8,7 @@
 
 #include "bench/bench.hpp"
 #include "spectral/big_buffer.hpp"
-#include "spectral/hdr_merge.hpp"
+#include "spectral/camera/hdr_merge.hpp"
 #include "spectral/parallel.hpp"
 
 namespace spax::bench {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "bench/bench.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/renderer.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/scene/renderer.hpp"
 #include "spectral/illuminant.hpp"
 #include "spectral/parallel.hpp"
 

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "bench/bench.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "spectral/parallel.hpp"
 
 namespace spax::bench {

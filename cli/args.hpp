@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/output_path.hpp"
+#include "formats/base/output_path.hpp"
 
 namespace spax::cli {
 

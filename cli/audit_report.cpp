@@ -5,10 +5,10 @@
 
 #include "cli/display_output.hpp"
 #include "cli/number_arguments.hpp"
-#include "formats/atomic_file.hpp"
-#include "formats/image_output.hpp"
-#include "formats/json.hpp"
-#include "render/false_colour.hpp"
+#include "formats/base/atomic_file.hpp"
+#include "formats/images/image_output.hpp"
+#include "formats/base/json.hpp"
+#include "render/scene/false_colour.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
-#include "render/audit.hpp"
+#include "render/scene/audit.hpp"
 
 namespace spax::cli {
 

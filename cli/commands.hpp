@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "cli/args.hpp"
-#include "formats/spectral_exr.hpp"
-#include "render/renderer.hpp"
+#include "formats/material/spectral_exr.hpp"
+#include "render/scene/renderer.hpp"
 
 namespace spax::cli {
 

@@ -1,5 +1,5 @@
 // What both demos (the Ward fit's and the BTF's) share: timing and the HTML page around their
-// tables (their renders against the truth: cli/demo_appearance.hpp).
+// tables (their renders against the truth: cli/demo/demo_appearance.hpp).
 #pragma once
 #include <chrono>
 #include <filesystem>

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "formats/display_transform.hpp"
-#include "render/renderer.hpp"
+#include "formats/images/display_transform.hpp"
+#include "render/scene/renderer.hpp"
 
 namespace spax::cli {
 

@@ -6,12 +6,12 @@
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
 #include "cli/number_arguments.hpp"
-#include "formats/exr_maps.hpp"
-#include "formats/json.hpp"
-#include "formats/spax_container.hpp"
-#include "formats/bonn_btf.hpp"
-#include "formats/bonn_btf_material.hpp"
-#include "formats/spax_material.hpp"
+#include "formats/material/exr_maps.hpp"
+#include "formats/base/json.hpp"
+#include "formats/material/spax_container.hpp"
+#include "formats/measured/bonn_btf.hpp"
+#include "formats/measured/bonn_btf_material.hpp"
+#include "formats/material/spax_material.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

@@ -1,12 +1,12 @@
 #include "cli/material_source.hpp"
 
 #include "cli/number_arguments.hpp"
-#include "formats/bonn_btf.hpp"
-#include "formats/bonn_btf_material.hpp"
-#include "formats/exr_maps.hpp"
-#include "formats/spax_material.hpp"
-#include "formats/spectra_file.hpp"
-#include "render/builtin_materials.hpp"
+#include "formats/measured/bonn_btf.hpp"
+#include "formats/measured/bonn_btf_material.hpp"
+#include "formats/material/exr_maps.hpp"
+#include "formats/material/spax_material.hpp"
+#include "formats/spectra/spectra_file.hpp"
+#include "render/material/builtin_materials.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
-#include "render/material.hpp"
+#include "render/material/material.hpp"
 
 namespace spax::cli {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "render/btf_sampling.hpp"
+#include "render/material/btf_sampling.hpp"
 #include "spectral/error.hpp"  // format_fixed, which callers of these take from here
 
 namespace spax::cli {

@@ -4,8 +4,8 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/number_arguments.hpp"
-#include "formats/image_output.hpp"
-#include "render/gray_code.hpp"
+#include "formats/images/image_output.hpp"
+#include "render/device/gray_code.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

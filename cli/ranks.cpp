@@ -11,7 +11,7 @@
 #include <mutex>
 
 #include "cli/mpi_plugin.h"
-#include "formats/install_layout.hpp"
+#include "formats/base/install_layout.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

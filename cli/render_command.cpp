@@ -9,9 +9,9 @@
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
 #include "cli/spectrum_source.hpp"
-#include "formats/image_output.hpp"
-#include "formats/spectral_exr.hpp"
-#include "render/renderer.hpp"
+#include "formats/images/image_output.hpp"
+#include "formats/material/spectral_exr.hpp"
+#include "render/scene/renderer.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "formats/spectra_file.hpp"
+#include "formats/spectra/spectra_file.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 

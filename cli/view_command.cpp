@@ -1,4 +1,4 @@
-// `spax view`: the browser viewer (formats/viewer_export.hpp).
+// `spax view`: the browser viewer (formats/viewer/viewer_export.hpp).
 #include <cstdlib>
 #include <iostream>
 
@@ -6,8 +6,8 @@
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
 #include "cli/number_arguments.hpp"
-#include "formats/install_layout.hpp"
-#include "formats/viewer_export.hpp"
+#include "formats/base/install_layout.hpp"
+#include "formats/viewer/viewer_export.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

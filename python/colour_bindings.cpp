@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "cli/spectrum_source.hpp"
-#include "formats/spectra_file.hpp"
+#include "formats/spectra/spectra_file.hpp"
 #include "python/bindings.hpp"
 #include "spectral/chromatic_adaptation.hpp"
 #include "spectral/color_spaces.hpp"

@@ -8,12 +8,12 @@
 #include <memory>
 
 #include "cli/material_source.hpp"
-#include "formats/spax_material.hpp"
+#include "formats/material/spax_material.hpp"
 #include "python/bindings.hpp"
 #include "python/command_argv.hpp"
-#include "render/btf_representation.hpp"
-#include "render/dichromatic.hpp"
-#include "render/svbrdf_ward.hpp"
+#include "render/material/btf_representation.hpp"
+#include "render/material/dichromatic.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
 
 namespace py = pybind11;

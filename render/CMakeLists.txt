@@ -1,5 +1,5 @@
-add_library(spax_render ward.cpp blinn_phong.cpp representation.cpp lambert_lobe_maps.cpp svbrdf_ward.cpp dichromatic.cpp heightfield.cpp scene.cpp
-  renderer.cpp texel_footprint.cpp svbrdf_resample.cpp pixel_samples.cpp ward_ggx_fit.cpp nearest_svbrdf.cpp btf_dfmf.cpp btf_sampling.cpp btf_representation.cpp builtin_materials.cpp false_colour.cpp audit.cpp gray_code.cpp tac7.cpp virtual_scanner.cpp capture_geometry.cpp holder_markers.cpp device_tolerance.cpp)
+add_library(spax_render brdf/ward.cpp brdf/blinn_phong.cpp material/representation.cpp material/lambert_lobe_maps.cpp material/svbrdf_ward.cpp material/dichromatic.cpp surface/heightfield.cpp scene/scene.cpp
+  scene/renderer.cpp scene/texel_footprint.cpp material/svbrdf_resample.cpp scene/pixel_samples.cpp brdf/ward_ggx_fit.cpp material/nearest_svbrdf.cpp material/btf_dfmf.cpp material/btf_sampling.cpp material/btf_representation.cpp material/builtin_materials.cpp scene/false_colour.cpp scene/audit.cpp device/gray_code.cpp device/tac7.cpp device/band_response.cpp device/virtual_scanner.cpp device/capture_geometry.cpp device/holder_markers.cpp device/device_tolerance.cpp)
 target_link_libraries(spax_render PUBLIC spax_spectral)
 # OpenCV's aruco module (contrib; Debian has no CMake config for it) gives the holder markers'
 # bitmaps, so the virtual scanner paints exactly the codes the calibration detects.

@@ -59,3 +59,6 @@ endif()
 # Python; the Debian package unpacked into a scratch root.
 add_test(NAME install.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/find_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 add_test(NAME install.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+
+# The house's plan: layers, rooms, their READMEs (tests/layout/check_layers.py).
+add_test(NAME layout.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.py)

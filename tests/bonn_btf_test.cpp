@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "formats/bonn_btf.hpp"
+#include "formats/measured/bonn_btf.hpp"
 #include "spectral/error.hpp"
 #include "test_support.hpp"
 

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "formats/bonn_btf.hpp"
+#include "formats/measured/bonn_btf.hpp"
 #include "under_asan.hpp"
 
 int main() {

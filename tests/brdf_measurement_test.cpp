@@ -7,14 +7,14 @@
 #include <cstring>
 #include <random>
 
-#include "fit/brdf_fit.hpp"
-#include "fit/brdf_material.hpp"
-#include "formats/brdf_measurement.hpp"
-#include "formats/merl_brdf.hpp"
-#include "formats/rgl_brdf.hpp"
-#include "render/blinn_phong.hpp"
-#include "render/svbrdf_ward.hpp"
-#include "render/ward.hpp"
+#include "fit/measured/brdf_fit.hpp"
+#include "fit/measured/brdf_material.hpp"
+#include "formats/measured/brdf_measurement.hpp"
+#include "formats/measured/merl_brdf.hpp"
+#include "formats/measured/rgl_brdf.hpp"
+#include "render/brdf/blinn_phong.hpp"
+#include "render/material/svbrdf_ward.hpp"
+#include "render/brdf/ward.hpp"
 #include "spectral/error.hpp"
 #include "test_support.hpp"
 

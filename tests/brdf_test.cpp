@@ -3,8 +3,8 @@
 #include <map>
 #include <random>
 
-#include "render/blinn_phong.hpp"
-#include "render/ward.hpp"
+#include "render/brdf/blinn_phong.hpp"
+#include "render/brdf/ward.hpp"
 
 using namespace spax;
 

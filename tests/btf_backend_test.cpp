@@ -4,14 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "fit/btf_hole_fill.hpp"
-#include "fit/btf_resample.hpp"
-#include "fit/btf_scan.hpp"
-#include "fit/synthetic_btf_capture.hpp"
-#include "formats/bonn_btf.hpp"
-#include "formats/bonn_btf_material.hpp"
-#include "formats/spax_material.hpp"
-#include "render/btf_representation.hpp"
+#include "fit/btf/btf_hole_fill.hpp"
+#include "fit/btf/btf_resample.hpp"
+#include "fit/btf/btf_scan.hpp"
+#include "fit/btf/synthetic_btf_capture.hpp"
+#include "formats/measured/bonn_btf.hpp"
+#include "formats/measured/bonn_btf_material.hpp"
+#include "formats/material/spax_material.hpp"
+#include "render/material/btf_representation.hpp"
 #include "spectral/colorimetry.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"

@@ -7,8 +7,8 @@
 
 #include <cstdio>
 
-#include "fit/btf_scan.hpp"
-#include "fit/synthetic_btf_capture.hpp"
+#include "fit/btf/btf_scan.hpp"
+#include "fit/btf/synthetic_btf_capture.hpp"
 #include "under_asan.hpp"
 
 int main() {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "spectral/camera_response.hpp"
+#include "spectral/camera/camera_response.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

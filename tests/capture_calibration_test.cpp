@@ -4,13 +4,13 @@
 #include <cmath>
 #include <map>
 
-#include "fit/capture_calibration.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/capture_geometry.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "fit/frames/capture_calibration.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/capture_geometry.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "spectral/error.hpp"
-#include "spectral/hdr_merge.hpp"
+#include "spectral/camera/hdr_merge.hpp"
 
 using namespace spax;
 

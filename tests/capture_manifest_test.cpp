@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "formats/capture_manifest.hpp"
+#include "formats/capture/capture_manifest.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <random>
 
-#include "formats/cgats.hpp"
-#include "formats/text_lines.hpp"
-#include "render/tac7.hpp"
+#include "formats/spectra/cgats.hpp"
+#include "formats/base/text_lines.hpp"
+#include "render/device/tac7.hpp"
 #include "spectral/color_spaces.hpp"
-#include "spectral/colour_correction.hpp"
+#include "spectral/camera/colour_correction.hpp"
 #include "spectral/delta_e.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"

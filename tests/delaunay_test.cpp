@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "fit/delaunay.hpp"
+#include "fit/geometry/delaunay.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

@@ -6,14 +6,14 @@
 
 #include <Eigen/Geometry>
 
-#include "fit/marker_detection.hpp"
-#include "formats/capture_manifest.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/capture_geometry.hpp"
-#include "render/device_tolerance.hpp"
-#include "render/holder_markers.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "fit/calibration/marker_detection.hpp"
+#include "formats/capture/capture_manifest.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/capture_geometry.hpp"
+#include "render/device/device_tolerance.hpp"
+#include "render/device/holder_markers.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

@@ -5,9 +5,9 @@
 
 #include <Eigen/QR>
 
-#include "fit/dfmf_compress.hpp"
-#include "render/local_frame.hpp"
-#include "render/ward.hpp"
+#include "fit/btf/dfmf_compress.hpp"
+#include "render/brdf/local_frame.hpp"
+#include "render/brdf/ward.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

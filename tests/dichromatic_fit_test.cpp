@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "fit/dichromatic_fit.hpp"
+#include "fit/dichromatic/dichromatic_fit.hpp"
 
 using namespace spax;
 

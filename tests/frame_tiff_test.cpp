@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "formats/frame_tiff.hpp"
+#include "formats/capture/frame_tiff.hpp"
 #include "spectral/error.hpp"
 #include "test_support.hpp"
 

@@ -7,12 +7,12 @@
 #include <random>
 #include <sstream>
 
-#include "fit/geometry_pipeline.hpp"
-#include "fit/height_comparison.hpp"
-#include "formats/text_lines.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "fit/geometry/geometry_pipeline.hpp"
+#include "fit/geometry/height_comparison.hpp"
+#include "formats/base/text_lines.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "test_support.hpp"
 #include "virtual_scan.hpp"
 

@@ -5,14 +5,14 @@
 #include <functional>
 #include <random>
 
-#include "fit/geometry_pipeline.hpp"
-#include "fit/height_comparison.hpp"
-#include "fit/triangulation.hpp"
+#include "fit/geometry/geometry_pipeline.hpp"
+#include "fit/geometry/height_comparison.hpp"
+#include "fit/geometry/triangulation.hpp"
 #include "virtual_scan.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/svbrdf_ward.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/material/svbrdf_ward.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

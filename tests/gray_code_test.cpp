@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "render/gray_code.hpp"
+#include "render/device/gray_code.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

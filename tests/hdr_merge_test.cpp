@@ -4,7 +4,7 @@
 #include <random>
 
 #include "spectral/error.hpp"
-#include "spectral/hdr_merge.hpp"
+#include "spectral/camera/hdr_merge.hpp"
 
 using namespace spax;
 
@@ -150,9 +150,9 @@ TEST_CASE("linear HDR merge: refused brackets name the frame") {
   CHECK_THROWS_AS(merge_linear(std::vector<LinearBracket>{}, kSensor), InputError);
 }
 
-#include "render/builtin_materials.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 
 // The issue asked for 1 % relative RMS; the brightest pixels (which dominate a relative RMS) are
 // unclipped only in the 4 ms exposure, where even a full well of 10000 e⁻ leaves 1 % shot noise,

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "render/heightfield.hpp"
+#include "render/surface/heightfield.hpp"
 
 using namespace spax;
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "fit/light_calibration.hpp"
-#include "fit/sphere_in_image.hpp"
+#include "fit/light_dome/light_calibration.hpp"
+#include "fit/light_dome/sphere_in_image.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

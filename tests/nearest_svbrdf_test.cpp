@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "render/blinn_phong.hpp"
-#include "render/dichromatic.hpp"
-#include "render/nearest_svbrdf.hpp"
-#include "render/svbrdf_ward.hpp"
+#include "render/brdf/blinn_phong.hpp"
+#include "render/material/dichromatic.hpp"
+#include "render/material/nearest_svbrdf.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

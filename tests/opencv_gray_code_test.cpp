@@ -4,11 +4,11 @@
 
 #include <opencv2/structured_light/graycodepattern.hpp>
 
-#include "fit/capture_calibration.hpp"
-#include "fit/gray_code_decode.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "fit/frames/capture_calibration.hpp"
+#include "fit/geometry/gray_code_decode.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 
 using namespace spax;
 

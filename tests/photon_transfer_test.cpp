@@ -3,8 +3,8 @@
 #include <random>
 
 #include "spectral/error.hpp"
-#include "spectral/hdr_merge.hpp"
-#include "spectral/photon_transfer.hpp"
+#include "spectral/camera/hdr_merge.hpp"
+#include "spectral/camera/photon_transfer.hpp"
 
 using namespace spax;
 

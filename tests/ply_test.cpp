@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "formats/atomic_file.hpp"
-#include "formats/ply.hpp"
+#include "formats/base/atomic_file.hpp"
+#include "formats/geometry/ply.hpp"
 #include "spectral/error.hpp"
 #include "test_support.hpp"
 

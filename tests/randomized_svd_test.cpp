@@ -7,8 +7,8 @@
 
 #include <Eigen/QR>
 
-#include "fit/blas_gemm.hpp"
-#include "fit/randomized_svd.hpp"
+#include "fit/btf/blas_gemm.hpp"
+#include "fit/btf/randomized_svd.hpp"
 #include "test_support.hpp"
 
 using namespace spax;

@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include "render/audit.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/renderer.hpp"
-#include "render/svbrdf_ward.hpp"
+#include "render/scene/audit.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/scene/renderer.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "spectral/color_spaces.hpp"
 #include "spectral/colorimetry.hpp"
 #include "spectral/delta_e.hpp"

@@ -7,14 +7,14 @@
 #include <cmath>
 #include <numeric>
 
-#include "fit/geometry_pipeline.hpp"
-#include "fit/photometric_stereo.hpp"
-#include "fit/sample_store.hpp"
-#include "fit/texel_clustering.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/capture_geometry.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "fit/geometry/geometry_pipeline.hpp"
+#include "fit/svbrdf/photometric_stereo.hpp"
+#include "fit/samples/sample_store.hpp"
+#include "fit/svbrdf/texel_clustering.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/capture_geometry.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "virtual_scan.hpp"
 
 using namespace spax;

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "spectral/error.hpp"
-#include "spectral/sensor.hpp"
+#include "spectral/camera/sensor.hpp"
 
 using namespace spax;
 

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "fit/spatial_outliers.hpp"
+#include "fit/svbrdf/spatial_outliers.hpp"
 
 using namespace spax;
 

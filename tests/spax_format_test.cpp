@@ -6,12 +6,12 @@
 
 #include <cstring>
 
-#include "formats/sha256.hpp"
-#include "formats/spax_container.hpp"
-#include "formats/spax_material.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/dichromatic.hpp"
-#include "render/svbrdf_ward.hpp"
+#include "formats/base/sha256.hpp"
+#include "formats/material/spax_container.hpp"
+#include "formats/material/spax_material.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/material/dichromatic.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
 #include "spax_test_files.hpp"
 #include "test_support.hpp"

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "formats/sha256.hpp"
+#include "formats/base/sha256.hpp"
 
 namespace spax::test {
 namespace {

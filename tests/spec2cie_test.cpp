@@ -4,8 +4,8 @@
 
 #include <cstdlib>
 
-#include "formats/cgats.hpp"
-#include "formats/spectra_file.hpp"
+#include "formats/spectra/cgats.hpp"
+#include "formats/spectra/spectra_file.hpp"
 #include "spectral/color_spaces.hpp"
 #include "spectral/colorimetry.hpp"
 #include "spectral/delta_e.hpp"

@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 
-#include "formats/cgats.hpp"
-#include "formats/spectra_csv.hpp"
-#include "formats/spectra_file.hpp"
+#include "formats/spectra/cgats.hpp"
+#include "formats/spectra/spectra_csv.hpp"
+#include "formats/spectra/spectra_file.hpp"
 #include "spectral/error.hpp"
 #include "test_support.hpp"
 

@@ -5,10 +5,10 @@
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
 
-#include "formats/exr_maps.hpp"
-#include "formats/spectral_exr.hpp"
-#include "render/builtin_materials.hpp"
-#include "render/svbrdf_ward.hpp"
+#include "formats/material/exr_maps.hpp"
+#include "formats/material/spectral_exr.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "spectral/error.hpp"
 #include "test_support.hpp"
 

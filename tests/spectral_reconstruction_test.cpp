@@ -4,15 +4,15 @@
 #include <random>
 #include <set>
 
-#include "render/builtin_materials.hpp"
-#include "render/tac7.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/tac7.hpp"
 #include "spectral/colorimetry.hpp"
 #include "spectral/delta_e.hpp"
 #include "spectral/color_spaces.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
 #include "spectral/spectral_reconstruction.hpp"
-#include "formats/spectra_file.hpp"
+#include "formats/spectra/spectra_file.hpp"
 #include "test_support.hpp"
 
 using namespace spax;

@@ -8,10 +8,10 @@
 #include <set>
 #include <thread>
 
-#include "fit/geometry_pipeline.hpp"
-#include "fit/svbrdf_comparison.hpp"
-#include "fit/svbrdf_fit.hpp"
-#include "render/svbrdf_ward.hpp"
+#include "fit/geometry/geometry_pipeline.hpp"
+#include "fit/scan/svbrdf_comparison.hpp"
+#include "fit/svbrdf/svbrdf_fit.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "spectral/median.hpp"
 #include "test_support.hpp"
 #include "virtual_scan.hpp"

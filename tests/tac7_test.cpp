@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "formats/capture_manifest.hpp"
-#include "render/tac7.hpp"
+#include "formats/capture/capture_manifest.hpp"
+#include "render/device/tac7.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "render/svbrdf_ward.hpp"
+#include "render/material/svbrdf_ward.hpp"
 
 #include <cstdlib>
 #include <fstream>

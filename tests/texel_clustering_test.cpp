@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "fit/texel_clustering.hpp"
+#include "fit/svbrdf/texel_clustering.hpp"
 #include "spectral/error.hpp"
 
 using namespace spax;

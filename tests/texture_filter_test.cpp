@@ -6,12 +6,12 @@
 
 #include <random>
 
-#include "render/builtin_materials.hpp"
-#include "render/pixel_samples.hpp"
-#include "render/renderer.hpp"
-#include "render/svbrdf_resample.hpp"
-#include "render/svbrdf_ward.hpp"
-#include "render/texel_footprint.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/scene/pixel_samples.hpp"
+#include "render/scene/renderer.hpp"
+#include "render/material/svbrdf_resample.hpp"
+#include "render/material/svbrdf_ward.hpp"
+#include "render/scene/texel_footprint.hpp"
 #include "spectral/illuminant.hpp"
 
 using namespace spax;

@@ -1,7 +1,7 @@
 #include "virtual_scan.hpp"
 
-#include "render/builtin_materials.hpp"
-#include "render/virtual_scanner.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/virtual_scanner.hpp"
 
 namespace spax::test {
 

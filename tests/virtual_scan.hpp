@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "fit/capture_calibration.hpp"
-#include "render/material.hpp"
-#include "render/tac7.hpp"
-#include "render/ward.hpp"
+#include "fit/frames/capture_calibration.hpp"
+#include "render/material/material.hpp"
+#include "render/device/tac7.hpp"
+#include "render/brdf/ward.hpp"
 
 namespace spax::test {
 

@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include "render/builtin_materials.hpp"
-#include "render/gray_code.hpp"
-#include "render/tac7.hpp"
-#include "render/virtual_scanner.hpp"
+#include "render/material/builtin_materials.hpp"
+#include "render/device/gray_code.hpp"
+#include "render/device/tac7.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "spectral/illuminant.hpp"
 
 using namespace spax;

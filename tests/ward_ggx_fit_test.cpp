@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/ward_ggx_fit.hpp"
+#include "render/brdf/ward_ggx_fit.hpp"
 
 using namespace spax;
 

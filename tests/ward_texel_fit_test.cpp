@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "fit/synthetic_texels.hpp"
-#include "fit/ward_texel_fit.hpp"
+#include "fit/svbrdf/synthetic_texels.hpp"
+#include "fit/svbrdf/ward_texel_fit.hpp"
 
 using namespace spax;
 

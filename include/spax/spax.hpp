@@ -15,11 +15,11 @@
 #include "spectral/cct.hpp"
 #include "spectral/error.hpp"
 
-#include "render/material.hpp"
-#include "render/renderer.hpp"
-#include "render/audit.hpp"
-#include "render/builtin_materials.hpp"
+#include "render/material/material.hpp"
+#include "render/scene/renderer.hpp"
+#include "render/scene/audit.hpp"
+#include "render/material/builtin_materials.hpp"
 
-#include "formats/spax_material.hpp"
-#include "formats/spectra_file.hpp"
-#include "formats/spectral_exr.hpp"
+#include "formats/material/spax_material.hpp"
+#include "formats/spectra/spectra_file.hpp"
+#include "formats/material/spectral_exr.hpp"

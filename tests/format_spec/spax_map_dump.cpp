@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "formats/spax_container.hpp"
+#include "formats/material/spax_container.hpp"
 #include "spectral/error.hpp"
 
 int main(int argc, char** argv) {

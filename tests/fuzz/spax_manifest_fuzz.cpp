@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "formats/spax_material.hpp"
-#include "render/builtin_materials.hpp"
+#include "formats/material/spax_material.hpp"
+#include "render/material/builtin_materials.hpp"
 #include "spax_test_files.hpp"
 #include "spectral/error.hpp"
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "formats/spax_container.hpp"
-#include "formats/spax_material.hpp"
+#include "formats/material/spax_container.hpp"
+#include "formats/material/spax_material.hpp"
 #include "spectral/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

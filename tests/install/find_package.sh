@@ -15,10 +15,10 @@ for f in $(find "$P" -type f); do
   if strings "$f" | grep -Fq -e "$(realpath "$SRC")" -e "$(realpath "$BUILD")"; then fail "$f names the source or build tree"; fi
 done
 for f in bin/spax bin/spax-bench lib/libspax_spectral.so lib/libspax_formats.so lib/spax/libspax_photo.so share/spax/three.min.js share/spax/three.LICENSE \
-         include/spax/spax.hpp include/spax/version.hpp include/spax/render/renderer.hpp lib/cmake/spax/spaxConfig.cmake; do
+         include/spax/spax.hpp include/spax/version.hpp include/spax/render/scene/renderer.hpp lib/cmake/spax/spaxConfig.cmake; do
   [ -e "$P/$f" ] || fail "the install has no $f"
 done
-[ -e "$P/include/spax/formats/photo_plugin.h" ] && fail "the plugin's internal header is installed"
+[ -e "$P/include/spax/formats/images/photo_plugin.h" ] && fail "the plugin's internal header is installed"
 
 V=$("$P/bin/spax" --version) || fail "installed spax --version"
 [ "$V" = "spax $(sed -nE 's/^project\(spax VERSION ([0-9.]+).*/\1/p' "$SRC/CMakeLists.txt")" ] || fail "version '$V'"

@@ -1,0 +1,180 @@
+// `spax demo [-o DIR] [--size small|medium]`: builtin:tile → spax simulate → spax scan → spax
+// audit → the scan compared with the truth, in DIR/report.json and DIR/index.html.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "cli/demo/demo_appearance.hpp"
+#include "cli/demo/demo_btf.hpp"
+#include "cli/demo_page.hpp"
+#include "cli/number_arguments.hpp"
+#include "cli/scan/scan_report.hpp"
+#include "fit/scan/svbrdf_comparison.hpp"
+#include "formats/base/atomic_file.hpp"
+#include "formats/capture/capture_manifest.hpp"
+#include "formats/base/json.hpp"
+#include "formats/material/spax_material.hpp"
+#include "formats/base/text_lines.hpp"
+#include "spectral/error.hpp"
+
+namespace spax::cli {
+namespace {
+
+const char* kDemoHelp =
+    "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward|btf] [--btf-components K]\n"
+    "                 [--btf-sampling dome1|RINGS] [--device-tolerance MM,DEG[,FRACTION]|exact] [--threads N] [--quiet]\n\n"
+    "The main job on built-in data: builtin:tile (a glazed relief tile with a brushed-metal band)\n"
+    "captured by the virtual builtin:tac7 with sensor noise (small: 272² cameras, 2 turntable steps,\n"
+    "exposures of 0.25, 1 and 4 ms, 30 white LEDs, 4 LEDs behind 10 filters; medium: 448², 3 steps), scanned with every\n"
+    "sixth white LED held out, audited, and compared with the truth: median normal, roughness and\n"
+    "anisotropy-axis errors, kd ΔE00 under D65, height RMSE, and the held-out samples' relative\n"
+    "RMSE; and by what a person sees: renders of the scan against renders of the truth resampled to the\n"
+    "scan's texel pitch (and at its own), ΔE00 on display sRGB under D65 and A. Writes DIR (default\n"
+    "spax-demo; must not exist) with capture/, material.spax, audit/, report.json and index.html, and\n"
+    "prints the table. The device is built to tolerances, as a real one is (--device-tolerance,\n"
+    "default 2,1: cameras and projector moved by up to 2 mm and turned by up to 1°, focal lengths\n"
+    "and principal points off by up to 1 %, the turntable's axis tilted; see spax simulate), with\n"
+    "ArUco markers on its holder, so the scan self-calibrates it first; exact renders with the\n"
+    "manifest's geometry and no markers.\n\n"
+    "--model btf scans it with the BTF backend instead (--btf-components, --btf-sampling as spax scan) and\n"
+    "reports the held-out error with and without hole filling, with all samples and 30 % removed, per\n"
+    "region and against the sampling floor, and the error against component count (about 9 minutes).\n";
+
+struct Goal {
+  const char* key;
+  const char* what;
+  double value, limit;  // limit ≤ 0: no goal
+};
+
+}  // namespace
+
+int run_demo(const std::vector<std::string>& argv) {
+  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--device-tolerance", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
+  if (args.help()) return std::cout << kDemoHelp, 0;
+  const std::filesystem::path out = args.get_or("-o", "spax-demo");
+  if (!args.get("-o")) check_output(out, OutputKind::NewFolder);  // Args checked a given -o
+  const std::string size = args.get_or("--size", "small");
+  if (size != "small" && size != "medium") throw InputError("--size '" + size + "': use small or medium");
+  ScanOptions options;
+  parse_model(args, options);
+  if (options.dichromatic) throw InputError("--model blinn-phong: the demo compares Ward fits with the tile's Ward truth; use spax scan for blinn-phong");
+  apply_threads(args);
+  const bool quiet = args.flag("--quiet");
+  AtomicFolder folder(out);  // nothing appears at DIR unless every step succeeds
+  const std::filesystem::path work = folder.path();
+
+  // 1. The virtual capture, through the same command a user runs.
+  auto t = std::chrono::steady_clock::now();
+  const bool small = size == "small";
+  std::vector<std::string> simulate = {"spax", "simulate", "--material", "builtin:tile", "--device", "builtin:tac7", "-o", (work / "capture").string(), "--resolution",
+                small ? "272" : "448", "--turntable-steps", small ? "2" : "3", "--exposures", "3", "--shortest-exposure", "0.00025", "--material-resolution", small ? "256" : "512",
+                "--quiet"};
+  const std::string tolerance = args.get_or("--device-tolerance", "2,1");
+  if (tolerance != "exact") simulate.insert(simulate.end(), {"--device-tolerance", tolerance});
+  run_simulate(simulate);
+  const double simulate_s = seconds_since(t);
+
+  // 2. The scan, every sixth white LED held out of the fit.
+  t = std::chrono::steady_clock::now();
+  const Capture capture = read_capture_manifest(work / "capture" / "manifest.xml");
+  std::set<std::string> held_out;
+  std::size_t white = 0;
+  for (const CaptureLight& l : capture.lights)
+    if (l.kind == "white" && white++ % 6 == 3) held_out.insert(l.id);
+  if (options.btf) {
+    run_btf_demo({work, capture, held_out, size, simulate_s, quiet}, options);
+    folder.commit();
+    std::printf("%s: report.json, index.html, material.spax, capture/\n", out.string().c_str());
+    return 0;
+  }
+  options.fit.ward.fresnel = true;  // the tile's glaze and metal have Fresnel
+  options.hold_out = [&](const CalibratedFrame& f) { return held_out.count(f.light) > 0; };
+  options.scratch_folder = work;  // as spax scan: the calibrated frames wait on disk
+  const ScanResult scan = scan_folder(work / "capture", options, quiet);
+  write_spax(work / "material.spax", scan.material);
+  const double scan_s = seconds_since(t);
+
+  // 3. The audit of the scanned material.
+  t = std::chrono::steady_clock::now();
+  run_audit({"spax", "audit", (work / "material.spax").string(), "--size", "384x384", "--quiet", "-o", (work / "audit").string()},
+            (out / "material.spax").string());
+  const double audit_s = seconds_since(t);
+
+  // 4. Against the truth: the parameters, held-out samples, and renders as a person sees them.
+  const Material truth = read_spax(work / "capture" / "truth.spax");
+  const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, scan.geometry.raster, truth);
+  const SvbrdfComparison comparison = compare_svbrdf(scan, truth, scan.device ? scan.device->capture : capture);
+  const SvbrdfRecovery& rec = comparison.smooth;
+  const std::vector<Goal> goals = {
+      {"normal_deg_median", "median normal error, deg", rec.normal_deg_median, 1.0},
+      {"alpha_rel_median", "median relative error of alpha_x, alpha_y", rec.alpha_rel_median, 0.05},
+      {"phi_deg_median", "median anisotropy-axis error, deg (alpha_y/alpha_x > 1.5)", rec.phi_deg_median, 3.0},
+      {"kd_dE00_mean", "mean kd CIEDE2000 under D65", rec.kd_dE00_mean, 1.0},
+      {"height_rmse_mm", "height RMSE, mm", rec.height_rmse_mm, 0},
+      {"rerender_rel_rmse", "relative RMSE of held-out samples", rec.rerender_rel_rmse, 0.03},
+      {"rerender_rel_median", "median relative error of held-out samples", rec.rerender_rel_median, 0},
+      {"measured_rel_rmse", "relative RMSE of the held-out measurements themselves", rec.measured_rel_rmse, 0},
+  };
+
+  Json j;
+  j.begin_object().key("size").value(size).key("recovery").begin_object();
+  for (const Goal& g : goals) j.key(g.key).value(g.value);
+  j.key("texels").value(static_cast<double>(rec.texels)).key("specular_texels").value(static_cast<double>(rec.specular_texels));
+  j.key("anisotropic_texels").value(static_cast<double>(rec.anisotropic_texels)).key("held_out_samples").value(static_cast<double>(rec.held_out_samples));
+  j.key("smooth_deg").value(comparison.smooth_deg);
+  j.end_object();
+  // The same over every compared texel, grooves and ridges narrower than a texel included.
+  const SvbrdfRecovery& all = comparison.all;
+  j.key("recovery_all_texels").begin_object();
+  j.key("normal_deg_median").value(all.normal_deg_median).key("alpha_rel_median").value(all.alpha_rel_median).key("phi_deg_median").value(all.phi_deg_median);
+  j.key("kd_dE00_mean").value(all.kd_dE00_mean).key("rerender_rel_rmse").value(all.rerender_rel_rmse).key("rerender_rel_median").value(all.rerender_rel_median);
+  j.key("measured_rel_rmse").value(all.measured_rel_rmse).key("texels").value(static_cast<double>(all.texels));
+  j.end_object();
+  appearance_json(j, appearance);
+  j.key("audit").raw(detail::read_text_file(work / "audit" / "audit.json"));
+  j.key("timing_s").begin_object().key("simulate").value(simulate_s).key("scan").value(scan_s).key("audit").value(audit_s).end_object();
+  j.key("scan").raw(scan_report_json(scan).str());
+  j.end_object();
+  write_file_atomically(work / "report.json", j.str() + "\n");
+
+  std::ostringstream html;
+  html << demo_page_head("spax demo", ".ok{color:#070}.miss{color:#a00}");
+  html << "<h1>spax demo: builtin:tile through the virtual tac7</h1>\n<p>" << html_escape(size) << " capture: " << capture.frames.size()
+       << " frames; " << scan.samples << " samples on " << scan.geometry.raster.width << "×" << scan.geometry.raster.height
+       << " texels; " << held_out.size() << " white LEDs held out of the fit.</p>\n<p>Recovery over the " << rec.texels << " texels where the tile is smooth at the texel's scale (its normal turns by less than "
+       << comparison.smooth_deg << "° across a texel; " << comparison.all.texels << " texels compared in all, see report.json's recovery_all_texels):</p>\n"
+       << "<table><tr><th>recovery</th><th>value</th><th>goal</th></tr>\n";
+  for (const Goal& g : goals)
+    html << "<tr><td>" << g.what << "</td><td>" << format_fixed(g.value, 4) << "</td><td"
+         << (g.limit > 0 ? (g.value < g.limit ? " class=\"ok\">&lt; " : " class=\"miss\">&lt; ") + format_number(g.limit) : std::string(">")) << "</td></tr>\n";
+  html << "</table>\n<p>Timing: simulate " << format_fixed(simulate_s, 1) << " s, scan " << format_fixed(scan_s, 1) << " s, audit "
+       << format_fixed(audit_s, 1) << " s.</p>\n<p>The scanned material's audit (spectral against RGB relighting): <a href=\"audit/index.html\">audit/index.html</a>. "
+       << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n";
+  html << appearance_html(appearance, scan.geometry.raster.pitch_mm, truth.heightfield.pitch());
+  html << "</body></html>\n";
+  write_file_atomically(work / "index.html", html.str());
+  folder.commit();
+
+  std::printf("spax demo (%s): simulate %.1f s, scan %.1f s, audit %.1f s\n", size.c_str(), simulate_s, scan_s, audit_s);
+  std::printf("over the %zu texels where the tile is smooth at 1 mm (normal turns < %g° across a texel; %zu compared in all):\n", rec.texels,
+              comparison.smooth_deg, all.texels);
+  for (const Goal& g : goals)
+    std::printf("  %-58s %10s %s\n", g.what, format_fixed(g.value, 4).c_str(),
+                g.limit > 0 ? ((g.value < g.limit ? "ok, < " : "MISSED, goal < ") + format_number(g.limit)).c_str() : "");
+  for (const AppearanceComparison& a : appearance)
+    std::printf("  renders under %s against the truth at the scan's pitch, ΔE00 mean, p95, share > 5: %.2f, %.2f, %.1f %% (a perfect scan at this pitch: %.2f, %.2f, %.1f %%);\n"
+                "    inside regions %.2f, %.2f, %.1f %% (perfect: %.2f, %.2f, %.1f %%); against the full-resolution truth %.2f, %.2f, %.1f %%\n",
+                a.illuminant.c_str(), a.resampled.delta_e.mean, a.resampled.delta_e.p95, 100 * a.resampled.over_5_fraction, a.floor.delta_e.mean, a.floor.delta_e.p95,
+                100 * a.floor.over_5_fraction, a.inside_regions.delta_e.mean, a.inside_regions.delta_e.p95, 100 * a.inside_regions.over_5_fraction,
+                a.floor_inside_regions.delta_e.mean, a.floor_inside_regions.delta_e.p95, 100 * a.floor_inside_regions.over_5_fraction, a.full_resolution.delta_e.mean,
+                a.full_resolution.delta_e.p95, 100 * a.full_resolution.over_5_fraction);
+  std::printf("%s: report.json, index.html, material.spax, audit/, capture/\n", out.string().c_str());
+  return 0;
+}
+
+}  // namespace spax::cli

@@ -1,0 +1,77 @@
+#include "cli/scan/calibration_report.hpp"
+
+#include <cstdio>
+
+#include "formats/capture/capture_manifest.hpp"
+
+namespace spax::cli {
+namespace {
+
+void pose_change_json(Json& j, const PoseChange& c) {
+  j.begin_object().key("id").value(c.id).key("position_mm").value(c.position_mm).key("rotation_deg").value(c.rotation_deg);
+  j.key("focal_rel").value(c.focal_rel).key("cx_px").value(c.cx_px).key("cy_px").value(c.cy_px).end_object();
+}
+
+void against_json(Json& j, const DeviceDifference& d) {
+  j.begin_object();
+  j.key("camera_position_mm_max").value(d.camera_position_mm_max()).key("camera_rotation_deg_max").value(d.camera_rotation_deg_max());
+  j.key("projector_position_mm").value(d.projector.position_mm).key("projector_rotation_deg").value(d.projector.rotation_deg);
+  j.key("focal_rel_max").value(d.focal_rel_max());
+  j.key("turntable_axis_tilt_deg").value(d.axis_tilt_deg).key("turntable_axis_offset_mm").value(d.axis_offset_mm).key("turntable_angle_deg_max").value(d.angle_max_deg);
+  j.key("cameras").begin_array();
+  for (const PoseChange& c : d.cameras) pose_change_json(j, c);
+  j.end_array().key("projector").begin_array();
+  pose_change_json(j, d.projector);
+  j.end_array().end_object();
+}
+
+}  // namespace
+
+std::optional<Capture> read_true_device(const std::filesystem::path& manifest) {
+  const std::filesystem::path truth = manifest.parent_path() / "truth" / "manifest.xml";
+  if (!std::filesystem::exists(truth)) return std::nullopt;
+  return read_capture_manifest(truth);
+}
+
+void calibration_report_json(Json& j, const DeviceCalibration& c, const Capture& nominal, const std::optional<Capture>& truth) {
+  j.begin_object();
+  j.key("markers_dictionary").value(c.capture.marker_dictionary);
+  j.key("marker_corners").value(static_cast<double>(c.marker_corners));
+  j.key("structured_light_correspondences").value(static_cast<double>(c.correspondences));
+  j.key("structured_light_dropped").value(static_cast<double>(c.correspondences_dropped));
+  j.key("reprojection_rms_px").begin_object().key("markers").value(c.marker_rms_px).key("markers_nominal").value(c.marker_rms_nominal_px);
+  j.key("structured_light_projector_px").value(c.structured_light_rms_px).end_object();
+  j.key("iterations").value(c.iterations);
+  j.key("seconds").begin_object().key("detection").value(c.detection_s).key("adjustment").value(c.adjustment_s).end_object();
+  j.key("views").begin_array();
+  for (const DeviceCalibration::View& v : c.views)
+    j.begin_object().key("camera").value(v.camera).key("step").value(static_cast<double>(v.step)).key("markers").value(static_cast<double>(v.markers))
+        .key("marker_rms_px").value(v.marker_rms_px).end_object();
+  j.end_array();
+  j.key("change_from_nominal");
+  against_json(j, c.change);
+  if (truth) {
+    j.key("against_truth");
+    against_json(j, device_difference(*truth, c.capture));
+    j.key("nominal_against_truth");
+    against_json(j, device_difference(*truth, nominal));
+  }
+  j.end_object();
+}
+
+void print_calibration_summary(const DeviceCalibration& c, const Capture& nominal, const std::optional<Capture>& truth) {
+  std::printf("calibration: %zu marker corners in %zu views, %zu Gray-code pairs (%zu dropped); RMS %.3f px on the markers (%.2f px with the nominal device), %.3f projector px on the structured light\n",
+              c.marker_corners, c.views.size(), c.correspondences, c.correspondences_dropped, c.marker_rms_px, c.marker_rms_nominal_px, c.structured_light_rms_px);
+  std::printf("  changed from the nominal device: cameras up to %.3f mm and %.4f°, projector %.3f mm and %.4f°, focal lengths up to %.3f %%\n",
+              c.change.camera_position_mm_max(), c.change.camera_rotation_deg_max(), c.change.projector.position_mm, c.change.projector.rotation_deg,
+              100 * c.change.focal_rel_max());
+  if (truth) {
+    const DeviceDifference d = device_difference(*truth, c.capture);
+    const DeviceDifference n = device_difference(*truth, nominal);
+    std::printf("  against the truth: cameras within %.3f mm and %.4f°, projector %.3f mm and %.4f°, focal lengths %.4f %% (the nominal device: %.3f mm, %.4f°, %.3f mm, %.4f°, %.4f %%)\n",
+                d.camera_position_mm_max(), d.camera_rotation_deg_max(), d.projector.position_mm, d.projector.rotation_deg, 100 * d.focal_rel_max(),
+                n.camera_position_mm_max(), n.camera_rotation_deg_max(), n.projector.position_mm, n.projector.rotation_deg, 100 * n.focal_rel_max());
+  }
+}
+
+}  // namespace spax::cli

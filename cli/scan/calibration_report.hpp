@@ -1,0 +1,21 @@
+// What `spax calibrate` and `spax scan` report about a device's self-calibration: the JSON
+// (changes from the nominal device, reprojection RMS, and the errors against a simulated
+// capture's truth/manifest.xml when there is one) and a summary line.
+#pragma once
+#include <filesystem>
+#include <optional>
+
+#include "fit/calibration/device_calibration.hpp"
+#include "formats/base/json.hpp"
+
+namespace spax::cli {
+
+// The true device of a simulated capture with tolerances (truth/manifest.xml beside the manifest).
+std::optional<Capture> read_true_device(const std::filesystem::path& manifest);
+
+// Writes the report as the value of the current key (or the whole document). With a truth, also
+// how far the nominal device was from it.
+void calibration_report_json(Json& j, const DeviceCalibration& calibration, const Capture& nominal, const std::optional<Capture>& truth);
+void print_calibration_summary(const DeviceCalibration& calibration, const Capture& nominal, const std::optional<Capture>& truth);
+
+}  // namespace spax::cli

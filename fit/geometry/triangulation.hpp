@@ -1,0 +1,34 @@
+// Structured-light triangulation: each decoded camera pixel's ray against the ray of the
+// projector pixel it saw, both from the calibrated poses, into the sample-holder frame (which
+// turns with the turntable, so every view lands in the same frame).
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fit/geometry/gray_code_decode.hpp"
+#include "render/device/capture.hpp"
+
+namespace spax {
+
+struct SurfacePoint {
+  Eigen::Vector3d position;  // mm, holder frame centred on the turntable axis, z up from the holder
+  float gap_mm;              // closest distance between the two rays
+};
+
+// Points of one view; pairs whose rays pass further apart than `max_gap_mm` are dropped.
+std::vector<SurfacePoint> triangulate_view(const Capture& capture, const CaptureCamera& camera, std::uint32_t step, const DecodedView& decoded,
+                                           double max_gap_mm = 1.0);
+
+// Each point's mean distance to its k nearest neighbours among the points of the 27 cells
+// (`cell_mm` a side, from the origin) around its own, each distance capped at 2 · cell_mm and
+// missing neighbours counted as 2 · cell_mm, so isolated points score high. In parallel.
+std::vector<double> neighbour_scores(const std::vector<SurfacePoint>& points, std::size_t k, double cell_mm);
+
+// Statistical outlier removal: a point goes when its mean distance to its k nearest neighbours
+// exceeds the median of that over all points by `sigmas` robust σ; then fragments (connected
+// within `link_mm`) holding under `min_fraction` of the points go too. Returns what stays.
+std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, std::size_t k = 8, double sigmas = 4,
+                                          double link_mm = 3, double min_fraction = 0.01);
+
+}  // namespace spax

@@ -1,0 +1,155 @@
+#include "fit/samples/sample_store.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <map>
+
+#include "render/device/capture_geometry.hpp"
+#include "render/surface/heightfield.hpp"
+#include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
+
+namespace spax {
+namespace {
+
+constexpr double kFacing = 0.1;  // cos of the steepest angle kept, to the raster's normal
+constexpr std::size_t kMarginCells = 2;  // around shadow and occlusion edges, cells left out
+
+// Per texel, what a direction toward a device point sees: blocked or not, the unit direction, the distance.
+struct Toward {
+  std::vector<char> clear;
+  std::vector<Eigen::Vector3f> direction;
+  std::vector<float> distance;
+};
+
+}  // namespace
+
+std::uint16_t white_band(const std::vector<SampleBand>& bands) {
+  for (std::size_t b = 0; b < bands.size(); ++b)
+    if (bands[b].light_kind == "white") return static_cast<std::uint16_t>(b);
+  return 0;
+}
+
+SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, const HeightRaster& r,
+                               const std::function<bool(const CalibratedFrame&)>& use, std::size_t row_begin, std::size_t row_end) {
+  const Heightfield hf(r.width, r.height, r.pitch_mm, r.height_mm);
+  const std::vector<float> normals = raster_normals(r);
+  row_end = std::min(row_end, r.height);
+  if (row_begin >= row_end) throw std::invalid_argument("build_sample_store: an empty row range");
+  const std::size_t texels = r.width * (row_end - row_begin);  // local texel t is cell row_begin · width + t
+  auto point_of = [&](std::size_t t) {  // holder frame, centred
+    const std::size_t x = t % r.width, y = row_begin + t / r.width;
+    return Eigen::Vector3d(r.origin_x_mm + static_cast<double>(x) * r.pitch_mm, r.origin_y_mm + static_cast<double>(y) * r.pitch_mm, r.height_mm[y * r.width + x]);
+  };
+  const Eigen::Vector3d offset(r.origin_x_mm, r.origin_y_mm, 0);  // heightfield coordinates = holder − offset
+  const double epsilon = 1e-3 * r.pitch_mm;
+  // Directions and blocking toward a device point for the tile's cells, computed with halo rows
+  // on either side: a cell within kMarginCells of a blocked one counts as blocked too, since the pixels a
+  // sample interpolates straddle a shadow or occlusion edge there (and the raster's edges are uncertain).
+  const std::size_t halo_begin = row_begin > kMarginCells ? row_begin - kMarginCells : 0, halo_end = std::min(row_end + kMarginCells, r.height);
+  const std::size_t halo_texels = r.width * (halo_end - halo_begin), inner = (row_begin - halo_begin) * r.width;
+  auto compute_toward = [&](const Eigen::Vector3d& source) {
+    std::vector<char> clear(halo_texels, 0);
+    Toward to{std::vector<char>(texels, 0), std::vector<Eigen::Vector3f>(texels), std::vector<float>(texels)};
+    parallel_for(halo_texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t h = b; h < e; ++h) {
+        const std::size_t x = h % r.width, y = halo_begin + h / r.width, g = y * r.width + x;
+        const Eigen::Vector3d p(r.origin_x_mm + static_cast<double>(x) * r.pitch_mm, r.origin_y_mm + static_cast<double>(y) * r.pitch_mm, r.height_mm[g]);
+        const Eigen::Vector3d n(normals[3 * g], normals[3 * g + 1], normals[3 * g + 2]);
+        const Eigen::Vector3d d = source - p;
+        const double distance = d.norm();
+        const Eigen::Vector3d w = d / distance;
+        if (h >= inner && h < inner + texels) to.direction[h - inner] = w.cast<float>(), to.distance[h - inner] = static_cast<float>(distance);
+        if (w.dot(n) < kFacing) continue;
+        clear[h] = !hf.occluded({p - offset + 4 * epsilon * n, w}, epsilon, distance);
+      }
+    });
+    for (std::size_t t = 0; t < texels; ++t) {
+      const long x = static_cast<long>(t % r.width), y = static_cast<long>(row_begin + t / r.width), m = static_cast<long>(kMarginCells);
+      bool c = true;
+      for (long dy = -m; dy <= m && c; ++dy)
+        for (long dx = -m; dx <= m && c; ++dx) {
+          const long nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= static_cast<long>(r.width) || ny >= static_cast<long>(r.height)) continue;
+          c = clear[static_cast<std::size_t>(ny - static_cast<long>(halo_begin)) * r.width + static_cast<std::size_t>(nx)];
+        }
+      to.clear[t] = c;
+    }
+    return to;
+  };
+
+  SampleStore store;
+  store.width = r.width, store.height = row_end - row_begin;
+  std::map<std::pair<std::string, std::string>, std::uint16_t> band_of;
+  std::map<std::pair<std::string, std::uint32_t>, Toward> cameras, lights;
+  // What each lit frame needs in the per-texel loop, looked up once here.
+  struct LitFrame {
+    const CalibratedFrame* frame;
+    const CaptureCamera* camera;
+    StepFrame step;
+    const Toward *view, *lit;
+    std::uint16_t band;
+  };
+  std::vector<LitFrame> frames;
+  for (const CalibratedFrame& f : cal.frames) {
+    if (!f.calibrated || (use && !use(f))) continue;
+    const CaptureLight& light = capture_item(c.lights, f.light, "light");
+    const auto key = std::make_pair(light.kind, f.filter);
+    if (!band_of.count(key)) {
+      band_of.emplace(key, static_cast<std::uint16_t>(store.bands.size()));
+      store.bands.push_back({light.kind, f.filter, f.filter.empty() ? 0.0 : capture_item(c.filters, f.filter, "filter").centre_nm});
+    }
+    const CaptureCamera& camera = capture_item(c.cameras, f.camera, "camera");
+    const StepFrame step = step_frame(c, f.step);
+    if (!cameras.count({f.camera, f.step})) cameras.emplace(std::make_pair(f.camera, f.step), compute_toward(step.point(camera.pose.translation)));
+    if (!lights.count({f.light, f.step})) lights.emplace(std::make_pair(f.light, f.step), compute_toward(step.point(light.position)));
+    frames.push_back({&f, &camera, step, &cameras.at({f.camera, f.step}), &lights.at({f.light, f.step}), band_of.at(key)});
+  }
+  if (frames.empty()) throw InputError("sample store: the calibration holds no lit frame");
+
+  // Per texel, every frame that sees it lit: sampled bilinearly where all four pixels are clean.
+  // Frame by frame (a spilled frame is read back once per tile), each texel's samples in frame order.
+  std::vector<Eigen::Vector3d> points(texels);
+  for (std::size_t t = 0; t < texels; ++t) points[t] = point_of(t);
+  // Room for a sample from every frame: no regrowth, whose doubling would be the tile's peak.
+  std::vector<std::vector<Sample>> per_texel(texels);
+  for (auto& v : per_texel) v.reserve(frames.size());
+  FramePixelBuffer buffer;
+  for (const LitFrame& lf : frames) {
+    const CalibratedFrame& f = *lf.frame;
+    const FramePixels px = frame_pixels(f, buffer);
+    const Toward &view = *lf.view, &lit = *lf.lit;
+    parallel_for(texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) {
+        if (!view.clear[t] || !lit.clear[t]) continue;
+        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, points[t], lf.step);
+        if (!pixel) continue;
+        const double x = pixel->x() - 0.5, y = pixel->y() - 0.5;
+        const long x0 = static_cast<long>(std::floor(x)), y0 = static_cast<long>(std::floor(y));
+        if (x0 < 0 || y0 < 0 || x0 + 1 >= static_cast<long>(f.width) || y0 + 1 >= static_cast<long>(f.height)) continue;
+        const double fx = x - static_cast<double>(x0), fy = y - static_cast<double>(y0);
+        double value = 0, variance = 0;
+        bool clean = true;
+        for (int j = 0; j < 2 && clean; ++j)
+          for (int i = 0; i < 2 && clean; ++i) {
+            const std::size_t q = static_cast<std::size_t>(y0 + j) * f.width + static_cast<std::size_t>(x0 + i);
+            const double w = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
+            clean = px.flags[q] == 0 || px.flags[q] == 4;  // 4: some exposures dropped, the rest merged
+            value += w * px.value[q], variance += w * w * px.variance[q];
+          }
+        if (!clean || !(variance > 0) || !std::isfinite(variance)) continue;
+        const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
+        per_texel[t].push_back({lit.direction[t], view.direction[t], static_cast<float>(value * falloff),
+                                static_cast<float>(1.0 / (variance * falloff * falloff)), lf.band});
+      }
+    });
+  }
+  store.offsets.resize(texels + 1, 0);
+  for (std::size_t t = 0; t < texels; ++t) store.offsets[t + 1] = store.offsets[t] + per_texel[t].size();
+  store.samples.reserve(store.offsets.back());
+  for (auto& v : per_texel) store.samples.insert(store.samples.end(), v.begin(), v.end()), std::vector<Sample>().swap(v);  // freed as copied
+  return store;
+}
+
+}  // namespace spax

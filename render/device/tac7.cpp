@@ -1,0 +1,146 @@
+#include "render/device/tac7.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "render/device/gray_code.hpp"
+#include "spectral/error.hpp"
+#include "spectral/illuminant.hpp"
+
+namespace spax {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A pose looking from `eye` at the holder's centre, OpenCV axes (x right, y down, z forward).
+Pose look_at_origin(const Eigen::Vector3d& eye) {
+  const Eigen::Vector3d forward = (-eye).normalized();
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d down = forward.cross(right);
+  Pose p;
+  p.rotation.col(0) = right;
+  p.rotation.col(1) = down;
+  p.rotation.col(2) = forward;
+  p.translation = eye;
+  return p;
+}
+
+Eigen::Vector3d on_sphere(double radius, double inclination, double azimuth) {
+  return radius * Eigen::Vector3d(std::sin(inclination) * std::cos(azimuth), std::sin(inclination) * std::sin(azimuth), std::cos(inclination));
+}
+
+SampledSpectrum sampled(const char* name, double start, double end, double step, double (*f)(double, double, double), double a, double b) {
+  SampledSpectrum s{name, {}, {}};
+  for (double nm = start; nm <= end + 1e-9; nm += step) s.wavelengths.push_back(nm), s.values.push_back(f(nm, a, b));
+  return s;
+}
+
+}  // namespace
+
+Capture tac7_capture_plan(const Tac7Options& o) {
+  if (o.resolution < 8 || o.resolution > 8192) throw InputError("--resolution " + std::to_string(o.resolution) + " must be 8..8192");
+  if (o.turntable_steps < 1 || o.turntable_steps > 360) throw InputError("--turntable-steps must be 1..360");
+  if (o.exposures < 1 || o.exposures > 8) throw InputError("--exposures must be 1..8");
+  if (!(o.shortest_exposure_s >= 1e-6 && o.shortest_exposure_s <= 10)) throw InputError("--shortest-exposure must be 1e-6 .. 10 s");
+  if (o.white_leds < 1 || o.white_leds > 1000 || o.filters > 64 || o.filtered_leds > 64)
+    throw InputError("builtin:tac7: LED and filter counts out of range");
+
+  Capture c;
+  c.device = "builtin:tac7";
+  c.holder_mm = o.holder_mm;
+  const double camera_distance = 500, light_radius = 400;
+  const double half_field = 0.55 * o.holder_mm;  // a little more than the holder, in mm at the centre
+  const double focal = 0.5 * o.resolution * camera_distance / half_field;
+  const double inclinations[4] = {5, 22.5, 45, 67.5};
+  for (int k = 0; k < 4; ++k) {
+    CaptureCamera cam;
+    cam.id = "cam" + std::to_string(k);
+    cam.width = cam.height = o.resolution;
+    cam.focal_px = focal;
+    cam.cx = cam.cy = 0.5 * o.resolution;
+    cam.pixel_um = 3.45;
+    cam.vignetting = o.vignetting ? 1.0 : 0.0;
+    cam.pose = look_at_origin(on_sphere(camera_distance, inclinations[k] * kDeg, 0.0));
+    cam.sensor = SensorModel{2.5, 2.5, 1.0, 64, 10000, 12};  // 2.5 e⁻/DN: full well ≈ 4000 DN of 4095
+    // A monochrome CMOS sensor: broad QE peaking near 530 nm.
+    cam.qe = sampled("qe", 380, 780, 10, [](double nm, double peak, double width) { return 0.72 * std::exp(-std::pow((nm - peak) / width, 2)); }, 530, 170);
+    c.cameras.push_back(cam);
+  }
+  for (std::uint32_t s = 0; s < o.turntable_steps; ++s) c.turntable_deg.push_back(360.0 * s / o.turntable_steps);
+
+  const SampledSpectrum white = illuminant_by_name("LED-B3");  // a phosphor-converted white LED, 4100 K
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (std::uint32_t k = 0; k < o.white_leds; ++k) {
+    // Fibonacci spiral over inclinations 10°..75°: even coverage of the useful hemisphere.
+    const double z = std::cos(10 * kDeg) - (std::cos(10 * kDeg) - std::cos(75 * kDeg)) * (k + 0.5) / o.white_leds;
+    c.lights.push_back({"w" + std::to_string(k), "white", on_sphere(light_radius, std::acos(z), golden * k), white, 1.0});
+  }
+  for (std::uint32_t k = 0; k < o.filtered_leds; ++k)
+    c.lights.push_back({"c" + std::to_string(k), "colour", on_sphere(light_radius, 45 * kDeg, (45.0 + 90.0 * k) * kDeg), white, 1.0});
+  for (std::uint32_t k = 0; k < o.filters; ++k) {
+    const double centre = o.filters == 1 ? 550 : 400 + 300.0 * k / (o.filters - 1), fwhm = 30;
+    CaptureFilter f{"f" + std::to_string(static_cast<int>(std::lround(centre))), centre, fwhm,
+                    sampled("transmission", 380, 780, 2, [](double nm, double mid, double w) {
+                      const double sigma = w / 2.3548200450309493;
+                      return 0.9 * std::exp(-0.5 * std::pow((nm - mid) / sigma, 2));
+                    }, centre, fwhm)};
+    c.filters.push_back(f);
+  }
+  std::size_t patterns = 0;
+  if (o.projector) {
+    CaptureProjector p;
+    p.width = o.projector_width, p.height = o.projector_height;
+    p.focal_px = 0.5 * p.width * camera_distance / (0.6 * o.holder_mm);
+    p.cx = 0.5 * p.width, p.cy = 0.5 * p.height;
+    p.pose = look_at_origin(on_sphere(camera_distance, 30 * kDeg, 90 * kDeg));
+    p.black_level = 0.02;
+    p.ambient = 0.005;
+    c.projector = p;
+    patterns = GrayCodePatterns(p.width, p.height).count();
+  }
+  // Standards in the holder's corners, clear of a sample of up to holder − 2 × 9 mm across.
+  const double corner = 0.5 * o.holder_mm - 5;
+  const double reflectances[4] = {0.03, 0.10, 0.30, 0.97};
+  const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (int k = 0; k < 4; ++k) {
+    const std::string id = "s" + std::to_string(static_cast<int>(std::lround(100 * reflectances[k])));
+    c.standards.push_back({id, {id, {380, 780}, {reflectances[k], reflectances[k]}}, corners[k][0] * corner, corners[k][1] * corner, 8});
+  }
+
+  if (o.markers) {
+    c.marker_dictionary = "DICT_4X4_50";
+    const double size = 0.12 * o.holder_mm, half_white = 0.5 * size * 8 / 6;  // 4 × 4 bits, a border cell and a quiet-zone cell each side
+    const double r = 0.3 * o.holder_mm + 1 + half_white;  // the square inside is 0.6 × the holder
+    int id = 0;
+    for (const bool along_y : {true, false})
+      for (const double side : {-1.0, 1.0})
+        for (const double along : {-0.5, 0.0, 0.5}) c.markers.push_back({id++, along_y ? side * r : along * r, along_y ? along * r : side * r, size});
+  }
+
+  // The frame plan: per camera and turntable step, one file with every frame of that view.
+  for (std::uint32_t s = 0; s < o.turntable_steps; ++s)
+    for (const CaptureCamera& cam : c.cameras) {
+      const std::string file = cam.id + "_step" + std::to_string(s) + ".tif";
+      std::uint32_t page = 0;
+      for (std::uint32_t k = 0; k < o.white_leds; ++k)
+        for (std::uint32_t e = 0; e < o.exposures; ++e)
+          c.frames.push_back({file, page++, cam.id, "w" + std::to_string(k), "", s, o.shortest_exposure_s * std::pow(4.0, e), -1});
+      for (std::uint32_t k = 0; k < o.filtered_leds; ++k)
+        for (const CaptureFilter& f : c.filters) c.frames.push_back({file, page++, cam.id, "c" + std::to_string(k), f.id, s, 0.05, -1});
+      for (std::size_t p = 0; p < patterns; ++p) c.frames.push_back({file, page++, cam.id, "", "", s, 0.02, static_cast<int>(p)});
+      if (o.dark_frames) {  // the lens capped: black level, dark current and read noise only
+        std::vector<double> times;
+        for (std::uint32_t e = 0; e < o.exposures; ++e) times.push_back(o.shortest_exposure_s * std::pow(4.0, e));
+        if (o.filtered_leds > 0 && o.filters > 0) times.push_back(0.05);
+        if (patterns > 0) times.push_back(0.02);
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+        for (double t : times) c.frames.push_back({file, page++, cam.id, "", "", s, t, -1, true});
+      }
+    }
+  c.truth = "truth.spax";
+  return c;
+}
+
+}  // namespace spax
