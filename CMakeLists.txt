@@ -77,6 +77,7 @@ add_subdirectory(formats)
 add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(python)
+include(cmake/ManPages.cmake)
 include(cmake/Install.cmake)
 
 enable_testing()

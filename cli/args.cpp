@@ -15,6 +15,11 @@ Args::Args(const std::vector<std::string>& argv, std::size_t first, const std::v
       help_ = true;
       continue;
     }
+    if (token == "--options") {
+      OptionsRequested listing;
+      for (const auto& s : specs) listing.names.push_back(s.name);
+      throw listing;
+    }
     if (token.size() < 2 || token[0] != '-' || (token[1] >= '0' && token[1] <= '9') || token[1] == '.') {
       positional_.push_back(token);
       continue;

@@ -1,6 +1,7 @@
 // Command-line options of one subcommand: declared up front, so an unknown or malformed
 // option is a clear usage error (exit 2) rather than something silently ignored.
 #pragma once
+#include <exception>
 #include <map>
 #include <optional>
 #include <string>
@@ -19,6 +20,13 @@ struct OptionSpec {
 
 // An option whose value is where the command writes: Args checks it before the command starts.
 inline OptionSpec output_option(std::string name, OutputKind kind) { return {std::move(name), true, 1, kind}; }
+
+// Thrown by Args when `--options` is given: the command's declared options, for spax to print one
+// a line (shell completion, and the test that keeps --help and docs/cli/ in step with them).
+struct OptionsRequested : std::exception {
+  std::vector<std::string> names;
+  const char* what() const noexcept override { return "--options"; }
+};
 
 class Args {
 public:

@@ -57,7 +57,7 @@ AuditReport audit_report(const Material& material, const std::string& shown_as, 
 
 int run_audit(const std::vector<std::string>& argv, const std::string& shown_as) {
   const Args args(argv, 2, audit_option_specs(), "spax audit");
-  if (args.help()) return std::cout << kAuditHelp, 0;
+  if (args.help()) return std::cout << kAuditHelp << kMaterialSourceHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax audit: give one MATERIAL (see --help)");
   const std::string out = args.required("-o");
 

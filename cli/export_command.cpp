@@ -45,7 +45,7 @@ int run_export(const std::vector<std::string>& argv) {
   std::vector<OptionSpec> specs = {{"--to", true}, output_option("-o", OutputKind::NewFolder), {"--illuminant", true}, {"--approximate", false}, {"--quiet", false}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax export");
-  if (args.help()) return std::cout << kExportHelp, 0;
+  if (args.help()) return std::cout << kExportHelp << kMaterialSourceHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax export: give one material (spax export MATERIAL.spax --to gltf -o DIR)");
   const std::string target = args.required("--to"), out = args.required("-o");
   const std::map<std::string, Exporter> exporters = {

@@ -71,7 +71,7 @@ int run_convert(const std::vector<std::string>& argv) {
   std::vector<OptionSpec> specs = {{"--half", false}, {"--level", true}, {"--tile", true}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax convert");
-  if (args.help()) return std::cout << kConvertHelp, 0;
+  if (args.help()) return std::cout << kConvertHelp << kMaterialSourceHelp, 0;
   if (args.positional().size() != 2) throw InputError("spax convert: give IN and OUT (see --help)");
   const std::string& out = args.positional()[1];
   check_output(out, out.ends_with(".spax") || out.ends_with(".btf") ? OutputKind::File : OutputKind::NewFolder);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/ranks.hpp"
 #include "spax/version.hpp"
@@ -41,7 +42,7 @@ std::string overview_help() {
          "  export            a material for another renderer: glTF 2.0 (mesh, textures, Ward as fitted GGX)\n"
          "  view              a static web page that relights the material spectrally (WebGL, three.js)\n"
          "  demo              builtin:tile → simulate → scan → audit → compare with the truth (report.json, index.html)\n"
-         "  help              this text\n"
+         "  help [COMMAND]    this text, or COMMAND's --help (spax help scan, spax help color lab)\n"
          "  --version         the version\n";
 }
 
@@ -55,6 +56,31 @@ int fail(int code) {
   return code;
 }
 
+// One command, by name (args[1]); an unknown name gets the overview and exit 2.
+int run(const std::vector<std::string>& args) {
+  if (args[1] == "color") return spax::cli::run_color(args);
+  if (args[1] == "render") return spax::cli::run_render(args);
+  if (args[1] == "audit") return spax::cli::run_audit(args);
+  if (args[1] == "material") return spax::cli::run_material(args);
+  if (args[1] == "info") return spax::cli::run_info(args);
+  if (args[1] == "convert") return spax::cli::run_convert(args);
+  if (args[1] == "patterns") return spax::cli::run_patterns(args);
+  if (args[1] == "simulate") return spax::cli::run_simulate(args);
+  if (args[1] == "capture") return spax::cli::run_capture(args);
+  if (args[1] == "hdr") return spax::cli::run_hdr(args);
+  if (args[1] == "geometry") return spax::cli::run_geometry(args);
+  if (args[1] == "scan") return spax::cli::run_scan(args);
+  if (args[1] == "calibrate") return spax::cli::run_calibrate(args);
+  if (args[1] == "demo") return spax::cli::run_demo(args);
+  if (args[1] == "fit-images") return spax::cli::run_fit_images(args);
+  if (args[1] == "lights") return spax::cli::run_lights(args);
+  if (args[1] == "export") return spax::cli::run_export(args);
+  if (args[1] == "view") return spax::cli::run_view(args);
+  if (args[1] == "fit-brdf") return spax::cli::run_fit_brdf(args);
+  std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,6 +90,12 @@ int main(int argc, char** argv) {
     if (spax::cli::launched_by_mpi() && !(args.size() > 1 && args[1] == "scan") && spax::cli::ranks().size > 1)
       throw spax::InputError("spax " + (args.size() > 1 ? args[1] : std::string()) +
                              ": only spax scan shares its work over MPI ranks (docs/cluster.md); run this command without mpirun");
+    if (args.size() > 2 && args[1] == "help") {  // spax help COMMAND [SUBCOMMAND]: that command's --help
+      std::vector<std::string> asked{args[0]};
+      asked.insert(asked.end(), args.begin() + 2, args.end());
+      asked.push_back("--help");
+      return run(asked);
+    }
     if (args.size() < 2 || args[1] == "help" || args[1] == "--help" || args[1] == "-h") {
       std::cout << spax::cli::overview_help();
       return args.size() < 2 ? 2 : 0;
@@ -72,27 +104,10 @@ int main(int argc, char** argv) {
       std::cout << "spax " << spax::version() << "\n";
       return 0;
     }
-    if (args[1] == "color") return spax::cli::run_color(args);
-    if (args[1] == "render") return spax::cli::run_render(args);
-    if (args[1] == "audit") return spax::cli::run_audit(args);
-    if (args[1] == "material") return spax::cli::run_material(args);
-    if (args[1] == "info") return spax::cli::run_info(args);
-    if (args[1] == "convert") return spax::cli::run_convert(args);
-    if (args[1] == "patterns") return spax::cli::run_patterns(args);
-    if (args[1] == "simulate") return spax::cli::run_simulate(args);
-    if (args[1] == "capture") return spax::cli::run_capture(args);
-    if (args[1] == "hdr") return spax::cli::run_hdr(args);
-    if (args[1] == "geometry") return spax::cli::run_geometry(args);
-    if (args[1] == "scan") return spax::cli::run_scan(args);
-    if (args[1] == "calibrate") return spax::cli::run_calibrate(args);
-    if (args[1] == "demo") return spax::cli::run_demo(args);
-    if (args[1] == "fit-images") return spax::cli::run_fit_images(args);
-    if (args[1] == "lights") return spax::cli::run_lights(args);
-    if (args[1] == "export") return spax::cli::run_export(args);
-    if (args[1] == "view") return spax::cli::run_view(args);
-    if (args[1] == "fit-brdf") return spax::cli::run_fit_brdf(args);
-    std::cerr << "spax: unknown command '" << args[1] << "'\n\n" << spax::cli::overview_help();
-    return 2;
+    return run(args);
+  } catch (const spax::cli::OptionsRequested& listing) {
+    for (const std::string& name : listing.names) std::cout << name << "\n";
+    return 0;
   } catch (const spax::InputError& e) {
     std::cerr << std::string("spax: error: ") + e.what() + "\n";  // one write: under mpirun, ranks' lines stay whole
     return fail(2);

@@ -11,6 +11,11 @@
 
 namespace spax::cli {
 
+const char kMaterialSourceHelp[] =
+    "\nMATERIAL is a .spax file, a Bonn .btf file, a folder of EXR maps (spax convert) or a built-in\n"
+    "material, builtin:tile or builtin:chart, for which --resolution N sets its texels per side, --seed S\n"
+    "its random details and --spectra FILE (builtin:chart) its patches, one per reflectance spectrum.\n";
+
 std::vector<OptionSpec> material_options() { return {{"--spectra", true}, {"--resolution", true}, {"--seed", true}}; }
 
 Material load_material(const std::string& argument, const Args& args) {

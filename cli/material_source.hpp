@@ -10,6 +10,8 @@
 namespace spax::cli {
 
 std::vector<OptionSpec> material_options();
+// What a command's --help says of MATERIAL and those options (after its own text).
+extern const char kMaterialSourceHelp[];
 Material load_material(const std::string& argument, const Args& args);
 
 }  // namespace spax::cli

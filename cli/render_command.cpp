@@ -129,7 +129,7 @@ ChannelImage render_channels(const RenderResult& result, bool alpha) {
 
 int run_render(const std::vector<std::string>& argv) {
   const Args args(argv, 2, render_option_specs(), "spax render");
-  if (args.help()) return std::cout << kRenderHelp, 0;
+  if (args.help()) return std::cout << kRenderHelp << kMaterialSourceHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax render: give one MATERIAL (see --help)");
   const std::string out = args.required("-o");
   const std::string ext = std::filesystem::path(out).extension().string();

@@ -25,6 +25,7 @@ const char* kViewHelp =
     "?illuminant=A&light=THETA,PHI&view=THETA,PHI&size=WxH&mode=spectral|rgb|compare&filter=bilinear|nearest\n"
     "(degrees; texels filtered as spax render --filter, one ray per pixel as --spp 1).\n"
     "three.js is this installation's share/spax/three.min.js, or the one SPAX_THREE_JS names.\n"
+    "(--approximate is spax export's: the page shows a dichromatic material exactly, and refuses it.)\n"
     "A BTF keeps at most K components per channel (--btf-components, default 16; the largest\n"
     "singular values): the page and this command say how many and the decoded error the cut costs.\n"
     "This command prints the page's weight: bytes per texel, and shared by all texels.\n";
@@ -35,7 +36,7 @@ int run_view(const std::vector<std::string>& argv) {
   std::vector<OptionSpec> specs = {output_option("-o", OutputKind::NewFolder), {"--illuminants", true}, {"--approximate", false}, {"--btf-components", true}, {"--quiet", false}};
   for (const auto& s : material_options()) specs.push_back(s);
   const Args args(argv, 2, specs, "spax view");
-  if (args.help()) return std::cout << kViewHelp, 0;
+  if (args.help()) return std::cout << kViewHelp << kMaterialSourceHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax view: give one material (spax view MATERIAL.spax -o DIR)");
   const std::string out = args.required("-o");
   ViewerOptions options;

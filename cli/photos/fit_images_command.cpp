@@ -30,7 +30,7 @@ namespace {
 const char* kFitImagesHelp =
     "usage: spax fit-images --images LIST.txt --lights DIRS.txt [--intensities RGB.txt] [--mask MASK.png]\n"
     "                       [--model lambert|ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
-    "                       [--pitch MM] [--normals-out N.exr] [--hold-out K] [--quiet] -o OUT.spax\n\n"
+    "                       [--pitch MM] [--normals-out N.exr] [--hold-out K] [--threads N] [--quiet] -o OUT.spax\n\n"
     "One camera looking down -z, many calibrated lights. LIST.txt names one image per line (paths\n"
     "relative to LIST.txt; # comments): 8/16-bit grey or RGB, linear: PNG, spax's 16-bit grey TIFF\n"
     "frames, or any format OpenImageIO reads (camera raw, DNG, EXR and HDR are linear; JPEG is not);\n"

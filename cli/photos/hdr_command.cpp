@@ -33,7 +33,7 @@ namespace {
 
 const char* kMergeHelp =
     "usage: spax hdr merge IMG... [--exposure-times T...] [--response linear|debevec]\n"
-    "                      [--response-out CURVE.csv] -o OUT.exr\n\n"
+    "                      [--response-out CURVE.csv] [--colour-matrix M.csv [--colour xyz|srgb]] -o OUT.exr\n\n"
     "Merges exposure brackets, in any order of exposure, into one linear HDR image: channel Y, or\n"
     "R, G, B. Photographs: PNG (8/16-bit), and through OpenImageIO JPEG, TIFF, camera raw and DNG\n"
     "and the other integer formats it reads. Without --exposure-times each image's EXIF exposure\n"
@@ -45,7 +45,9 @@ const char* kMergeHelp =
     "squares in grey levels). Values within 1 % of 0 or of the maximum never count. OUT.exr holds\n"
     "linear camera values (its header says so, and where the times came from). CURVE.csv: a\n"
     "header, then one row per pixel value, value,g (grey) or value,g_r,g_g,g_b, g the natural log\n"
-    "of the exposure in OUT.exr's units that gives that value.\n";
+    "of the exposure in OUT.exr's units that gives that value. --colour-matrix M.csv (spax color\n"
+    "calibrate's) makes OUT.exr calibrated CIE 1931 XYZ (--colour xyz, the default) or linear sRGB\n"
+    "(--colour srgb, adapted from the matrix's white to D65 by Bradford).\n";
 
 // The per-channel planes of an interleaved image.
 // The merged camera values through a colour matrix: CIE 1931 XYZ (Y = 100 for the chart's

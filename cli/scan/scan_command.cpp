@@ -27,7 +27,8 @@ namespace spax::cli {
 namespace {
 
 const char* kScanHelp =
-    "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong] [--fresnel none|schlick]\n"
+    "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong|btf] [--fresnel none|schlick]\n"
+    "                 [--btf-components K] [--btf-sampling dome1|RINGS]\n"
     "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n"
     "                 [--shard I/N | --assemble] [--keep-frames] [--no-calibrate]\n\n"
     "CAPTURE is a capture folder or a manifest file (e.g. spax calibrate's). A capture whose manifest names\n"
@@ -41,7 +42,10 @@ const char* kScanHelp =
     "with Schlick Fresnel if asked, fitted with a relative-error metric; kd and ks per band become\n"
     "spectra on 380-780 nm at 10 nm. --model blinn-phong is the fast dichromatic backend instead:\n"
     "kd + Ks (n.h)^Ke per texel at the photometric-stereo normal, Ke from the white LEDs, kd and Ks\n"
-    "per band in closed form. MATERIAL.spax also holds the maps fit_residual,\n"
+    "per band in closed form. --model btf fits a BTF: the samples resampled onto Bonn's Dome 1\n"
+    "(--btf-sampling dome1, the default) or rings \"THETA:COUNT[:OFFSET],...\", holes filled, DFMF\n"
+    "compressed to K components per channel (--btf-components, default 16).\n"
+    "MATERIAL.spax also holds the maps fit_residual,\n"
     "fit_iterations, fit_flag (0 fitted, 1 filled from its cluster, 2 unseen, 4 a spatial outlier: a texel\n"
     "agreeing with none of its 8 neighbours in colour and lobe; kept as fitted, or with --fill-outliers\n"
     "filled from the nearest texel that is not one) and fit_cluster.\n"

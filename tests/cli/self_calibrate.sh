@@ -21,7 +21,7 @@ json_check "$T/cal.json" "0.25 < j['reprojection_rms_px']['structured_light_proj
 json_check "$T/cal.json" "len(j['views']) == 8 and all(v['markers'] >= (3 if v['camera'] == 'cam3' else 11) for v in j['views'])"
 # What the planar marker field pins down well: the projector's and the cameras' rotations, the
 # turntable's axis and angles (positions along the optical axes are the planar field's blind spot:
-# see the README).
+# see docs/cli/calibrate.md).
 json_check "$T/cal.json" "j['against_truth']['projector_rotation_deg'] < 0.5 * j['nominal_against_truth']['projector_rotation_deg']"
 json_check "$T/cal.json" "j['against_truth']['turntable_axis_tilt_deg'] < 0.05 < j['nominal_against_truth']['turntable_axis_tilt_deg']"
 json_check "$T/cal.json" "j['against_truth']['turntable_axis_offset_mm'] < 0.05 < j['nominal_against_truth']['turntable_axis_offset_mm']"

@@ -2,7 +2,7 @@
 # The Debian package: cpack -G DEB of the build tree declares its Debian dependencies (from the
 # shared libraries it links, never spax's own), holds the Python module where Debian's python3
 # looks, and, unpacked into a scratch root (dpkg -x), runs spax --version, spax demo, spax view
-# and `import spax` from there.
+# and `import spax` from there; `man spax-scan` reads its man page.
 # usage: deb.sh BUILD_DIR SOURCE_DIR
 set -u
 BUILD=$1 SRC=$2
@@ -20,6 +20,11 @@ dpkg-deb -c "$DEB" | grep -q "./usr/lib/python3/dist-packages/spax/_spax.cpython
 
 R=$T/root
 dpkg -x "$DEB" "$R" || fail "dpkg -x"
+# The man pages, as man finds them under the package's /usr/share/man.
+for page in spax spax-scan spax-color spax-demo spax-info; do
+  [ -s "$R/usr/share/man/man1/$page.1" ] || fail "the package has no man page $page.1"
+done
+MANPATH="$R/usr/share/man" MANPAGER=cat COLUMNS=100 man spax-scan 2>"$T/man.err" | grep -q -- "--fill-outliers" || fail "man spax-scan from the package: $(head -c 200 "$T/man.err")"
 "$R/usr/bin/spax" --version | grep -qx "spax $version" || fail "spax --version from the package"
 "$R/usr/bin/spax" demo --size small -o "$T/demo" --quiet >"$T/demo.log" 2>&1 || fail "spax demo from the package: $(tail -5 "$T/demo.log")"
 json_check "$T/demo/report.json" 'j["recovery"]["texels"] > 0 and j["appearance"]["D65"]["pixels"] > 10000'

@@ -19,6 +19,13 @@ for f in bin/spax bin/spax-bench lib/libspax_spectral.so lib/libspax_formats.so 
   [ -e "$P/$f" ] || fail "the install has no $f"
 done
 [ -e "$P/include/spax/formats/images/photo_plugin.h" ] && fail "the plugin's internal header is installed"
+# man spax and man spax-COMMAND from the moved prefix (pandoc made them from docs/cli/ at build time).
+for c in $("$P/bin/spax" help | sed -nE 's/^  ([a-z][a-z-]*) .*/\1/p' | grep -v '^help$' | sort -u); do
+  [ -s "$P/share/man/man1/spax-$c.1" ] || fail "the install has no man page spax-$c.1"
+done
+man_text=$(MANPATH="$P/share/man" MANPAGER=cat COLUMNS=100 man spax-scan 2>&1) || fail "man spax-scan: $man_text"
+grep -q -- "--tile-texels" <<<"$man_text" || fail "man spax-scan does not document --tile-texels"
+MANPATH="$P/share/man" MANPAGER=cat man spax 2>&1 | grep -q "The spax manual" || fail "man spax is not the manual's index"
 
 V=$("$P/bin/spax" --version) || fail "installed spax --version"
 [ "$V" = "spax $(sed -nE 's/^project\(spax VERSION ([0-9.]+).*/\1/p' "$SRC/CMakeLists.txt")" ] || fail "version '$V'"
