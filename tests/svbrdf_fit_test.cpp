@@ -29,7 +29,7 @@ TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe
   const ScanResult r = scan_capture(scan.capture, scan.reader(), options);
   const auto& fitted = dynamic_cast<const SvbrdfWard&>(r.material.primary());
   REQUIRE_NOTHROW(fitted.validate());  // no NaN, every parameter in range
-  REQUIRE(r.material.auxiliary.size() == 4);
+  REQUIRE(r.material.auxiliary.size() == 5);  // fit_residual, fit_iterations, fit_flag, fit_cluster, fit_lobe
 
   const SvbrdfRecovery rec = compare_svbrdf(r, scan.truth, scan.capture).all;
   WARN("normal " << rec.normal_deg_median << "°, α " << rec.alpha_rel_median << ", φ " << rec.phi_deg_median << "° over " << rec.anisotropic_texels
@@ -39,6 +39,24 @@ TEST_CASE("SVBRDF scan of the virtual tile: normals and the brushed metal's lobe
   CHECK(rec.anisotropic_texels > 500);
   CHECK(rec.phi_deg_median < 3.0);
   CHECK(rec.rerender_rel_median < 0.03);
+
+  // The lobes (issue 44): the matte terracotta gets none (region borders, which mix in the glaze
+  // beside it, are counted too), the glazes and the brass one. This capture has one band (white
+  // LEDs only), so no colour is measured: tests/cli/scan.sh checks the colours on five bands.
+  const SpecularColourRecovery colour = compare_specular_colour(r, scan.truth);
+  REQUIRE(colour.regions.size() == 8);
+  for (const SpecularColourRecovery::Region& region : colour.regions) {
+    INFO(region.name << ": " << region.texels << " texels, lobes on " << region.lobe_fraction << ", ks CV median " << region.ks_cv_median << ", ks ΔE00 " << region.ks_dE00_mean);
+    if (region.name == "terracotta") {
+      CHECK_FALSE(region.truth_has_lobe);
+      CHECK(region.lobe_fraction < 0.1);
+    } else if (region.name == "brushed-metal") {
+      CHECK(region.lobe_fraction > 0.85);
+    } else {  // 16 white LEDs leave some glaze texels no sample near the highlight: Lambert by BIC
+      CHECK(region.lobe_fraction > 0.6);
+      CHECK(region.ks_cv_median < 0.01);
+    }
+  }
 
   // One thread gives the very same fit.
   ::setenv("SPAX_THREADS", "1", 1);

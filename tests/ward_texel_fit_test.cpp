@@ -146,3 +146,48 @@ TEST_CASE("Ward texel fit: a glaze's F0 prior holds a metal's lobe at ks = 1, wh
   CHECK(own.ks[0] == Approx(1.0).margin(0.03));
   CHECK_FALSE(lobe_held_by_bound(obs, own, glaze_prior));
 }
+
+TEST_CASE("Ward texel fit: a neutral lobe shares one ks over the bands, and BIC tells Lambert, neutral and coloured texels apart") {
+  WardFitSettings coloured;
+  coloured.fresnel = true, coloured.max_iterations = 100;
+  WardFitSettings neutral = coloured, none = coloured;
+  neutral.lobe = LobeColour::neutral, none.lobe = LobeColour::none;
+  const std::size_t bands = 4;
+  std::mt19937_64 rng(11);
+  WardObservations obs;
+  WardFitWorkspace work;
+
+  // Noise-free samples of a glaze (ks the same in every band): the shared solve recovers it
+  // exactly, one ks for all bands, and the same kd per band as the per-band solve.
+  SyntheticTexel glaze = random_texel(bands, rng);
+  std::fill(glaze.ks.begin(), glaze.ks.end(), 0.6);
+  obs.assign(synthetic_samples(glaze, coloured, 300, 0.0, rng), bands, coloured.epsilon);
+  const WardTexelFit exact = fit_ward_texel(obs, perturbed(glaze.shape), neutral, work);
+  for (std::size_t b = 0; b < bands; ++b) {
+    CHECK(exact.ks[b] == exact.ks[0]);
+    CHECK(std::abs(exact.ks[b] - 0.6) < 1e-5);
+    CHECK(std::abs(exact.kd[b] - glaze.kd[b]) < 1e-5);
+  }
+  CHECK(exact.data_cost < 1e-9);
+
+  // With 1 % noise, from the truth's shape: the lowest BIC is Lambert's for a matte texel, the
+  // neutral lobe's for the glaze, the coloured lobe's for a metal whose ks falls across the bands.
+  SyntheticTexel matte = glaze, metal = glaze;
+  std::fill(matte.ks.begin(), matte.ks.end(), 0.0);
+  metal.ks = {0.9, 0.7, 0.5, 0.3};
+  auto choice = [&](const SyntheticTexel& truth) {
+    obs.assign(synthetic_samples(truth, coloured, 300, 0.01, rng), bands, coloured.epsilon);
+    double best = INFINITY;
+    LobeColour chosen = LobeColour::none;
+    for (const WardFitSettings* set : {&none, &neutral, &coloured}) {
+      const double bic = ward_bic(obs, fit_ward_texel(obs, truth.shape, *set, work), *set);
+      if (bic < best) best = bic, chosen = set->lobe;
+    }
+    return chosen;
+  };
+  for (int k = 0; k < 5; ++k) {
+    CHECK(choice(matte) == LobeColour::none);
+    CHECK(choice(glaze) == LobeColour::neutral);
+    CHECK(choice(metal) == LobeColour::coloured);
+  }
+}

@@ -1,6 +1,8 @@
 // `spax demo [-o DIR] [--size small|medium]`: builtin:tile → spax simulate → spax scan → spax
 // audit → the scan compared with the truth, in DIR/report.json and DIR/index.html.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -26,8 +28,9 @@ namespace spax::cli {
 namespace {
 
 const char* kDemoHelp =
-    "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward|btf] [--btf-components K]\n"
+    "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward|btf] [--lobes auto|per-band] [--btf-components K]\n"
     "                 [--btf-sampling dome1|RINGS] [--device-tolerance MM,DEG[,FRACTION]|exact] [--threads N] [--quiet]\n\n"
+    "--lobes is spax scan's (the lobe's colour by evidence, or per band everywhere).\n"
     "The main job on built-in data: builtin:tile (a glazed relief tile with a brushed-metal band)\n"
     "captured by the virtual builtin:tac7 with sensor noise (small: 272² cameras, 2 turntable steps,\n"
     "exposures of 0.25, 1 and 4 ms, 30 white LEDs, 4 LEDs behind 10 filters; medium: 448², 3 steps), scanned with every\n"
@@ -54,7 +57,7 @@ struct Goal {
 }  // namespace
 
 int run_demo(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--device-tolerance", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
+  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--lobes", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--device-tolerance", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
   if (args.help()) return std::cout << kDemoHelp, 0;
   const std::filesystem::path out = args.get_or("-o", "spax-demo");
   if (!args.get("-o")) check_output(out, OutputKind::NewFolder);  // Args checked a given -o
@@ -110,6 +113,10 @@ int run_demo(const std::vector<std::string>& argv) {
   const std::vector<AppearanceComparison> appearance = compare_appearance(work, scan.material, scan.geometry.raster, truth);
   const SvbrdfComparison comparison = compare_svbrdf(scan, truth, scan.device ? scan.device->capture : capture);
   const SvbrdfRecovery& rec = comparison.smooth;
+  const SpecularColourRecovery specular = compare_specular_colour(scan, truth);
+  double worst_ks_de = 0;  // over the regions whose truth has a lobe
+  for (const SpecularColourRecovery::Region& region : specular.regions)
+    if (region.truth_has_lobe && std::isfinite(region.ks_dE00_mean)) worst_ks_de = std::max(worst_ks_de, region.ks_dE00_mean);
   const std::vector<Goal> goals = {
       {"normal_deg_median", "median normal error, deg", rec.normal_deg_median, 1.0},
       {"alpha_rel_median", "median relative error of alpha_x, alpha_y", rec.alpha_rel_median, 0.05},
@@ -119,6 +126,10 @@ int run_demo(const std::vector<std::string>& argv) {
       {"rerender_rel_rmse", "relative RMSE of held-out samples", rec.rerender_rel_rmse, 0.03},
       {"rerender_rel_median", "median relative error of held-out samples", rec.rerender_rel_median, 0},
       {"measured_rel_rmse", "relative RMSE of the held-out measurements themselves", rec.measured_rel_rmse, 0},
+      {"ks_cv_over_half_fraction", "share of lobes whose ks varies over the spectrum by CV > 0.5", specular.ks_cv_over_half_fraction, 0.05},
+      {"lobe_on_lobe_free_fraction", "share of lobe-free truth texels the scan gave a lobe", specular.lobe_on_lobe_free_fraction, 0.05},
+      {"ks_dE00_worst_region", "worst region's mean ks CIEDE2000 (D65, at the truth's Y)", worst_ks_de, 2.0},
+      {"border_filled_fraction", "share of the raster's border texels whose fit failed", specular.border_filled_fraction, 0.05},
   };
 
   Json j;
@@ -127,6 +138,9 @@ int run_demo(const std::vector<std::string>& argv) {
   j.key("texels").value(static_cast<double>(rec.texels)).key("specular_texels").value(static_cast<double>(rec.specular_texels));
   j.key("anisotropic_texels").value(static_cast<double>(rec.anisotropic_texels)).key("held_out_samples").value(static_cast<double>(rec.held_out_samples));
   j.key("smooth_deg").value(comparison.smooth_deg);
+  j.key("rerender_rel_rmse_by_region").begin_object();
+  for (const SvbrdfRecovery::Region& region : rec.regions) j.key(region.name).value(region.rerender_rel_rmse);
+  j.end_object();
   j.end_object();
   // The same over every compared texel, grooves and ridges narrower than a texel included.
   const SvbrdfRecovery& all = comparison.all;
@@ -135,6 +149,14 @@ int run_demo(const std::vector<std::string>& argv) {
   j.key("kd_dE00_mean").value(all.kd_dE00_mean).key("rerender_rel_rmse").value(all.rerender_rel_rmse).key("rerender_rel_median").value(all.rerender_rel_median);
   j.key("measured_rel_rmse").value(all.measured_rel_rmse).key("texels").value(static_cast<double>(all.texels));
   j.end_object();
+  j.key("specular_colour").begin_object().key("lobe_texels").value(static_cast<double>(specular.lobe_texels));
+  j.key("ks_cv_over_half_fraction").value(specular.ks_cv_over_half_fraction).key("lobe_free_truth_texels").value(static_cast<double>(specular.lobe_free_truth_texels));
+  j.key("lobe_on_lobe_free_fraction").value(specular.lobe_on_lobe_free_fraction).key("border_filled_fraction").value(specular.border_filled_fraction);
+  j.key("inside_filled_fraction").value(specular.inside_filled_fraction).key("regions").begin_array();
+  for (const SpecularColourRecovery::Region& region : specular.regions)
+    j.begin_object().key("region").value(region.name).key("texels").value(static_cast<double>(region.texels)).key("truth_has_lobe").value(region.truth_has_lobe)
+        .key("lobe_fraction").value(region.lobe_fraction).key("ks_cv_median").value(region.ks_cv_median).key("ks_dE00_mean").value(region.ks_dE00_mean).end_object();
+  j.end_array().end_object();
   appearance_json(j, appearance);
   j.key("audit").raw(detail::read_text_file(work / "audit" / "audit.json"));
   j.key("timing_s").begin_object().key("simulate").value(simulate_s).key("scan").value(scan_s).key("audit").value(audit_s).end_object();
@@ -155,6 +177,17 @@ int run_demo(const std::vector<std::string>& argv) {
   html << "</table>\n<p>Timing: simulate " << format_fixed(simulate_s, 1) << " s, scan " << format_fixed(scan_s, 1) << " s, audit "
        << format_fixed(audit_s, 1) << " s.</p>\n<p>The scanned material's audit (spectral against RGB relighting): <a href=\"audit/index.html\">audit/index.html</a>. "
        << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n";
+  html << "<h2>The highlights' colour</h2>\n<p>Per region of the truth: the share of its scanned texels with a lobe (mean ks over the spectrum above 0.01), "
+          "the median coefficient of variation of their ks over the spectrum (0: a neutral highlight, the light's colour), and where both have a lobe the mean "
+          "CIEDE2000 of ks as a colour under D65, the scan's scaled to the truth's luminance (its colour, not its strength, which trades against F0). "
+          "Lobes on lobe-free truth texels: " << format_fixed(100 * specular.lobe_on_lobe_free_fraction, 1) << " %; lobes with CV above 0.5: "
+       << format_fixed(100 * specular.ks_cv_over_half_fraction, 1) << " % of " << specular.lobe_texels << "; failed fits on the border: "
+       << format_fixed(100 * specular.border_filled_fraction, 1) << " % (inside " << format_fixed(100 * specular.inside_filled_fraction, 1) << " %).</p>\n"
+       << "<table><tr><th>region</th><th>truth</th><th>texels with a lobe</th><th>ks CV median</th><th>ks ΔE00 mean</th></tr>\n";
+  for (const SpecularColourRecovery::Region& region : specular.regions)
+    html << "<tr><td>" << html_escape(region.name) << "</td><td>" << (region.truth_has_lobe ? "lobe" : "matte") << "</td><td>" << format_fixed(100 * region.lobe_fraction, 1)
+         << " %</td><td>" << format_fixed(region.ks_cv_median, 3) << "</td><td>" << (std::isfinite(region.ks_dE00_mean) ? format_fixed(region.ks_dE00_mean, 2) : std::string("—")) << "</td></tr>\n";
+  html << "</table>\n";
   html << appearance_html(appearance, scan.geometry.raster.pitch_mm, truth.heightfield.pitch());
   html << "</body></html>\n";
   write_file_atomically(work / "index.html", html.str());
@@ -173,7 +206,11 @@ int run_demo(const std::vector<std::string>& argv) {
                 100 * a.floor.over_5_fraction, a.inside_regions.delta_e.mean, a.inside_regions.delta_e.p95, 100 * a.inside_regions.over_5_fraction,
                 a.floor_inside_regions.delta_e.mean, a.floor_inside_regions.delta_e.p95, 100 * a.floor_inside_regions.over_5_fraction, a.full_resolution.delta_e.mean,
                 a.full_resolution.delta_e.p95, 100 * a.full_resolution.over_5_fraction);
-  std::printf("%s: report.json, index.html, material.spax, audit/, capture/\n", out.string().c_str());
+  std::printf("  the highlights' colour per region (lobe share, ks CV median, ks ΔE00 mean):");
+  for (const SpecularColourRecovery::Region& region : specular.regions)
+    std::printf(" %s %.0f %%, %.2f, %s;", region.name.c_str(), 100 * region.lobe_fraction, region.ks_cv_median,
+                std::isfinite(region.ks_dE00_mean) ? format_fixed(region.ks_dE00_mean, 2).c_str() : "-");
+  std::printf("\n%s: report.json, index.html, material.spax, audit/, capture/\n", out.string().c_str());
   return 0;
 }
 

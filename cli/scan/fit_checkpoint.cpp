@@ -15,7 +15,7 @@
 namespace spax::cli {
 namespace {
 
-constexpr char kMagic[] = "SPAXFIT2";  // 2: with each texel's seed (cluster)
+constexpr char kMagic[] = "SPAXFIT3";  // 2: with each texel's seed (cluster); 3: and its lobe colour
 
 }  // namespace
 
@@ -71,7 +71,7 @@ FitCheckpoint FitCheckpointFolder::callbacks() {
       out.append(reinterpret_cast<const char*>(w.frame.data()), 9 * sizeof(double));
       put(out, w.alpha_x), put(out, w.alpha_y), put(out, w.f0);
     }
-    put_all(out, s.kd), put_all(out, s.ks), put_all(out, s.rel_rms), put_all(out, s.iterations), put_all(out, s.flag), put_all(out, s.cluster);
+    put_all(out, s.kd), put_all(out, s.ks), put_all(out, s.rel_rms), put_all(out, s.iterations), put_all(out, s.flag), put_all(out, s.cluster), put_all(out, s.lobe);
     write_file_atomically(file_of(tile), out);
   };
   c.load = [this, file_of](std::size_t tile, SvbrdfFitResult& s) {
@@ -94,7 +94,7 @@ FitCheckpoint FitCheckpointFolder::callbacks() {
       std::memcpy(w.frame.data(), frame.data(), 9 * sizeof(double));
     }
     if (!get_all(in, pos, s.kd, n * bands) || !get_all(in, pos, s.ks, n * bands) || !get_all(in, pos, s.rel_rms, n) || !get_all(in, pos, s.iterations, n) ||
-        !get_all(in, pos, s.flag, n) || !get_all(in, pos, s.cluster, n) || pos != in.size())
+        !get_all(in, pos, s.flag, n) || !get_all(in, pos, s.cluster, n) || !get_all(in, pos, s.lobe, n) || pos != in.size())
       return false;
     mismatched_.erase(tile), ++loaded_;
     return true;

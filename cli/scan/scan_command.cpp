@@ -28,7 +28,7 @@ namespace {
 
 const char* kScanHelp =
     "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong|btf] [--fresnel none|schlick]\n"
-    "                 [--btf-components K] [--btf-sampling dome1|RINGS]\n"
+    "                 [--lobes auto|per-band] [--btf-components K] [--btf-sampling dome1|RINGS]\n"
     "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n"
     "                 [--shard I/N | --assemble] [--keep-frames] [--no-calibrate]\n\n"
     "CAPTURE is a capture folder or a manifest file (e.g. spax calibrate's). A capture whose manifest names\n"
@@ -42,7 +42,12 @@ const char* kScanHelp =
     "with Schlick Fresnel if asked, fitted with a relative-error metric; kd and ks per band become\n"
     "spectra on 380-780 nm at 10 nm. --model blinn-phong is the fast dichromatic backend instead:\n"
     "kd + Ks (n.h)^Ke per texel at the photometric-stereo normal, Ke from the white LEDs, kd and Ks\n"
-    "per band in closed form. --model btf fits a BTF: the samples resampled onto Bonn's Dome 1\n"
+    "per band in closed form. --lobes auto (the default) gives each texel the lobe its samples support\n"
+    "(Bayesian information criterion): none (Lambert alone), a neutral one (one ks for every band: a\n"
+    "dielectric reflects the light's colour) or a coloured one (ks per band, only in a cluster whose\n"
+    "seeding fits are coloured: a conductor), a texel leaving its cluster's choice only on strong\n"
+    "evidence; the map fit_lobe says which. --lobes per-band fits ks per band everywhere.\n"
+    "--model btf fits a BTF: the samples resampled onto Bonn's Dome 1\n"
     "(--btf-sampling dome1, the default) or rings \"THETA:COUNT[:OFFSET],...\", holes filled, DFMF\n"
     "compressed to K components per channel (--btf-components, default 16).\n"
     "MATERIAL.spax also holds the maps fit_residual,\n"
@@ -188,6 +193,9 @@ void parse_model(const Args& args, ScanOptions& options) {
   if (fresnel != "none" && fresnel != "schlick") throw InputError("--fresnel '" + fresnel + "': use none or schlick");
   if (options.dichromatic && fresnel == "schlick") throw InputError("--fresnel schlick applies to the Ward models, not blinn-phong");
   options.fit.ward.fresnel = fresnel == "schlick";
+  const std::string lobes = args.get_or("--lobes", "auto");
+  if (lobes != "auto" && lobes != "per-band") throw InputError("--lobes '" + lobes + "': use auto or per-band");
+  options.fit.choose_lobe = lobes == "auto";
 }
 
 void apply_threads(const Args& args) {
@@ -213,7 +221,7 @@ ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, boo
 
 int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
-                  {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
+                  {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--lobes", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
                    output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--fill-outliers", false}, {"--quiet", false},
                    {"--shard", true}, {"--assemble", false}, {"--keep-frames", false}, {"--no-calibrate", false}},
                   "spax scan");
@@ -235,7 +243,7 @@ int run_scan(const std::vector<std::string>& argv) {
   if (options.tile_texels == 0) throw InputError("--tile-texels 0: give at least 1");
   // Finished tiles survive an interruption beside the output, keyed by the capture and the options.
   std::string key = spax_version_string() + "\n" + detail::read_text_file(manifest_path(in)) + "\n";
-  for (const char* option : {"--model", "--fresnel", "--clusters", "--pitch", "--tile-texels", "--btf-components", "--btf-sampling"}) key += std::string(option) + "=" + args.get_or(option, "") + ";";
+  for (const char* option : {"--model", "--fresnel", "--lobes", "--clusters", "--pitch", "--tile-texels", "--btf-components", "--btf-sampling"}) key += std::string(option) + "=" + args.get_or(option, "") + ";";
   Sha256 hash;
   hash.update(std::span(reinterpret_cast<const std::uint8_t*>(key.data()), key.size()));
   const Sha256Digest digest = hash.finish();

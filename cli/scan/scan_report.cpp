@@ -12,6 +12,7 @@ namespace {
 
 struct FitCounts {
   std::size_t fitted = 0, filled = 0, unseen = 0;
+  std::size_t lobe[3] = {0, 0, 0};  // texels fitted or filled, by LobeColour
   double median_residual = 0, median_iterations = 0;
 };
 
@@ -22,9 +23,14 @@ FitCounts count_fit(const SvbrdfFitResult& fit) {
     if (fit.flag[t] == kTexelFitted) ++c.fitted, residual.push_back(fit.rel_rms[t]), iterations.push_back(fit.iterations[t]);
     else if (fit.flag[t] == kTexelFilled) ++c.filled;
     else ++c.unseen;
+    if ((fit.flag[t] == kTexelFitted || fit.flag[t] == kTexelFilled) && t < fit.lobe.size() && fit.lobe[t] < 3) ++c.lobe[fit.lobe[t]];
   }
   c.median_residual = median(residual, 0.0), c.median_iterations = median(iterations, 0.0);
   return c;
+}
+
+const char* lobe_name(LobeColour lobe) {
+  return lobe == LobeColour::none ? "none" : lobe == LobeColour::neutral ? "neutral" : "coloured";
 }
 
 }  // namespace
@@ -51,10 +57,13 @@ Json scan_report_json(const ScanResult& scan) {
   j.key("model").value(scan.material.metadata.count("model") ? scan.material.metadata.at("model") : std::string());
   j.key("fitted").value(static_cast<double>(c.fitted)).key("filled").value(static_cast<double>(c.filled)).key("unseen").value(static_cast<double>(c.unseen));
   j.key("median_rel_residual").value(c.median_residual).key("median_iterations").value(c.median_iterations);
+  // The lobe each texel's samples support (BIC): Lambert alone, a neutral lobe, a coloured one.
+  j.key("lobes").begin_object().key("none").value(static_cast<double>(c.lobe[0])).key("neutral").value(static_cast<double>(c.lobe[1]));
+  j.key("coloured").value(static_cast<double>(c.lobe[2])).end_object();
   j.key("seeds").begin_array();
   for (const ClusterSeed& s : scan.fit.seeds)
     j.begin_object().key("cluster").value(static_cast<double>(s.cluster)).key("alpha_x").value(s.shape.alpha_x).key("alpha_y").value(s.shape.alpha_y).key("phi").value(s.phi).key("f0").value(s.shape.f0)
-        .key("anisotropic").value(s.anisotropic).key("median_rel_residual").value(s.rel_rms)
+        .key("anisotropic").value(s.anisotropic).key("lobe").value(lobe_name(s.lobe)).key("median_rel_residual").value(s.rel_rms)
         .key("alpha_spread").value(s.alpha_spread).key("ks_spread").value(s.ks_spread).key("f0_spread").value(s.f0_spread).end_object();
   j.end_array().end_object();
   if (!scan.btf.compression.btf.channels.empty()) {

@@ -17,6 +17,30 @@ constexpr double kFacing = 0.1;  // cos of the steepest angle kept, to the raste
 constexpr std::size_t kMarginCells = 2;  // around shadow and occlusion edges, cells left out
 
 // Per texel, what a direction toward a device point sees: blocked or not, the unit direction, the distance.
+// A sample reads the 2 × 2 pixels around its projection, and each pixel sees ±½ pixel around
+// its centre: 1.5 pixels from the projected point, on the surface (stretched by 1 / cos θo along
+// the view's azimuth), is what the value mixes in.
+constexpr double kSupportPixels = 1.5;
+
+// Whether a sample's pixel support stays on the raster: at (x, y) mm from the nearest vertical
+// and horizontal edges, seen along `view` (holder frame) from `mm_per_pixel` at the surface.
+// What lies beyond the raster (the holder, its markers, an unmeasured rim) is not the sample's,
+// and a value that mixes it in fits no model of the texel.
+bool support_on_raster(const Eigen::Vector3f& view, const Eigen::Vector3d& normal, double mm_per_pixel, double edge_x_mm, double edge_y_mm) {
+  const double radius = kSupportPixels * mm_per_pixel;
+  if (radius * 10 < std::min(edge_x_mm, edge_y_mm)) return true;  // far from both edges, even at cos θo = 0.1
+  const Eigen::Vector3d v = view.cast<double>();
+  const double cos_o = std::max(v.dot(normal), 0.1);
+  Eigen::Vector2d azimuth(v.x(), v.y());
+  azimuth = azimuth.norm() > 1e-9 ? Eigen::Vector2d(azimuth.normalized()) : Eigen::Vector2d::UnitX();
+  // The support's ellipse: semi-axis radius / cos θo along the azimuth, radius across it; its
+  // half-extents along x and y.
+  const double a = radius / cos_o, b = radius;
+  const double extent_x = std::sqrt(a * a * azimuth.x() * azimuth.x() + b * b * azimuth.y() * azimuth.y());
+  const double extent_y = std::sqrt(a * a * azimuth.y() * azimuth.y() + b * b * azimuth.x() * azimuth.x());
+  return extent_x < edge_x_mm && extent_y < edge_y_mm;
+}
+
 struct Toward {
   std::vector<char> clear;
   std::vector<Eigen::Vector3f> direction;
@@ -125,6 +149,11 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
         if (!view.clear[t] || !lit.clear[t]) continue;
         const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, points[t], lf.step);
         if (!pixel) continue;
+        const std::size_t cx = t % r.width, cy = row_begin + t / r.width;
+        const double edge_x = (static_cast<double>(std::min(cx, r.width - 1 - cx)) + 0.5) * r.pitch_mm;
+        const double edge_y = (static_cast<double>(std::min(cy, r.height - 1 - cy)) + 0.5) * r.pitch_mm;
+        const Eigen::Vector3d normal(normals[3 * (cy * r.width + cx)], normals[3 * (cy * r.width + cx) + 1], normals[3 * (cy * r.width + cx) + 2]);
+        if (!support_on_raster(view.direction[t], normal, view.distance[t] / lf.camera->focal_px, edge_x, edge_y)) continue;
         const double x = pixel->x() - 0.5, y = pixel->y() - 0.5;
         const long x0 = static_cast<long>(std::floor(x)), y0 = static_cast<long>(std::floor(y));
         if (x0 < 0 || y0 < 0 || x0 + 1 >= static_cast<long>(f.width) || y0 + 1 >= static_cast<long>(f.height)) continue;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <array>
 #include <map>
+#include <span>
 
 #include "fit/geometry/height_comparison.hpp"
 #include "fit/svbrdf/svbrdf_material.hpp"
@@ -177,6 +178,72 @@ SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, c
   }
   result.smooth = sums[0].out, result.all = sums[1].out;
   return result;
+}
+
+SpecularColourRecovery compare_specular_colour(const ScanResult& scan, const Material& truth) {
+  const auto* true_rep = dynamic_cast<const SvbrdfWard*>(&truth.primary());
+  const auto* fit_rep = dynamic_cast<const SvbrdfWard*>(&scan.material.primary());
+  if (!true_rep || !fit_rep) throw InputError("comparison: the specular colour needs a Lambert + Ward truth and scan");
+  const HeightRaster& r = scan.geometry.raster;
+  const Heightfield& hf = truth.heightfield;
+  const auto d65 = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), true_rep->grid());
+  const auto d65_fit = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), fit_rep->grid());
+  const std::vector<float>* flag = nullptr;
+  for (const AuxiliaryMap& a : scan.material.auxiliary)
+    if (a.name == "fit_flag") flag = &a.values;
+  auto mean_and_cv = [](std::span<const float> v) {
+    double sum = 0, sum2 = 0;
+    for (float x : v) sum += x, sum2 += double(x) * x;
+    const double n = static_cast<double>(v.size()), mean = sum / n;
+    return std::pair{mean, mean > 0 ? std::sqrt(std::max(sum2 / n - mean * mean, 0.0)) / mean : 0.0};
+  };
+  constexpr double kLobe = 0.01;
+  struct RegionSums {
+    std::size_t texels = 0, lobes = 0, truth_lobes = 0;
+    std::vector<double> cv, de;
+  };
+  std::map<std::uint16_t, RegionSums> regions;
+  SpecularColourRecovery out;
+  std::size_t over_half = 0, lobe_on_free = 0, border_filled = 0, inside = 0, inside_filled = 0;
+  for (std::size_t y = 0; y < r.height; ++y)
+    for (std::size_t x = 0; x < r.width; ++x) {
+      const std::size_t t = y * r.width + x;
+      const double u = (r.origin_x_mm + static_cast<double>(x) * r.pitch_mm + 0.5 * hf.extent_x()) / hf.pitch();
+      const double v = (r.origin_y_mm + static_cast<double>(y) * r.pitch_mm + 0.5 * hf.extent_y()) / hf.pitch();
+      if (u < 0 || v < 0 || u > static_cast<double>(hf.width() - 1) || v > static_cast<double>(hf.height() - 1)) continue;
+      const std::size_t tx = static_cast<std::size_t>(std::lround(u)), ty = static_cast<std::size_t>(std::lround(v)), tt = ty * hf.width() + tx;
+      const auto ks = fit_rep->basis(x, y, 1), true_ks = true_rep->basis(tx, ty, 1);
+      const auto [mean, cv] = mean_and_cv(ks);
+      const double true_mean = mean_and_cv(true_ks).first;
+      const bool lobe = mean > kLobe, true_lobe = true_mean > kLobe;
+      const bool on_border = x == 0 || y == 0 || x + 1 == r.width || y + 1 == r.height;
+      const bool filled = flag && (*flag)[t] == 1.0f;
+      if (on_border) ++out.border_texels, border_filled += filled;
+      else ++inside, inside_filled += filled;
+      if (lobe) ++out.lobe_texels, over_half += cv > 0.5;
+      if (true_mean == 0) ++out.lobe_free_truth_texels, lobe_on_free += lobe;
+      RegionSums& rs = regions[truth.regions.empty() ? 0 : truth.regions[tt]];
+      ++rs.texels, rs.lobes += lobe, rs.truth_lobes += true_lobe;
+      if (lobe) rs.cv.push_back(cv);
+      if (lobe && true_lobe) {
+        const Eigen::Vector3d xyz_true = d65.xyz(std::vector<double>(true_ks.begin(), true_ks.end()));
+        Eigen::Vector3d xyz_fit = d65_fit.xyz(std::vector<double>(ks.begin(), ks.end()));
+        if (xyz_fit.y() > 0) xyz_fit *= xyz_true.y() / xyz_fit.y();
+        rs.de.push_back(delta_e_2000(xyz_to_lab(xyz_true, d65.white), xyz_to_lab(xyz_fit, d65_fit.white)));
+      }
+    }
+  auto share = [](std::size_t part, std::size_t whole) { return whole ? static_cast<double>(part) / static_cast<double>(whole) : 0.0; };
+  out.ks_cv_over_half_fraction = share(over_half, out.lobe_texels);
+  out.lobe_on_lobe_free_fraction = share(lobe_on_free, out.lobe_free_truth_texels);
+  out.border_filled_fraction = share(border_filled, out.border_texels), out.inside_filled_fraction = share(inside_filled, inside);
+  for (auto& [index, rs] : regions) {
+    if (index >= truth.region_names.size() || truth.region_names[index] == "none") continue;
+    double de = 0;
+    for (double e : rs.de) de += e;
+    out.regions.push_back({truth.region_names[index], rs.texels, 2 * rs.truth_lobes > rs.texels, share(rs.lobes, rs.texels), median(rs.cv, 0.0),
+                           rs.de.empty() ? NAN : de / static_cast<double>(rs.de.size())});
+  }
+  return out;
 }
 
 }  // namespace spax

@@ -40,6 +40,32 @@ struct SvbrdfComparison {
   double smooth_deg = 0;
 };
 
+// The scan's specular colour against the truth's, over every scanned texel that lies on the truth
+// (its nearest truth texel): whether highlights have a colour or noise, lobes the truth does not
+// have, each region's highlight colour, and fits that failed on the raster's border. A texel
+// "has a lobe" where its mean ks over the grid exceeds 0.01.
+struct SpecularColourRecovery {
+  std::size_t lobe_texels = 0;             // scanned texels with a lobe
+  double ks_cv_over_half_fraction = 0;     // of those, the share whose ks varies over the grid by a coefficient of variation > 0.5
+  std::size_t lobe_free_truth_texels = 0;  // texels whose truth has no lobe (ks 0)
+  double lobe_on_lobe_free_fraction = 0;   // of those, the share the scan gave a lobe
+  std::size_t border_texels = 0;
+  double border_filled_fraction = 0, inside_filled_fraction = 0;  // fit_flag 1 (own fit failed) on the outer rows and columns, and inside
+  struct Region {
+    std::string name;
+    std::size_t texels = 0;
+    bool truth_has_lobe = false;  // most of its truth texels have one
+    double lobe_fraction = 0;     // the share of its scanned texels with a lobe
+    double ks_cv_median = 0;      // over its scanned lobes
+    // Where both have a lobe: CIEDE2000 of ks as a reflectance under D65 (CIE 1931), the scan's
+    // scaled to the truth's luminance first: the highlight's colour, not its strength (which
+    // trades against F0 under Fresnel).
+    double ks_dE00_mean = 0;
+  };
+  std::vector<Region> regions;
+};
+SpecularColourRecovery compare_specular_colour(const ScanResult& scan, const Material& truth);
+
 // Texels compared: fitted ones (flag 0) with height confidence ≥ 0.5, 2 texels inside the
 // truth's border. The truth's texel is the nearest to the raster cell's position.
 SvbrdfComparison compare_svbrdf(const ScanResult& scan, const Material& truth, const Capture& capture, double smooth_deg = 1.0);

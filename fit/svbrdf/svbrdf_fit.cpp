@@ -1,10 +1,12 @@
 #include "fit/svbrdf/svbrdf_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include "fit/svbrdf/photometric_stereo.hpp"
 #include "spectral/bytes.hpp"
@@ -24,6 +26,7 @@ constexpr double kShadowed = 0.5, kShadowResidual = 0.3;  // a sample under half
 // The least spreads of the priors (so a cluster whose few seeding fits agree does not pin its
 // texels): 1 % in α, 0.01 in ks, 0.05 in logit F0.
 constexpr double kMinAlphaSpread = 0.01, kMinKsSpread = 0.01, kMinF0Spread = 0.05;
+constexpr double kConductorFloor = 0.2;  // a coloured lobe's least band ks, as a share of its largest
 
 double logit_of(double p) {
   const double q = std::clamp(p, 1e-6, 1 - 1e-6);
@@ -54,6 +57,14 @@ std::vector<float> texel_features(const SampleStore& store, const PhotometricNor
     }
   });
   return f;
+}
+
+// Whether per-band ks could be a conductor's: a metal reflects in every visible band (gold and
+// copper keep over a third of their red reflectance in the blue), so a lobe that is bright in one
+// band and near zero in another is a misfit (an offset in a dark band, relief), not a colour.
+bool conductor_like(const std::vector<double>& ks) {
+  const auto [lo, hi] = std::minmax_element(ks.begin(), ks.end());
+  return !ks.empty() && *hi > 0 && *lo >= kConductorFloor * *hi;
 }
 
 struct TexelFitter {
@@ -120,6 +131,36 @@ struct TexelFitter {
     return best;
   }
 
+  // Of a fit with a lobe per band, the same samples fitted from its shape with one neutral lobe and
+  // with Lambert alone: the lowest BIC (ward_bic). A seeding candidate (`expected` nullopt) weighs
+  // the three alike. A texel takes its cluster's lobe (`expected`, whose shape the cluster gives)
+  // unless another has a BIC lower by options.strong_evidence, and never a coloured lobe when its
+  // cluster's is not (a conductor is a material, not a texel: one band's misfit in a matte
+  // cluster must not paint a glint). Without options.choose_lobe, the fit as given.
+  std::pair<WardTexelFit, LobeColour> chosen_lobe(WardTexelFit given, const WardFitSettings& set, std::optional<LobeColour> expected) {
+    if (!options.choose_lobe || !std::isfinite(given.cost)) return {std::move(given), set.lobe};
+    double used = 0;
+    for (double s : obs.scale) used += s > 0;
+    std::array<WardTexelFit, 3> fits;
+    fits[2] = std::move(given);
+    double best_score = INFINITY;
+    LobeColour best = expected.value_or(LobeColour::coloured);
+    for (LobeColour lobe : {LobeColour::none, LobeColour::neutral, LobeColour::coloured}) {
+      if (lobe == LobeColour::coloured && expected && *expected != LobeColour::coloured) continue;
+      WardFitSettings s = set;
+      s.lobe = lobe;
+      WardTexelFit& f = fits[static_cast<std::size_t>(lobe)];
+      if (lobe != LobeColour::coloured) f = fit_ward_texel(obs, fits[2].shape, s, work);
+      if (!std::isfinite(f.cost)) continue;
+      if (lobe == LobeColour::coloured && !conductor_like(f.ks)) continue;
+      f.rel_rms = used > 0 ? std::sqrt(f.data_cost / used) : 0.0;
+      const bool clusters = expected && lobe == *expected;
+      const double score = ward_bic(obs, f, s, clusters) + (expected && !clusters ? options.strong_evidence : 0.0);
+      if (score < best_score) best_score = score, best = lobe;  // ties: the simpler model
+    }
+    return {std::move(fits[static_cast<std::size_t>(best)]), best};
+  }
+
   // Once more without the samples far darker than the fit predicts (shadows the height raster
   // missed: light blocked by relief it does not resolve), if there are any.
   WardTexelFit without_unseen_shadows(WardTexelFit best, const WardFitSettings& set) {
@@ -158,6 +199,7 @@ struct SeedFit {
   WardShape shape;
   double rel_rms;
   std::vector<double> ks;
+  LobeColour lobe = LobeColour::coloured;
 };
 
 // A candidate's fit from generic isotropic starts (nullopt if implausible).
@@ -166,7 +208,8 @@ std::optional<SeedFit> seed_fit(std::size_t t, const Eigen::Vector3d& normal, Te
   for (double alpha : {0.03, 0.1, 0.3}) starts.push_back({ward_frame(normal, 0), alpha, alpha, 0.1});
   const WardTexelFit f = fitter.best_fit(t, starts, fitter.options.ward);
   if (!plausible(f, normal)) return std::nullopt;
-  return SeedFit{f.shape, f.rel_rms, f.ks};
+  const auto [chosen, lobe] = fitter.chosen_lobe(f, fitter.options.ward, std::nullopt);
+  return SeedFit{chosen.shape, chosen.rel_rms, chosen.ks, lobe};
 }
 
 // The seed from its candidates' fits: the better-fitting half (texels on sub-texel relief fit
@@ -179,8 +222,10 @@ ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
   std::vector<double> lax, lay, f0;
   std::vector<std::vector<double>> ks(bands);
   double c2 = 0, s2 = 0;
+  std::array<std::size_t, 3> votes{};
   for (const SeedFit& c : fits) {
     if (c.rel_rms > cut) continue;
+    ++votes[static_cast<std::size_t>(c.lobe)];
     for (std::size_t b = 0; b < bands; ++b) ks[b].push_back(c.ks[b]);
     lax.push_back(std::log(c.shape.alpha_x)), lay.push_back(std::log(c.shape.alpha_y)), f0.push_back(c.shape.f0);
     const double phi = ward_shape_phi(c.shape);
@@ -195,6 +240,13 @@ ClusterSeed seed_of(const std::vector<SeedFit>& fits, std::size_t bands) {
   for (double v : lay) d_alpha.push_back(std::abs(v - std::log(seed.shape.alpha_y)));
   for (double v : f0) d_f0.push_back(std::abs(logit_of(v) - logit_of(seed.shape.f0)));
   for (auto& k : ks) seed.ks.push_back(median(k, 0.0));
+  // The lobe most of them chose (ties: the simpler), and with it the ks prior's colour.
+  seed.lobe = fits.empty() ? LobeColour::coloured : LobeColour::none;
+  for (LobeColour lobe : {LobeColour::neutral, LobeColour::coloured})
+    if (votes[static_cast<std::size_t>(lobe)] > votes[static_cast<std::size_t>(seed.lobe)]) seed.lobe = lobe;
+  if (seed.lobe == LobeColour::none) std::fill(seed.ks.begin(), seed.ks.end(), 0.0);
+  if (seed.lobe == LobeColour::neutral && !seed.ks.empty())
+    std::fill(seed.ks.begin(), seed.ks.end(), std::accumulate(seed.ks.begin(), seed.ks.end(), 0.0) / static_cast<double>(seed.ks.size()));
   for (std::size_t b = 0; b < bands; ++b)
     for (double v : ks[b]) d_ks.push_back(std::abs(v - seed.ks[b]));
   constexpr double kMadToSigma = 1.4826;
@@ -265,6 +317,13 @@ WardFitSettings prior_settings(const ClusterSeed& seed, const SvbrdfFitOptions& 
   return set;
 }
 
+// A filled texel's settings: its seed's lobe colour (no priors: it is evaluated, not fitted).
+WardFitSettings filled_settings(const ClusterSeed& seed, const SvbrdfFitOptions& options) {
+  WardFitSettings set = options.ward;
+  if (options.choose_lobe) set.lobe = seed.lobe;
+  return set;
+}
+
 // The per-texel fit of one tile's texels (global indices first …): from each seed of its
 // cluster, with the priors toward that seed, keeping the lowest cost (priors included); a texel
 // whose fit is implausible or whose residual is far above its seed's typical one takes the seed's
@@ -280,6 +339,7 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
   r.width = store.width, r.height = store.height, r.bands = bands;
   r.shape.assign(n, WardShape{}), r.kd.assign(n * bands, 0.0f), r.ks.assign(n * bands, 0.0f);
   r.rel_rms.assign(n, 0.0f), r.iterations.assign(n, 0), r.flag.assign(n, kTexelUnseen), r.cluster.assign(n, -1);
+  r.lobe.assign(n, static_cast<std::uint8_t>(LobeColour::none));
   std::vector<WardFitSettings> settings;  // per seed, once (they hold the seed's ks prior per band)
   for (const ClusterSeed& seed : seeds) settings.push_back(prior_settings(seed, options));
   const std::size_t batch = 4096;  // progress between batches
@@ -315,12 +375,16 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
           if (WardTexelFit g = fit_ward_texel(fitter.obs, f.shape, set, fitter.work); std::isfinite(g.cost) && g.rel_rms <= f.rel_rms) f = std::move(g);
         }
         f = options.robust_outliers ? fitter.without_outliers(std::move(f), set, options.outlier_sigmas) : fitter.without_unseen_shadows(std::move(f), set);
+        LobeColour lobe = set.lobe;
+        std::tie(f, lobe) = fitter.chosen_lobe(std::move(f), set, seed.lobe);
         r.flag[i] = kTexelFitted, r.cluster[i] = static_cast<std::int32_t>(chosen);
         if (!plausible(f, normal) || f.rel_rms > 4 * seed.rel_rms + 0.02) {
           fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
-          f = evaluate_ward_shape(fitter.obs, starts_of(seed, normal).front(), options.ward, fitter.work);
-          f.iterations = 0, r.flag[i] = kTexelFilled;
+          const WardFitSettings fill = filled_settings(seed, options);
+          f = evaluate_ward_shape(fitter.obs, starts_of(seed, normal).front(), fill, fitter.work);
+          f.iterations = 0, r.flag[i] = kTexelFilled, lobe = fill.lobe;
         }
+        r.lobe[i] = static_cast<std::uint8_t>(lobe);
         r.shape[i] = f.shape, r.rel_rms[i] = static_cast<float>(f.rel_rms), r.iterations[i] = static_cast<std::uint16_t>(std::min(f.iterations, 65535));
         for (std::size_t band = 0; band < bands; ++band) r.kd[i * bands + band] = static_cast<float>(f.kd[band]), r.ks[i * bands + band] = static_cast<float>(f.ks[band]);
       }
@@ -339,7 +403,8 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
       if (r.flag[i] != kTexelFilled) continue;
       const std::size_t x = i % width, y = (first + i) / width;  // y: the row in the whole raster
       fitter.obs.assign(store.of(i), bands, options.ward.epsilon);
-      WardTexelFit best = evaluate_ward_shape(fitter.obs, r.shape[i], options.ward, fitter.work);
+      const WardFitSettings fill = filled_settings(seeds[static_cast<std::size_t>(r.cluster[i])], options);
+      WardTexelFit best = evaluate_ward_shape(fitter.obs, r.shape[i], fill, fitter.work);
       bool better = false;
       for (std::size_t ny = y > 0 ? y - 1 : 0; ny <= y; ++ny)
         for (std::size_t nx = x > 0 ? x - 1 : 0; nx <= std::min(x + 1, width - 1); ++nx) {
@@ -347,7 +412,7 @@ SvbrdfFitResult fit_tile(const SampleStore& store, std::size_t first, const std:
           if (g == first + i) continue;
           const bool here = g >= first;
           if ((here ? r.flag[g - first] : above.flag[g]) != kTexelFitted) continue;
-          WardTexelFit fit = evaluate_ward_shape(fitter.obs, here ? r.shape[g - first] : above.shape[g], options.ward, fitter.work);
+          WardTexelFit fit = evaluate_ward_shape(fitter.obs, here ? r.shape[g - first] : above.shape[g], fill, fitter.work);
           if (fit.cost < best.cost) best = std::move(fit), better = true;
         }
       if (!better) continue;
@@ -368,6 +433,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
   r.width = samples.width, r.height = samples.height, r.bands = bands;
   r.shape.assign(texels, WardShape{}), r.kd.assign(texels * bands, 0.0f), r.ks.assign(texels * bands, 0.0f);
   r.rel_rms.assign(texels, 0.0f), r.iterations.assign(texels, 0), r.flag.assign(texels, kTexelUnseen), r.cluster.assign(texels, -1);
+  r.lobe.assign(texels, static_cast<std::uint8_t>(LobeColour::none));
   auto tile_rows = [&](std::size_t tile) {
     const std::size_t begin = tile * samples.rows_per_tile;
     return std::pair{begin, std::min(samples.height, begin + samples.rows_per_tile)};
@@ -457,7 +523,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
       if (!f) continue;
       put_all(bytes, std::vector<double>(f->shape.frame.data(), f->shape.frame.data() + 9));
       put(bytes, f->shape.alpha_x), put(bytes, f->shape.alpha_y), put(bytes, f->shape.f0), put(bytes, f->rel_rms);
-      put(bytes, static_cast<std::uint64_t>(f->ks.size())), put_all(bytes, f->ks);
+      put(bytes, static_cast<std::uint64_t>(f->ks.size())), put_all(bytes, f->ks), put(bytes, static_cast<std::uint8_t>(f->lobe));
     }
     return bytes;
   };
@@ -470,6 +536,7 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
       std::copy(frame.begin(), frame.end(), f.shape.frame.data());
       f.shape.alpha_x = in.get<double>(), f.shape.alpha_y = in.get<double>(), f.shape.f0 = in.get<double>(), f.rel_rms = in.get<double>();
       f.ks = in.get_all<double>(in.get<std::uint64_t>());
+      f.lobe = static_cast<LobeColour>(in.get<std::uint8_t>());
       candidate_fits[q] = std::move(f);
     }
   });
@@ -478,6 +545,11 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
     std::vector<SeedFit> fits;
     for (std::size_t q = 0; q < candidates.size(); ++q)
       if (candidate_fits[q] && clusters.label[candidates[q]] == static_cast<std::int32_t>(c)) fits.push_back(*candidate_fits[q]);
+    // Where most of a cluster's candidates show a lobe, the few whose samples show none (on
+    // relief, in shadow) would seed a Lambert group of a glossy material: they are left out.
+    const std::size_t lobe_free = static_cast<std::size_t>(std::count_if(fits.begin(), fits.end(), [](const SeedFit& f) { return f.lobe == LobeColour::none; }));
+    if (options.choose_lobe && 2 * lobe_free < fits.size())
+      fits.erase(std::remove_if(fits.begin(), fits.end(), [](const SeedFit& f) { return f.lobe == LobeColour::none; }), fits.end());
     for (ClusterSeed& seed : seeds_of(fits, bands)) {
       seed.cluster = c;
       seeds_of_cluster[c].push_back(r.seeds.size()), r.seeds.push_back(std::move(seed));
@@ -493,11 +565,11 @@ SvbrdfFitResult fit_svbrdf(const TiledSamples& samples, const SvbrdfFitOptions& 
   auto place = [&](std::size_t tile, const SvbrdfFitResult& slice) {
     const auto [row_begin, row_end] = tile_rows(tile);
     const std::size_t first = row_begin * width, count = (row_end - row_begin) * width;
-    if (slice.width != width || slice.height != row_end - row_begin || slice.bands != bands || slice.shape.size() != count)
+    if (slice.width != width || slice.height != row_end - row_begin || slice.bands != bands || slice.shape.size() != count || slice.lobe.size() != count)
       throw InputError("SVBRDF fit: the saved tile " + std::to_string(tile) + " does not match this fit; remove the checkpoint folder");
     for (std::size_t t = 0; t < count; ++t) {
       r.shape[first + t] = slice.shape[t], r.rel_rms[first + t] = slice.rel_rms[t], r.iterations[first + t] = slice.iterations[t], r.flag[first + t] = slice.flag[t];
-      r.cluster[first + t] = slice.cluster[t];
+      r.cluster[first + t] = slice.cluster[t], r.lobe[first + t] = slice.lobe[t];
       for (std::size_t b = 0; b < bands; ++b) r.kd[(first + t) * bands + b] = slice.kd[t * bands + b], r.ks[(first + t) * bands + b] = slice.ks[t * bands + b];
     }
     in_r[tile] = 1, done += count;

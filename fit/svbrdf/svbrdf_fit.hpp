@@ -21,7 +21,7 @@ namespace spax {
 enum TexelFitFlag : std::uint8_t {
   kTexelFitted = 0,
   kTexelFilled = 1,  // its own fit failed (diverged, off its normal, residual far above its cluster's): its seed's lobe or a fitted neighbour's, whichever explains its samples better
-  kTexelUnseen = 2,  // too few samples (never lit or never seen): the cluster's lobe, or nothing
+  kTexelUnseen = 2,  // too few samples (never lit or seen, or every pixel seeing it reaches past the raster's edge): the nearest texel's values
   kTexelOutside = 3, // not part of the object (outside a single view's mask): black, not filled
   kTexelSpatialOutlier = 4,  // fitted, but agrees with none of its neighbours (fit/svbrdf/spatial_outliers.hpp)
 };
@@ -38,6 +38,9 @@ struct ClusterSeed {
   // Robust standard deviations of its seeding fits' ln α (αx and αy pooled), ks (bands pooled)
   // and logit F0: how much the material varies, which sets how hard it pulls its texels.
   double alpha_spread = 0, ks_spread = 0, f0_spread = 0;
+  // The lobe its seeding fits support (the most common choice of their better half, by BIC):
+  // a texel of the cluster takes a richer one only on strong evidence of its own.
+  LobeColour lobe = LobeColour::coloured;
 };
 
 struct SvbrdfFitOptions {
@@ -60,6 +63,11 @@ struct SvbrdfFitOptions {
   // most a quarter of them. Off: only samples far darker than predicted by fixed margins.
   bool robust_outliers = false;
   double outlier_sigmas = 3.0;
+  // The lobe's colour chosen per texel by evidence (ward_bic): Lambert alone, a neutral lobe or a
+  // coloured one, a lobe richer than its cluster's needing a BIC lower by `strong_evidence` (10:
+  // "very strong", Kass & Raftery 1995). Off: every texel coloured, as options.ward.lobe says.
+  bool choose_lobe = true;
+  double strong_evidence = 10;
 };
 
 struct SvbrdfFitResult {
@@ -70,6 +78,7 @@ struct SvbrdfFitResult {
   std::vector<std::uint16_t> iterations;
   std::vector<std::uint8_t> flag;    // TexelFitFlag
   std::vector<std::int32_t> cluster; // per texel, the seed it was fitted from (an index into seeds); −1: none
+  std::vector<std::uint8_t> lobe;    // per texel, its LobeColour
   std::vector<ClusterSeed> seeds;
   std::vector<std::size_t> tiles_left;  // neither saved before nor assigned to this run (FitCheckpoint::assigned)
   std::array<double, 3> pass_seconds{};  // of the three passes (the third's until its barrier)

@@ -51,7 +51,11 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
         const bool outside = fit.flag[t] == kTexelOutside;
         for (std::size_t k = 0; k < nb; ++k)
           kd(static_cast<Eigen::Index>(k)) = outside ? 0.0 : fit.kd[s * nb + k], ks(static_cast<Eigen::Index>(k)) = outside ? 0.0 : fit.ks[s * nb + k];
-        const Eigen::VectorXd kd_spectrum = reconstruction.reconstruct(kd), ks_spectrum = reconstruction.reconstruct(ks);
+        // A neutral lobe's ks is the same in every band, and so at every wavelength: exactly flat,
+        // not the reconstruction's smoothest spectrum through equal band values.
+        const bool neutral = !outside && !fit.lobe.empty() && fit.lobe[s] == static_cast<std::uint8_t>(LobeColour::neutral);
+        const Eigen::VectorXd kd_spectrum = reconstruction.reconstruct(kd);
+        const Eigen::VectorXd ks_spectrum = neutral ? Eigen::VectorXd::Constant(static_cast<Eigen::Index>(grid.count), ks.mean()) : reconstruction.reconstruct(ks);
         for (std::size_t k = 0; k < grid.count; ++k)
           svbrdf->kd[t * grid.count + k] = static_cast<float>(kd_spectrum(static_cast<Eigen::Index>(k))),
                                       svbrdf->ks[t * grid.count + k] = static_cast<float>(ks_spectrum(static_cast<Eigen::Index>(k)));
@@ -80,8 +84,13 @@ Material svbrdf_material(const SvbrdfFitResult& fit, const HeightRaster& raster,
   for (std::size_t t = 0; t < texels; ++t) residual[t] = fit.rel_rms[t], iterations[t] = fit.iterations[t], cluster[t] = static_cast<float>(fit.cluster[t]);
   m.auxiliary.push_back({"fit_residual", "RMS relative residual of the texel's samples", std::move(residual)});
   m.auxiliary.push_back({"fit_iterations", "Levenberg-Marquardt iterations (0: not fitted itself)", std::move(iterations)});
-  m.auxiliary.push_back({"fit_flag", "0 fitted, 1 filled from its cluster (own fit failed), 2 unseen (nearest fitted texel), 3 outside the object (black), 4 agrees with none of its 8 neighbours (kept as fitted unless filled from the nearest texel that is not one)", std::move(flag)});
+  m.auxiliary.push_back({"fit_flag", "0 fitted, 1 filled from its cluster (own fit failed), 2 unseen (too few samples: never lit or seen, or every pixel that sees it reaches past the raster's edge; the nearest fitted texel's values), 3 outside the object (black), 4 agrees with none of its 8 neighbours (kept as fitted unless filled from the nearest texel that is not one)", std::move(flag)});
   m.auxiliary.push_back({"fit_cluster", "appearance cluster (-1: none)", std::move(cluster)});
+  if (!fit.lobe.empty()) {
+    std::vector<float> lobe(texels);
+    for (std::size_t t = 0; t < texels; ++t) lobe[t] = fit.flag[t] == kTexelOutside ? 0.0f : static_cast<float>(fit.lobe[static_cast<std::size_t>(source[t] >= 0 ? source[t] : 0)]);
+    m.auxiliary.push_back({"fit_lobe", "the lobe the texel's samples support (BIC): 0 none (Lambert), 1 neutral (one ks for every band, a dielectric), 2 coloured (ks per band, a conductor)", std::move(lobe)});
+  }
   m.metadata["origin_mm"] = std::to_string(raster.origin_x_mm) + " " + std::to_string(raster.origin_y_mm);
   return m;
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "render/brdf/local_frame.hpp"
 
@@ -57,6 +58,35 @@ struct BandSums {
   }
   double cost() const { return mm + kd * kd * aa + ks * ks * ss + 2 * kd * ks * as - 2 * kd * am - 2 * ks * sm; }
 };
+
+// One ks shared by every band (LobeColour::neutral), each band's kd free: the linear least squares
+// of all bands at once. kd_b eliminated, ks = Σ (sm − as·am/aa) / Σ (ss − as²/aa) (plus the
+// ridge toward `k0`); a band whose kd would go negative keeps kd = 0 and its sums whole (an
+// active set, at most one round per band). Returns ks.
+double solve_shared_ks(std::vector<BandSums>& bands, double ks_max, double ridge, double k0) {
+  std::vector<char> kd_free(bands.size());
+  for (std::size_t b = 0; b < bands.size(); ++b) kd_free[b] = bands[b].aa > 0;
+  double ks = 0;
+  for (std::size_t round = 0; round <= bands.size(); ++round) {
+    double num = ridge * k0, den = ridge;
+    for (std::size_t b = 0; b < bands.size(); ++b) {
+      const BandSums& s = bands[b];
+      if (kd_free[b]) num += s.sm - s.as * s.am / s.aa, den += s.ss - s.as * s.as / s.aa;
+      else num += s.sm, den += s.ss;
+    }
+    ks = den > 1e-300 ? std::clamp(num / den, 0.0, ks_max) : 0.0;
+    bool changed = false;
+    for (std::size_t b = 0; b < bands.size(); ++b)
+      if (kd_free[b] && bands[b].am - ks * bands[b].as < 0) kd_free[b] = 0, changed = true;
+    if (!changed) break;
+  }
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    BandSums& s = bands[b];
+    s.kd = kd_free[b] ? std::max((s.am - ks * s.as) / s.aa, 0.0) : 0.0, s.ks = ks;
+    s.use_kd = kd_free[b] && s.kd > 0, s.use_ks = ks > 0 && ks < ks_max;
+  }
+  return ks;
+}
 
 struct Evaluation {
   double cost = INFINITY, data_cost = INFINITY;
@@ -120,17 +150,26 @@ void evaluate(const WardObservations& obs, const State& st, const WardFitSetting
   }
   const double w2 = set.prior_weight * set.prior_weight, wk2 = set.ks_prior_weight * set.ks_prior_weight;
   // The ks prior is a ridge in each band's sums (so the projection below sees it too); the
-  // data cost leaves its term out.
+  // data cost leaves its term out. A neutral lobe's is one ridge toward the prior's mean ks.
   const bool ks_prior = wk2 > 0 && set.prior_ks.size() == ev.bands.size();
+  const double ks_max = set.lobe == LobeColour::none ? 0.0 : set.max_ks;
   ev.cost = ev.data_cost = 0;
-  for (std::size_t band = 0; band < ev.bands.size(); ++band) {
-    BandSums& b = ev.bands[band];
-    const double k0 = ks_prior ? set.prior_ks[band] : 0.0;
-    if (ks_prior) b.ss += wk2, b.sm += wk2 * k0, b.mm += wk2 * k0 * k0;
-    b.solve(set.max_ks);
-    const double c = std::max(b.cost(), 0.0);
-    ev.cost += c;
-    ev.data_cost += ks_prior ? std::max(c - wk2 * (b.ks - k0) * (b.ks - k0), 0.0) : c;
+  if (set.lobe == LobeColour::neutral) {
+    double k0 = 0;
+    if (ks_prior) k0 = std::accumulate(set.prior_ks.begin(), set.prior_ks.end(), 0.0) / static_cast<double>(set.prior_ks.size());
+    const double ks = solve_shared_ks(ev.bands, ks_max, ks_prior ? wk2 : 0.0, k0);
+    for (const BandSums& b : ev.bands) ev.data_cost += std::max(b.cost(), 0.0);
+    ev.cost = ev.data_cost + (ks_prior ? wk2 * (ks - k0) * (ks - k0) : 0.0);
+  } else {
+    for (std::size_t band = 0; band < ev.bands.size(); ++band) {
+      BandSums& b = ev.bands[band];
+      const double k0 = ks_prior ? set.prior_ks[band] : 0.0;
+      if (ks_prior) b.ss += wk2, b.sm += wk2 * k0, b.mm += wk2 * k0 * k0;
+      b.solve(ks_max);
+      const double c = std::max(b.cost(), 0.0);
+      ev.cost += c;
+      ev.data_cost += ks_prior ? std::max(c - wk2 * (b.ks - k0) * (b.ks - k0), 0.0) : c;
+    }
   }
   const double pax = st.log_ax - std::log(set.prior.alpha_x), pay = st.log_ay - std::log(set.prior.alpha_y);
   const double pq = set.fresnel ? st.q - logit(set.prior.f0) : 0.0, wq2 = set.f0_prior_weight * set.f0_prior_weight;
@@ -166,7 +205,27 @@ void normal_equations(const WardObservations& obs, const State& st, const WardFi
     gb.col(0) += g * row.a, gb.col(1) += g * row.s;
   }
   ev.hessian = ev.hessian.selfadjointView<Eigen::Lower>();
-  for (std::size_t band = 0; band < obs.bands; ++band) {  // the projection onto the free columns
+  const bool shared_ks = set.lobe == LobeColour::neutral && !ev.bands.empty() && ev.bands.front().use_ks;
+  if (shared_ks) {
+    // The projection onto the free columns when one ks column spans every band: AᵀA has the free
+    // kd's aa on its diagonal, their as against the shared column, and Σ ss (with the ridge) in its corner.
+    std::vector<std::size_t> free_kd;
+    for (std::size_t band = 0; band < obs.bands; ++band)
+      if (ev.bands[band].use_kd) free_kd.push_back(band);
+    const Eigen::Index m = static_cast<Eigen::Index>(free_kd.size()) + 1;
+    Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(m, m), gat(kParams, m);
+    gat.col(m - 1).setZero();
+    const double wk2 = set.ks_prior_weight * set.ks_prior_weight;
+    ata(m - 1, m - 1) = set.prior_ks.size() == ev.bands.size() ? wk2 : 0.0;
+    for (std::size_t band = 0; band < obs.bands; ++band) ata(m - 1, m - 1) += ev.bands[band].ss, gat.col(m - 1) += ga(band).col(1);
+    for (Eigen::Index j = 0; j + 1 < m; ++j) {
+      const BandSums& b = ev.bands[free_kd[static_cast<std::size_t>(j)]];
+      ata(j, j) = b.aa, ata(j, m - 1) = ata(m - 1, j) = b.as;
+      gat.col(j) = ga(free_kd[static_cast<std::size_t>(j)]).col(0);
+    }
+    ev.hessian -= gat * ata.ldlt().solve(gat.transpose());
+  }
+  for (std::size_t band = 0; band < obs.bands && !shared_ks; ++band) {  // the projection onto the free columns
     const BandSums& b = ev.bands[band];
     const auto gb = ga(band);
     if (b.use_kd && b.use_ks) {
@@ -208,7 +267,7 @@ WardTexelFit result_of(const State& st, const Evaluation& ev, std::size_t sample
     out.shape.frame.col(0) = b, out.shape.frame.col(1) = -t;
   }
   for (const BandSums& b : ev.bands) out.kd.push_back(b.kd), out.ks.push_back(b.ks);
-  out.cost = ev.cost;
+  out.cost = ev.cost, out.data_cost = ev.data_cost;
   out.rel_rms = samples ? std::sqrt(ev.data_cost / static_cast<double>(samples)) : 0.0;
   return out;
 }
@@ -307,6 +366,19 @@ double ward_model_value(const WardShape& shape, double kd, double ks, const Ward
   double spec = M_PI * WardLobe{shape.alpha_x, shape.alpha_y, set.variant}.eval(i, o);
   if (set.fresnel) spec *= schlick_fresnel(shape.f0, i.dot((i + o).normalized()));
   return i.z() * (kd + ks * spec);
+}
+
+double ward_bic(const WardObservations& obs, const WardTexelFit& fit, const WardFitSettings& set, bool shape_given) {
+  double n = 0;
+  for (double s : obs.scale) n += s > 0;
+  if (n < 2 || !std::isfinite(fit.data_cost)) return INFINITY;
+  const double bands = static_cast<double>(obs.bands);
+  double p = bands + (set.fit_normal ? 2 : 0);
+  if (set.lobe != LobeColour::none) {
+    if (!shape_given) p += (set.isotropic ? 1 : 3) + (set.fresnel ? 1 : 0);  // ln αx (and ln αy, φ), F0
+    p += set.lobe == LobeColour::neutral ? 1 : bands;
+  }
+  return n * std::log(std::max(fit.data_cost, 1e-300) / n) + p * std::log(n);
 }
 
 double ward_shape_phi(const WardShape& shape) {

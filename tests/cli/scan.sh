@@ -10,8 +10,55 @@ grep -q "120x120 texels at 1.000 mm, 5 bands" "$T/log" || fail "summary: $(cat "
 json_check "$T/fit.json" 'j["texels"] == 14400 and j["bands"] == ["white", "f400", "f500", "f600", "f700"] and j["fit"]["fitted"] > 10000'
 json_check "$T/fit.json" 'j["fit"]["fitted"] + j["fit"]["filled"] + j["fit"]["unseen"] == 14400 and 0 < j["fit"]["median_rel_residual"] < 0.2'
 json_check "$T/fit.json" 'set(j["seconds"]) == {"calibration", "geometry", "samples", "fit", "material"} and {s["cluster"] for s in j["fit"]["seeds"]} == set(range(8))'
+json_check "$T/fit.json" 'sum(j["fit"]["lobes"].values()) == j["fit"]["fitted"] + j["fit"]["filled"] and min(j["fit"]["lobes"].values()) > 0'
+# The highlights' colour against the simulated truth, region by region (issue 44): the matte
+# terracotta gets no lobe, every glaze a neutral one (ks flat over the spectrum: the light's
+# colour), the brushed brass a coloured one shaped like the truth's; no failed fits on the border.
+"$PY" - "$T/m.spax" "$T/cap/truth.spax" "$(dirname "$0")/../format_spec" <<'PY' || fail "the scan's highlight colours"
+import sys
+import numpy as np
+sys.path.insert(0, sys.argv[3])
+from spec_reader import read_spax
+_, scan = read_spax(sys.argv[1])
+manifest, truth = read_spax(sys.argv[2])
+names = {int(r.get("index")): r.get("name") for r in manifest.iter("region")}
+ks, lobe, flag = scan["ks"].astype(float), scan["fit_lobe"][..., 0], scan["fit_flag"][..., 0]
+h, w = ks.shape[:2]
+th, tw = truth["regions"].shape[:2]
+# The truth's texel nearest each scanned one (both span the tile; the scan's centres 1 mm apart).
+ty = np.clip(np.rint((np.arange(h) + 0.5) / h * th - 0.5).astype(int), 0, th - 1)
+tx = np.clip(np.rint((np.arange(w) + 0.5) / w * tw - 0.5).astype(int), 0, tw - 1)
+region = truth["regions"][..., 0][np.ix_(ty, tx)]
+true_ks = truth["ks"].astype(float)[np.ix_(ty, tx)]
+mean = ks.mean(2)
+cv = ks.std(2) / np.maximum(mean, 1e-12)
+inner = np.zeros((h, w), bool)
+inner[3:-3, 3:-3] = True  # texels whose footprint lies inside one region
+for index, name in names.items():
+    sel = (region == index) & inner
+    if sel.sum() < 20:
+        continue
+    has = mean[sel] > 0.01
+    print(name, sel.sum(), "lobes %.3f" % has.mean(), "CV median %.3f" % np.median(cv[sel][has]) if has.any() else "")
+    if name == "terracotta":
+        assert has.mean() < 0.05, (name, has.mean())
+    elif name == "brushed-metal":
+        assert has.mean() > 0.9 and np.median(cv[sel][has]) > 0.2, name
+        shape = np.corrcoef(ks[sel][has].mean(0), true_ks[sel].mean(0))[0, 1]
+        # 0.90 here: the reconstruction falls toward 0 beyond the outermost filters (400, 700 nm)
+        assert shape > 0.85, (name, shape)
+    else:  # 12 white LEDs leave some glaze texels no sample near the highlight: Lambert by BIC
+        assert has.mean() > 0.6, name
+        # At 96² the small manganese glaze (156 texels) shares a cluster with the dark brass and
+        # takes its coloured lobe (in spax demo's 272² capture it is neutral): not checked here.
+        if sel.sum() > 500:
+            assert np.median(cv[sel][has]) < 0.01, name
+border = np.ones((h, w), bool)
+border[1:-1, 1:-1] = False
+assert (flag[border] == 1).mean() < 0.05, ("failed fits on the border", (flag[border] == 1).mean())
+PY
 "$SPAX" info "$T/m.spax" >"$T/info" || fail "spax info"
-for map in fit_residual fit_iterations fit_flag fit_cluster kd ks alpha phi f0 normal; do grep -q "$map" "$T/info" || fail "no $map map: $(cat "$T/info")"; done
+for map in fit_residual fit_iterations fit_flag fit_cluster fit_lobe kd ks alpha phi f0 normal; do grep -q "$map" "$T/info" || fail "no $map map: $(cat "$T/info")"; done
 # Through EXR maps and back, the fit maps included, byte for byte.
 "$SPAX" convert "$T/m.spax" "$T/maps" && "$SPAX" convert "$T/maps" "$T/back.spax" || fail "convert the scan to EXR maps and back"
 cmp -s "$T/m.spax" "$T/back.spax" || fail "the scan's .spax → EXR maps → .spax is not the same file"
