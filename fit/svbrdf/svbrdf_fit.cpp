@@ -161,6 +161,45 @@ struct TexelFitter {
     return {std::move(fits[static_cast<std::size_t>(best)]), best};
   }
 
+  // Of the three lobes, the one that best predicts samples it was not fitted to: four folds by
+  // light direction (a light's bands fall in one fold), each model refitted from `given`'s shape
+  // on the other three and its squared relative errors summed on the held-out fold (ties, to a
+  // millionth: the simpler). For a cluster's seeding candidates: with a dozen lights an information criterion
+  // lets a lobe fitted to misfit (relief, inter-reflection, a dark band's offset) win; a
+  // prediction of unseen light does not.
+  LobeColour held_out_lobe(const WardTexelFit& given, const WardFitSettings& set) {
+    constexpr int kFolds = 4;
+    const std::size_t n = obs.size();
+    const std::vector<double> scale = obs.scale;
+    std::vector<int> fold(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto q = [](double v) { return static_cast<std::uint64_t>(std::llround(v * 1e4) + (1 << 20)); };
+      const std::uint64_t h = q(obs.wi[k].x()) * 73856093u ^ q(obs.wi[k].y()) * 19349663u ^ q(obs.wi[k].z()) * 83492791u;
+      fold[k] = static_cast<int>(h % kFolds);
+    }
+    double best = INFINITY;
+    LobeColour chosen = LobeColour::none;
+    for (LobeColour lobe : {LobeColour::none, LobeColour::neutral, LobeColour::coloured}) {
+      WardFitSettings s = set;
+      s.lobe = lobe;
+      double error = 0;
+      bool usable = true;
+      for (int q = 0; q < kFolds && usable; ++q) {
+        for (std::size_t k = 0; k < n; ++k) obs.scale[k] = fold[k] == q ? 0.0 : scale[k];
+        const WardTexelFit f = fit_ward_texel(obs, given.shape, s, work);
+        usable = std::isfinite(f.cost) && (lobe != LobeColour::coloured || conductor_like(f.ks));
+        for (std::size_t k = 0; k < n && usable; ++k) {
+          if (fold[k] != q || scale[k] <= 0) continue;
+          const double r = (obs.value[k] - ward_model_value(f.shape, f.kd[obs.band[k]], f.ks[obs.band[k]], s, obs.wi[k], obs.wo[k])) * scale[k];
+          error += r * r;
+        }
+      }
+      obs.scale = scale;
+      if (usable && error < best * (1 - 1e-6)) best = error, chosen = lobe;  // the richer must predict better, not equal (one band: coloured is neutral)
+    }
+    return chosen;
+  }
+
   // Once more without the samples far darker than the fit predicts (shadows the height raster
   // missed: light blocked by relief it does not resolve), if there are any.
   WardTexelFit without_unseen_shadows(WardTexelFit best, const WardFitSettings& set) {
@@ -208,7 +247,16 @@ std::optional<SeedFit> seed_fit(std::size_t t, const Eigen::Vector3d& normal, Te
   for (double alpha : {0.03, 0.1, 0.3}) starts.push_back({ward_frame(normal, 0), alpha, alpha, 0.1});
   const WardTexelFit f = fitter.best_fit(t, starts, fitter.options.ward);
   if (!plausible(f, normal)) return std::nullopt;
-  const auto [chosen, lobe] = fitter.chosen_lobe(f, fitter.options.ward, std::nullopt);
+  if (!fitter.options.choose_lobe) return SeedFit{f.shape, f.rel_rms, f.ks, fitter.options.ward.lobe};
+  const LobeColour lobe = fitter.held_out_lobe(f, fitter.options.ward);
+  WardFitSettings set = fitter.options.ward;
+  set.lobe = lobe;
+  WardTexelFit chosen = lobe == LobeColour::coloured ? f : fit_ward_texel(fitter.obs, f.shape, set, fitter.work);
+  if (lobe != LobeColour::coloured) {
+    double used = 0;
+    for (double s : fitter.obs.scale) used += s > 0;
+    chosen.rel_rms = used > 0 ? std::sqrt(chosen.data_cost / used) : 0.0;
+  }
   return SeedFit{chosen.shape, chosen.rel_rms, chosen.ks, lobe};
 }
 
