@@ -38,8 +38,8 @@ struct ClusterSeed {
   // Robust standard deviations of its seeding fits' ln α (αx and αy pooled), ks (bands pooled)
   // and logit F0: how much the material varies, which sets how hard it pulls its texels.
   double alpha_spread = 0, ks_spread = 0, f0_spread = 0;
-  // The lobe its seeding fits support (the most common choice of their better half, by BIC):
-  // a texel of the cluster takes a richer one only on strong evidence of its own.
+  // The lobe its seeding fits support (the most common choice of their better half, each by
+  // held-out prediction): a texel of the cluster takes another only on strong evidence of its own.
   LobeColour lobe = LobeColour::coloured;
 };
 
@@ -63,9 +63,11 @@ struct SvbrdfFitOptions {
   // most a quarter of them. Off: only samples far darker than predicted by fixed margins.
   bool robust_outliers = false;
   double outlier_sigmas = 3.0;
-  // The lobe's colour chosen per texel by evidence (ward_bic): Lambert alone, a neutral lobe or a
-  // coloured one, a lobe richer than its cluster's needing a BIC lower by `strong_evidence` (10:
-  // "very strong", Kass & Raftery 1995). Off: every texel coloured, as options.ward.lobe says.
+  // The lobe's colour chosen by evidence: Lambert alone, a neutral lobe or a coloured one. A
+  // cluster takes its seeding fits' majority, each choosing by four-fold held-out error over its
+  // light directions; a texel keeps its cluster's unless another model's BIC (ward_bic) is lower
+  // by `strong_evidence` (10: "very strong", Kass & Raftery 1995), and turns coloured only in a
+  // coloured cluster. Off: every texel as options.ward.lobe says (per band by default).
   bool choose_lobe = true;
   double strong_evidence = 10;
 };
