@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "fit/work/rank_share.hpp"
+#include "fit/share/rank_share.hpp"
 
 namespace spax {
 class SvbrdfWard;

@@ -96,7 +96,7 @@ std::optional<Shard> parse_shard(const Args& args, ScanOptions& options) {
 }
 
 // Under mpirun -n N: the ranks share the geometry's views and the fit's first two passes by tile
-// (fit/work/rank_share), then take the fit's tiles in turn as each finishes one, costliest first (a
+// (fit/share/rank_share), then take the fit's tiles in turn as each finishes one, costliest first (a
 // claim file per tile in the shared tile folder, so a slow tile does not hold up the others), every
 // rank having checked that all read the same capture with the same options; rank 0 reads the
 // others' tiles back after the barrier, the other ranks stop there. Threads: each rank's cores (as mpirun or srun bound it)

@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "fit/work/rank_share.hpp"
+#include "fit/share/rank_share.hpp"
 
 namespace spax {
 

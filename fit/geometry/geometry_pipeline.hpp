@@ -7,7 +7,7 @@
 #include "fit/frames/capture_calibration.hpp"
 #include "fit/geometry/gray_code_decode.hpp"
 #include "fit/geometry/height_from_points.hpp"
-#include "fit/work/rank_share.hpp"
+#include "fit/share/rank_share.hpp"
 #include "fit/geometry/triangulation.hpp"
 
 namespace spax {

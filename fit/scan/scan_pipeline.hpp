@@ -12,7 +12,7 @@
 #include "fit/frames/capture_calibration.hpp"
 #include "fit/calibration/device_calibration.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
-#include "fit/work/rank_share.hpp"
+#include "fit/share/rank_share.hpp"
 #include "fit/samples/sample_store.hpp"
 #include "fit/svbrdf/svbrdf_fit.hpp"
 #include "render/material/material.hpp"

@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "fit/work/rank_share.hpp"
+#include "fit/share/rank_share.hpp"
 #include "fit/samples/sample_store.hpp"
 #include "fit/svbrdf/texel_clustering.hpp"
 #include "fit/svbrdf/ward_texel_fit.hpp"

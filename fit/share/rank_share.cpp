@@ -1,4 +1,4 @@
-#include "fit/work/rank_share.hpp"
+#include "fit/share/rank_share.hpp"
 
 #include <algorithm>
 #include <stdexcept>
