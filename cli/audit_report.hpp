@@ -27,7 +27,7 @@ struct AuditJob {
   std::string rgb_method;  // as given
 };
 std::vector<OptionSpec> audit_option_specs();
-AuditJob parse_audit_job(const Args& args);
+AuditJob parse_audit_job(const Args& args, bool object = false);
 // The audit of a material; `patches` for charts (the JSON says "patches" rather than "regions").
 AuditReport audit_report(const Material& material, const std::string& shown_as, bool patches, const AuditJob& job);
 void write_audit_report(const std::filesystem::path& directory, const AuditReport& report);

@@ -34,9 +34,10 @@ int run_view(const std::vector<std::string>& argv);
 int run_fit_brdf(const std::vector<std::string>& argv);
 
 // Shared by render and audit.
-Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity);
+// `object`: for a whole object (lights and views from any side, its own defaults).
+Light parse_light(const std::string& text, const SampledSpectrum& spd, double intensity, bool object = false);
 RgbMethod parse_rgb_method(const std::string& text);
-Camera parse_camera(const Args& args, std::size_t default_size);
+Camera parse_camera(const Args& args, std::size_t default_size, bool object = false);
 // --filter bilinear|nearest and --spp N (1..256) into options; default_spp when --spp is not given.
 void parse_sampling(const Args& args, RenderOptions& options, unsigned default_spp);
 
@@ -48,7 +49,7 @@ struct RenderJob {
   RenderOptions options;
 };
 std::vector<OptionSpec> render_option_specs();
-RenderJob parse_render_job(const Args& args, unsigned default_spp);
+RenderJob parse_render_job(const Args& args, unsigned default_spp, bool object = false);
 ChannelImage render_channels(const RenderResult& result, bool alpha);
 
 // Shared text of `spax help`.

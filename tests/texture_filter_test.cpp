@@ -11,7 +11,7 @@
 #include "render/scene/renderer.hpp"
 #include "render/material/svbrdf_resample.hpp"
 #include "render/material/svbrdf_ward.hpp"
-#include "render/scene/texel_footprint.hpp"
+#include "render/material/texel_footprint.hpp"
 #include "spectral/illuminant.hpp"
 
 using namespace spax;

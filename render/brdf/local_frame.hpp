@@ -36,6 +36,19 @@ inline LocalFrame LocalFrame::rotated(double phi) const {
   return {c * tangent + s * bitangent, -s * tangent + c * bitangent, normal};
 }
 
+// The rotation taking unit a to unit b by the shortest arc, applied to x (Rodrigues' formula with
+// v = a × b, cos = a · b; undefined for a = −b, which shading normals of one surface never are).
+inline Vec3 rotate_between(const Vec3& a, const Vec3& b, const Vec3& x) {
+  const Vec3 v = a.cross(b);
+  const double c = a.dot(b);
+  return c * x + v.cross(x) + v * (v.dot(x) / (1 + c));
+}
+
+// The frame turned by that rotation.
+inline LocalFrame rotate_between(const Vec3& a, const Vec3& b, const LocalFrame& f) {
+  return {rotate_between(a, b, f.tangent), rotate_between(a, b, f.bitangent), rotate_between(a, b, f.normal)};
+}
+
 // Direction of spherical angles (theta from z, phi from x toward y).
 inline Vec3 spherical_direction(double theta, double phi) {
   return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};

@@ -18,13 +18,7 @@ namespace {
 const WavelengthGrid kTileGrid = WavelengthGrid::range(380, 780, 10);
 const WavelengthGrid kChartGrid = WavelengthGrid::range(380, 780, 5);
 
-// Smooth, bounded pigment reflectances from the sRGB colour a conservator would name them by.
-std::vector<double> pigment(const Eigen::Vector3d& srgb_linear) {
-  static const RgbUpsampler upsampler(ReflectanceToRgb::make(
-      RgbSpace::by_name("srgb"), TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), kTileGrid)));
-  const Spectrum s = upsampler.fit(srgb_linear).spectrum.to_spectrum(kTileGrid);
-  return {s.values().begin(), s.values().end()};
-}
+std::vector<double> pigment(const Eigen::Vector3d& srgb_linear) { return builtin_pigment(srgb_linear); }
 
 double smoothstep(double e0, double e1, double x) {
   const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
@@ -184,6 +178,16 @@ Material make_chart(const BuiltinOptions& options) {
 }
 
 }  // namespace
+
+const WavelengthGrid& builtin_grid() { return kTileGrid; }
+
+// Smooth, bounded pigment reflectances from the sRGB colour a conservator would name them by.
+std::vector<double> builtin_pigment(const Eigen::Vector3d& srgb_linear) {
+  static const RgbUpsampler upsampler(ReflectanceToRgb::make(
+      RgbSpace::by_name("srgb"), TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), kTileGrid)));
+  const Spectrum s = upsampler.fit(srgb_linear).spectrum.to_spectrum(kTileGrid);
+  return {s.values().begin(), s.values().end()};
+}
 
 MetamericPair tile_metameric_pair() {
   const std::vector<double> original = pigment({0.10, 0.32, 0.12});

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/material/heightfield_surface.hpp"
+#include "render/material/object_surface.hpp"
 #include "spectral/color_spaces.hpp"
 #include "spectral/delta_e.hpp"
 
@@ -24,8 +26,10 @@ DeltaEStats delta_e_stats(std::vector<float> v) {
 }
 
 
-std::vector<IlluminantAudit> audit_material(const Material& material, const std::vector<SampledSpectrum>& illuminants,
-                                            const AuditOptions& options) {
+std::vector<IlluminantAudit> audit_surface(const AppearanceSurface& surface, const std::vector<SampledSpectrum>& illuminants,
+                                           const AuditOptions& options) {
+  const std::vector<std::uint16_t>& regions = surface.regions();
+  const std::vector<std::string>& region_names = surface.region_names();
   std::vector<IlluminantAudit> out;
   const double renders = 2.0 * static_cast<double>(illuminants.size());
   for (const SampledSpectrum& spd : illuminants) {
@@ -46,19 +50,19 @@ std::vector<IlluminantAudit> audit_material(const Material& material, const std:
     IlluminantAudit a;
     a.name = spd.name;
     a.spd = spd;
-    a.spectral = render(material, options.camera, {light}, spectral_options);
-    a.rgb = render(material, options.camera, {light}, rgb_options);
+    a.spectral = render(surface, options.camera, {light}, spectral_options);
+    a.rgb = render(surface, options.camera, {light}, rgb_options);
     const std::size_t pixels = a.spectral.xyz.size();
     a.delta_e.assign(pixels, 0.f);
     a.valid.assign(pixels, false);
-    std::vector<std::vector<float>> per_region(material.region_names.size());
+    std::vector<std::vector<float>> per_region(region_names.size());
     std::vector<float> all;
     const Eigen::Vector3d white = a.spectral.white;  // the same reference white for both renders
     for (std::size_t p = 0; p < pixels; ++p) {
       const int t = a.spectral.texel[p];
       if (t < 0 || a.spectral.coverage[p] < 1) continue;  // the background blended in
-      const std::size_t region = material.regions.empty() ? 0 : material.regions[static_cast<std::size_t>(t)];
-      if (material.region_names.size() > region && material.region_names[region] == "none") continue;
+      const std::size_t region = regions.empty() ? 0 : regions[static_cast<std::size_t>(t)];
+      if (region_names.size() > region && region_names[region] == "none") continue;
       if (a.spectral.mixed[p]) continue;  // the filter mixes two regions' spectra: neither's
       const Eigen::Vector3d lab_s = xyz_to_lab(a.spectral.xyz[p].cast<double>(), white);
       const Eigen::Vector3d lab_r = xyz_to_lab(a.rgb.xyz[p].cast<double>(), white);
@@ -70,10 +74,18 @@ std::vector<IlluminantAudit> audit_material(const Material& material, const std:
     }
     a.stats = delta_e_stats(all);
     for (std::size_t r = 0; r < per_region.size(); ++r)
-      if (material.region_names[r] != "none") a.regions.push_back({material.region_names[r], delta_e_stats(per_region[r])});
+      if (region_names[r] != "none") a.regions.push_back({region_names[r], delta_e_stats(per_region[r])});
     out.push_back(std::move(a));
   }
   return out;
+}
+
+std::vector<IlluminantAudit> audit_material(const Material& material, const std::vector<SampledSpectrum>& illuminants, const AuditOptions& options) {
+  return audit_surface(HeightfieldSurface(material), illuminants, options);
+}
+
+std::vector<IlluminantAudit> audit_object(const Object& object, const std::vector<SampledSpectrum>& illuminants, const AuditOptions& options) {
+  return audit_surface(ObjectSurface(object), illuminants, options);
 }
 
 }  // namespace spax

@@ -1,5 +1,6 @@
 // The colour audit: the same scene rendered spectrally (the reference) and by an RGB pipeline
-// under each illuminant, compared pixel by pixel in CIEDE2000, overall and per region.
+// under each illuminant, compared pixel by pixel in CIEDE2000, overall and per region; for a flat
+// material or a whole object alike.
 #pragma once
 #include <string>
 #include <vector>
@@ -42,7 +43,10 @@ struct AuditOptions {
 };
 
 // One audit per illuminant SPD, in the given order. Regions named "none" are left out.
+std::vector<IlluminantAudit> audit_surface(const AppearanceSurface& surface, const std::vector<SampledSpectrum>& illuminants,
+                                           const AuditOptions& options);
 std::vector<IlluminantAudit> audit_material(const Material& material, const std::vector<SampledSpectrum>& illuminants,
                                             const AuditOptions& options);
+std::vector<IlluminantAudit> audit_object(const Object& object, const std::vector<SampledSpectrum>& illuminants, const AuditOptions& options);
 
 }  // namespace spax

@@ -5,7 +5,8 @@
 #include <cmath>
 
 #include "render/scene/pixel_samples.hpp"
-#include "render/scene/texel_footprint.hpp"
+#include "render/material/heightfield_surface.hpp"
+#include "render/material/object_surface.hpp"
 #include "spectral/colorimetry.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
@@ -54,42 +55,6 @@ LightSample sample_light(const Light& light, const Vec3& p) {
   const Vec3 d = light.position - p;
   const double r = d.norm();
   return {d / r, light.intensity / (r * r), r};
-}
-
-// The rotation taking unit a to unit b by the shortest arc, applied to x (Rodrigues' formula with
-// v = a × b, cos = a · b; a = −b never happens here: both face up).
-Vec3 rotate_between(const Vec3& a, const Vec3& b, const Vec3& x) {
-  const Vec3 v = a.cross(b);
-  const double c = a.dot(b);
-  return c * x + v.cross(x) + v * (v.dot(x) / (1 + c));
-}
-
-// The frame in which each texel of a footprint is evaluated at (u, v). A texel's normal map is
-// relative to the surface frame at its own sample (as the fit wrote it), so its shading normal
-// is the direction N = F(n_map) with F that frame; between texels the shading normal is the
-// bilinear mix of the texels' N, normalised, as the geometric normal is of the samples' normals
-// (Phong's interpolation); each texel is evaluated in its own frame turned by the rotation from
-// its N to that mix. A normal map without detail gives the smooth geometric normal exactly, and
-// a scan whose normal maps cancel a noisy heightfield's slopes shades smoothly between texels.
-// Nearest: the frame at the hit, as before filtering existed.
-void surface_frames(const Heightfield& hf, const Representation& rep, double u, double v, const TexelFootprint& footprint, TextureFilter filter,
-                    LocalFrame* frames) {
-  if (filter == TextureFilter::Nearest) {
-    frames[0] = LocalFrame::from_normal(hf.normal_at(u, v));
-    return;
-  }
-  Vec3 shading[4], mix = Vec3::Zero();
-  for (int f = 0; f < footprint.count; ++f) {
-    const std::size_t x = footprint.texel[f] % hf.width(), y = footprint.texel[f] / hf.width();
-    frames[f] = LocalFrame::from_normal(hf.sample_normal(x, y));
-    shading[f] = frames[f].to_world(rep.shading_normal(x, y));
-    mix += footprint.weight[f] * shading[f];
-  }
-  mix.normalize();
-  for (int f = 0; f < footprint.count; ++f) {
-    LocalFrame& F = frames[f];
-    F = {rotate_between(shading[f], mix, F.tangent), rotate_between(shading[f], mix, F.bitangent), rotate_between(shading[f], mix, F.normal)};
-  }
 }
 
 }  // namespace
@@ -170,15 +135,9 @@ Eigen::Vector3d light_white(const SampledSpectrum& spd, const WavelengthGrid& gr
   return spd_weights(spd, grid, observer).white;
 }
 
-RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights,
-                    const RenderOptions& options) {
-  const Heightfield& hf = material.heightfield;
-  validate_scene(camera, lights, hf);
-  const Representation& rep = material.primary();
-  if (rep.width() != hf.width() || rep.height() != hf.height())
-    throw InputError("material '" + material.name + "': maps are " + std::to_string(rep.width()) + "x" +
-                     std::to_string(rep.height()) + " but the heightfield is " + std::to_string(hf.width()) + "x" +
-                     std::to_string(hf.height()));
+RenderResult render(const AppearanceSurface& surface, const Camera& camera, const std::vector<Light>& lights, const RenderOptions& options) {
+  validate_scene(camera, lights, surface);
+  const Representation& rep = surface.representation();
   const Observer& observer = options.observer ? *options.observer : Observer::cie1931();
   const WavelengthGrid& grid = rep.grid();
   const std::size_t bands = grid.count, nb = rep.basis_count(), texels = rep.width() * rep.height();
@@ -203,10 +162,13 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
   result.xyz.assign(camera.width * camera.height, Eigen::Vector3f::Zero());
   result.texel.assign(camera.width * camera.height, -1);
   result.white.setZero();
-  const Vec3 centre(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), 0.0);
+  // The reference white: a flat diffuser at the centre of the heightfield's base, or for an
+  // object one at its centre facing each light.
+  const TriangleMesh::Box box = surface.bounds();
+  const Vec3 centre = surface.closed() ? Vec3(0.5 * (box.low + box.high)) : Vec3(0.5 * (box.low.x() + box.high.x()), 0.5 * (box.low.y() + box.high.y()), 0.0);
   for (std::size_t l = 0; l < lights.size(); ++l) {
     const LightSample ls = sample_light(lights[l], centre);
-    result.white += ls.irradiance * std::max(0.0, ls.direction.z()) * spds[light_spd[l]].white;
+    result.white += ls.irradiance * (surface.closed() ? 1.0 : std::max(0.0, ls.direction.z())) * spds[light_spd[l]].white;
   }
 
   std::vector<Eigen::Vector3d> cmf_step(bands);  // x̄, ȳ, z̄ × Δλ on the material grid
@@ -214,14 +176,13 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
     cmf_step[k] = grid.step * Eigen::Vector3d(observer.xbar.at(grid[k], Extrapolation::Zero),
                                               observer.ybar.at(grid[k], Extrapolation::Zero),
                                               observer.zbar.at(grid[k], Extrapolation::Zero));
-  const CameraRays rays(camera, hf);
+  const CameraRays rays(camera, box);
   const unsigned spp = std::max(options.samples_per_pixel, 1u);
   result.coverage.assign(camera.width * camera.height, 0.f);
   result.mixed.assign(camera.width * camera.height, 0);
-  if (!material.regions.empty() && material.regions.size() != texels)
-    throw InputError("material '" + material.name + "': its region map has " + std::to_string(material.regions.size()) + " texels, not " + std::to_string(texels));
+  const std::vector<std::uint16_t>& regions = surface.regions();
   std::atomic<std::size_t> rows_done{0};
-  const double epsilon = 1e-4 * hf.pitch();
+  const double epsilon = surface.epsilon();
   parallel_for(
       camera.height,
       [&](std::size_t row_begin, std::size_t row_end) {
@@ -229,27 +190,25 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
         // XYZ of the point the ray hits, under every light; its nearest texel, or −1 for a miss.
         // `region`: the region every filtered texel so far lies in (−1 before the first, −2 mixed).
         const auto shade = [&](const Ray& ray, Eigen::Vector3d& xyz, int& region) -> std::int32_t {
-          const auto hit = hf.intersect(ray, 0.0, INFINITY);
+          const auto hit = surface.intersect(ray, options.filter);
           if (!hit) return -1;
-          const TexelFootprint footprint = texel_footprint(hit->u, hit->v, hf.width(), hf.height(), options.filter);
-          if (!material.regions.empty())
+          const TexelFootprint& footprint = hit->footprint;
+          if (!regions.empty())
             for (int f = 0; f < footprint.count; ++f) {
-              const int r = material.regions[footprint.texel[f]];
+              const int r = regions[footprint.texel[f]];
               region = region == -1 || region == r ? r : -2;
             }
-          const Vec3 n = hf.normal_at(hit->u, hit->v), view = -ray.direction.normalized();
-          // The frame each filtered texel is evaluated in (surface_frames).
-          LocalFrame frames[4];
-          surface_frames(hf, rep, hit->u, hit->v, footprint, options.filter, frames);
+          const Vec3& n = hit->normal;
+          const Vec3 view = -ray.direction.normalized();
           if (options.mode == RenderMode::SpectralBruteForce) std::fill(spectrum.begin(), spectrum.end(), 0.0);
           for (std::size_t l = 0; l < lights.size(); ++l) {
             const LightSample ls = sample_light(lights[l], hit->position);
             const double cos_i = ls.direction.dot(n);
             if (cos_i <= 0) continue;
-            if (options.shadows && hf.occluded({hit->position + epsilon * n, ls.direction}, epsilon, ls.distance)) continue;
+            if (options.shadows && surface.occluded({hit->position + epsilon * hit->offset_normal, ls.direction}, ls.distance)) continue;
             for (int f = 0; f < footprint.count; ++f) {
-              const std::size_t t = footprint.texel[f], tx = t % hf.width(), ty = t / hf.width();
-              rep.weights(tx, ty, frames[f].to_local(ls.direction), frames[f].to_local(view), c);
+              const std::size_t t = footprint.texel[f], tx = t % rep.width(), ty = t / rep.width();
+              rep.weights(tx, ty, hit->frames[f].to_local(ls.direction), hit->frames[f].to_local(view), c);
               // π: a white diffuser at normal incidence has Y = intensity
               const double g = M_PI * ls.irradiance * cos_i * footprint.weight[f];
               if (options.mode == RenderMode::SpectralBruteForce) {
@@ -266,9 +225,7 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
           }
           if (options.mode == RenderMode::SpectralBruteForce)
             for (std::size_t k = 0; k < bands; ++k) xyz += spectrum[k] * cmf_step[k];
-          const std::size_t x = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->u)), hf.width() - 1);
-          const std::size_t y = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->v)), hf.height() - 1);
-          return static_cast<std::int32_t>(y * hf.width() + x);
+          return hit->texel;
         };
         for (std::size_t py = row_begin; py < row_end; ++py) {
           for (std::size_t px = 0; px < camera.width; ++px) {
@@ -296,6 +253,14 @@ RenderResult render(const Material& material, const Camera& camera, const std::v
       },
       options.threads ? options.threads : default_thread_count());
   return result;
+}
+
+RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights, const RenderOptions& options) {
+  return render(HeightfieldSurface(material), camera, lights, options);
+}
+
+RenderResult render(const Object& object, const Camera& camera, const std::vector<Light>& lights, const RenderOptions& options) {
+  return render(ObjectSurface(object), camera, lights, options);
 }
 
 }  // namespace spax

@@ -1,5 +1,5 @@
-// The relighting renderer: rays against the exact heightfield, shadows from it, direct light
-// from each light, integrated to XYZ. Spectral mode is exact; RGB mode reproduces an RGB
+// The relighting renderer: rays against a surface (the exact heightfield of a flat sample, or an
+// object's mesh through Embree), shadows from it, direct light from each light, integrated to XYZ. Spectral mode is exact; RGB mode reproduces an RGB
 // pipeline (naive or prefiltered) in the chosen RGB space.
 #pragma once
 #include <cstdint>
@@ -8,7 +8,10 @@
 
 #include <Eigen/Core>
 
+#include "render/material/appearance_surface.hpp"
 #include "render/material/material.hpp"
+#include "render/material/object.hpp"
+#include "render/material/texel_footprint.hpp"
 #include "render/scene/scene.hpp"
 #include "spectral/observer.hpp"
 #include "spectral/rgb_space.hpp"
@@ -26,11 +29,6 @@ enum class RenderMode {
 // Eydelberg-Vileshin 2002): material RGB is taken under the first light's SPD and divided by
 // that light's RGB, which makes one bounce of that light exact.
 enum class RgbMethod { Naive, Prefiltered };
-
-// What a point between texels shows. Bilinear: the BRDF of the four texels around it, weighted
-// bilinearly (their responses, each with its own lobe, so the spectral fast path stays exact);
-// Nearest: the nearest texel's.
-enum class TextureFilter { Bilinear, Nearest };
 
 struct RenderOptions {
   RenderMode mode = RenderMode::Spectral;
@@ -61,8 +59,10 @@ struct RenderResult {
   Eigen::Vector3d white;
 };
 
-RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights,
-                    const RenderOptions& options = {});
+RenderResult render(const AppearanceSurface& surface, const Camera& camera, const std::vector<Light>& lights, const RenderOptions& options = {});
+// A flat sample (its heightfield) or a whole object (its mesh, through Embree).
+RenderResult render(const Material& material, const Camera& camera, const std::vector<Light>& lights, const RenderOptions& options = {});
+RenderResult render(const Object& object, const Camera& camera, const std::vector<Light>& lights, const RenderOptions& options = {});
 
 // The fast path's per-texel triples: for each light SPD (normalised to Y = 1 over the material's
 // grid) and texel, the XYZ of each basis spectrum under it; in RGB mode the RGB pipeline's

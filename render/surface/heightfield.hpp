@@ -6,13 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "render/brdf/local_frame.hpp"
+#include "render/surface/ray.hpp"
 
 namespace spax {
-
-struct Ray {
-  Vec3 origin, direction;  // direction need not be unit length; t is in its units
-};
 
 struct SurfaceHit {
   double t;

@@ -1,4 +1,4 @@
-#include "render/scene/texel_footprint.hpp"
+#include "render/material/texel_footprint.hpp"
 
 #include <algorithm>
 #include <cmath>

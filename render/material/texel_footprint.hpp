@@ -1,11 +1,13 @@
-// Which texels a point between texel centres shows, and with what weights: the renderer's
-// texture filter. Texel (x, y) sits on height sample (x, y), so (u, v) are texel units.
+// Which texels a point between texel centres shows, and with what weights: the texture filter
+// of the renderer and the virtual scanner. (u, v) are in texel units: texel (x, y) at (x, y).
 #pragma once
 #include <cstddef>
 
-#include "render/scene/renderer.hpp"
-
 namespace spax {
+
+// Bilinear: the four texels around the point, weighted bilinearly (their responses, each with
+// its own lobe, so the spectral fast path stays exact); Nearest: the nearest texel's.
+enum class TextureFilter { Bilinear, Nearest };
 
 struct TexelFootprint {
   std::size_t texel[4];  // texel-major indices y · width + x

@@ -1,0 +1,22 @@
+// Resolving an OBJECT argument: builtin:vase, builtin:sphere, builtin:tile-mesh (--resolution,
+// --seed) or a mesh file (.ply, .obj, .glb, .gltf, … through assimp) with its units, up axis and
+// the models of its regions (--mesh-units, --mesh-size, --mesh-up, --assign).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "render/material/object.hpp"
+
+namespace spax::cli {
+
+// Whether a MATERIAL argument names an object: a built-in object or a mesh file by its extension.
+bool is_object_argument(const std::string& argument);
+// The options load_object reads (beside material_options()' --resolution and --seed).
+std::vector<OptionSpec> object_options();
+extern const char kObjectSourceHelp[];
+Object load_object(const std::string& argument, const Args& args);
+// InputError when an object option is given for something that is not an object.
+void reject_object_options(const std::string& argument, const Args& args);
+
+}  // namespace spax::cli
