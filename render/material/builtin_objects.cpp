@@ -209,16 +209,21 @@ Object make_sphere(const BuiltinObjectOptions& options) {
 
 }  // namespace
 
-Object object_from_heightfield(const Material& material) {
+Object object_from_heightfield(const Material& material, std::size_t subdivision) {
   const Heightfield& hf = material.heightfield;
-  const std::size_t w = hf.width(), h = hf.height();
+  if (subdivision == 0) subdivision = std::clamp<std::size_t>((512 + hf.width() - 2) / (hf.width() - 1), 1, 8);
+  // Vertices on the bilinear surface at `subdivision` steps per cell, so the mesh converges to
+  // the heightfield (bilinear height and normal at each vertex; texel units u = i / subdivision).
+  const std::size_t w = (hf.width() - 1) * subdivision + 1, h = (hf.height() - 1) * subdivision + 1;
+  const double step = 1.0 / static_cast<double>(subdivision);
   TriangleMesh mesh;
   const Vec3 centre(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), 0);  // sits centred on the z axis
   for (std::size_t j = 0; j < h; ++j)
     for (std::size_t i = 0; i < w; ++i) {
-      mesh.positions.push_back((Vec3(static_cast<double>(i) * hf.pitch(), static_cast<double>(j) * hf.pitch(), hf.at(i, j)) - centre).cast<float>());
-      mesh.normals.push_back(hf.sample_normal(i, j).cast<float>());
-      mesh.uvs.emplace_back(static_cast<float>(i) / static_cast<float>(w - 1), static_cast<float>(j) / static_cast<float>(h - 1));
+      const double u = static_cast<double>(i) * step, v = static_cast<double>(j) * step;
+      mesh.positions.push_back((Vec3(u * hf.pitch(), v * hf.pitch(), hf.height_at(u, v)) - centre).cast<float>());
+      mesh.normals.push_back(hf.normal_at(u, v).cast<float>());
+      mesh.uvs.emplace_back(static_cast<float>(u / static_cast<double>(hf.width() - 1)), static_cast<float>(v / static_cast<double>(hf.height() - 1)));
       const Vec3f n = mesh.normals.back();
       mesh.tangents.push_back((Vec3f::UnitX() - n.x() * n).normalized());
     }

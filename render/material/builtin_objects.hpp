@@ -19,8 +19,10 @@ struct BuiltinObjectOptions {
 
 Object builtin_object(const std::string& name, const BuiltinObjectOptions& options = {});
 std::vector<std::string> builtin_object_names();
-// The tile's heightfield and texels as a mesh: two triangles per cell, normals and UVs from its
-// samples, tangents along +x (the heightfield's frame), the same regions.
-Object object_from_heightfield(const Material& material);
+// A heightfield and its texels as a mesh: its bilinear surface sampled `subdivision` times per
+// cell (0: enough for about 512 steps per side, at most 8), two triangles per step, the
+// heightfield's normals and texel coordinates at each vertex, tangents along +x (the
+// heightfield's frame), the same regions.
+Object object_from_heightfield(const Material& material, std::size_t subdivision = 0);
 
 }  // namespace spax
