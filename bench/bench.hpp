@@ -7,6 +7,7 @@ namespace spax::bench {
 
 int colorimetry(int argc, char** argv);
 int relight(int argc, char** argv);
+int rays(int argc, char** argv);
 int format(int argc, char** argv);
 int simulate(int argc, char** argv);
 int hdr(int argc, char** argv);

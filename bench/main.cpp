@@ -27,6 +27,7 @@ const Entry kBenches[] = {
      spax::bench::scan},
     {"calibrate", "camera calibration from holder-marker corners (256², 8 steps): Ceres against OpenCV's calibrateCamera, same corners, same model",
      spax::bench::calibrate},
+    {"rays", "Embree rays per second on builtin:vase and a 1024² render of it with shadows", spax::bench::rays},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace
