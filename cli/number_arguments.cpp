@@ -72,4 +72,10 @@ std::vector<DirectionRing> parse_ring_sampling(const std::string& text, const st
   return rings;
 }
 
+bool parse_on_off(const std::string& text, const std::string& option) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw InputError(option + " '" + text + "': use on or off");
+}
+
 }  // namespace spax::cli

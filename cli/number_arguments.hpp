@@ -17,6 +17,8 @@ std::vector<double> parse_reals(const std::string& text, std::size_t count, cons
 // "WxH" → {W, H}.
 std::pair<std::size_t, std::size_t> parse_size(const std::string& text, const std::string& option);
 std::vector<std::string> split_list(const std::string& text, char separator = ',');
+// "on" → true, "off" → false; InputError naming the option otherwise.
+bool parse_on_off(const std::string& text, const std::string& option);
 // "dome1" (Bonn's 151 directions) or rings "θ:count[:offset],…" in degrees, e.g.
 // "0:1,30:8,60:12:15"; inclinations ascending in [0, 90), counts 1..360.
 std::vector<DirectionRing> parse_ring_sampling(const std::string& text, const std::string& option);

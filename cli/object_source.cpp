@@ -54,18 +54,19 @@ void reject_object_options(const std::string& argument, const Args& args) {
     if (args.get(o.name)) throw InputError(o.name + " applies to objects (a mesh or builtin:vase), not to " + argument);
 }
 
-Object load_object(const std::string& argument, const Args& args) {
+Object load_object(const std::string& argument, const Args& args, const std::string& resolution_option) {
   Object object;
   if (argument.starts_with("builtin:")) {
     for (const char* option : {"--mesh-units", "--mesh-size", "--mesh-up"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to mesh files, not to " + argument);
     BuiltinObjectOptions options;
-    if (auto r = args.get("--resolution")) options.resolution = parse_count(*r, "--resolution");
-    if (auto s = args.get("--seed")) options.seed = parse_count(*s, "--seed");
+    if (auto r = args.get(resolution_option)) options.resolution = parse_count(*r, resolution_option);
+    if (resolution_option == "--resolution")
+      if (auto s = args.get("--seed")) options.seed = parse_count(*s, "--seed");
     object = builtin_object(argument.substr(8), options);
   } else {
-    for (const char* option : {"--resolution", "--seed"})
-      if (args.get(option)) throw InputError(std::string(option) + " applies to built-in objects, not to " + argument);
+    if (args.get(resolution_option)) throw InputError(resolution_option + " applies to built-in objects, not to " + argument);
+    if (resolution_option == "--resolution" && args.get("--seed")) throw InputError("--seed applies to built-in objects, not to " + argument);
     MeshReadOptions options;
     if (auto u = args.get("--mesh-units")) options.mm_per_unit = mm_per_unit(*u);
     if (auto s = args.get("--mesh-size")) {

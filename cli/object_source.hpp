@@ -15,7 +15,9 @@ bool is_object_argument(const std::string& argument);
 // The options load_object reads (beside material_options()' --resolution and --seed).
 std::vector<OptionSpec> object_options();
 extern const char kObjectSourceHelp[];
-Object load_object(const std::string& argument, const Args& args);
+// `resolution_option`: the option that sets a built-in object's resolution (simulate's
+// --material-resolution, since its --resolution is the cameras').
+Object load_object(const std::string& argument, const Args& args, const std::string& resolution_option = "--resolution");
 // InputError when an object option is given for something that is not an object.
 void reject_object_options(const std::string& argument, const Args& args);
 

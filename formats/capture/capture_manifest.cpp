@@ -183,10 +183,13 @@ std::string capture_manifest_xml(const Capture& c) {
   for (const CaptureFilter& f : c.filters)
     x += "  <filter id=\"" + xml_escape(f.id) + "\" centre_nm=\"" + shortest_number(f.centre_nm) + "\" fwhm_nm=\"" + shortest_number(f.fwhm_nm) +
          "\">" + spectrum_xml("transmission", f.transmission) + "</filter>\n";
-  if (const auto& p = c.projector)
+  if (const auto& p = c.projector) {
     x += "  <projector width=\"" + std::to_string(p->width) + "\" height=\"" + std::to_string(p->height) + "\" focal_px=\"" +
          shortest_number(p->focal_px) + "\" cx=\"" + shortest_number(p->cx) + "\" cy=\"" + shortest_number(p->cy) + "\" black_level=\"" +
-         shortest_number(p->black_level) + "\" ambient=\"" + shortest_number(p->ambient) + "\" patterns=\"" + xml_escape(p->patterns) + "\">" + pose_xml(p->pose) + "</projector>\n";
+         shortest_number(p->black_level) + "\" ambient=\"" + shortest_number(p->ambient) + "\" patterns=\"" + xml_escape(p->patterns) + "\">" + pose_xml(p->pose);
+    for (const Pose& position : p->positions) x += "<position>" + pose_xml(position) + "</position>";
+    x += "</projector>\n";
+  }
   for (const CaptureStandard& s : c.standards)
     x += "  <standard id=\"" + xml_escape(s.id) + "\" x_mm=\"" + shortest_number(s.x_mm) + "\" y_mm=\"" + shortest_number(s.y_mm) +
          "\" size_mm=\"" + shortest_number(s.size_mm) + "\">" + spectrum_xml("reflectance", s.reflectance) + "</standard>\n";
@@ -201,6 +204,7 @@ std::string capture_manifest_xml(const Capture& c) {
     x += "  <frame file=\"" + xml_escape(f.file) + "\" subimage=\"" + std::to_string(f.subimage) + "\" camera=\"" + xml_escape(f.camera) +
          "\" step=\"" + std::to_string(f.step) + "\" light=\"" + xml_escape(f.light) + "\" filter=\"" + xml_escape(f.filter) +
          "\" exposure_s=\"" + shortest_number(f.exposure_s) + "\" pattern=\"" + std::to_string(f.pattern) + (f.dark ? "\" dark=\"true" : "") +
+         (f.projector_position ? "\" projector_position=\"" + std::to_string(f.projector_position) : "") +
          "\"/>\n";
   return x + "</capture>\n";
 }
@@ -213,7 +217,7 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
   if (const std::string* major = root.attribute("major"); !major || *major != std::to_string(kCaptureMajor))
     throw InputError(source + ": capture manifest version " + (major ? *major : std::string("(none)")) + " is not one this spax reads (1.x)");
   if (const std::string* d = root.attribute("device")) c.device = *d;
-  if (root.attribute("holder_mm")) c.holder_mm = check.real(root, "holder_mm", "capture", 0, 1e4, true);
+  if (root.attribute("holder_mm")) c.holder_mm = check.real(root, "holder_mm", "capture", 0, 1e4);
   if (const std::string* t = root.attribute("truth")) c.truth = *t;
   if (const std::string* f = root.attribute("frames")) c.frames_folder = *f;
 
@@ -304,6 +308,7 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     p.patterns = check.text(*n, "patterns", "projector");
     if (p.patterns != "gray-code") check.problem(*n, "projector: patterns '" + p.patterns + "' unknown (gray-code)");
     p.pose = check.pose(*n, "projector");
+    for (const XmlNode* position : n->children_named("position")) p.positions.push_back(check.pose(*position, "projector position"));
     c.projector = p;
   }
   for (const XmlNode* n : root.children_named("standard")) {
@@ -357,6 +362,13 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     f.pattern = std::isfinite(pattern) ? static_cast<int>(pattern) : -1;
     if (f.pattern >= 0 && static_cast<std::size_t>(f.pattern) >= patterns)
       check.problem(*n, who + ": pattern " + std::to_string(f.pattern) + (patterns ? " beyond the projector's " + std::to_string(patterns) : " but the capture has no projector"));
+    if (n->attribute("projector_position")) {
+      const double k = check.real(*n, "projector_position", who, 0, 1e6);
+      f.projector_position = std::isfinite(k) ? static_cast<std::uint32_t>(k) : 0;
+      if (f.projector_position > (c.projector ? c.projector->positions.size() : 0))
+        check.problem(*n, who + ": projector position " + std::to_string(f.projector_position) + " but the projector has " +
+                              std::to_string(c.projector ? c.projector->positions.size() + 1 : 0));
+    }
     if (const std::string* dark = n->attribute("dark")) {
       if (*dark != "true" && *dark != "false") check.problem(*n, who + ": dark=\"" + *dark + "\"; use true or false");
       f.dark = *dark == "true";

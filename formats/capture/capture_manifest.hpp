@@ -8,7 +8,7 @@
 
 namespace spax {
 
-inline constexpr int kCaptureMajor = 1, kCaptureMinor = 1;
+inline constexpr int kCaptureMajor = 1, kCaptureMinor = 2;
 
 std::string capture_manifest_xml(const Capture& capture);
 // `source` names the file in messages. Throws InputError listing every problem.

@@ -52,6 +52,9 @@ struct CaptureProjector {
   double black_level = 0;  // fraction of white the projector emits when "off"
   double ambient = 0;      // room light during pattern frames, as a fraction of a white LED at 400 mm
   std::string patterns = "gray-code";
+  // Where else the projector is moved to (the Bonn DOME moves one projector to 5–8 positions): a
+  // frame's projector_position k > 0 is lit from positions[k − 1], 0 from `pose`.
+  std::vector<Pose> positions;
 };
 
 struct CaptureStandard {
@@ -83,11 +86,14 @@ struct CaptureFrame {
   double exposure_s = 0;
   int pattern = -1;                   // projector pattern index, −1 when the projector is off
   bool dark = false;                  // a dark frame: no light, no pattern (light empty, pattern −1)
+  std::uint32_t projector_position = 0;  // which of the projector's positions lights a pattern frame (0: its pose)
 };
 
 struct Capture {
   std::string device;
-  double holder_mm = 140;  // the square sample holder on the turntable, centred on its axis
+  // The square sample holder on the turntable, centred on its axis; 0: none (an object standing
+  // in the dark, as in a dome).
+  double holder_mm = 140;
   std::vector<CaptureCamera> cameras;
   std::vector<double> turntable_deg;
   TurntableAxis turntable_axis;
@@ -110,6 +116,15 @@ const T& capture_item(const std::vector<T>& items, const std::string& id, const 
   for (const T& item : items)
     if (item.id == id) return item;
   throw InputError(std::string("capture: unknown ") + kind + " '" + id + "'");
+}
+
+// The projector's pose for a frame (its position); InputError past the positions.
+inline const Pose& projector_pose_of(const Capture& capture, const CaptureFrame& frame) {
+  if (!capture.projector) throw InputError("capture: a pattern frame but no projector");
+  if (frame.projector_position == 0) return capture.projector->pose;
+  if (frame.projector_position > capture.projector->positions.size())
+    throw InputError("capture: projector position " + std::to_string(frame.projector_position) + " of " + std::to_string(capture.projector->positions.size() + 1));
+  return capture.projector->positions[frame.projector_position - 1];
 }
 
 }  // namespace spax

@@ -78,6 +78,7 @@ Capture perturbed_device(const Capture& nominal, const DeviceTolerance& t, std::
   }
   if (truth.projector) {
     p.pose(truth.projector->pose);
+    for (Pose& position : truth.projector->positions) p.pose(position);
     p.intrinsics(truth.projector->focal_px, truth.projector->cx, truth.projector->cy, truth.projector->width);
   }
   // The axis tilts by up to the angle and moves by up to the distance, in the holder's plane.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/device/device_parts.hpp"
 #include "render/device/gray_code.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
@@ -12,29 +13,6 @@ namespace spax {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-// A pose looking from `eye` at the holder's centre, OpenCV axes (x right, y down, z forward).
-Pose look_at_origin(const Eigen::Vector3d& eye) {
-  const Eigen::Vector3d forward = (-eye).normalized();
-  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d down = forward.cross(right);
-  Pose p;
-  p.rotation.col(0) = right;
-  p.rotation.col(1) = down;
-  p.rotation.col(2) = forward;
-  p.translation = eye;
-  return p;
-}
-
-Eigen::Vector3d on_sphere(double radius, double inclination, double azimuth) {
-  return radius * Eigen::Vector3d(std::sin(inclination) * std::cos(azimuth), std::sin(inclination) * std::sin(azimuth), std::cos(inclination));
-}
-
-SampledSpectrum sampled(const char* name, double start, double end, double step, double (*f)(double, double, double), double a, double b) {
-  SampledSpectrum s{name, {}, {}};
-  for (double nm = start; nm <= end + 1e-9; nm += step) s.wavelengths.push_back(nm), s.values.push_back(f(nm, a, b));
-  return s;
-}
 
 }  // namespace
 
@@ -54,17 +32,8 @@ Capture tac7_capture_plan(const Tac7Options& o) {
   const double focal = 0.5 * o.resolution * camera_distance / half_field;
   const double inclinations[4] = {5, 22.5, 45, 67.5};
   for (int k = 0; k < 4; ++k) {
-    CaptureCamera cam;
-    cam.id = "cam" + std::to_string(k);
-    cam.width = cam.height = o.resolution;
-    cam.focal_px = focal;
-    cam.cx = cam.cy = 0.5 * o.resolution;
-    cam.pixel_um = 3.45;
+    CaptureCamera cam = machine_vision_camera("cam" + std::to_string(k), o.resolution, focal, look_at(on_sphere(camera_distance, inclinations[k] * kDeg, 0.0)));
     cam.vignetting = o.vignetting ? 1.0 : 0.0;
-    cam.pose = look_at_origin(on_sphere(camera_distance, inclinations[k] * kDeg, 0.0));
-    cam.sensor = SensorModel{2.5, 2.5, 1.0, 64, 10000, 12};  // 2.5 e⁻/DN: full well ≈ 4000 DN of 4095
-    // A monochrome CMOS sensor: broad QE peaking near 530 nm.
-    cam.qe = sampled("qe", 380, 780, 10, [](double nm, double peak, double width) { return 0.72 * std::exp(-std::pow((nm - peak) / width, 2)); }, 530, 170);
     c.cameras.push_back(cam);
   }
   for (std::uint32_t s = 0; s < o.turntable_steps; ++s) c.turntable_deg.push_back(360.0 * s / o.turntable_steps);
@@ -81,7 +50,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
   for (std::uint32_t k = 0; k < o.filters; ++k) {
     const double centre = o.filters == 1 ? 550 : 400 + 300.0 * k / (o.filters - 1), fwhm = 30;
     CaptureFilter f{"f" + std::to_string(static_cast<int>(std::lround(centre))), centre, fwhm,
-                    sampled("transmission", 380, 780, 2, [](double nm, double mid, double w) {
+                    sampled_spectrum("transmission", 380, 780, 2, [](double nm, double mid, double w) {
                       const double sigma = w / 2.3548200450309493;
                       return 0.9 * std::exp(-0.5 * std::pow((nm - mid) / sigma, 2));
                     }, centre, fwhm)};
@@ -93,7 +62,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
     p.width = o.projector_width, p.height = o.projector_height;
     p.focal_px = 0.5 * p.width * camera_distance / (0.6 * o.holder_mm);
     p.cx = 0.5 * p.width, p.cy = 0.5 * p.height;
-    p.pose = look_at_origin(on_sphere(camera_distance, 30 * kDeg, 90 * kDeg));
+    p.pose = look_at(on_sphere(camera_distance, 30 * kDeg, 90 * kDeg));
     p.black_level = 0.02;
     p.ambient = 0.005;
     c.projector = p;

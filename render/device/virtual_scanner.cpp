@@ -8,6 +8,8 @@
 #include "render/device/capture_geometry.hpp"
 #include "render/device/gray_code.hpp"
 #include "render/device/holder_markers.hpp"
+#include "render/material/heightfield_surface.hpp"
+#include "render/material/object_surface.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
 
@@ -20,10 +22,9 @@ constexpr int kMarkerSubpixels = 8;  // marker pixels average 8 × 8 rays over t
 
 }  // namespace
 
-std::vector<double> frame_electrons(const Material& material, const Capture& capture, const CaptureFrame& frame,
+std::vector<double> frame_electrons(const AppearanceSurface& surface, const Vec3& offset, const Capture& capture, const CaptureFrame& frame,
                                     const SimulationOptions& options) {
-  const Heightfield& hf = material.heightfield;
-  const Representation& rep = material.primary();
+  const Representation& rep = surface.representation();
   const WavelengthGrid& grid = rep.grid();
   const CaptureCamera& cam = capture_item(capture.cameras, frame.camera, "camera");
   if (frame.dark) return std::vector<double>(std::size_t(cam.width) * cam.height, 0.0);  // the sensor adds dark current
@@ -48,13 +49,13 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
   double flat_response = 0;
   for (double v : response) flat_response += v;
 
-  // Everything in the heightfield's frame: the turntable turned the sample by θ, so the device
-  // turns by −θ; the sample is centred on the turntable axis.
+  // Everything in the surface's frame: the turntable turned the sample by θ, so the device turns
+  // by −θ; the sample is centred on the turntable axis (`offset`: where the axis meets z = 0).
   const StepFrame step = step_frame(capture, frame.step);
-  const Vec3 offset(0.5 * hf.extent_x(), 0.5 * hf.extent_y(), 0.0);
   auto to_sample = [&](const Vec3& device_point) -> Vec3 { return step.point(device_point) + offset; };
   const bool projected = !light;
-  const Vec3 source = projected ? to_sample(capture.projector->pose.translation) : to_sample(light->position);
+  const Pose* projector_pose = projected ? &projector_pose_of(capture, frame) : nullptr;
+  const Vec3 source = projected ? to_sample(projector_pose->translation) : to_sample(light->position);
   const double intensity = projected ? 1.0 : light->intensity;
   std::optional<GrayCodePatterns> patterns;
   if (projected) patterns.emplace(capture.projector->width, capture.projector->height);
@@ -84,7 +85,7 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
     return sum / (kMarkerSubpixels * kMarkerSubpixels);
   };
 
-  const double epsilon = 1e-4 * hf.pitch();
+  const double epsilon = surface.epsilon();
   std::vector<double> out(std::size_t(cam.width) * cam.height, 0.0);
   std::vector<double> c(rep.basis_count());
   for (std::uint32_t py = 0; py < cam.height; ++py)
@@ -92,18 +93,17 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
       const PixelRay pixel = camera_ray(cam, px + 0.5, py + 0.5, step);
       const Vec3 eye = pixel.origin + offset, direction = pixel.direction;
       const Ray ray{eye, direction};
-      Vec3 point, normal(0, 0, 1);
+      Vec3 point, normal(0, 0, 1), offset_normal(0, 0, 1);
       double f_response = 0;  // Σ_k f(λ_k) · response_k, with f the BRDF times π
-      std::optional<SurfaceHit> hit = hf.intersect(ray, 0.0, INFINITY);
-      std::size_t texel = 0;
+      // The nearest texel, in the frame the surface gives it (a sensor pixel averages far more
+      // than a texel's filter would change).
+      const std::optional<AppearanceHit> hit = surface.intersect(ray, TextureFilter::Nearest);
       double plane_response = -1;
       if (hit) {
         point = hit->position;
-        normal = hf.normal_at(hit->u, hit->v);
-        texel = std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->v)), hf.height() - 1) * hf.width() +
-                std::min<std::size_t>(static_cast<std::size_t>(std::lround(hit->u)), hf.width() - 1);
+        normal = hit->normal, offset_normal = hit->offset_normal;
       } else {
-        if (direction.z() >= 0) continue;
+        if (direction.z() >= 0 || capture.holder_mm <= 0) continue;  // no holder: a black background
         point = eye - eye.z() / direction.z() * direction;  // the holder plane z = 0
         const Vec3 q = point - offset;
         if (std::abs(q.x()) > 0.5 * capture.holder_mm || std::abs(q.y()) > 0.5 * capture.holder_mm) continue;
@@ -116,8 +116,8 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
       // π f · response for light arriving along wi (Lambertian plane points: ρ · response).
       auto reflected = [&](const Vec3& wi) {
         if (plane_response >= 0) return plane_response;
-        const LocalFrame shading = LocalFrame::from_normal(normal);
-        const std::size_t tx = texel % hf.width(), ty = texel / hf.width();
+        const LocalFrame& shading = hit->frames[0];
+        const std::size_t texel = static_cast<std::size_t>(hit->texel), tx = texel % rep.width(), ty = texel / rep.width();
         rep.weights(tx, ty, shading.to_local(wi), shading.to_local(-direction), c);
         double total = 0;
         for (std::size_t j = 0; j < c.size(); ++j) {
@@ -137,12 +137,12 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
       const Vec3 wi = to_source / distance;
       const double cos_i = wi.dot(normal);
       if (cos_i <= 0) continue;
-      if (hf.occluded({point + epsilon * normal, wi}, epsilon, distance)) continue;
+      if (surface.occluded({point + epsilon * offset_normal, wi}, distance)) continue;
       double lit = 1.0;
       if (projected) {
         // Which projector pixel lights this point, and is it on in this pattern?
         const CaptureProjector& p = *capture.projector;
-        const Vec3 local = p.pose.rotation.transpose() * (step.device_point(point - offset) - p.pose.translation);
+        const Vec3 local = projector_pose->rotation.transpose() * (step.device_point(point - offset) - projector_pose->translation);
         if (local.z() <= 0) continue;
         const double u = p.focal_px * local.x() / local.z() + p.cx, v = p.focal_px * local.y() / local.z() + p.cy;
         if (u < 0 || v < 0 || u >= p.width || v >= p.height) continue;
@@ -156,32 +156,59 @@ std::vector<double> frame_electrons(const Material& material, const Capture& cap
   return out;
 }
 
-std::vector<std::vector<std::uint16_t>> simulate_frames(const Material& material, const Capture& capture,
-                                                        const SimulationOptions& options) {
-  std::vector<std::vector<std::uint16_t>> frames(capture.frames.size());
+std::vector<std::uint16_t> frame_readings(const std::vector<double>& electrons, const Capture& capture, std::size_t f, const SimulationOptions& options) {
+  const CaptureFrame& frame = capture.frames[f];
+  const CaptureCamera& cam = capture_item(capture.cameras, frame.camera, "camera");
+  std::vector<std::uint16_t> dn(electrons.size());
+  // One generator per frame, seeded from (seed, frame): the same numbers for any thread count.
+  std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + f);
+  for (std::size_t i = 0; i < electrons.size(); ++i) {
+    if (options.noise) {
+      dn[i] = cam.sensor.sample(electrons[i], frame.exposure_s, rng);
+    } else {
+      const double mean = std::min(cam.sensor.mean_dn(std::min(electrons[i], cam.sensor.full_well), frame.exposure_s), cam.sensor.max_dn());
+      dn[i] = static_cast<std::uint16_t>(std::lround(mean));
+    }
+  }
+  return dn;
+}
+
+std::vector<std::vector<std::uint16_t>> simulate_frames(const AppearanceSurface& surface, const Vec3& offset, const Capture& capture,
+                                                        const std::vector<std::size_t>& indices, const SimulationOptions& options) {
+  std::vector<std::vector<std::uint16_t>> frames(indices.size());
   std::atomic<std::size_t> done{0};
-  parallel_for(capture.frames.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t f = begin; f < end; ++f) {
-      const CaptureFrame& frame = capture.frames[f];
-      const CaptureCamera& cam = capture_item(capture.cameras, frame.camera, "camera");
-      const std::vector<double> electrons = frame_electrons(material, capture, frame, options);
-      std::vector<std::uint16_t>& dn = frames[f];
-      dn.resize(electrons.size());
-      // One generator per frame, seeded from (seed, frame): the same numbers for any thread count.
-      std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + f);
-      for (std::size_t i = 0; i < electrons.size(); ++i) {
-        if (options.noise) {
-          dn[i] = cam.sensor.sample(electrons[i], frame.exposure_s, rng);
-        } else {
-          const double mean = std::min(cam.sensor.mean_dn(std::min(electrons[i], cam.sensor.full_well), frame.exposure_s), cam.sensor.max_dn());
-          dn[i] = static_cast<std::uint16_t>(std::lround(mean));
-        }
-      }
+  parallel_for(indices.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t f = indices[i];
+      frames[i] = frame_readings(frame_electrons(surface, offset, capture, capture.frames[f], options), capture, f, options);
       const std::size_t n = ++done;
-      if (options.progress && begin == 0) options.progress(static_cast<double>(n) / static_cast<double>(capture.frames.size()));
+      if (options.progress && begin == 0) options.progress(static_cast<double>(n) / static_cast<double>(indices.size()));
     }
   });
   return frames;
+}
+
+namespace {
+Vec3 heightfield_offset(const Material& material) {
+  return Vec3(0.5 * material.heightfield.extent_x(), 0.5 * material.heightfield.extent_y(), 0.0);
+}
+std::vector<std::size_t> all_frames(const Capture& capture) {
+  std::vector<std::size_t> indices(capture.frames.size());
+  for (std::size_t f = 0; f < indices.size(); ++f) indices[f] = f;
+  return indices;
+}
+}  // namespace
+
+std::vector<double> frame_electrons(const Material& material, const Capture& capture, const CaptureFrame& frame, const SimulationOptions& options) {
+  return frame_electrons(HeightfieldSurface(material), heightfield_offset(material), capture, frame, options);
+}
+
+std::vector<std::vector<std::uint16_t>> simulate_frames(const Material& material, const Capture& capture, const SimulationOptions& options) {
+  return simulate_frames(HeightfieldSurface(material), heightfield_offset(material), capture, all_frames(capture), options);
+}
+
+std::vector<std::vector<std::uint16_t>> simulate_frames(const Object& object, const Capture& capture, const SimulationOptions& options) {
+  return simulate_frames(ObjectSurface(object), Vec3::Zero(), capture, all_frames(capture), options);
 }
 
 }  // namespace spax

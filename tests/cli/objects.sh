@@ -63,4 +63,37 @@ expect_error 2 "--mesh-units applies to objects" -- "$SPAX" render builtin:tile 
 expect_error 2 "--mesh-units applies to mesh files" -- "$SPAX" render builtin:vase --mesh-units mm "${r[@]}"
 expect_error 2 "inside the bounds" -- "$SPAX" render builtin:vase --light point:0,0,40 "${r[@]}"
 [ -e "$T/bad.png" ] && fail "a refused mesh left an output"
+
+# The virtual scanner on objects: a small dome capture of the vase, checked, with its truth.
+"$SPAX" simulate --device builtin:dome --material builtin:vase --material-resolution 96 --resolution 48 --cameras 4 --exposures 1 \
+  --projector 64x48 --projector-positions 2 --quiet -o "$T/dome" || fail "simulate builtin:dome"
+"$SPAX" capture check "$T/dome" >"$T/check" || fail "capture check of the dome capture: $(cat "$T/check")"
+grep -q "builtin:dome, 4 cameras" "$T/check" || fail "capture check: $(cat "$T/check")"
+assimp info "$T/dome/truth/mesh.ply" >"$T/info" 2>&1 || fail "assimp cannot read the true mesh"
+"$PY" - "$T/dome" "$T/info" <<'PY' || fail "dome capture"
+import sys, json, re, xml.etree.ElementTree as ET, numpy as np, OpenImageIO as oiio
+d = sys.argv[1]
+m = ET.parse(d + "/manifest.xml").getroot()
+assert m.get("device") == "builtin:dome" and m.get("holder_mm") == "0" and m.get("truth") == "truth/mesh.ply", m.attrib
+p = m.find("projector"); assert len(p.findall("position")) == 1
+frames = m.findall("frame")
+assert any(f.get("projector_position") == "1" for f in frames)
+assert len(frames) == 4 * (4 + 2 * 26 + 2), len(frames)  # 4 flashes, 2 positions × 26 patterns (64 × 48: 2 (6 + 6) + 2), 2 dark
+r = json.load(open(d + "/truth/regions.json"))
+assert [x["name"] for x in r["regions"]] == ["foot", "body", "relief-band", "rim", "inside", "handle"]
+assert r["regions"][3]["alpha_x"] < r["regions"][3]["alpha_y"]  # the brushed rim
+info = open(sys.argv[2]).read()
+faces = int(re.search(r"Faces:\s+(\d+)", info).group(1)); assert faces > 10000, faces
+# The zenith camera under its own flash: the object bright in the middle, the dome dark around.
+inp = oiio.ImageInput.open(d + "/cam0.tif"); a = inp.read_image(oiio.UINT16)[..., 0].astype(float)
+assert a[20:28, 20:28].mean() > 400 and a[:4, :4].mean() < 90, (a[20:28, 20:28].mean(), a[:4, :4].mean())
+PY
+"$SPAX" simulate --device builtin:tac7 --material builtin:sphere --material-resolution 64 --resolution 32 --white-leds 2 --filtered-leds 0 \
+  --projector off --turntable-steps 1 --quiet -o "$T/tac7sphere" || fail "simulate an object on builtin:tac7"
+[ -s "$T/tac7sphere/truth/mesh.ply" ] || fail "no true mesh"
+expect_error 2 "fish.obj: .* does not fit the dome's volume" -- "$SPAX" simulate --device builtin:dome --material "$fish" --mesh-size 300 -o "$T/big"
+expect_error 2 "has no holder for a flat sample" -- "$SPAX" simulate --device builtin:dome --material builtin:tile -o "$T/flat"
+expect_error 2 "--cameras applies to builtin:dome" -- "$SPAX" simulate --device builtin:tac7 --material builtin:vase --cameras 5 -o "$T/x"
+expect_error 2 "--turntable-steps applies to builtin:tac7" -- "$SPAX" simulate --device builtin:dome --material builtin:vase --turntable-steps 2 -o "$T/x"
+[ -e "$T/big" ] || [ -e "$T/flat" ] || [ -e "$T/x" ] && fail "a refused simulation left an output"
 finish
