@@ -9,6 +9,7 @@
 #include "render/device/capture_geometry.hpp"
 #include "render/device/dome.hpp"
 #include "render/device/gray_code.hpp"
+#include "render/device/rotlite.hpp"
 #include "render/device/virtual_scanner.hpp"
 #include "render/material/builtin_objects.hpp"
 #include "render/material/object_surface.hpp"
@@ -95,4 +96,27 @@ TEST_CASE("a dome frame sees the sphere where the camera projects it, and a blac
     CHECK(inside > 30);
     CHECK(outside > 1000);
   }
+}
+
+TEST_CASE("the Rotlite-like rig: a stereo head around a projector, an LED arm turned about the axis") {
+  RotliteOptions o;
+  o.resolution = 32, o.projector_width = 64, o.projector_height = 48;
+  const Capture c = rotlite_capture_plan(o);
+  REQUIRE(c.cameras.size() == 2);
+  REQUIRE(c.lights.size() == 6 * 4);
+  REQUIRE(c.projector);
+  CHECK(c.turntable_deg.size() == 8);
+  // The cameras 150 mm apart, the projector midway, all aimed at the volume's centre.
+  const Eigen::Vector3d aim(0, 0, 50);
+  CHECK((c.cameras[0].pose.translation - c.cameras[1].pose.translation).norm() == Approx(150).epsilon(1e-12));
+  CHECK((0.5 * (c.cameras[0].pose.translation + c.cameras[1].pose.translation) - c.projector->pose.translation).norm() < 1e-9);
+  for (const CaptureCamera& cam : c.cameras) CHECK((cam.pose.rotation.col(2) - (aim - cam.pose.translation).normalized()).norm() < 1e-9);
+  // Each arm position: the same LEDs turned by 90° about the axis.
+  for (std::size_t l = 0; l < 6; ++l) {
+    const Eigen::Vector3d a = c.lights[l].position - aim, b = c.lights[6 + l].position - aim;
+    CHECK(a.z() == Approx(b.z()));
+    CHECK(Eigen::Vector3d(-a.y(), a.x(), a.z()).isApprox(b, 1e-9));
+  }
+  const std::size_t patterns = GrayCodePatterns(64, 48).count();
+  CHECK(c.frames.size() == 8 * 2 * (24 * 2 + patterns + 3));
 }

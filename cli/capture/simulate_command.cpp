@@ -18,6 +18,7 @@
 #include "formats/material/spax_material.hpp"
 #include "render/device/device_tolerance.hpp"
 #include "render/device/dome.hpp"
+#include "render/device/rotlite.hpp"
 #include "render/device/tac7.hpp"
 #include "render/device/virtual_scanner.hpp"
 #include "render/material/builtin_materials.hpp"
@@ -35,8 +36,9 @@ const char* kSimulateHelp =
     "                     [--noise on|off] [--white-leds N] [--filtered-leds N] [--filters N] [--projector WxH|off] [--vignetting on|off]\n"
     "                     [--dark-frames on|off] [--material-resolution N] [--material-variant ward-gm|ward-duer|ward]\n"
     "                     [--markers on|off] [--device-tolerance MM,DEG[,FRACTION]] [--quiet]\n"
-    "       spax simulate --material OBJECT --device builtin:dome|builtin:tac7|MANIFEST.xml -o DIR\n"
-    "                     [--cameras N] [--projector-positions N] [--material-resolution N] [--mesh-units U] [--mesh-size MM]\n"
+    "       spax simulate --material OBJECT --device builtin:dome|builtin:rotlite|builtin:tac7|MANIFEST.xml -o DIR\n"
+    "                     [--cameras N] [--projector-positions N] [--arm-leds N] [--arm-angles N] [--material-resolution N]\n"
+    "                     [--mesh-units U] [--mesh-size MM]\n"
     "                     [--mesh-up y|z] [--assign REGION=MODEL,...] (and the options above)\n\n"
     "Renders every frame of the device's plan from the material with the device's geometry, light\n"
     "and sensor model, and writes DIR/manifest.xml, one 16-bit multi-page TIFF per camera and\n"
@@ -57,8 +59,23 @@ const char* kSimulateHelp =
     "(default 15; 151 as the Bonn DOME) whose flashes are the lights, every camera under every flash in\n"
     "--exposures brackets (default 2), a 320x240 Gray-code projector at --projector-positions positions\n"
     "(default 7: five 60 degree steps 15 degrees above the horizon, two at 70), --resolution 160, no\n"
-    "turntable, a dark background; its volume is 160 mm across and 120 mm tall. An object too large for\n"
+    "turntable, a dark background; its volume is 160 mm across and 120 mm tall. builtin:rotlite: a\n"
+    "turntable (--turntable-steps, default 8), two cameras either side of a 320x240 projector 400 mm\n"
+    "away, an arm of --arm-leds white LEDs (default 6, 10 to 80 degrees) turned to --arm-angles positions\n"
+    "(default 4), --resolution 160; its volume is 120 mm across and 100 mm tall. An object too large for\n"
     "the device is refused. --material-resolution is a built-in object's --resolution.\n";
+
+// --projector WxH|off.
+void parse_projector(const Args& args, bool& on, std::uint32_t& width, std::uint32_t& height) {
+  const auto v = args.get("--projector");
+  if (!v) return;
+  if (*v == "off") {
+    on = false;
+  } else {
+    const auto [w, h] = parse_size(*v, "--projector");
+    width = static_cast<std::uint32_t>(w), height = static_cast<std::uint32_t>(h);
+  }
+}
 
 Capture tac7_from_args(const Args& args) {
   Tac7Options o;
@@ -69,14 +86,7 @@ Capture tac7_from_args(const Args& args) {
   if (auto v = args.get("--white-leds")) o.white_leds = static_cast<std::uint32_t>(parse_count(*v, "--white-leds"));
   if (auto v = args.get("--filtered-leds")) o.filtered_leds = static_cast<std::uint32_t>(parse_count(*v, "--filtered-leds"));
   if (auto v = args.get("--filters")) o.filters = static_cast<std::uint32_t>(parse_count(*v, "--filters"));
-  if (auto v = args.get("--projector")) {
-    if (*v == "off") {
-      o.projector = false;
-    } else {
-      const auto [w, h] = parse_size(*v, "--projector");
-      o.projector_width = static_cast<std::uint32_t>(w), o.projector_height = static_cast<std::uint32_t>(h);
-    }
-  }
+  parse_projector(args, o.projector, o.projector_width, o.projector_height);
   o.vignetting = parse_on_off(args.get_or("--vignetting", "off"), "--vignetting");
   o.dark_frames = parse_on_off(args.get_or("--dark-frames", "on"), "--dark-frames");
   o.markers = parse_on_off(args.get_or("--markers", args.get("--device-tolerance") ? "on" : "off"), "--markers");
@@ -84,8 +94,23 @@ Capture tac7_from_args(const Args& args) {
   return tac7_capture_plan(o);
 }
 
+Capture rotlite_from_args(const Args& args) {
+  for (const char* option : {"--white-leds", "--filtered-leds", "--filters", "--vignetting", "--markers", "--cameras", "--projector-positions"})
+    if (args.get(option)) throw InputError(std::string(option) + " does not apply to builtin:rotlite");
+  RotliteOptions o;
+  if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
+  if (auto v = args.get("--turntable-steps")) o.turntable_steps = static_cast<std::uint32_t>(parse_count(*v, "--turntable-steps"));
+  if (auto v = args.get("--exposures")) o.exposures = static_cast<std::uint32_t>(parse_count(*v, "--exposures"));
+  if (auto v = args.get("--shortest-exposure")) o.shortest_exposure_s = parse_real(*v, "--shortest-exposure");
+  if (auto v = args.get("--arm-leds")) o.arm_leds = static_cast<std::uint32_t>(parse_count(*v, "--arm-leds"));
+  if (auto v = args.get("--arm-angles")) o.arm_angles = static_cast<std::uint32_t>(parse_count(*v, "--arm-angles"));
+  parse_projector(args, o.projector, o.projector_width, o.projector_height);
+  o.dark_frames = parse_on_off(args.get_or("--dark-frames", "on"), "--dark-frames");
+  return rotlite_capture_plan(o);
+}
+
 Capture dome_from_args(const Args& args) {
-  for (const char* option : {"--turntable-steps", "--white-leds", "--filtered-leds", "--vignetting", "--markers"})
+  for (const char* option : {"--turntable-steps", "--white-leds", "--filtered-leds", "--vignetting", "--markers", "--arm-leds", "--arm-angles"})
     if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7, not to builtin:dome");
   DomeOptions o;
   if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
@@ -94,31 +119,27 @@ Capture dome_from_args(const Args& args) {
   if (auto v = args.get("--shortest-exposure")) o.shortest_exposure_s = parse_real(*v, "--shortest-exposure");
   if (auto v = args.get("--filters")) o.filters = static_cast<std::uint32_t>(parse_count(*v, "--filters"));
   if (auto v = args.get("--projector-positions")) o.projector_positions = static_cast<std::uint32_t>(parse_count(*v, "--projector-positions"));
-  if (auto v = args.get("--projector")) {
-    if (*v == "off") {
-      o.projector = false;
-    } else {
-      const auto [w, h] = parse_size(*v, "--projector");
-      o.projector_width = static_cast<std::uint32_t>(w), o.projector_height = static_cast<std::uint32_t>(h);
-    }
-  }
+  parse_projector(args, o.projector, o.projector_width, o.projector_height);
   o.dark_frames = parse_on_off(args.get_or("--dark-frames", "on"), "--dark-frames");
   return dome_capture_plan(o);
 }
 
-// An object must fit the device: the dome's volume, or the holder of a turntable device (clear
-// of its standards in the corners) and 150 mm of height under its cameras.
+// An object must fit the device: a built-in object device's volume, or the holder of a
+// turntable device (clear of its standards in the corners) and 150 mm of height under its cameras.
 void check_object_fits(const Object& object, const Capture& capture) {
   const TriangleMesh::Box box = object.mesh->bounds();
-  double reach = 0;  // from the axis, in the holder plane
-  for (double x : {box.low.x(), box.high.x()})
-    for (double y : {box.low.y(), box.high.y()}) reach = std::max(reach, std::hypot(x, y));
+  double reach = 0;  // the farthest vertex from the axis
+  for (const Eigen::Vector3f& p : object.mesh->positions) reach = std::max(reach, std::hypot(double(p.x()), double(p.y())));
   const double height = box.high.z(), width = (box.high - box.low).x(), depth = (box.high - box.low).y();
   std::string limit;
-  if (capture.holder_mm <= 0) {
-    if (reach > 0.5 * kDomeVolumeDiameterMm || height > kDomeVolumeHeightMm)
-      limit = "the dome's volume, " + format_number(kDomeVolumeDiameterMm) + " mm across and " + format_number(kDomeVolumeHeightMm) + " mm tall";
-  } else {
+  const auto volume = [&](const char* device, double diameter, double tall) {
+    if (reach > 0.5 * diameter || height > tall) limit = std::string(device) + "'s volume, " + format_number(diameter) + " mm across and " + format_number(tall) + " mm tall";
+  };
+  if (capture.device == "builtin:dome") {
+    volume("the dome", kDomeVolumeDiameterMm, kDomeVolumeHeightMm);
+  } else if (capture.device == "builtin:rotlite") {
+    volume("the rig", kRotliteVolumeDiameterMm, kRotliteVolumeHeightMm);
+  } else if (capture.holder_mm > 0) {
     const double half = 0.5 * capture.holder_mm - 9;
     if (std::max({std::abs(box.low.x()), std::abs(box.high.x()), std::abs(box.low.y()), std::abs(box.high.y())}) > half || height > 150)
       limit = "the holder's " + format_number(2 * half) + " mm square (clear of its standards) and 150 mm of height";
@@ -155,7 +176,8 @@ int run_simulate(const std::vector<std::string>& argv) {
                                    {"--turntable-steps", true}, {"--exposures", true}, {"--shortest-exposure", true}, {"--seed", true}, {"--noise", true},
                                    {"--material-resolution", true}, {"--quiet", false}, {"--white-leds", true}, {"--filtered-leds", true}, {"--filters", true},
                                    {"--projector", true}, {"--vignetting", true}, {"--dark-frames", true}, {"--material-variant", true}, {"--markers", true},
-                                   {"--device-tolerance", true}, {"--cameras", true}, {"--projector-positions", true}};
+                                   {"--device-tolerance", true}, {"--cameras", true}, {"--projector-positions", true},
+                                   {"--arm-leds", true}, {"--arm-angles", true}};
   for (const OptionSpec& o : object_options()) specs.push_back(o);
   const Args args(argv, 2, specs, "spax simulate");
   if (args.help()) return std::cout << kSimulateHelp, 0;
@@ -165,14 +187,16 @@ int run_simulate(const std::vector<std::string>& argv) {
   const std::string device = args.get_or("--device", "builtin:tac7");
   Capture capture;
   if (device == "builtin:tac7") {
-    for (const char* option : {"--cameras", "--projector-positions"})
-      if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:dome, not to builtin:tac7");
+    for (const char* option : {"--cameras", "--projector-positions", "--arm-leds", "--arm-angles"})
+      if (args.get(option)) throw InputError(std::string(option) + " does not apply to builtin:tac7");
     capture = tac7_from_args(args);
   } else if (device == "builtin:dome") {
     capture = dome_from_args(args);
+  } else if (device == "builtin:rotlite") {
+    capture = rotlite_from_args(args);
   } else {
     for (const char* option : {"--resolution", "--turntable-steps", "--exposures", "--shortest-exposure", "--white-leds", "--filtered-leds", "--filters", "--projector",
-                               "--vignetting", "--dark-frames", "--markers", "--cameras", "--projector-positions"})
+                               "--vignetting", "--dark-frames", "--markers", "--cameras", "--projector-positions", "--arm-leds", "--arm-angles"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to a built-in device; a device file fixes it");
     capture = read_capture_manifest(device);
   }
@@ -187,7 +211,8 @@ int run_simulate(const std::vector<std::string>& argv) {
     check_object_fits(*object, capture);
   } else {
     reject_object_options(material_name, args);
-    if (capture.holder_mm <= 0) throw InputError(device + " has no holder for a flat sample: give it an object (builtin:vase, a mesh file)");
+    if (capture.holder_mm <= 0 || capture.device == "builtin:rotlite")
+      throw InputError(device + " has no holder for a flat sample: give it an object (builtin:vase, a mesh file)");
     if (material_name.starts_with("builtin:")) {
       BuiltinOptions b;
       if (auto v = args.get("--material-resolution")) b.resolution = parse_count(*v, "--material-resolution");
