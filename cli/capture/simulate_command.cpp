@@ -65,6 +65,14 @@ const char* kSimulateHelp =
     "(default 4), --resolution 160; its volume is 120 mm across and 100 mm tall. An object too large for\n"
     "the device is refused. --material-resolution is a built-in object's --resolution.\n";
 
+// A count or a number from its option, when given.
+void take_count(const Args& args, const char* option, std::uint32_t& value) {
+  if (auto v = args.get(option)) value = static_cast<std::uint32_t>(parse_count(*v, option));
+}
+void take_real(const Args& args, const char* option, double& value) {
+  if (auto v = args.get(option)) value = parse_real(*v, option);
+}
+
 // --projector WxH|off.
 void parse_projector(const Args& args, bool& on, std::uint32_t& width, std::uint32_t& height) {
   const auto v = args.get("--projector");
@@ -77,20 +85,27 @@ void parse_projector(const Args& args, bool& on, std::uint32_t& width, std::uint
   }
 }
 
+// What every built-in device's options have: its cameras' resolution, brackets, projector and
+// dark frames.
+template <typename DeviceOptions>
+void take_common(const Args& args, DeviceOptions& o) {
+  take_count(args, "--resolution", o.resolution);
+  take_count(args, "--exposures", o.exposures);
+  take_real(args, "--shortest-exposure", o.shortest_exposure_s);
+  parse_projector(args, o.projector, o.projector_width, o.projector_height);
+  o.dark_frames = parse_on_off(args.get_or("--dark-frames", "on"), "--dark-frames");
+}
+
 Capture tac7_from_args(const Args& args) {
   Tac7Options o;
-  if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
-  if (auto v = args.get("--turntable-steps")) o.turntable_steps = static_cast<std::uint32_t>(parse_count(*v, "--turntable-steps"));
-  if (auto v = args.get("--exposures")) o.exposures = static_cast<std::uint32_t>(parse_count(*v, "--exposures"));
-  if (auto v = args.get("--shortest-exposure")) o.shortest_exposure_s = parse_real(*v, "--shortest-exposure");
-  if (auto v = args.get("--white-leds")) o.white_leds = static_cast<std::uint32_t>(parse_count(*v, "--white-leds"));
-  if (auto v = args.get("--filtered-leds")) o.filtered_leds = static_cast<std::uint32_t>(parse_count(*v, "--filtered-leds"));
-  if (auto v = args.get("--filters")) o.filters = static_cast<std::uint32_t>(parse_count(*v, "--filters"));
-  parse_projector(args, o.projector, o.projector_width, o.projector_height);
+  take_count(args, "--turntable-steps", o.turntable_steps);
+  take_count(args, "--white-leds", o.white_leds);
+  take_count(args, "--filtered-leds", o.filtered_leds);
+  take_count(args, "--filters", o.filters);
   o.vignetting = parse_on_off(args.get_or("--vignetting", "off"), "--vignetting");
-  o.dark_frames = parse_on_off(args.get_or("--dark-frames", "on"), "--dark-frames");
   o.markers = parse_on_off(args.get_or("--markers", args.get("--device-tolerance") ? "on" : "off"), "--markers");
   if (o.markers) o.holder_mm = 200;  // room for the markers around builtin:tile's 120 mm
+  take_common(args, o);
   return tac7_capture_plan(o);
 }
 
@@ -98,29 +113,21 @@ Capture rotlite_from_args(const Args& args) {
   for (const char* option : {"--white-leds", "--filtered-leds", "--filters", "--vignetting", "--markers", "--cameras", "--projector-positions"})
     if (args.get(option)) throw InputError(std::string(option) + " does not apply to builtin:rotlite");
   RotliteOptions o;
-  if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
-  if (auto v = args.get("--turntable-steps")) o.turntable_steps = static_cast<std::uint32_t>(parse_count(*v, "--turntable-steps"));
-  if (auto v = args.get("--exposures")) o.exposures = static_cast<std::uint32_t>(parse_count(*v, "--exposures"));
-  if (auto v = args.get("--shortest-exposure")) o.shortest_exposure_s = parse_real(*v, "--shortest-exposure");
-  if (auto v = args.get("--arm-leds")) o.arm_leds = static_cast<std::uint32_t>(parse_count(*v, "--arm-leds"));
-  if (auto v = args.get("--arm-angles")) o.arm_angles = static_cast<std::uint32_t>(parse_count(*v, "--arm-angles"));
-  parse_projector(args, o.projector, o.projector_width, o.projector_height);
-  o.dark_frames = parse_on_off(args.get_or("--dark-frames", "on"), "--dark-frames");
+  take_count(args, "--turntable-steps", o.turntable_steps);
+  take_count(args, "--arm-leds", o.arm_leds);
+  take_count(args, "--arm-angles", o.arm_angles);
+  take_common(args, o);
   return rotlite_capture_plan(o);
 }
 
 Capture dome_from_args(const Args& args) {
   for (const char* option : {"--turntable-steps", "--white-leds", "--filtered-leds", "--vignetting", "--markers", "--arm-leds", "--arm-angles"})
-    if (args.get(option)) throw InputError(std::string(option) + " applies to builtin:tac7, not to builtin:dome");
+    if (args.get(option)) throw InputError(std::string(option) + " does not apply to builtin:dome");
   DomeOptions o;
-  if (auto v = args.get("--resolution")) o.resolution = static_cast<std::uint32_t>(parse_count(*v, "--resolution"));
-  if (auto v = args.get("--cameras")) o.cameras = static_cast<std::uint32_t>(parse_count(*v, "--cameras"));
-  if (auto v = args.get("--exposures")) o.exposures = static_cast<std::uint32_t>(parse_count(*v, "--exposures"));
-  if (auto v = args.get("--shortest-exposure")) o.shortest_exposure_s = parse_real(*v, "--shortest-exposure");
-  if (auto v = args.get("--filters")) o.filters = static_cast<std::uint32_t>(parse_count(*v, "--filters"));
-  if (auto v = args.get("--projector-positions")) o.projector_positions = static_cast<std::uint32_t>(parse_count(*v, "--projector-positions"));
-  parse_projector(args, o.projector, o.projector_width, o.projector_height);
-  o.dark_frames = parse_on_off(args.get_or("--dark-frames", "on"), "--dark-frames");
+  take_count(args, "--cameras", o.cameras);
+  take_count(args, "--filters", o.filters);
+  take_count(args, "--projector-positions", o.projector_positions);
+  take_common(args, o);
   return dome_capture_plan(o);
 }
 

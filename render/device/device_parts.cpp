@@ -1,5 +1,6 @@
 #include "render/device/device_parts.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -28,6 +29,41 @@ SampledSpectrum sampled_spectrum(const char* name, double start, double end, dou
   SampledSpectrum s{name, {}, {}};
   for (double nm = start; nm <= end + 1e-9; nm += step) s.wavelengths.push_back(nm), s.values.push_back(f(nm, a, b));
   return s;
+}
+
+std::vector<CaptureFilter> filter_wheel(std::uint32_t count) {
+  std::vector<CaptureFilter> wheel;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const double centre = count == 1 ? 550 : 400 + 300.0 * k / (count - 1), fwhm = 30;
+    wheel.push_back({"f" + std::to_string(static_cast<int>(std::lround(centre))), centre, fwhm,
+                     sampled_spectrum("transmission", 380, 780, 2, [](double nm, double mid, double w) {
+                       const double sigma = w / 2.3548200450309493;  // FWHM = 2 √(2 ln 2) σ
+                       return 0.9 * std::exp(-0.5 * std::pow((nm - mid) / sigma, 2));
+                     }, centre, fwhm)});
+  }
+  return wheel;
+}
+
+CaptureProjector gray_code_projector(std::uint32_t width, std::uint32_t height, double distance_mm, double half_field_mm, const Pose& pose,
+                                     double ambient) {
+  CaptureProjector p;
+  p.width = width, p.height = height;
+  p.focal_px = 0.5 * width * distance_mm / half_field_mm;
+  p.cx = 0.5 * width, p.cy = 0.5 * height;
+  p.pose = pose;
+  p.black_level = 0.02;
+  p.ambient = ambient;
+  return p;
+}
+
+std::vector<double> dark_frame_times(std::uint32_t exposures, double shortest, std::initializer_list<double> others) {
+  std::vector<double> times;
+  for (std::uint32_t e = 0; e < exposures; ++e) times.push_back(shortest * std::pow(4.0, e));
+  for (double t : others)
+    if (t > 0) times.push_back(t);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
 }
 
 CaptureCamera machine_vision_camera(const std::string& id, std::uint32_t resolution, double focal_px, const Pose& pose) {

@@ -67,22 +67,10 @@ Capture dome_capture_plan(const DomeOptions& o) {
       const double d = (at - aim).norm();
       c.lights.push_back({"flash" + std::to_string(k), "white", at, flash, (d / kLedReference) * (d / kLedReference)});
     }
-  for (std::uint32_t f = 0; f < o.filters; ++f) {
-    const double centre = o.filters == 1 ? 550 : 400 + 300.0 * f / (o.filters - 1), fwhm = 30;
-    c.filters.push_back({"f" + std::to_string(static_cast<int>(std::lround(centre))), centre, fwhm,
-                         sampled_spectrum("transmission", 380, 780, 2, [](double nm, double mid, double w) {
-                           const double sigma = w / 2.3548200450309493;
-                           return 0.9 * std::exp(-0.5 * std::pow((nm - mid) / sigma, 2));
-                         }, centre, fwhm)});
-  }
+  c.filters = filter_wheel(o.filters);
   std::size_t patterns = 0;
   if (o.projector) {
-    CaptureProjector p;
-    p.width = o.projector_width, p.height = o.projector_height;
-    p.focal_px = 0.5 * p.width * kRadius / (0.55 * kDomeVolumeDiameterMm);
-    p.cx = 0.5 * p.width, p.cy = 0.5 * p.height;
-    p.black_level = 0.02;
-    p.ambient = 0;  // the dome is dark
+    CaptureProjector p = gray_code_projector(o.projector_width, o.projector_height, kRadius, 0.55 * kDomeVolumeDiameterMm, Pose{}, 0.0);  // the dome is dark
     for (std::uint32_t i = 0; i < o.projector_positions; ++i) {
       const bool low = i < 5;
       const double inclination = (low ? 75 : 20) * kDeg, azimuth = low ? 60.0 * i * kDeg : (90.0 + 180.0 * (i - 5)) * kDeg + 30 * kDeg * ((i - 5) / 2);
@@ -91,15 +79,10 @@ Capture dome_capture_plan(const DomeOptions& o) {
       else p.positions.push_back(pose);
     }
     c.projector = p;
-    patterns = GrayCodePatterns(p.width, p.height).count();
+    patterns = GrayCodePatterns(o.projector_width, o.projector_height).count();
   }
-  std::vector<double> times;
-  for (std::uint32_t e = 0; e < o.exposures; ++e) times.push_back(o.shortest_exposure_s * std::pow(4.0, e));
   const double filtered_exposure = 0.05, pattern_exposure = 0.02;
-  if (!c.filters.empty()) times.push_back(filtered_exposure);
-  if (patterns) times.push_back(pattern_exposure);
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
+  const std::vector<double> times = dark_frame_times(o.exposures, o.shortest_exposure_s, {c.filters.empty() ? 0.0 : filtered_exposure, patterns ? pattern_exposure : 0.0});
   // The frame plan: per camera one file, with every frame of that view.
   for (const CaptureCamera& cam : c.cameras) {
     const std::string file = cam.id + ".tif";

@@ -43,22 +43,11 @@ Capture rotlite_capture_plan(const RotliteOptions& o) {
     }
   std::size_t patterns = 0;
   if (o.projector) {
-    CaptureProjector p;
-    p.width = o.projector_width, p.height = o.projector_height;
-    p.focal_px = 0.5 * p.width * kHeadDistance / (0.6 * kRotliteVolumeDiameterMm);
-    p.cx = 0.5 * p.width, p.cy = 0.5 * p.height;
-    p.pose = look_at(head, aim);
-    p.black_level = 0.02;
-    p.ambient = 0.005;
-    c.projector = p;
-    patterns = GrayCodePatterns(p.width, p.height).count();
+    c.projector = gray_code_projector(o.projector_width, o.projector_height, kHeadDistance, 0.6 * kRotliteVolumeDiameterMm, look_at(head, aim), 0.005);
+    patterns = GrayCodePatterns(o.projector_width, o.projector_height).count();
   }
-  std::vector<double> times;
-  for (std::uint32_t e = 0; e < o.exposures; ++e) times.push_back(o.shortest_exposure_s * std::pow(4.0, e));
   const double pattern_exposure = 0.02;
-  if (patterns) times.push_back(pattern_exposure);
-  std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end()), times.end());
+  const std::vector<double> times = dark_frame_times(o.exposures, o.shortest_exposure_s, {patterns ? pattern_exposure : 0.0});
   for (std::uint32_t s = 0; s < o.turntable_steps; ++s)
     for (const CaptureCamera& cam : c.cameras) {
       const std::string file = cam.id + "_step" + std::to_string(s) + ".tif";

@@ -47,26 +47,12 @@ Capture tac7_capture_plan(const Tac7Options& o) {
   }
   for (std::uint32_t k = 0; k < o.filtered_leds; ++k)
     c.lights.push_back({"c" + std::to_string(k), "colour", on_sphere(light_radius, 45 * kDeg, (45.0 + 90.0 * k) * kDeg), white, 1.0});
-  for (std::uint32_t k = 0; k < o.filters; ++k) {
-    const double centre = o.filters == 1 ? 550 : 400 + 300.0 * k / (o.filters - 1), fwhm = 30;
-    CaptureFilter f{"f" + std::to_string(static_cast<int>(std::lround(centre))), centre, fwhm,
-                    sampled_spectrum("transmission", 380, 780, 2, [](double nm, double mid, double w) {
-                      const double sigma = w / 2.3548200450309493;
-                      return 0.9 * std::exp(-0.5 * std::pow((nm - mid) / sigma, 2));
-                    }, centre, fwhm)};
-    c.filters.push_back(f);
-  }
+  c.filters = filter_wheel(o.filters);
   std::size_t patterns = 0;
   if (o.projector) {
-    CaptureProjector p;
-    p.width = o.projector_width, p.height = o.projector_height;
-    p.focal_px = 0.5 * p.width * camera_distance / (0.6 * o.holder_mm);
-    p.cx = 0.5 * p.width, p.cy = 0.5 * p.height;
-    p.pose = look_at(on_sphere(camera_distance, 30 * kDeg, 90 * kDeg));
-    p.black_level = 0.02;
-    p.ambient = 0.005;
-    c.projector = p;
-    patterns = GrayCodePatterns(p.width, p.height).count();
+    c.projector = gray_code_projector(o.projector_width, o.projector_height, camera_distance, 0.6 * o.holder_mm,
+                                      look_at(on_sphere(camera_distance, 30 * kDeg, 90 * kDeg)), 0.005);
+    patterns = GrayCodePatterns(o.projector_width, o.projector_height).count();
   }
   // Standards in the holder's corners, clear of a sample of up to holder − 2 × 9 mm across.
   const double corner = 0.5 * o.holder_mm - 5;
@@ -99,13 +85,7 @@ Capture tac7_capture_plan(const Tac7Options& o) {
         for (const CaptureFilter& f : c.filters) c.frames.push_back({file, page++, cam.id, "c" + std::to_string(k), f.id, s, 0.05, -1});
       for (std::size_t p = 0; p < patterns; ++p) c.frames.push_back({file, page++, cam.id, "", "", s, 0.02, static_cast<int>(p)});
       if (o.dark_frames) {  // the lens capped: black level, dark current and read noise only
-        std::vector<double> times;
-        for (std::uint32_t e = 0; e < o.exposures; ++e) times.push_back(o.shortest_exposure_s * std::pow(4.0, e));
-        if (o.filtered_leds > 0 && o.filters > 0) times.push_back(0.05);
-        if (patterns > 0) times.push_back(0.02);
-        std::sort(times.begin(), times.end());
-        times.erase(std::unique(times.begin(), times.end()), times.end());
-        for (double t : times) c.frames.push_back({file, page++, cam.id, "", "", s, t, -1, true});
+        for (double t : dark_frame_times(o.exposures, o.shortest_exposure_s, {o.filtered_leds > 0 && o.filters > 0 ? 0.05 : 0.0, patterns > 0 ? 0.02 : 0.0})) c.frames.push_back({file, page++, cam.id, "", "", s, t, -1, true});
       }
     }
   c.truth = "truth.spax";

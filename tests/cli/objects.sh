@@ -94,7 +94,7 @@ PY
 expect_error 2 "fish.obj: .* does not fit the dome's volume" -- "$SPAX" simulate --device builtin:dome --material "$fish" --mesh-size 300 -o "$T/big"
 expect_error 2 "has no holder for a flat sample" -- "$SPAX" simulate --device builtin:dome --material builtin:tile -o "$T/flat"
 expect_error 2 "--cameras does not apply to builtin:tac7" -- "$SPAX" simulate --device builtin:tac7 --material builtin:vase --cameras 5 -o "$T/x"
-expect_error 2 "--turntable-steps applies to builtin:tac7" -- "$SPAX" simulate --device builtin:dome --material builtin:vase --turntable-steps 2 -o "$T/x"
+expect_error 2 "--turntable-steps does not apply to builtin:dome" -- "$SPAX" simulate --device builtin:dome --material builtin:vase --turntable-steps 2 -o "$T/x"
 "$SPAX" simulate --device builtin:rotlite --material builtin:vase --material-resolution 96 --resolution 40 --turntable-steps 2 --arm-leds 2 \
   --arm-angles 2 --exposures 1 --projector 64x48 --quiet -o "$T/rotlite" || fail "simulate builtin:rotlite"
 "$SPAX" capture check "$T/rotlite" >"$T/check" || fail "capture check of the rotlite capture: $(cat "$T/check")"
