@@ -1,6 +1,7 @@
 #include "cli/material_source.hpp"
 
 #include "cli/number_arguments.hpp"
+#include "cli/object_source.hpp"
 #include "formats/measured/bonn_btf.hpp"
 #include "formats/measured/bonn_btf_material.hpp"
 #include "formats/material/exr_maps.hpp"
@@ -19,6 +20,8 @@ const char kMaterialSourceHelp[] =
 std::vector<OptionSpec> material_options() { return {{"--spectra", true}, {"--resolution", true}, {"--seed", true}}; }
 
 Material load_material(const std::string& argument, const Args& args) {
+  if (is_object_argument(argument))
+    throw InputError(argument + " is a whole object; this command takes a flat material (spax render, spax audit and spax simulate take objects)");
   if (!argument.starts_with("builtin:")) {
     for (const char* option : {"--spectra", "--resolution", "--seed"})
       if (args.get(option)) throw InputError(std::string(option) + " applies to built-in materials, not to " + argument);

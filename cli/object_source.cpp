@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cli/number_arguments.hpp"
+#include "cli/spectrum_source.hpp"
 #include "formats/geometry/mesh_file.hpp"
 #include "render/material/builtin_objects.hpp"
 #include "render/material/region_models.hpp"
@@ -36,7 +37,8 @@ const char kObjectSourceHelp[] =
     "--mesh-units mm|cm|m|in (default mm; glTF: m), --mesh-size MM (its largest side), --mesh-up y|z (default\n"
     "z; glTF: y). Its regions are the file's materials, each a grey glaze unless --assign REGION=MODEL[,...]\n"
     "(REGION a material name of the file, or all) gives one of: glaze-grey, glaze-white, glaze-cobalt,\n"
-    "glaze-celadon, glaze-yellow, brushed-brass, terracotta, matte-white.\n";
+    "glaze-celadon, glaze-yellow, brushed-brass, terracotta, matte-white; MODEL:FILE[#NAME] gives the model\n"
+    "a measured diffuse reflectance from a spectra file (CSV or CGATS, 0..1).\n";
 
 bool is_object_argument(const std::string& argument) {
   if (argument.starts_with("builtin:")) {
@@ -94,7 +96,19 @@ Object load_object(const std::string& argument, const Args& args, const std::str
       const std::size_t eq = item.find('=');
       if (eq == std::string::npos) throw InputError("--assign '" + item + "': use REGION=MODEL");
       const std::string region = item.substr(0, eq);
-      const auto model = per_region_appearance({&region_model(item.substr(eq + 1))});
+      // MODEL or MODEL:SPECTRUM, the model's diffuse colour then the measured reflectance.
+      std::string name = item.substr(eq + 1), spectrum;
+      if (const auto colon = name.find(':'); colon != std::string::npos) spectrum = name.substr(colon + 1), name = name.substr(0, colon);
+      const auto model = per_region_appearance({&region_model(name)});
+      if (!spectrum.empty()) {
+        const SampledSpectrum r = reflectance_from_argument(spectrum);
+        const WavelengthGrid& grid = model->grid();
+        for (std::size_t k = 0; k < grid.count; ++k) {
+          const double v = r.at(grid[k], Extrapolation::Clamp);
+          if (!(v >= 0 && v <= 1)) throw InputError("--assign " + item + ": the reflectance is " + format_number(v) + " at " + format_number(grid[k]) + " nm, outside [0, 1]");
+          model->kd[k] = static_cast<float>(v);
+        }
+      }
       bool found = false;
       for (std::size_t r = 0; r < object.region_names.size(); ++r)
         if (region == "all" || object.region_names[r] == region) copy_texel(*model, 0, *next, r), found = true;

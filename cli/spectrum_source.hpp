@@ -8,5 +8,7 @@
 namespace spax::cli {
 
 SampledSpectrum illuminant_from_argument(const std::string& argument);
+// A reflectance from a spectra file: FILE (holding one spectrum) or FILE#NAME.
+SampledSpectrum reflectance_from_argument(const std::string& argument);
 
 }  // namespace spax::cli

@@ -39,6 +39,20 @@ PY
 json_check "$T/audit/audit.json" 'sorted(r["name"] for r in j["illuminants"][0]["regions"])==["body","foot","handle","inside","relief-band","rim"]'
 json_check "$T/audit/audit.json" 'j["illuminants"][1]["deltaE00"]["mean"]<j["illuminants"][0]["deltaE00"]["mean"]'
 
+# A measured reflectance on a region: a flat 0.4 on the sphere's Lambertian model gives half of
+# matte-white's 0.8, pixel for pixel.
+printf 'wavelength_nm,grey40\n380,0.4\n780,0.4\n' > "$T/grey40.csv"
+"$SPAX" render builtin:sphere --resolution 64 --assign all=matte-white --illuminant D65 --size 48x48 --spp 1 -o "$T/white.exr" --quiet || fail "render matte-white"
+"$SPAX" render builtin:sphere --resolution 64 --assign "all=matte-white:$T/grey40.csv#grey40" --illuminant D65 --size 48x48 --spp 1 -o "$T/grey.exr" --quiet \
+  || fail "render --assign MODEL:SPECTRUM"
+"$PY" - "$T/white.exr" "$T/grey.exr" <<'PY' || fail "a measured reflectance on a region"
+import sys, numpy as np, OpenImageIO as oiio
+w, g = (oiio.ImageBuf(p).get_pixels(oiio.FLOAT)[..., 1] for p in sys.argv[1:])
+lit = w > 0.05
+assert lit.sum() > 300 and np.allclose(g[lit] / w[lit], 0.5, atol=1e-5), (lit.sum(), (g[lit] / w[lit]).min(), (g[lit] / w[lit]).max())
+PY
+expect_error 2 "builtin:vase is a whole object; this command takes a flat material" -- "$SPAX" view builtin:vase -o "$T/view"
+
 # Bad meshes: one message naming the file and the element, exit 2, nothing written.
 printf 'hello\n' > "$T/text.obj"
 printf 'v 0 0 0\nv 10 0 0\nv nan 10 0\nf 1 2 3\n' > "$T/nan.obj"
