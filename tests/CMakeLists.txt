@@ -11,7 +11,7 @@ add_executable(spax_tests
   main.cpp test_support.cpp spax_test_files.cpp virtual_scan.cpp
   spectrum_test.cpp observer_test.cpp illuminant_test.cpp color_spaces_test.cpp rgb_space_test.cpp
   chromatic_adaptation_test.cpp delta_e_test.cpp cct_test.cpp upsampling_test.cpp
-  spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp sensor_test.cpp gray_code_test.cpp capture_manifest_test.cpp frame_tiff_test.cpp tac7_test.cpp virtual_scanner_test.cpp hdr_merge_test.cpp camera_response_test.cpp spectral_reconstruction_test.cpp capture_calibration_test.cpp photon_transfer_test.cpp colour_correction_test.cpp delaunay_test.cpp geometry_test.cpp ply_test.cpp gdal_grid_test.cpp opencv_gray_code_test.cpp sample_store_test.cpp texel_clustering_test.cpp dichromatic_fit_test.cpp ward_texel_fit_test.cpp svbrdf_fit_test.cpp ward_ggx_fit_test.cpp nearest_svbrdf_test.cpp randomized_svd_test.cpp dfmf_test.cpp bonn_btf_test.cpp btf_backend_test.cpp light_calibration_test.cpp texture_filter_test.cpp spatial_outliers_test.cpp brdf_measurement_test.cpp astm_weights_test.cpp device_calibration_test.cpp object_render_test.cpp dome_test.cpp)
+  spectra_files_test.cpp spec2cie_test.cpp brdf_test.cpp heightfield_test.cpp renderer_test.cpp spax_format_test.cpp spectral_exr_test.cpp sensor_test.cpp gray_code_test.cpp capture_manifest_test.cpp frame_tiff_test.cpp tac7_test.cpp virtual_scanner_test.cpp hdr_merge_test.cpp camera_response_test.cpp spectral_reconstruction_test.cpp capture_calibration_test.cpp photon_transfer_test.cpp colour_correction_test.cpp delaunay_test.cpp geometry_test.cpp ply_test.cpp gdal_grid_test.cpp opencv_gray_code_test.cpp sample_store_test.cpp texel_clustering_test.cpp dichromatic_fit_test.cpp ward_texel_fit_test.cpp svbrdf_fit_test.cpp ward_ggx_fit_test.cpp nearest_svbrdf_test.cpp randomized_svd_test.cpp dfmf_test.cpp bonn_btf_test.cpp btf_backend_test.cpp light_calibration_test.cpp texture_filter_test.cpp spatial_outliers_test.cpp brdf_measurement_test.cpp astm_weights_test.cpp device_calibration_test.cpp object_render_test.cpp dome_test.cpp mesh_file_test.cpp)
 target_link_libraries(spax_tests PRIVATE spax_fit spax_formats spax_render spax_spectral OpenEXR::OpenEXR Catch2::Catch2 ${OPENCV_STRUCTURED_LIGHT} ${OPENCV_CORE})
 target_include_directories(spax_tests SYSTEM PRIVATE ${OPENCV_INCLUDE})
 target_compile_definitions(spax_tests PRIVATE SPAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -22,7 +22,7 @@ catch_discover_tests(spax_tests)
 # short (fit's own tests run there with scripts/sanitize --all). Built only when asked for.
 set(sanitize_tests spectrum observer illuminant color_spaces rgb_space chromatic_adaptation delta_e cct upsampling spectra_files
   spec2cie spax_format spectral_exr capture_manifest frame_tiff ply bonn_btf sensor hdr_merge camera_response photon_transfer
-  colour_correction spectral_reconstruction brdf heightfield gray_code ward_ggx_fit)
+  colour_correction spectral_reconstruction brdf heightfield gray_code ward_ggx_fit object_render mesh_file dome)
 list(TRANSFORM sanitize_tests APPEND _test.cpp)
 add_executable(spax_sanitize_tests EXCLUDE_FROM_ALL main.cpp test_support.cpp spax_test_files.cpp ${sanitize_tests})
 target_link_libraries(spax_sanitize_tests PRIVATE spax_formats spax_render spax_spectral OpenEXR::OpenEXR Catch2::Catch2)

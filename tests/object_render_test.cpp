@@ -98,6 +98,52 @@ TEST_CASE("the tile as a mesh renders like the tile as a heightfield (mean ΔE00
   }
 }
 
+TEST_CASE("on an object the spectral fast path equals band integration, and RGB mode and rays per pixel work as on a heightfield") {
+  BuiltinObjectOptions options;
+  options.resolution = 96;
+  const Object vase = builtin_object("vase", options);
+  Camera camera;
+  camera.theta = 65 * M_PI / 180, camera.phi = -M_PI / 2, camera.width = camera.height = 64;
+  Light point;
+  point.kind = Light::Kind::Point, point.position = Vec3(150, -150, 200), point.spd = illuminant_by_name("F11"), point.intensity = 9e4;
+  const std::vector<Light> lights = {sun(50, -60), point};
+  RenderOptions fast, brute, rgb, aa;
+  brute.mode = RenderMode::SpectralBruteForce;
+  rgb.mode = RenderMode::Rgb;
+  aa.samples_per_pixel = 4;
+  const RenderResult a = render(vase, camera, lights, fast), b = render(vase, camera, lights, brute);
+  double worst = 0;
+  std::size_t lit = 0;
+  for (std::size_t p = 0; p < a.xyz.size(); ++p) {
+    const double scale = b.xyz[p].cast<double>().norm();
+    if (scale < 1e-6) continue;
+    ++lit;
+    worst = std::max(worst, (a.xyz[p] - b.xyz[p]).cast<double>().norm() / scale);
+  }
+  INFO("worst relative difference " << worst << " over " << lit << " lit pixels");
+  CHECK(lit > 800);
+  CHECK(worst < 1e-5);
+  // RGB mode: the same pixels hit, colours that differ (the vase is not grey) but not wildly.
+  const RenderResult c = render(vase, camera, lights, rgb);
+  double differ = 0;
+  for (std::size_t p = 0; p < a.xyz.size(); ++p) {
+    CHECK(c.texel[p] == a.texel[p]);
+    if (a.texel[p] >= 0) differ = std::max(differ, double((c.xyz[p] - a.xyz[p]).norm()));
+  }
+  CHECK(differ > 1e-4);
+  // Four rays per pixel: coverage between 0 and 1 on the silhouette only, the same image for
+  // one thread or two.
+  RenderOptions one = aa;
+  one.threads = 1;
+  const RenderResult d = render(vase, camera, lights, aa), e = render(vase, camera, lights, one);
+  std::size_t partial = 0;
+  for (std::size_t p = 0; p < d.xyz.size(); ++p) {
+    CHECK(d.xyz[p] == e.xyz[p]);
+    partial += d.coverage[p] > 0 && d.coverage[p] < 1;
+  }
+  CHECK(partial > 50);
+}
+
 TEST_CASE("a plate's shadow on the ground lands where geometry puts it") {
   // Ground: 100 mm square at z = 0; plate: 20 mm square at z = 20 (both matte white).
   auto mesh = std::make_shared<TriangleMesh>();
