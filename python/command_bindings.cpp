@@ -10,6 +10,7 @@
 #include "cli/audit_report.hpp"
 #include "cli/commands.hpp"
 #include "cli/material_source.hpp"
+#include "cli/object_source.hpp"
 #include "cli/progress.hpp"
 #include "python/bindings.hpp"
 #include "python/command_argv.hpp"
@@ -78,12 +79,17 @@ auto with_progress(py::object callback, F f) {
 void bind_commands(py::module_& m) {
   m.def("render", [](py::object material, const std::vector<std::string>& options, py::object progress) {
           const cli::Args args = command_args("render", {material_name(material)}, options, cli::render_option_specs());
-          cli::RenderJob job = cli::parse_render_job(args, 1);
-          const auto mat = material_of(material, args);
+          // A whole object (builtin:vase, a mesh file) by name, or a flat material.
+          const bool object = py::isinstance<py::str>(material) && cli::is_object_argument(material_name(material));
+          cli::RenderJob job = cli::parse_render_job(args, 1, object);
+          std::optional<Object> obj;
+          std::shared_ptr<const Material> mat;
+          if (object) obj = cli::load_object(material_name(material), args);
+          else mat = material_of(material, args);
           const RenderResult r = with_progress(progress, [&] {
             cli::Progress shown("rendering", true);  // to the listener with_progress sets
             job.options.progress = [&](double f) { shown.update(f); };
-            return render(*mat, job.camera, job.lights, job.options);
+            return obj ? render(*obj, job.camera, job.lights, job.options) : render(*mat, job.camera, job.lights, job.options);
           });
           const bool alpha = job.options.samples_per_pixel > 1;
           ChannelImage c = cli::render_channels(r, alpha);

@@ -181,7 +181,9 @@ def render(material: MaterialLike, illuminant: str = "D65", light: Union[str, Se
     light: "dir:THETA,PHI", "point:X,Y,Z" or (theta, phi) in degrees. Other options as spax render's:
     intensity, view=(theta, phi), camera="ortho"|"pinhole", mode="spectral"|"rgb", rgb_space,
     rgb_method, size=(w, h), filter="bilinear"|"nearest", spp (default 1), no_shadows=True;
-    and for built-in materials resolution, seed, spectra."""
+    and for built-in materials resolution, seed, spectra. A whole object by name ("builtin:vase",
+    a mesh file) renders too, with mesh_units, mesh_size, mesh_up and assign="REGION=MODEL,...";
+    its view defaults to (65, -90)."""
     if not isinstance(light, str):
         light = "dir:" + ",".join(str(v) for v in light)
     return _spax.render(_material(material), _options(illuminant=illuminant, light=light, **options), progress)

@@ -106,6 +106,17 @@ def test_render_equals_spax_render_exr(tmp_path):
     np.testing.assert_array_equal(spax.render(spax.load_material("builtin:tile", resolution=32), **options), image)
 
 
+def test_an_object_renders_as_spax_render_renders_it(tmp_path):
+    r = cli("render", "builtin:vase", "--resolution", 64, "--illuminant", "F11", "--light", "dir:50,-60", "--assign", "rim=glaze-white",
+            "--size", "48x40", "-o", tmp_path / "v.exr", "--quiet")
+    assert r.returncode == 0, r.stderr
+    pixels, channels = exr(tmp_path / "v.exr")
+    image = spax.render("builtin:vase", "F11", light="dir:50,-60", resolution=64, assign="rim=glaze-white", size=(48, 40))
+    assert image.shape == (40, 48, 3)
+    np.testing.assert_array_equal(image, pixels)
+    assert (image[..., 1] > 0).sum() > 300
+
+
 def test_errors_carry_the_command_lines_message(tmp_path):
     r = cli("render", "builtin:tile", "--illuminant", "D65", "--spp", 0, "-o", tmp_path / "x.exr")
     assert r.returncode == 2
