@@ -212,6 +212,23 @@ TEST_CASE("Embree's hits agree with the analytic ray–triangle intersection, wi
   CHECK_FALSE(caster.intersect({Vec3(20, 20, 50), Vec3(0, 0, -1)}, 0, INFINITY));
 }
 
+TEST_CASE("the closest point of a mesh: the sphere's distance within its facets' sag") {
+  // 256 segments, cells 0.0245 rad a side: a facet lies within R ρ²/2 ≈ 4 µm of the sphere, ρ its circumradius angle.
+  const Object sphere = builtin_object("sphere");
+  const MeshRayCaster caster(*sphere.mesh);
+  const Vec3 centre(0, 0, 20);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 d = spherical_direction(0.1 + 3.0 * i / 200, 0.7 * i);
+    const double r = 5 + 0.2 * i;  // inside and outside the 20 mm sphere
+    const Vec3 p = centre + r * d;
+    const auto c = caster.closest_point(p, 100);
+    REQUIRE(c);
+    CHECK(std::abs(c->distance - std::abs(r - 20)) < 4e-3);
+    CHECK(std::abs((c->point - centre).norm() - 20) < 4e-3);
+  }
+  CHECK_FALSE(caster.closest_point(centre + Vec3(0, 0, 50), 10));  // 30 mm away: nothing within 10
+}
+
 TEST_CASE("bad meshes are refused with the element named") {
   TriangleMesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

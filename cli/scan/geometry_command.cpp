@@ -9,11 +9,16 @@
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
 #include "fit/calibration/device_calibration.hpp"
+#include "fit/geometry/cloud_comparison.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
+#include "fit/geometry/point_normals.hpp"
+#include "render/device/capture_geometry.hpp"
 #include "fit/geometry/height_comparison.hpp"
 #include "formats/base/atomic_file.hpp"
 #include "formats/capture/capture_manifest.hpp"
 #include "formats/capture/frame_tiff.hpp"
+#include "formats/base/json.hpp"
+#include "formats/geometry/mesh_file.hpp"
 #include "formats/geometry/ply.hpp"
 #include "formats/material/spax_material.hpp"
 #include "formats/material/spectral_exr.hpp"
@@ -35,15 +40,108 @@ const char* kGeometryHelp =
     "spax:origin_mm. --points writes the cloud as binary PLY (x, y, z in mm; quality = ray gap).\n"
     "When the capture names its ground truth (a simulated one), the errors against it are printed.\n"
     "CAPTURE is a folder or a manifest file; a capture with holder markers is self-calibrated first\n"
-    "(as spax calibrate; --no-calibrate trusts the manifest's geometry).\n";
+    "(as spax calibrate; --no-calibrate trusts the manifest's geometry).\n\n"
+    "       spax geometry CAPTURE --points CLOUD.ply [--report GEO.json] [--object] [--quiet]\n\n"
+    "A whole object's capture (--object, or a capture whose truth is a mesh: spax simulate of an\n"
+    "OBJECT): every (camera, turntable step, projector position) is decoded and triangulated into one\n"
+    "cloud in the object's frame, outliers removed, written by --points. Against the capture's true\n"
+    "mesh it reports accuracy (points to truth), completeness (the truth some camera saw to the\n"
+    "nearest point), chamfer and F-score at 0.2 mm (the DTU benchmark's definitions); --report\n"
+    "writes them and every view's counts as JSON. The object's mesh and atlas are not built yet.\n";
+
+// A whole object: every view's points pooled into one cloud, compared with the true mesh.
+int run_object_geometry(const Args& args, const std::filesystem::path& manifest, const Capture& nominal) {
+  if (args.get("-o")) throw InputError("spax geometry: a whole object's mesh (-o) is not built yet; --points writes its cloud");
+  for (const char* option : {"--pitch", "--extent"})
+    if (args.get(option)) throw InputError(std::string(option) + " applies to a flat sample's height raster, not to a whole object");
+  const std::string points_out = args.required("--points");
+  const std::filesystem::path frames = frames_folder(manifest, nominal);
+  auto read = [&](std::size_t i) { return read_capture_frame(frames, nominal, i); };
+  std::optional<DeviceCalibration> device;
+  if (!nominal.markers.empty() && !args.flag("--no-calibrate")) device = calibrate_device(nominal, read);
+  const Capture& capture = device ? device->capture : nominal;
+  GeometryOptions o;
+  o.raster = false;
+  Progress progress("structured light", args.flag("--quiet"));
+  const GeometryResult g = reconstruct_geometry(capture, read, o);
+  // Normals toward the camera that saw each point, smoothed within 0.5 mm.
+  std::vector<Eigen::Vector3d> eyes;
+  for (const auto& v : g.views) eyes.push_back(step_frame(capture, v.step).point(capture_item(capture.cameras, v.camera, "camera").pose.translation));
+  const std::vector<Eigen::Vector3f> normals = cloud_normals(g.points, eyes);
+  std::optional<CloudComparison> truth;
+  const std::filesystem::path truth_file = manifest.parent_path() / capture.truth;
+  if (!capture.truth.empty() && capture.truth.ends_with(".ply") && std::filesystem::exists(truth_file)) {
+    // The truth was written in the object's frame (spax simulate): read as written, not re-placed.
+    MeshReadOptions as_written;
+    as_written.keep_placement = true;
+    truth = compare_cloud(g.points, read_mesh(truth_file, as_written).mesh, capture, &normals);
+  }
+  TriangleMesh cloud;  // points with normals, no faces
+  for (const SurfacePoint& p : g.points) cloud.positions.push_back(p.position.cast<float>());
+  cloud.normals = normals;
+  std::optional<AtomicOutput> report;
+  if (auto r = args.get("--report")) report.emplace(*r);
+  write_file_atomically(points_out, mesh_ply_bytes(cloud, "spax geometry of " + manifest.parent_path().string() + ", object frame, mm"));
+  if (report) {
+    Json j;
+    j.begin_object().key("points").value(static_cast<double>(g.points.size())).key("outliers").value(static_cast<double>(g.outliers));
+    j.key("views").begin_array();
+    for (const auto& v : g.views)
+      j.begin_object().key("camera").value(v.camera).key("step").value(static_cast<double>(v.step)).key("projector_position").value(static_cast<double>(v.projector_position))
+          .key("decoded").value(static_cast<double>(v.decoded)).key("points").value(static_cast<double>(v.points)).end_object();
+    j.end_array();
+    if (truth) {
+      auto stats = [&](const char* name, const DistanceStats& d) {
+        j.key(name).begin_object().key("mean_mm").value(d.mean).key("median_mm").value(d.median).key("rmse_mm").value(d.rmse).key("within_threshold").value(d.within)
+            .key("count").value(static_cast<double>(d.count)).end_object();
+      };
+      j.key("truth").begin_object().key("threshold_mm").value(truth->threshold_mm);
+      stats("accuracy", truth->accuracy);
+      stats("completeness", truth->completeness);
+      j.key("chamfer_mm").value(truth->chamfer_mm).key("f_score").value(truth->f_score).key("seen_area_mm2").value(truth->seen_area_mm2)
+          .key("area_mm2").value(truth->area_mm2).key("median_normal_deg").value(truth->median_normal_deg)
+          .key("normals_within_1deg").value(truth->normals_within_1deg).end_object();
+    }
+    j.key("views_seconds").value(g.views_seconds).key("cloud_seconds").value(g.cloud_seconds).end_object();
+    std::ofstream file(report->temporary(), std::ios::binary);
+    file << j.str() << "\n";
+    if (!file) throw InputError(*args.get("--report") + ": cannot write");
+    report->commit();
+  }
+  if (!args.flag("--quiet")) {
+    std::size_t decoded = 0;
+    for (const auto& v : g.views) decoded += v.decoded;
+    std::printf("%zu views: %zu pixels decoded; %zu points in the object's frame (%zu outliers removed) in %s\n", g.views.size(), decoded, g.points.size(),
+                g.outliers, points_out.c_str());
+    if (truth)
+      std::printf("against %s: accuracy mean %s mm (median %s, RMSE %s); completeness %s %% within %s mm of the %s mm² some camera saw; chamfer %s mm, F-score %s\n",
+                  capture.truth.c_str(), format_fixed(truth->accuracy.mean, 4).c_str(), format_fixed(truth->accuracy.median, 4).c_str(),
+                  format_fixed(truth->accuracy.rmse, 4).c_str(), format_fixed(100 * truth->completeness.within, 1).c_str(),
+                  format_fixed(truth->threshold_mm, 2).c_str(), format_fixed(truth->seen_area_mm2, 0).c_str(), format_fixed(truth->chamfer_mm, 4).c_str(),
+                  format_fixed(truth->f_score, 3).c_str());
+    if (truth) std::printf("normals: median %s° from the truth's, %s %% within 1°\n", format_fixed(truth->median_normal_deg, 2).c_str(),
+                           format_fixed(100 * truth->normals_within_1deg, 1).c_str());
+  }
+  return 0;
+}
 
 }  // namespace
 
 int run_geometry(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {output_option("-o", OutputKind::File), output_option("--points", OutputKind::File), {"--pitch", true}, {"--extent", true}, {"--no-calibrate", false}, {"--quiet", false}}, "spax geometry");
+  const Args args(argv, 2,
+                  {output_option("-o", OutputKind::File), output_option("--points", OutputKind::File), output_option("--report", OutputKind::File), {"--pitch", true},
+                   {"--extent", true}, {"--no-calibrate", false}, {"--object", false}, {"--quiet", false}},
+                  "spax geometry");
   if (args.help()) return std::cout << kGeometryHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax geometry: give one capture folder (spax geometry CAPTURE -o HEIGHT.exr)");
-  const std::filesystem::path in = args.positional()[0], out = args.required("-o");
+  const std::filesystem::path in = args.positional()[0];
+  {
+    const std::filesystem::path manifest = manifest_path(in);
+    const Capture capture = read_capture_manifest(manifest);
+    if (args.flag("--object") || capture.truth.ends_with(".ply")) return run_object_geometry(args, manifest, capture);
+  }
+  if (args.get("--report")) throw InputError("--report applies to a whole object's geometry (--object)");
+  const std::filesystem::path out = args.required("-o");
   GeometryOptions o;
   if (auto v = args.get("--pitch")) o.pitch_mm = parse_real(*v, "--pitch");
   if (auto v = args.get("--extent")) o.extent_mm = parse_real(*v, "--extent");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "render/device/holder_markers.hpp"
 #include "spectral/bytes.hpp"
@@ -11,7 +12,8 @@
 
 namespace spax {
 
-DecodedView decode_view(const Capture& capture, const FrameReader& read, const std::string& camera, std::uint32_t step, const DecodeOptions& options) {
+DecodedView decode_view(const Capture& capture, const FrameReader& read, const std::string& camera, std::uint32_t step, const DecodeOptions& options,
+                        std::uint32_t position) {
   if (!capture.projector) throw InputError("geometry: the capture has no projector, so there is no structured light to decode");
   const GrayCodePatterns patterns(capture.projector->width, capture.projector->height);
   Capture only = capture;
@@ -19,7 +21,8 @@ DecodedView decode_view(const Capture& capture, const FrameReader& read, const s
   only.frames.clear();
   only.cameras = {capture_item(capture.cameras, camera, "camera")};
   for (std::size_t i = 0; i < capture.frames.size(); ++i)
-    if (capture.frames[i].camera == camera && (capture.frames[i].dark || (capture.frames[i].pattern >= 0 && capture.frames[i].step == step)))
+    if (capture.frames[i].camera == camera &&
+        (capture.frames[i].dark || (capture.frames[i].pattern >= 0 && capture.frames[i].step == step && capture.frames[i].projector_position == position)))
       only.frames.push_back(capture.frames[i]), source.push_back(i);
   const CaptureCalibration cal = calibrate_capture(only, [&](std::size_t i) { return read(source[i]); });
   std::vector<const CalibratedFrame*> slots(patterns.count(), nullptr);
@@ -28,8 +31,9 @@ DecodedView decode_view(const Capture& capture, const FrameReader& read, const s
   std::vector<PatternFrame> frames;
   for (std::size_t i = 0; i < slots.size(); ++i) {
     if (!slots[i])
-      throw InputError("geometry: camera " + camera + ", turntable step " + std::to_string(step) + " has no frame of pattern " + std::to_string(i) + " (" +
-                       patterns.pattern(i).name() + ")");
+      throw InputError("geometry: camera " + camera + ", turntable step " + std::to_string(step) +
+                       (position ? ", projector position " + std::to_string(position) : std::string()) + " has no frame of pattern " + std::to_string(i) +
+                       " (" + patterns.pattern(i).name() + ")");
     frames.push_back({slots[i]->value, slots[i]->variance});
   }
   return decode_gray_code(patterns, frames, options);
@@ -37,19 +41,22 @@ DecodedView decode_view(const Capture& capture, const FrameReader& read, const s
 
 GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& read, const GeometryOptions& o, const RankShare& share) {
   if (!capture.projector) throw InputError("geometry: the capture has no projector, so there is no structured light to decode");
-  // One view (camera, turntable step) at a time, so that memory holds one view's patterns.
-  std::set<std::pair<std::string, std::uint32_t>> views;  // in the order the points are joined
+  // One view (camera, turntable step, projector position) at a time, so that memory holds one
+  // view's patterns.
+  std::set<std::tuple<std::string, std::uint32_t, std::uint32_t>> views;  // in the order the points are joined
   for (const CaptureFrame& f : capture.frames)
-    if (f.pattern >= 0) views.insert({f.camera, f.step});
+    if (f.pattern >= 0) views.insert({f.camera, f.step, f.projector_position});
+  if (views.size() > 65535) throw InputError("geometry: " + std::to_string(views.size()) + " views; at most 65535");
   if (views.empty()) throw InputError("geometry: the capture has no pattern frames");
   GeometryResult out;
   StageClock clock;
   std::vector<SurfacePoint> all;
-  const std::vector<std::pair<std::string, std::uint32_t>> list(views.begin(), views.end());
+  const std::vector<std::tuple<std::string, std::uint32_t, std::uint32_t>> list(views.begin(), views.end());
   auto compute = [&](std::size_t i) {
-    const auto& [camera, step] = list[i];
-    const DecodedView decoded = decode_view(capture, read, camera, step, o.decode);
-    const std::vector<SurfacePoint> points = triangulate_view(capture, capture_item(capture.cameras, camera, "camera"), step, decoded, o.max_gap_mm);
+    const auto& [camera, step, position] = list[i];
+    const DecodedView decoded = decode_view(capture, read, camera, step, o.decode, position);
+    const std::vector<SurfacePoint> points =
+        triangulate_view(capture, capture_item(capture.cameras, camera, "camera"), step, decoded, o.max_gap_mm, position);
     std::uint64_t shadowed = 0, uncertain = 0;
     for (std::uint8_t s : decoded.state) shadowed += s == kShadowed, uncertain += s == kUncertainBit;
     std::string bytes;
@@ -59,12 +66,13 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
   };
   share_items(share, list.size(), compute, [&](std::size_t i, const std::string& bytes) {
     ByteReader in(bytes);
-    GeometryResult::View stats{list[i].first, list[i].second, 0, 0, 0, 0};
+    GeometryResult::View stats{std::get<0>(list[i]), std::get<1>(list[i]), std::get<2>(list[i]), 0, 0, 0, 0};
     stats.decoded = in.get<std::uint64_t>(), stats.shadowed = in.get<std::uint64_t>(), stats.uncertain = in.get<std::uint64_t>(), stats.points = in.get<std::uint64_t>();
     out.views.push_back(stats);
     for (std::size_t k = 0; k < stats.points; ++k) {
       SurfacePoint p;
       p.position.x() = in.get<double>(), p.position.y() = in.get<double>(), p.position.z() = in.get<double>(), p.gap_mm = in.get<float>();
+      p.view = static_cast<std::uint16_t>(i);
       all.push_back(p);
     }
   });
@@ -79,9 +87,13 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
   out.outliers = all.size() - out.points.size();
   std::vector<SurfacePoint>().swap(all);  // 32 bytes a point: 256 MB at 1024² cameras
 
+  out.point_count = out.points.size();
+  if (!o.raster) {
+    out.cloud_seconds = clock.lap();
+    return out;
+  }
   double extent = o.extent_mm;
   if (extent <= 0) extent = sample_square_mm(capture);
-  out.point_count = out.points.size();
   std::vector<Eigen::Vector3d> xyz;
   xyz.reserve(out.points.size());
   for (const SurfacePoint& p : out.points) xyz.push_back(p.position);

@@ -18,6 +18,9 @@ struct GeometryOptions {
   double max_gap_mm = 1.0;
   DecodeOptions decode;
   bool keep_points = true;  // false: GeometryResult::points left empty (a scan needs only the raster)
+  // false: a whole object's capture: the views' cloud only, no height raster (a heightfield
+  // cannot hold an object).
+  bool raster = true;
 };
 
 struct GeometryResult {
@@ -27,6 +30,7 @@ struct GeometryResult {
   struct View {
     std::string camera;
     std::uint32_t step;
+    std::uint32_t projector_position;
     std::size_t decoded, shadowed, uncertain, points;
   };
   std::vector<View> views;
@@ -34,10 +38,11 @@ struct GeometryResult {
   double views_seconds = 0, cloud_seconds = 0;  // decoding and triangulating the views; outlier removal and the raster
 };
 
-// One view's (camera, turntable step) Gray code decoded: only its pattern frames and its camera's
-// dark frames are calibrated (no standards involved). InputError when the capture has no
-// projector or the view lacks a pattern frame (named).
-DecodedView decode_view(const Capture& capture, const FrameReader& read, const std::string& camera, std::uint32_t step, const DecodeOptions& options = {});
+// One view's (camera, turntable step, projector position) Gray code decoded: only its pattern
+// frames and its camera's dark frames are calibrated (no standards involved). InputError when
+// the capture has no projector or the view lacks a pattern frame (named).
+DecodedView decode_view(const Capture& capture, const FrameReader& read, const std::string& camera, std::uint32_t step, const DecodeOptions& options = {},
+                        std::uint32_t projector_position = 0);
 
 // InputError when the capture has no projector, a view lacks a pattern frame (named), or no
 // pixel decodes anywhere. `share`: the views decoded and triangulated by the ranks in turn, the

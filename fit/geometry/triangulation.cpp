@@ -12,11 +12,13 @@
 
 namespace spax {
 
-std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera& cam, std::uint32_t step, const DecodedView& d, double max_gap) {
+std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera& cam, std::uint32_t step, const DecodedView& d, double max_gap,
+                                           std::uint32_t position) {
   if (!c.projector) throw InputError("triangulation: the capture has no projector");
   const CaptureProjector& pr = *c.projector;
+  const Pose& pose = projector_pose(c, position);
   const StepFrame frame = step_frame(c, step);
-  const Eigen::Vector3d projector_origin = frame.point(pr.pose.translation);
+  const Eigen::Vector3d projector_origin = frame.point(pose.translation);
   // Pixels in parallel into one slot each (huge pages: page faults dominated a vector per row),
   // then compacted in pixel order: the same cloud for any thread count.
   BigBuffer<SurfacePoint> slot(std::size_t(cam.width) * cam.height);
@@ -28,7 +30,7 @@ std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera
         if (d.state[i] != kDecoded) continue;
         const PixelRay ray = camera_ray(cam, px + 0.5, static_cast<double>(py) + 0.5, frame);
         const Eigen::Vector3d pd =
-            frame.direction(pr.pose.rotation * Eigen::Vector3d((d.column[i] + 0.5 - pr.cx) / pr.focal_px, (d.row[i] + 0.5 - pr.cy) / pr.focal_px, 1.0))
+            frame.direction(pose.rotation * Eigen::Vector3d((d.column[i] + 0.5 - pr.cx) / pr.focal_px, (d.row[i] + 0.5 - pr.cy) / pr.focal_px, 1.0))
                 .normalized();
         // Closest points of o1 + s d1 and o2 + t d2.
         const Eigen::Vector3d w = ray.origin - projector_origin;
@@ -39,7 +41,7 @@ std::vector<SurfacePoint> triangulate_view(const Capture& c, const CaptureCamera
         const Eigen::Vector3d p1 = ray.origin + s * ray.direction, p2 = projector_origin + t * pd;
         const double gap = (p1 - p2).norm();
         if (gap > max_gap) continue;
-        slot[i] = {0.5 * (p1 + p2), static_cast<float>(gap)}, hit[i] = 1;
+        slot[i] = {0.5 * (p1 + p2), static_cast<float>(gap), 0}, hit[i] = 1;
       }
   });
   std::vector<SurfacePoint> out;

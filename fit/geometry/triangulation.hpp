@@ -14,11 +14,13 @@ namespace spax {
 struct SurfacePoint {
   Eigen::Vector3d position;  // mm, holder frame centred on the turntable axis, z up from the holder
   float gap_mm;              // closest distance between the two rays
+  std::uint16_t view = 0;    // the view (camera, step, projector position) it came from, in the result's list
 };
 
-// Points of one view; pairs whose rays pass further apart than `max_gap_mm` are dropped.
+// Points of one view (a camera at a turntable step, lit from one projector position); pairs
+// whose rays pass further apart than `max_gap_mm` are dropped.
 std::vector<SurfacePoint> triangulate_view(const Capture& capture, const CaptureCamera& camera, std::uint32_t step, const DecodedView& decoded,
-                                           double max_gap_mm = 1.0);
+                                           double max_gap_mm = 1.0, std::uint32_t projector_position = 0);
 
 // Each point's mean distance to its k nearest neighbours among the points of the 27 cells
 // (`cell_mm` a side, from the origin) around its own, each distance capped at 2 · cell_mm and

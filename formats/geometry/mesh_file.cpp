@@ -94,8 +94,9 @@ MeshFile read_mesh(const std::filesystem::path& path, const MeshReadOptions& opt
   if (!(size >= 5 && size <= 2000))
     throw InputError(name + ": the mesh is " + format_number(size) + " mm across, outside 5–2000 mm; give its units (--mesh-units mm|cm|m|in) or its size (--mesh-size MM)");
   // Its base on z = 0, centred on the z axis (the turntable's).
-  const Eigen::Vector3f shift(static_cast<float>(-0.5 * (raw.low.x() + raw.high.x())), static_cast<float>(-0.5 * (raw.low.y() + raw.high.y())),
-                              static_cast<float>(-raw.low.z()));
+  const Eigen::Vector3f shift = options.keep_placement ? Eigen::Vector3f::Zero()
+                                                      : Eigen::Vector3f(static_cast<float>(-0.5 * (raw.low.x() + raw.high.x())),
+                                                                        static_cast<float>(-0.5 * (raw.low.y() + raw.high.y())), static_cast<float>(-raw.low.z()));
   for (Eigen::Vector3f& p : mesh.positions) p = static_cast<float>(scale) * (p + shift);
   if (!normals_ok) mesh.normals.clear();
   validate_mesh(mesh, name, out.region_names.size());

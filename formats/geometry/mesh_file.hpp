@@ -18,6 +18,9 @@ struct MeshReadOptions {
   std::optional<double> size_mm;  // scale so the largest side of the bounding box is this
   // The file's up axis; empty: the format's own (glTF: +y), otherwise +z.
   std::optional<char> up;
+  // True: the coordinates as written (a truth spax wrote in the object's frame), not placed on
+  // z = 0 about the axis.
+  bool keep_placement = false;
 };
 
 struct MeshFile {

@@ -118,13 +118,15 @@ const T& capture_item(const std::vector<T>& items, const std::string& id, const 
   throw InputError(std::string("capture: unknown ") + kind + " '" + id + "'");
 }
 
-// The projector's pose for a frame (its position); InputError past the positions.
-inline const Pose& projector_pose_of(const Capture& capture, const CaptureFrame& frame) {
+// The projector's pose at one of its positions (0: its pose); InputError past the positions.
+inline const Pose& projector_pose(const Capture& capture, std::uint32_t position) {
   if (!capture.projector) throw InputError("capture: a pattern frame but no projector");
-  if (frame.projector_position == 0) return capture.projector->pose;
-  if (frame.projector_position > capture.projector->positions.size())
-    throw InputError("capture: projector position " + std::to_string(frame.projector_position) + " of " + std::to_string(capture.projector->positions.size() + 1));
-  return capture.projector->positions[frame.projector_position - 1];
+  if (position == 0) return capture.projector->pose;
+  if (position > capture.projector->positions.size())
+    throw InputError("capture: projector position " + std::to_string(position) + " of " + std::to_string(capture.projector->positions.size() + 1));
+  return capture.projector->positions[position - 1];
 }
+// The projector's pose for a pattern frame.
+inline const Pose& projector_pose_of(const Capture& capture, const CaptureFrame& frame) { return projector_pose(capture, frame.projector_position); }
 
 }  // namespace spax

@@ -91,4 +91,61 @@ bool MeshRayCaster::occluded(const Ray& ray, double t_min, double t_max) const {
   return r.tfar < 0;  // Embree sets tfar to −∞ when something blocks the ray
 }
 
+namespace {
+
+// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+struct ClosestSearch {
+  const TriangleMesh* mesh;
+  Vec3 p;
+  MeshRayCaster::Closest best{Vec3::Zero(), 0, INFINITY};
+};
+
+bool closest_callback(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<ClosestSearch*>(args->userPtr);
+  const auto& f = s->mesh->faces[args->primID];
+  const Vec3 q = closest_on_triangle(s->p, s->mesh->positions[f[0]].cast<double>(), s->mesh->positions[f[1]].cast<double>(),
+                                     s->mesh->positions[f[2]].cast<double>());
+  const double d = (q - s->p).norm();
+  if (d < s->best.distance) {
+    s->best = {q, args->primID, d};
+    args->query->radius = static_cast<float>(d);  // shrink the search to what could still be closer
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<MeshRayCaster::Closest> MeshRayCaster::closest_point(const Vec3& p, double radius) const {
+  RTCPointQuery query;
+  query.x = static_cast<float>(p.x()), query.y = static_cast<float>(p.y()), query.z = static_cast<float>(p.z());
+  query.time = 0, query.radius = static_cast<float>(radius);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  ClosestSearch search{&mesh_, p};
+  rtcPointQuery(scene_->scene, &query, &context, closest_callback, &search);
+  if (!(search.best.distance <= radius)) return std::nullopt;
+  return search.best;
+}
+
 }  // namespace spax

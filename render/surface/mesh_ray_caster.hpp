@@ -1,5 +1,6 @@
 // Ray casting against a triangle mesh through Embree 3: nearest hits for camera rays, any-hit
-// occlusion for shadows and visibility. Thread-safe for queries once built.
+// occlusion for shadows and visibility, the closest point of the mesh to a point (distances to a
+// true surface). Thread-safe for queries once built.
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -29,6 +30,15 @@ public:
   const TriangleMesh& mesh() const { return mesh_; }
   std::optional<MeshHit> intersect(const Ray& ray, double t_min, double t_max) const;
   bool occluded(const Ray& ray, double t_min, double t_max) const;
+
+  struct Closest {
+    Vec3 point;
+    std::uint32_t face;
+    double distance;
+  };
+  // The point of the mesh nearest to p within `radius` mm (Embree's point query over the BVH,
+  // Ericson's closest point on each candidate triangle); nothing when no face is that close.
+  std::optional<Closest> closest_point(const Vec3& p, double radius) const;
 
 private:
   struct Scene;

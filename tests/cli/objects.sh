@@ -114,5 +114,15 @@ expect_error 2 "--turntable-steps does not apply to builtin:dome" -- "$SPAX" sim
 "$SPAX" capture check "$T/rotlite" >"$T/check" || fail "capture check of the rotlite capture: $(cat "$T/check")"
 grep -q "builtin:rotlite, 2 cameras, 2 turntable steps, 4 lights" "$T/check" || fail "rotlite capture: $(cat "$T/check")"
 expect_error 2 "does not fit the rig's volume, 120 mm across" -- "$SPAX" simulate --device builtin:rotlite --material "$fish" --mesh-size 130 -o "$T/big"
+# A whole object's geometry: every (camera, projector position) decoded into one cloud, against
+# the true mesh (96² cameras, 1.8 mm a pixel at the object: the cloud's error is a fraction of that).
+"$SPAX" simulate --device builtin:dome --material builtin:vase --material-resolution 128 --resolution 96 --cameras 6 --exposures 1 \
+  --projector 128x96 --projector-positions 3 --quiet -o "$T/dgeo" || fail "simulate for geometry"
+"$SPAX" geometry "$T/dgeo" --points "$T/dgeo.ply" --report "$T/dgeo.json" --quiet || fail "geometry of an object capture"
+json_check "$T/dgeo.json" 'j["points"] > 5000 and len(j["views"]) == 18 and {v["projector_position"] for v in j["views"]} == {0, 1, 2}'
+json_check "$T/dgeo.json" 'j["truth"]["accuracy"]["mean_mm"] < 0.6 and j["truth"]["accuracy"]["median_mm"] < 0.45 and j["truth"]["completeness"]["median_mm"] < 1.5'
+json_check "$T/dgeo.json" 'j["truth"]["seen_area_mm2"] < j["truth"]["area_mm2"] and j["truth"]["median_normal_deg"] < 20'
+head -c 200 "$T/dgeo.ply" | grep -q "property float nx" || fail "the cloud has no normals"
+expect_error 2 "a whole object's mesh .-o. is not built yet" -- "$SPAX" geometry "$T/dgeo" -o "$T/mesh.ply"
 [ -e "$T/big" ] || [ -e "$T/flat" ] || [ -e "$T/x" ] && fail "a refused simulation left an output"
 finish

@@ -1,0 +1,55 @@
+#include "fit/geometry/point_normals.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include "fit/geometry/point_grid.hpp"
+#include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
+
+namespace spax {
+
+std::vector<Eigen::Vector3f> cloud_normals(const std::vector<SurfacePoint>& points, const std::vector<Eigen::Vector3d>& eyes, const NormalOptions& o) {
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(points.size());
+  for (const SurfacePoint& p : points) {
+    if (p.view >= eyes.size()) throw InputError("cloud normals: a point of view " + std::to_string(p.view) + " but " + std::to_string(eyes.size()) + " cameras");
+    positions.push_back(p.position);
+  }
+  const PointGrid grid(positions, o.radius_mm);
+  std::vector<Eigen::Vector3d> raw(points.size());
+  parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Eigen::Vector3d toward = (eyes[points[i].view] - positions[i]).normalized();
+      Eigen::Vector3d n = toward;
+      for (double r = o.radius_mm; r <= 4 * o.radius_mm; r *= 2) {
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+        std::size_t count = 0;
+        grid.within(positions[i], r, [&](std::uint32_t j) {
+          mean += positions[j], second += positions[j] * positions[j].transpose(), ++count;
+        });
+        if (count < 8) continue;
+        mean /= static_cast<double>(count);
+        const Eigen::Matrix3d covariance = second / static_cast<double>(count) - mean * mean.transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+        n = eigen.eigenvectors().col(0);  // the smallest eigenvalue's: across the surface
+        break;
+      }
+      raw[i] = n.dot(toward) < 0 ? Eigen::Vector3d(-n) : n;
+    }
+  });
+  std::vector<Eigen::Vector3f> out(points.size());
+  parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Eigen::Vector3d sum = raw[i];
+      if (o.smoothing_mm > 0)
+        grid.within(positions[i], o.smoothing_mm, [&](std::uint32_t j) {
+          if (j != i && raw[j].dot(raw[i]) > 0) sum += raw[j];  // the same side of a thin wall only
+        });
+      out[i] = sum.normalized().cast<float>();
+    }
+  });
+  return out;
+}
+
+}  // namespace spax
