@@ -7,7 +7,7 @@ target_link_libraries(spax_cli PUBLIC spax_formats spax_fit spax_render spax_spe
 
 add_executable(spax main.cpp)
 target_link_libraries(spax PRIVATE spax_cli)
-add_dependencies(spax spax_photo spax_share)  # photographs other than PNG are read through the plugin; spax view copies three.js
+add_dependencies(spax spax_photo spax_poisson spax_share)  # photographs other than PNG and objects' meshes go through plugins; spax view copies three.js
 
 # Open MPI in a plugin (mpi_plugin.h), opened only under mpirun: linking it would slow every
 # command's start. Without it spax is complete; mpirun -n N spax scan then says so.

@@ -15,7 +15,7 @@ endforeach()
 set(spax_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/spax)
 
 install(TARGETS spax spax-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS spax_photo LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/spax)
+install(TARGETS spax_photo spax_poisson LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/spax)
 if(TARGET spax_mpi)
   install(TARGETS spax_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/spax)
 endif()

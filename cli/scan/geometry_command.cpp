@@ -12,6 +12,8 @@
 #include "fit/geometry/cloud_comparison.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
 #include "fit/geometry/point_normals.hpp"
+#include "fit/geometry/poisson_mesh.hpp"
+#include "formats/base/install_layout.hpp"
 #include "render/device/capture_geometry.hpp"
 #include "fit/geometry/height_comparison.hpp"
 #include "formats/base/atomic_file.hpp"
@@ -41,20 +43,31 @@ const char* kGeometryHelp =
     "When the capture names its ground truth (a simulated one), the errors against it are printed.\n"
     "CAPTURE is a folder or a manifest file; a capture with holder markers is self-calibrated first\n"
     "(as spax calibrate; --no-calibrate trusts the manifest's geometry).\n\n"
-    "       spax geometry CAPTURE --points CLOUD.ply [--report GEO.json] [--object] [--quiet]\n\n"
+    "       spax geometry CAPTURE [-o MESH.ply] [--points CLOUD.ply] [--report GEO.json] [--depth N] [--triangles N]\n"
+    "                     [--smooth MM] [--object] [--quiet]\n\n"
     "A whole object's capture (--object, or a capture whose truth is a mesh: spax simulate of an\n"
     "OBJECT): every (camera, turntable step, projector position) is decoded and triangulated into one\n"
-    "cloud in the object's frame, outliers removed, written by --points. Against the capture's true\n"
+    "cloud in the object's frame, outliers removed, each point moved onto the plane of its neighbours\n"
+    "within --smooth MM (default 1; 0: none), written by --points. Against the capture's true\n"
     "mesh it reports accuracy (points to truth), completeness (the truth some camera saw to the\n"
     "nearest point), chamfer and F-score at 0.2 mm (the DTU benchmark's definitions); --report\n"
-    "writes them and every view's counts as JSON. The object's mesh and atlas are not built yet.\n";
+    "writes them and every view's counts as JSON. -o MESH.ply: a watertight mesh by screened Poisson\n"
+    "reconstruction (Open3D, --depth 8: 2^8 cells across; --triangles N decimates it to N by quadric\n"
+    "error), vertices no point is near flagged (PLY quality 1: closed over, not measured), compared with\n"
+    "the truth the same way. The texture atlas is not built yet.\n";
 
 // A whole object: every view's points pooled into one cloud, compared with the true mesh.
 int run_object_geometry(const Args& args, const std::filesystem::path& manifest, const Capture& nominal) {
-  if (args.get("-o")) throw InputError("spax geometry: a whole object's mesh (-o) is not built yet; --points writes its cloud");
   for (const char* option : {"--pitch", "--extent"})
     if (args.get(option)) throw InputError(std::string(option) + " applies to a flat sample's height raster, not to a whole object");
-  const std::string points_out = args.required("--points");
+  if (!args.get("-o") && !args.get("--points")) throw InputError("spax geometry: give -o MESH.ply or --points CLOUD.ply for a whole object");
+  PoissonOptions poisson;
+  poisson.plugin = spax_plugin_folder() / "libspax_poisson.so";
+  if (auto v = args.get("--depth")) poisson.depth = static_cast<int>(parse_count(*v, "--depth"));
+  if (auto v = args.get("--triangles")) {
+    poisson.target_triangles = parse_count(*v, "--triangles");
+    if (poisson.target_triangles < 100) throw InputError("--triangles " + *v + ": a mesh budget of at least 100 triangles");
+  }
   const std::filesystem::path frames = frames_folder(manifest, nominal);
   auto read = [&](std::size_t i) { return read_capture_frame(frames, nominal, i); };
   std::optional<DeviceCalibration> device;
@@ -62,26 +75,38 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   const Capture& capture = device ? device->capture : nominal;
   GeometryOptions o;
   o.raster = false;
+  const double projection_mm = args.get("--smooth") ? parse_real(*args.get("--smooth"), "--smooth") : 1.0;
+  if (!(projection_mm >= 0 && projection_mm <= 10)) throw InputError("--smooth " + *args.get("--smooth") + ": give 0 (none) to 10 mm");
   Progress progress("structured light", args.flag("--quiet"));
-  const GeometryResult g = reconstruct_geometry(capture, read, o);
-  // Normals toward the camera that saw each point, smoothed within 0.5 mm.
+  // The cloud's noise across the surface averaged away, then normals toward the camera that saw
+  // each point, smoothed within 0.5 mm.
+  GeometryResult g = reconstruct_geometry(capture, read, o);
+  if (projection_mm > 0) project_onto_local_planes(g.points, projection_mm);
   std::vector<Eigen::Vector3d> eyes;
   for (const auto& v : g.views) eyes.push_back(step_frame(capture, v.step).point(capture_item(capture.cameras, v.camera, "camera").pose.translation));
   const std::vector<Eigen::Vector3f> normals = cloud_normals(g.points, eyes);
-  std::optional<CloudComparison> truth;
+  std::optional<PoissonMesh> mesh;
+  if (args.get("-o")) mesh = poisson_mesh(g.points, normals, poisson);
+  std::optional<CloudComparison> truth, mesh_truth;
   const std::filesystem::path truth_file = manifest.parent_path() / capture.truth;
   if (!capture.truth.empty() && capture.truth.ends_with(".ply") && std::filesystem::exists(truth_file)) {
     // The truth was written in the object's frame (spax simulate): read as written, not re-placed.
     MeshReadOptions as_written;
     as_written.keep_placement = true;
-    truth = compare_cloud(g.points, read_mesh(truth_file, as_written).mesh, capture, &normals);
+    const TriangleMesh true_mesh = read_mesh(truth_file, as_written).mesh;
+    truth = compare_cloud(g.points, true_mesh, capture, &normals);
+    if (mesh) mesh_truth = compare_mesh(mesh->mesh, &mesh->unseen, true_mesh, capture);
   }
   TriangleMesh cloud;  // points with normals, no faces
   for (const SurfacePoint& p : g.points) cloud.positions.push_back(p.position.cast<float>());
   cloud.normals = normals;
   std::optional<AtomicOutput> report;
   if (auto r = args.get("--report")) report.emplace(*r);
-  write_file_atomically(points_out, mesh_ply_bytes(cloud, "spax geometry of " + manifest.parent_path().string() + ", object frame, mm"));
+  if (auto p = args.get("--points")) write_file_atomically(*p, mesh_ply_bytes(cloud, "spax geometry of " + manifest.parent_path().string() + ", object frame, mm"));
+  if (mesh) {
+    std::vector<float> quality(mesh->unseen.begin(), mesh->unseen.end());
+    write_file_atomically(*args.get("-o"), mesh_ply_bytes(mesh->mesh, "spax geometry (screened Poisson) of " + manifest.parent_path().string() + ", object frame, mm; quality 1: unseen", &quality));
+  }
   if (report) {
     Json j;
     j.begin_object().key("points").value(static_cast<double>(g.points.size())).key("outliers").value(static_cast<double>(g.outliers));
@@ -90,18 +115,27 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       j.begin_object().key("camera").value(v.camera).key("step").value(static_cast<double>(v.step)).key("projector_position").value(static_cast<double>(v.projector_position))
           .key("decoded").value(static_cast<double>(v.decoded)).key("points").value(static_cast<double>(v.points)).end_object();
     j.end_array();
-    if (truth) {
+    auto comparison = [&](const char* key, const CloudComparison& c) {
       auto stats = [&](const char* name, const DistanceStats& d) {
         j.key(name).begin_object().key("mean_mm").value(d.mean).key("median_mm").value(d.median).key("rmse_mm").value(d.rmse).key("within_threshold").value(d.within)
             .key("count").value(static_cast<double>(d.count)).end_object();
       };
-      j.key("truth").begin_object().key("threshold_mm").value(truth->threshold_mm);
-      stats("accuracy", truth->accuracy);
-      stats("completeness", truth->completeness);
-      j.key("chamfer_mm").value(truth->chamfer_mm).key("f_score").value(truth->f_score).key("seen_area_mm2").value(truth->seen_area_mm2)
-          .key("area_mm2").value(truth->area_mm2).key("median_normal_deg").value(truth->median_normal_deg)
-          .key("normals_within_1deg").value(truth->normals_within_1deg).end_object();
+      j.key(key).begin_object().key("threshold_mm").value(c.threshold_mm);
+      stats("accuracy", c.accuracy);
+      stats("completeness", c.completeness);
+      j.key("chamfer_mm").value(c.chamfer_mm).key("f_score").value(c.f_score).key("seen_area_mm2").value(c.seen_area_mm2)
+          .key("area_mm2").value(c.area_mm2).key("median_normal_deg").value(c.median_normal_deg)
+          .key("normals_within_1deg").value(c.normals_within_1deg).end_object();
+    };
+    if (truth) comparison("truth", *truth);
+    if (mesh) {
+      std::size_t unseen = 0;
+      for (std::uint8_t u : mesh->unseen) unseen += u;
+      j.key("mesh").begin_object().key("vertices").value(static_cast<double>(mesh->mesh.positions.size())).key("faces").value(static_cast<double>(mesh->mesh.faces.size()))
+          .key("watertight").value(mesh->watertight).key("edge_manifold").value(mesh->edge_manifold).key("unseen_vertices").value(static_cast<double>(unseen))
+          .key("unseen_mm").value(mesh->unseen_mm).key("depth").value(poisson.depth).end_object();
     }
+    if (mesh_truth) comparison("mesh_truth", *mesh_truth);
     j.key("views_seconds").value(g.views_seconds).key("cloud_seconds").value(g.cloud_seconds).end_object();
     std::ofstream file(report->temporary(), std::ios::binary);
     file << j.str() << "\n";
@@ -111,8 +145,7 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   if (!args.flag("--quiet")) {
     std::size_t decoded = 0;
     for (const auto& v : g.views) decoded += v.decoded;
-    std::printf("%zu views: %zu pixels decoded; %zu points in the object's frame (%zu outliers removed) in %s\n", g.views.size(), decoded, g.points.size(),
-                g.outliers, points_out.c_str());
+    std::printf("%zu views: %zu pixels decoded; %zu points in the object's frame (%zu outliers removed)\n", g.views.size(), decoded, g.points.size(), g.outliers);
     if (truth)
       std::printf("against %s: accuracy mean %s mm (median %s, RMSE %s); completeness %s %% within %s mm of the %s mm² some camera saw; chamfer %s mm, F-score %s\n",
                   capture.truth.c_str(), format_fixed(truth->accuracy.mean, 4).c_str(), format_fixed(truth->accuracy.median, 4).c_str(),
@@ -121,6 +154,14 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
                   format_fixed(truth->f_score, 3).c_str());
     if (truth) std::printf("normals: median %s° from the truth's, %s %% within 1°\n", format_fixed(truth->median_normal_deg, 2).c_str(),
                            format_fixed(100 * truth->normals_within_1deg, 1).c_str());
+    if (mesh) std::printf("mesh: %zu vertices, %zu faces (%s, %s) in %s\n", mesh->mesh.positions.size(), mesh->mesh.faces.size(),
+                          mesh->watertight ? "watertight" : "not watertight", mesh->edge_manifold ? "manifold" : "not manifold", args.get("-o")->c_str());
+    if (mesh_truth)
+      std::printf("mesh against the truth: accuracy mean %s mm (median %s); completeness %s %% within %s mm (median %s mm); F-score %s; normals median %s°\n",
+                  format_fixed(mesh_truth->accuracy.mean, 4).c_str(), format_fixed(mesh_truth->accuracy.median, 4).c_str(),
+                  format_fixed(100 * mesh_truth->completeness.within, 1).c_str(), format_fixed(mesh_truth->threshold_mm, 2).c_str(),
+                  format_fixed(mesh_truth->completeness.median, 4).c_str(), format_fixed(mesh_truth->f_score, 3).c_str(),
+                  format_fixed(mesh_truth->median_normal_deg, 2).c_str());
   }
   return 0;
 }
@@ -130,7 +171,7 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
 int run_geometry(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {output_option("-o", OutputKind::File), output_option("--points", OutputKind::File), output_option("--report", OutputKind::File), {"--pitch", true},
-                   {"--extent", true}, {"--no-calibrate", false}, {"--object", false}, {"--quiet", false}},
+                   {"--extent", true}, {"--no-calibrate", false}, {"--object", false}, {"--depth", true}, {"--triangles", true}, {"--smooth", true}, {"--quiet", false}},
                   "spax geometry");
   if (args.help()) return std::cout << kGeometryHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax geometry: give one capture folder (spax geometry CAPTURE -o HEIGHT.exr)");
@@ -140,7 +181,8 @@ int run_geometry(const std::vector<std::string>& argv) {
     const Capture capture = read_capture_manifest(manifest);
     if (args.flag("--object") || capture.truth.ends_with(".ply")) return run_object_geometry(args, manifest, capture);
   }
-  if (args.get("--report")) throw InputError("--report applies to a whole object's geometry (--object)");
+  for (const char* option : {"--report", "--depth", "--triangles", "--smooth"})
+    if (args.get(option)) throw InputError(std::string(option) + " applies to a whole object's geometry (--object)");
   const std::filesystem::path out = args.required("-o");
   GeometryOptions o;
   if (auto v = args.get("--pitch")) o.pitch_mm = parse_real(*v, "--pitch");

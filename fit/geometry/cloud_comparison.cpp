@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "fit/geometry/point_grid.hpp"
@@ -31,19 +32,24 @@ DistanceStats stats_of(std::vector<double> d, double threshold) {
 
 }  // namespace
 
-CloudComparison compare_cloud(const std::vector<SurfacePoint>& cloud, const TriangleMesh& truth, const Capture& capture,
-                              const std::vector<Eigen::Vector3f>* normals, double threshold, std::size_t samples, double cap) {
-  if (normals && normals->size() != cloud.size()) throw InputError("cloud comparison: " + std::to_string(normals->size()) + " normals for " + std::to_string(cloud.size()) + " points");
-  if (cloud.empty()) throw InputError("cloud comparison: the reconstruction has no points");
+namespace {
+
+// The comparison of reconstruction points (with normals, if given) against the truth, with the
+// seen truth's distance to the reconstruction from `distance_to_reconstruction`.
+CloudComparison compare_points(const std::vector<Vec3>& cloud, const std::vector<Eigen::Vector3f>* normals,
+                               const std::function<double(const Vec3&)>& distance_to_reconstruction, const TriangleMesh& truth, const Capture& capture,
+                               double threshold, std::size_t samples, double cap) {
+  if (cloud.empty()) throw InputError("comparison: the reconstruction has no points");
+  if (normals && normals->size() != cloud.size()) throw InputError("comparison: " + std::to_string(normals->size()) + " normals for " + std::to_string(cloud.size()) + " points");
   validate_mesh(truth, "the true mesh");
   const MeshRayCaster caster(truth);
   CloudComparison out;
   out.threshold_mm = threshold;
-  // Accuracy: every point's distance to the truth.
+  // Accuracy: every point's distance to the truth, and its normal's angle to the truth's there.
   std::vector<double> accuracy(cloud.size()), angle(normals ? cloud.size() : 0);
   parallel_for(cloud.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      const auto c = caster.closest_point(cloud[i].position, 1e3);
+      const auto c = caster.closest_point(cloud[i], 1e3);
       accuracy[i] = c ? c->distance : 1e3;
       if (!normals) continue;
       if (!c) {
@@ -60,70 +66,94 @@ CloudComparison compare_cloud(const std::vector<SurfacePoint>& cloud, const Tria
     const DistanceStats a = stats_of(angle, 1.0);
     out.median_normal_deg = a.median, out.normals_within_1deg = a.within;
   }
-
   // Completeness: area-weighted samples of the truth, those some camera sees.
-  std::vector<double> cumulative(truth.faces.size());
-  double area = 0;
-  for (std::size_t f = 0; f < truth.faces.size(); ++f) cumulative[f] = area += truth.face_area(f);
-  out.area_mm2 = area;
-  std::mt19937_64 rng(17);
-  std::uniform_real_distribution<double> u(0, 1);
-  struct Sample {
-    Vec3 p, n;
-  };
-  std::vector<Sample> points(samples);
-  for (Sample& s : points) {
-    const std::size_t f = static_cast<std::size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), u(rng) * area) - cumulative.begin());
-    const auto& t = truth.faces[std::min(f, truth.faces.size() - 1)];
-    double a = u(rng), b = u(rng);
-    if (a + b > 1) a = 1 - a, b = 1 - b;
-    const Vec3 p0 = truth.positions[t[0]].cast<double>(), p1 = truth.positions[t[1]].cast<double>(), p2 = truth.positions[t[2]].cast<double>();
-    s.p = p0 + a * (p1 - p0) + b * (p2 - p0);
-    s.n = (p1 - p0).cross(p2 - p0).normalized();
-  }
+  out.area_mm2 = truth.surface_area();
+  std::vector<Vec3> points, sample_normals;
+  surface_samples(truth, samples, 17, points, sample_normals);
   // Camera centres in the object's frame at every turntable step.
   std::vector<Vec3> eyes;
   for (std::uint32_t step = 0; step < capture.turntable_deg.size(); ++step)
     for (const CaptureCamera& cam : capture.cameras) eyes.push_back(step_frame(capture, step).point(cam.pose.translation));
-  const double epsilon = 1e-4 * std::sqrt(area);
-  std::vector<double> completeness(points.size(), -1);
+  const double epsilon = 1e-4 * std::sqrt(out.area_mm2);
+  std::vector<std::uint8_t> seen_flag(points.size(), 0);
   parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const Sample& s = points[i];
-      bool seen = false;
+    for (std::size_t i = begin; i < end; ++i)
       for (const Vec3& eye : eyes) {
-        const Vec3 to = eye - s.p;
+        const Vec3 to = eye - points[i];
         const double d = to.norm();
         // Faces are two-sided to the scanner, as to the renderer: the side facing the camera.
-        const Vec3 n = s.n.dot(to) >= 0 ? s.n : Vec3(-s.n);
-        if (!caster.occluded({s.p + epsilon * n, to / d}, 0, d)) {
-          seen = true;
+        const Vec3 n = sample_normals[i].dot(to) >= 0 ? sample_normals[i] : Vec3(-sample_normals[i]);
+        if (!caster.occluded({points[i] + epsilon * n, to / d}, 0, d)) {
+          seen_flag[i] = 1;
           break;
         }
       }
-      if (seen) completeness[i] = 0;
-    }
   });
-  std::vector<Vec3> positions;
-  positions.reserve(cloud.size());
-  for (const SurfacePoint& p : cloud) positions.push_back(p.position);
-  std::size_t seen_count = 0;
-  for (double c : completeness) seen_count += c >= 0;
-  out.seen_area_mm2 = area * static_cast<double>(seen_count) / static_cast<double>(std::max<std::size_t>(points.size(), 1));
-  // Cells about the cloud's spacing on the seen surface: a few points each, however sparse.
-  const PointGrid grid(positions, std::max(threshold, std::sqrt(out.seen_area_mm2 / static_cast<double>(cloud.size()))));
-  std::vector<double> seen(seen_count);
   std::vector<std::size_t> which;
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (completeness[i] >= 0) which.push_back(i);
+    if (seen_flag[i]) which.push_back(i);
+  out.seen_area_mm2 = out.area_mm2 * static_cast<double>(which.size()) / static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  std::vector<double> seen(which.size());
   parallel_for(which.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) seen[k] = grid.nearest(points[which[k]].p, cap);
+    for (std::size_t k = begin; k < end; ++k) seen[k] = std::min(distance_to_reconstruction(points[which[k]]), cap);
   });
   out.completeness = stats_of(seen, threshold);
   out.chamfer_mm = 0.5 * (out.accuracy.mean + out.completeness.mean);
   const double p = out.accuracy.within, r = out.completeness.within;
   out.f_score = p + r > 0 ? 2 * p * r / (p + r) : 0;
   return out;
+}
+
+}  // namespace
+
+void surface_samples(const TriangleMesh& mesh, std::size_t count, std::uint64_t seed, std::vector<Vec3>& points, std::vector<Vec3>& normals,
+                     const std::vector<std::uint8_t>* skip_vertices) {
+  std::vector<double> cumulative(mesh.faces.size());
+  double area = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    bool skip = false;
+    if (skip_vertices)
+      for (std::uint32_t v : mesh.faces[f]) skip = skip || (*skip_vertices)[v];
+    cumulative[f] = area += skip ? 0.0 : mesh.face_area(f);
+  }
+  points.clear(), normals.clear();
+  if (!(area > 0)) return;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t f = static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u(rng) * area) - cumulative.begin());
+    const auto& t = mesh.faces[std::min(f, mesh.faces.size() - 1)];
+    double a = u(rng), b = u(rng);
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    const Vec3 p0 = mesh.positions[t[0]].cast<double>(), p1 = mesh.positions[t[1]].cast<double>(), p2 = mesh.positions[t[2]].cast<double>();
+    points.push_back(p0 + a * (p1 - p0) + b * (p2 - p0));
+    // The smooth normal a renderer shades with where the mesh has one, else the face's.
+    normals.push_back(mesh.normals.empty() ? Vec3((p1 - p0).cross(p2 - p0).normalized()) : Vec3(interpolate(mesh.normals, t, a, b).cast<double>().normalized()));
+  }
+}
+
+CloudComparison compare_cloud(const std::vector<SurfacePoint>& cloud, const TriangleMesh& truth, const Capture& capture, const std::vector<Eigen::Vector3f>* normals,
+                              double threshold, std::size_t samples, double cap) {
+  std::vector<Vec3> positions;
+  positions.reserve(cloud.size());
+  for (const SurfacePoint& p : cloud) positions.push_back(p.position);
+  // Cells about the cloud's spacing over the truth's surface: a few points each, however sparse.
+  const PointGrid grid(positions, std::max(threshold, std::sqrt(truth.surface_area() / static_cast<double>(std::max<std::size_t>(cloud.size(), 1)))));
+  return compare_points(positions, normals, [&](const Vec3& q) { return grid.nearest(q, cap); }, truth, capture, threshold, samples, cap);
+}
+
+CloudComparison compare_mesh(const TriangleMesh& reconstruction, const std::vector<std::uint8_t>* unseen, const TriangleMesh& truth, const Capture& capture,
+                             double threshold, std::size_t samples, double cap) {
+  validate_mesh(reconstruction, "the reconstructed mesh");
+  std::vector<Vec3> points, normals;
+  surface_samples(reconstruction, samples, 29, points, normals, unseen);
+  std::vector<Eigen::Vector3f> normals_f;
+  for (const Vec3& n : normals) normals_f.push_back(n.cast<float>());
+  const MeshRayCaster caster(reconstruction);
+  return compare_points(points, &normals_f, [&](const Vec3& q) {
+    const auto c = caster.closest_point(q, cap);
+    return c ? c->distance : cap;
+  }, truth, capture, threshold, samples, cap);
 }
 
 }  // namespace spax

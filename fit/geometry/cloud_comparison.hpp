@@ -37,5 +37,15 @@ struct CloudComparison {
 // one's distance to the nearest point of the cloud, capped at `cap_mm`.
 CloudComparison compare_cloud(const std::vector<SurfacePoint>& cloud, const TriangleMesh& truth, const Capture& capture,
                               const std::vector<Eigen::Vector3f>* normals = nullptr, double threshold_mm = 0.2, std::size_t samples = 200000, double cap_mm = 5);
+// A reconstructed mesh the same way: accuracy over `samples` area-weighted points of its surface
+// (leaving out faces with an `unseen` vertex: parts closed over, not measured), their normals
+// the mesh's smooth ones; completeness to its nearest surface point.
+CloudComparison compare_mesh(const TriangleMesh& reconstruction, const std::vector<std::uint8_t>* unseen, const TriangleMesh& truth, const Capture& capture,
+                             double threshold_mm = 0.2, std::size_t samples = 200000, double cap_mm = 5);
+// `count` area-weighted points of a mesh's surface and their normals (interpolated from the
+// vertices' where the mesh has them, else the faces'), seeded; faces with a vertex flagged in
+// `skip_vertices` left out.
+void surface_samples(const TriangleMesh& mesh, std::size_t count, std::uint64_t seed, std::vector<Vec3>& points, std::vector<Vec3>& normals,
+                     const std::vector<std::uint8_t>* skip_vertices = nullptr);
 
 }  // namespace spax

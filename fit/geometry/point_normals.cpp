@@ -52,4 +52,24 @@ std::vector<Eigen::Vector3f> cloud_normals(const std::vector<SurfacePoint>& poin
   return out;
 }
 
+void project_onto_local_planes(std::vector<SurfacePoint>& points, double radius) {
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(points.size());
+  for (const SurfacePoint& p : points) positions.push_back(p.position);
+  const PointGrid grid(positions, radius);
+  parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+      std::size_t count = 0;
+      grid.within(positions[i], radius, [&](std::uint32_t j) { mean += positions[j], second += positions[j] * positions[j].transpose(), ++count; });
+      if (count < 8) continue;
+      mean /= static_cast<double>(count);
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(second / static_cast<double>(count) - mean * mean.transpose());
+      const Eigen::Vector3d n = eigen.eigenvectors().col(0);
+      points[i].position = positions[i] - (positions[i] - mean).dot(n) * n;
+    }
+  });
+}
+
 }  // namespace spax

@@ -21,4 +21,10 @@ struct NormalOptions {
 // A point whose neighbourhood stays too small gets the direction toward its camera.
 std::vector<Eigen::Vector3f> cloud_normals(const std::vector<SurfacePoint>& points, const std::vector<Eigen::Vector3d>& eyes, const NormalOptions& options = {});
 
+// Each point moved onto the plane fitted to its neighbours within `radius_mm` (a first-order
+// moving-least-squares projection): the triangulation's noise across the surface averaged away,
+// at a bias of about r²/(2R) on a surface of radius R (17 µm for 1 mm on the vase's 30 mm belly).
+// Points with fewer than 8 neighbours stay.
+void project_onto_local_planes(std::vector<SurfacePoint>& points, double radius_mm);
+
 }  // namespace spax

@@ -33,8 +33,9 @@ struct MeshFile {
 // (absurd units: the message says how to give them).
 MeshFile read_mesh(const std::filesystem::path& path, const MeshReadOptions& options = {});
 
-// Binary little-endian PLY: vertices (x, y, z, nx, ny, nz in mm) and faces (vertex_indices and
-// the face's region as a ushort "region"); what MeshLab, CloudCompare, Open3D and assimp read.
-std::string mesh_ply_bytes(const TriangleMesh& mesh, const std::string& comment);
+// Binary little-endian PLY: vertices (x, y, z, nx, ny, nz in mm, and a float `quality` when
+// given: e.g. 1 where a reconstruction closed over what no camera saw) and faces (vertex_indices
+// and the face's region as a ushort "region"); what MeshLab, CloudCompare, Open3D and assimp read.
+std::string mesh_ply_bytes(const TriangleMesh& mesh, const std::string& comment, const std::vector<float>* vertex_quality = nullptr);
 
 }  // namespace spax

@@ -56,12 +56,33 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& source, std::siz
   const double diagonal2 = (box.high - box.low).squaredNorm();
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
     const auto& t = mesh.faces[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(mesh.face_area(f) > 1e-12 * diagonal2))
+    if (degenerate_face(mesh, f, diagonal2))
       throw InputError(source + ": face " + std::to_string(f) + " (vertices " + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
                        std::to_string(t[2]) + ") is degenerate: its area is zero");
     if (regions && !mesh.face_region.empty() && mesh.face_region[f] >= regions)
       throw InputError(source + ": face " + std::to_string(f) + " is in region " + std::to_string(mesh.face_region[f]) + " of " + std::to_string(regions));
   }
+}
+
+bool degenerate_face(const TriangleMesh& mesh, std::size_t f, double diagonal2) {
+  const auto& t = mesh.faces[f];
+  return t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(mesh.face_area(f) > 1e-12 * diagonal2);
+}
+
+std::size_t remove_degenerate_faces(TriangleMesh& mesh) {
+  const TriangleMesh::Box box = mesh.bounds();
+  const double diagonal2 = (box.high - box.low).squaredNorm();
+  std::size_t kept = 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    if (degenerate_face(mesh, f, diagonal2)) continue;
+    mesh.faces[kept] = mesh.faces[f];
+    if (!mesh.face_region.empty()) mesh.face_region[kept] = mesh.face_region[f];
+    ++kept;
+  }
+  const std::size_t dropped = mesh.faces.size() - kept;
+  mesh.faces.resize(kept);
+  if (!mesh.face_region.empty()) mesh.face_region.resize(kept);
+  return dropped;
 }
 
 void compute_vertex_normals(TriangleMesh& mesh) {

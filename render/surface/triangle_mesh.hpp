@@ -35,6 +35,12 @@ struct TriangleMesh {
 // `regions` (when given).
 void validate_mesh(const TriangleMesh& mesh, const std::string& source, std::size_t regions = 0);
 
+// Whether face f is degenerate by validate_mesh's rule: repeated vertices, or an area at or below
+// 1e-12 of the squared diagonal of the mesh's bounding box.
+bool degenerate_face(const TriangleMesh& mesh, std::size_t f, double diagonal2);
+// Drops the degenerate faces (and their regions); the number dropped.
+std::size_t remove_degenerate_faces(TriangleMesh& mesh);
+
 // Area-weighted vertex normals from the faces (replacing any given).
 void compute_vertex_normals(TriangleMesh& mesh);
 

@@ -118,11 +118,19 @@ expect_error 2 "does not fit the rig's volume, 120 mm across" -- "$SPAX" simulat
 # the true mesh (96² cameras, 1.8 mm a pixel at the object: the cloud's error is a fraction of that).
 "$SPAX" simulate --device builtin:dome --material builtin:vase --material-resolution 128 --resolution 96 --cameras 6 --exposures 1 \
   --projector 128x96 --projector-positions 3 --quiet -o "$T/dgeo" || fail "simulate for geometry"
-"$SPAX" geometry "$T/dgeo" --points "$T/dgeo.ply" --report "$T/dgeo.json" --quiet || fail "geometry of an object capture"
+"$SPAX" geometry "$T/dgeo" -o "$T/dmesh.ply" --points "$T/dgeo.ply" --report "$T/dgeo.json" --quiet || fail "geometry of an object capture"
 json_check "$T/dgeo.json" 'j["points"] > 5000 and len(j["views"]) == 18 and {v["projector_position"] for v in j["views"]} == {0, 1, 2}'
 json_check "$T/dgeo.json" 'j["truth"]["accuracy"]["mean_mm"] < 0.6 and j["truth"]["accuracy"]["median_mm"] < 0.45 and j["truth"]["completeness"]["median_mm"] < 1.5'
 json_check "$T/dgeo.json" 'j["truth"]["seen_area_mm2"] < j["truth"]["area_mm2"] and j["truth"]["median_normal_deg"] < 20'
 head -c 200 "$T/dgeo.ply" | grep -q "property float nx" || fail "the cloud has no normals"
-expect_error 2 "a whole object's mesh .-o. is not built yet" -- "$SPAX" geometry "$T/dgeo" -o "$T/mesh.ply"
+# The Poisson mesh is closer to the truth than the cloud it comes from (a surface through many
+# points averages their noise), and assimp reads it.
+json_check "$T/dgeo.json" 'j["mesh"]["faces"] > 10000 and j["mesh_truth"]["accuracy"]["mean_mm"] < 0.3 and j["mesh_truth"]["completeness"]["median_mm"] < 0.4'
+json_check "$T/dgeo.json" 'j["mesh_truth"]["accuracy"]["mean_mm"] < j["truth"]["accuracy"]["mean_mm"] and j["mesh_truth"]["median_normal_deg"] < 20'
+assimp info "$T/dmesh.ply" >"$T/info" 2>&1 || fail "assimp cannot read the Poisson mesh"
+expect_error 2 "a mesh budget of at least 100 triangles" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --triangles 0
+expect_error 2 "give -o MESH.ply or --points CLOUD.ply" -- "$SPAX" geometry "$T/dgeo"
+expect_error 2 "--pitch applies to a flat sample" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --pitch 1
+[ -e "$T/m0.ply" ] && fail "a refused geometry left an output"
 [ -e "$T/big" ] || [ -e "$T/flat" ] || [ -e "$T/x" ] && fail "a refused simulation left an output"
 finish
