@@ -57,7 +57,7 @@ const char* kSimulateHelp =
     "centred on the axis; its truth is DIR/truth/mesh.ply (the true mesh, a region per face) and\n"
     "DIR/truth/regions.json (each region's model). builtin:dome: a hemisphere of --cameras cameras\n"
     "(default 15; 151 as the Bonn DOME) whose flashes are the lights, every camera under every flash in\n"
-    "--exposures brackets (default 2), a 320x240 Gray-code projector at --projector-positions positions\n"
+    "--exposures brackets (default 2), a 1024x768 Gray-code projector at --projector-positions positions\n"
     "(default 7: five 60 degree steps 15 degrees above the horizon, two at 70), --resolution 160, no\n"
     "turntable, a dark background; its volume is 160 mm across and 120 mm tall. builtin:rotlite: a\n"
     "turntable (--turntable-steps, default 8), two cameras either side of a 320x240 projector 400 mm\n"
