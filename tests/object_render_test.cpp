@@ -15,6 +15,7 @@
 #include "spectral/delta_e.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
+#include "test_support.hpp"
 
 using namespace spax;
 
@@ -112,14 +113,7 @@ TEST_CASE("on an object the spectral fast path equals band integration, and RGB 
   rgb.mode = RenderMode::Rgb;
   aa.samples_per_pixel = 4;
   const RenderResult a = render(vase, camera, lights, fast), b = render(vase, camera, lights, brute);
-  double worst = 0;
-  std::size_t lit = 0;
-  for (std::size_t p = 0; p < a.xyz.size(); ++p) {
-    const double scale = b.xyz[p].cast<double>().norm();
-    if (scale < 1e-6) continue;
-    ++lit;
-    worst = std::max(worst, (a.xyz[p] - b.xyz[p]).cast<double>().norm() / scale);
-  }
+  const auto [worst, lit] = test::worst_relative_difference(a, b);
   INFO("worst relative difference " << worst << " over " << lit << " lit pixels");
   CHECK(lit > 800);
   CHECK(worst < 1e-5);

@@ -9,6 +9,7 @@
 #include "spectral/delta_e.hpp"
 #include "spectral/error.hpp"
 #include "spectral/illuminant.hpp"
+#include "test_support.hpp"
 
 using namespace spax;
 
@@ -43,14 +44,7 @@ TEST_CASE("the fast path equals brute-force band integration to 1e-5 relative") 
     brute.mode = RenderMode::SpectralBruteForce;
     const Camera cam = camera(35, 96, kind);
     const RenderResult a = render(tile, cam, lights, fast), b = render(tile, cam, lights, brute);
-    double worst = 0;
-    std::size_t lit = 0;
-    for (std::size_t p = 0; p < a.xyz.size(); ++p) {
-      const double scale = b.xyz[p].cast<double>().norm();
-      if (scale < 1e-6) continue;
-      ++lit;
-      worst = std::max(worst, (a.xyz[p] - b.xyz[p]).cast<double>().norm() / scale);
-    }
+    const auto [worst, lit] = test::worst_relative_difference(a, b);
     INFO("worst relative difference " << worst << " over " << lit << " lit pixels");
     CHECK(lit > 3000);  // of 96², the rest is background or in shadow
     CHECK(worst < 1e-5);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "render/material/svbrdf_ward.hpp"
+#include "render/scene/renderer.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -47,6 +48,18 @@ std::string read_text(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::pair<double, std::size_t> worst_relative_difference(const RenderResult& a, const RenderResult& b) {
+  double worst = 0;
+  std::size_t lit = 0;
+  for (std::size_t p = 0; p < a.xyz.size(); ++p) {
+    const double scale = b.xyz[p].cast<double>().norm();
+    if (scale < 1e-6) continue;
+    ++lit;
+    worst = std::max(worst, (a.xyz[p] - b.xyz[p]).cast<double>().norm() / scale);
+  }
+  return {worst, lit};
 }
 
 }  // namespace spax::test

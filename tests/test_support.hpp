@@ -10,6 +10,7 @@
 
 namespace spax {
 class SvbrdfWard;
+struct RenderResult;
 }
 
 namespace spax::test {
@@ -30,6 +31,10 @@ private:
 };
 
 void write_text(const std::filesystem::path& path, const std::string& text);
+
+// The largest |a − b| / |b| over the pixels where the reference b is lit (|XYZ| ≥ 1e-6), and
+// how many those are: a render against its reference (the fast path against band integration).
+std::pair<double, std::size_t> worst_relative_difference(const RenderResult& a, const RenderResult& reference);
 
 // CHECKs that two SVBRDFs hold the same maps, grid and model, bit for bit.
 void check_same_svbrdf(const SvbrdfWard& a, const SvbrdfWard& b);

@@ -132,7 +132,7 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       std::size_t unseen = 0;
       for (std::uint8_t u : mesh->unseen) unseen += u;
       j.key("mesh").begin_object().key("vertices").value(static_cast<double>(mesh->mesh.positions.size())).key("faces").value(static_cast<double>(mesh->mesh.faces.size()))
-          .key("watertight").value(mesh->watertight).key("edge_manifold").value(mesh->edge_manifold).key("unseen_vertices").value(static_cast<double>(unseen))
+          .key("closed").value(mesh->closed).key("unseen_vertices").value(static_cast<double>(unseen))
           .key("unseen_mm").value(mesh->unseen_mm).key("depth").value(poisson.depth).end_object();
     }
     if (mesh_truth) comparison("mesh_truth", *mesh_truth);
@@ -154,8 +154,8 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
                   format_fixed(truth->f_score, 3).c_str());
     if (truth) std::printf("normals: median %s° from the truth's, %s %% within 1°\n", format_fixed(truth->median_normal_deg, 2).c_str(),
                            format_fixed(100 * truth->normals_within_1deg, 1).c_str());
-    if (mesh) std::printf("mesh: %zu vertices, %zu faces (%s, %s) in %s\n", mesh->mesh.positions.size(), mesh->mesh.faces.size(),
-                          mesh->watertight ? "watertight" : "not watertight", mesh->edge_manifold ? "manifold" : "not manifold", args.get("-o")->c_str());
+    if (mesh) std::printf("mesh: %zu vertices, %zu faces (%s) in %s\n", mesh->mesh.positions.size(), mesh->mesh.faces.size(),
+                          mesh->closed ? "closed: every edge in two faces" : "not closed", args.get("-o")->c_str());
     if (mesh_truth)
       std::printf("mesh against the truth: accuracy mean %s mm (median %s); completeness %s %% within %s mm (median %s mm); F-score %s; normals median %s°\n",
                   format_fixed(mesh_truth->accuracy.mean, 4).c_str(), format_fixed(mesh_truth->accuracy.median, 4).c_str(),
@@ -176,11 +176,9 @@ int run_geometry(const std::vector<std::string>& argv) {
   if (args.help()) return std::cout << kGeometryHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax geometry: give one capture folder (spax geometry CAPTURE -o HEIGHT.exr)");
   const std::filesystem::path in = args.positional()[0];
-  {
-    const std::filesystem::path manifest = manifest_path(in);
-    const Capture capture = read_capture_manifest(manifest);
-    if (args.flag("--object") || capture.truth.ends_with(".ply")) return run_object_geometry(args, manifest, capture);
-  }
+  const std::filesystem::path manifest = manifest_path(in);
+  const Capture nominal = read_capture_manifest(manifest);
+  if (args.flag("--object") || nominal.truth.ends_with(".ply")) return run_object_geometry(args, manifest, nominal);
   for (const char* option : {"--report", "--depth", "--triangles", "--smooth"})
     if (args.get(option)) throw InputError(std::string(option) + " applies to a whole object's geometry (--object)");
   const std::filesystem::path out = args.required("-o");
@@ -188,8 +186,6 @@ int run_geometry(const std::vector<std::string>& argv) {
   if (auto v = args.get("--pitch")) o.pitch_mm = parse_real(*v, "--pitch");
   if (auto v = args.get("--extent")) o.extent_mm = parse_real(*v, "--extent");
   if (!(o.pitch_mm > 0)) throw InputError("--pitch " + format_number(o.pitch_mm) + ": must be positive");
-  const std::filesystem::path manifest = manifest_path(in);
-  const Capture nominal = read_capture_manifest(manifest);
   const std::filesystem::path frames = frames_folder(manifest, nominal);
   auto read = [&](std::size_t i) { return read_capture_frame(frames, nominal, i); };
   Progress progress("structured light", args.flag("--quiet"));

@@ -52,7 +52,6 @@ PoissonMesh poisson_mesh(const std::vector<SurfacePoint>& points, const std::vec
   char error[512] = {};
   if (p.build(&in, &m, error, sizeof error) != 0) throw InputError(std::string("mesh: Poisson reconstruction failed: ") + error);
   PoissonMesh out;
-  out.watertight = m.watertight != 0, out.edge_manifold = m.edge_manifold != 0;
   for (std::size_t v = 0; v < m.vertex_count; ++v)
     out.mesh.positions.emplace_back(static_cast<float>(m.vertices[3 * v]), static_cast<float>(m.vertices[3 * v + 1]), static_cast<float>(m.vertices[3 * v + 2]));
   for (std::size_t f = 0; f < m.face_count; ++f) out.mesh.faces.push_back({m.faces[3 * f], m.faces[3 * f + 1], m.faces[3 * f + 2]});
@@ -60,6 +59,7 @@ PoissonMesh poisson_mesh(const std::vector<SurfacePoint>& points, const std::vec
   if (out.mesh.faces.empty()) throw InputError("mesh: Poisson reconstruction gave no surface");
   // Slivers Poisson leaves (an area of float rounding) would fail the mesh checks.
   remove_degenerate_faces(out.mesh);
+  out.closed = closed_surface(out.mesh);
   compute_vertex_normals(out.mesh);
   // Unseen: no point of the cloud near the vertex.
   std::vector<Eigen::Vector3d> positions;

@@ -24,7 +24,7 @@ struct PoissonMesh {
   TriangleMesh mesh;                 // mm, the cloud's frame, normals from the faces
   std::vector<std::uint8_t> unseen;  // per vertex: 1 where no point is near (closed over, not measured)
   double unseen_mm = 0;              // the distance that flags it
-  bool watertight = false, edge_manifold = false;
+  bool closed = false;  // every edge in exactly two faces (after slivers are dropped)
 };
 
 // InputError when the plugin cannot be loaded (naming where it looked), the cloud has under 100

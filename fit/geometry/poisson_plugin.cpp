@@ -47,8 +47,6 @@ int spax_poisson_build(const SpaxPoissonInput* in, SpaxPoissonMesh* out, char* e
     }
     for (size_t f = 0; f < out->face_count; ++f)
       for (int k = 0; k < 3; ++k) out->faces[3 * f + k] = static_cast<uint32_t>(mesh->triangles_[f][k]);
-    out->watertight = mesh->IsWatertight() ? 1 : 0;
-    out->edge_manifold = mesh->IsEdgeManifold(false) ? 1 : 0;
     return 0;
   } catch (const std::exception& e) {
     spax_poisson_free(out);

@@ -29,7 +29,6 @@ struct SpaxPoissonMesh {
   size_t vertex_count;
   uint32_t* faces; /* face_count × 3 */
   size_t face_count;
-  int watertight, edge_manifold;
 };
 
 /* 0 on success; otherwise 1 with a message in error[0..error_size). */

@@ -1,6 +1,8 @@
 #include "render/surface/triangle_mesh.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include <Eigen/Geometry>
 
@@ -83,6 +85,18 @@ std::size_t remove_degenerate_faces(TriangleMesh& mesh) {
   mesh.faces.resize(kept);
   if (!mesh.face_region.empty()) mesh.face_region.resize(kept);
   return dropped;
+}
+
+bool closed_surface(const TriangleMesh& mesh) {
+  std::unordered_map<std::uint64_t, std::uint32_t> edges;
+  for (const auto& t : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t a = t[k], b = t[(k + 1) % 3];
+      ++edges[std::min(a, b) << 32 | std::max(a, b)];
+    }
+  for (const auto& [edge, faces] : edges)
+    if (faces != 2) return false;
+  return !edges.empty();
 }
 
 void compute_vertex_normals(TriangleMesh& mesh) {

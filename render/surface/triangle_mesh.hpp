@@ -41,6 +41,10 @@ bool degenerate_face(const TriangleMesh& mesh, std::size_t f, double diagonal2);
 // Drops the degenerate faces (and their regions); the number dropped.
 std::size_t remove_degenerate_faces(TriangleMesh& mesh);
 
+// Whether every edge lies in exactly two faces: a closed surface, with no boundary and no edge
+// shared by three or more faces.
+bool closed_surface(const TriangleMesh& mesh);
+
 // Area-weighted vertex normals from the faces (replacing any given).
 void compute_vertex_normals(TriangleMesh& mesh);
 
