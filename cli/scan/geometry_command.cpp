@@ -1,5 +1,8 @@
 // `spax geometry CAPTURE -o height.exr [--points points.ply] [--pitch MM] [--extent MM]`:
 // structured light to a height raster in millimetres, with confidence and normals.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -9,6 +12,7 @@
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
 #include "fit/calibration/device_calibration.hpp"
+#include "fit/atlas/texture_atlas.hpp"
 #include "fit/geometry/cloud_comparison.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
 #include "fit/geometry/point_normals.hpp"
@@ -22,6 +26,7 @@
 #include "formats/base/json.hpp"
 #include "formats/geometry/mesh_file.hpp"
 #include "formats/geometry/ply.hpp"
+#include "formats/images/image_output.hpp"
 #include "formats/material/spax_material.hpp"
 #include "formats/material/spectral_exr.hpp"
 #include "formats/base/text_lines.hpp"
@@ -43,26 +48,69 @@ const char* kGeometryHelp =
     "When the capture names its ground truth (a simulated one), the errors against it are printed.\n"
     "CAPTURE is a folder or a manifest file; a capture with holder markers is self-calibrated first\n"
     "(as spax calibrate; --no-calibrate trusts the manifest's geometry).\n\n"
-    "       spax geometry CAPTURE [-o MESH.ply] [--points CLOUD.ply] [--report GEO.json] [--depth N] [--triangles N]\n"
-    "                     [--smooth MM] [--object] [--quiet]\n\n"
+    "       spax geometry CAPTURE [-o MESH.ply] [--points CLOUD.ply] [--report GEO.json] [--atlas ATLAS.png] [--pitch MM]\n"
+    "                     [--depth N] [--triangles N] [--smooth MM] [--base on|off] [--object] [--quiet]\n\n"
     "A whole object's capture (--object, or a capture whose truth is a mesh: spax simulate of an\n"
     "OBJECT): every (camera, turntable step, projector position) is decoded and triangulated into one\n"
-    "cloud in the object's frame, outliers removed, each point moved onto the plane of its neighbours\n"
-    "within --smooth MM (default 1; 0: none), written by --points. Against the capture's true\n"
-    "mesh it reports accuracy (points to truth), completeness (the truth some camera saw to the\n"
-    "nearest point), chamfer and F-score at 0.2 mm (the DTU benchmark's definitions); --report\n"
-    "writes them and every view's counts as JSON. -o MESH.ply: a watertight mesh by screened Poisson\n"
-    "reconstruction (Open3D, --depth 8: 2^8 cells across; --triangles N decimates it to N by quadric\n"
-    "error), vertices no point is near flagged (PLY quality 1: closed over, not measured), compared with\n"
-    "the truth the same way. The texture atlas is not built yet.\n";
+    "cloud in the object's frame, outliers judged within each view (fragments kept where two views\n"
+    "agree), each point moved onto the plane of its neighbours on its own side within --smooth MM\n"
+    "(default 1; 0: none), written by --points with normals. -o MESH.ply: a watertight mesh by\n"
+    "screened Poisson reconstruction (Open3D, --depth 8: 2^8 cells across; --triangles N decimates it\n"
+    "to N by quadric error), its base closed on the plane the object stands on (--base off: not),\n"
+    "its seen vertices' normals the cloud's, vertices no point is near flagged (PLY quality 1: closed\n"
+    "over, not measured), with a texture atlas (PLY s, t): charts of bounded normal spread flattened\n"
+    "by least-squares conformal maps and packed with gutters, a texel --pitch MM on the surface\n"
+    "(default: the finest camera pixel's footprint on the object); --atlas writes its layout as a PNG.\n"
+    "Against the capture's true mesh it reports accuracy (points to truth), completeness (the truth\n"
+    "structured light can measure, to the nearest point), chamfer and F-score at 0.2 mm (the DTU\n"
+    "benchmark's definitions), and the atlas's L2 stretch and use; --report writes them as JSON.\n";
+
+// The finest sampling any camera gives the object: its pixel's footprint at the cloud's centre
+// (the distance over the focal length in pixels), the atlas's texel unless --pitch says otherwise.
+double camera_sampling_mm(const Capture& capture, const GeometryResult& g) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const SurfacePoint& p : g.points) centre += p.position;
+  centre /= static_cast<double>(std::max<std::size_t>(g.points.size(), 1));
+  double finest = INFINITY;
+  for (const auto& v : g.views) {
+    const CaptureCamera& camera = capture_item(capture.cameras, v.camera, "camera");
+    finest = std::min(finest, (step_frame(capture, v.step).point(camera.pose.translation) - centre).norm() / camera.focal_px);
+  }
+  return std::clamp(finest, 0.01, 10.0);
+}
+
+// The atlas's layout as an image: each chart's texels in a colour of its own (darker where the
+// mesh was closed over, not measured), the gutters and the unused space dark grey.
+void write_atlas_image(const std::string& path, const TextureAtlas& atlas, const std::vector<float>& unseen) {
+  const std::vector<AtlasTexel> texels = atlas_texels(atlas);
+  std::vector<std::uint8_t> rgb(3 * texels.size(), 40);
+  for (std::size_t i = 0; i < texels.size(); ++i) {
+    if (texels[i].face == UINT32_MAX) continue;
+    const double hue = std::fmod(0.618033988749895 * atlas.face_chart[texels[i].face], 1.0) * 6;
+    const auto& face = atlas.mesh.faces[texels[i].face];
+    const double shade = unseen[face[0]] + unseen[face[1]] + unseen[face[2]] > 0 ? 0.45 : 1.0;
+    for (int c = 0; c < 3; ++c) {
+      const double x = std::fmod(hue + 2.0 * (2 - c), 6.0);  // a hue wheel: one channel up, one down
+      const double v = std::clamp(std::abs(x - 3) - 1, 0.0, 1.0);
+      rgb[3 * i + static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::lround(255 * shade * (0.35 + 0.65 * v)));
+    }
+  }
+  write_png(path, atlas.width, atlas.height, rgb);
+}
 
 // A whole object: every view's points pooled into one cloud, compared with the true mesh.
 int run_object_geometry(const Args& args, const std::filesystem::path& manifest, const Capture& nominal) {
-  for (const char* option : {"--pitch", "--extent"})
-    if (args.get(option)) throw InputError(std::string(option) + " applies to a flat sample's height raster, not to a whole object");
+  if (args.get("--extent")) throw InputError("--extent applies to a flat sample's height raster, not to a whole object");
+  if (args.get("--atlas") && !args.get("-o")) throw InputError("--atlas: the atlas is the mesh's; give -o MESH.ply too");
+  std::optional<double> pitch;
+  if (auto v = args.get("--pitch")) {
+    pitch = parse_real(*v, "--pitch");
+    if (!(*pitch >= 0.01 && *pitch <= 10)) throw InputError("--pitch " + *v + ": an atlas texel of 0.01 to 10 mm");
+  }
   if (!args.get("-o") && !args.get("--points")) throw InputError("spax geometry: give -o MESH.ply or --points CLOUD.ply for a whole object");
   PoissonOptions poisson;
   poisson.plugin = spax_plugin_folder() / "libspax_poisson.so";
+  if (auto v = args.get("--base")) poisson.support_plane = parse_on_off(*v, "--base");
   if (auto v = args.get("--depth")) poisson.depth = static_cast<int>(parse_count(*v, "--depth"));
   if (auto v = args.get("--triangles")) {
     poisson.target_triangles = parse_count(*v, "--triangles");
@@ -81,12 +129,23 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   // The cloud's noise across the surface averaged away, then normals toward the camera that saw
   // each point, smoothed within 0.5 mm.
   GeometryResult g = reconstruct_geometry(capture, read, o);
-  if (projection_mm > 0) project_onto_local_planes(g.points, projection_mm);
   std::vector<Eigen::Vector3d> eyes;
   for (const auto& v : g.views) eyes.push_back(step_frame(capture, v.step).point(capture_item(capture.cameras, v.camera, "camera").pose.translation));
+  if (projection_mm > 0) project_onto_local_planes(g.points, eyes, projection_mm);
   const std::vector<Eigen::Vector3f> normals = cloud_normals(g.points, eyes);
   std::optional<PoissonMesh> mesh;
-  if (args.get("-o")) mesh = poisson_mesh(g.points, normals, poisson);
+  std::optional<TextureAtlas> atlas;
+  double mesh_seconds = 0, atlas_seconds = 0;
+  if (args.get("-o")) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    mesh = poisson_mesh(g.points, normals, poisson);
+    const auto meshed = Clock::now();
+    AtlasOptions a;
+    a.pitch_mm = pitch ? *pitch : camera_sampling_mm(capture, g);
+    atlas = build_atlas(mesh->mesh, a);
+    mesh_seconds = std::chrono::duration<double>(meshed - start).count(), atlas_seconds = std::chrono::duration<double>(Clock::now() - meshed).count();
+  }
   std::optional<CloudComparison> truth, mesh_truth;
   const std::filesystem::path truth_file = manifest.parent_path() / capture.truth;
   if (!capture.truth.empty() && capture.truth.ends_with(".ply") && std::filesystem::exists(truth_file)) {
@@ -103,9 +162,14 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   std::optional<AtomicOutput> report;
   if (auto r = args.get("--report")) report.emplace(*r);
   if (auto p = args.get("--points")) write_file_atomically(*p, mesh_ply_bytes(cloud, "spax geometry of " + manifest.parent_path().string() + ", object frame, mm"));
-  if (mesh) {
-    std::vector<float> quality(mesh->unseen.begin(), mesh->unseen.end());
-    write_file_atomically(*args.get("-o"), mesh_ply_bytes(mesh->mesh, "spax geometry (screened Poisson) of " + manifest.parent_path().string() + ", object frame, mm; quality 1: unseen", &quality));
+  if (atlas) {
+    std::vector<float> quality;
+    for (std::uint32_t v : atlas->source_vertex) quality.push_back(mesh->unseen[v]);
+    if (auto a = args.get("--atlas")) write_atlas_image(*a, *atlas, quality);
+    write_file_atomically(*args.get("-o"), mesh_ply_bytes(atlas->mesh, "spax geometry (screened Poisson) of " + manifest.parent_path().string() +
+                                                                           ", object frame, mm; s, t: the atlas, " + std::to_string(atlas->width) + " x " +
+                                                                           std::to_string(atlas->height) + " texels of " + format_number(atlas->pitch_mm) +
+                                                                           " mm; quality 1: unseen", &quality));
   }
   if (report) {
     Json j;
@@ -123,7 +187,8 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       j.key(key).begin_object().key("threshold_mm").value(c.threshold_mm);
       stats("accuracy", c.accuracy);
       stats("completeness", c.completeness);
-      j.key("chamfer_mm").value(c.chamfer_mm).key("f_score").value(c.f_score).key("seen_area_mm2").value(c.seen_area_mm2)
+      stats("completeness_seen", c.completeness_seen);
+      j.key("chamfer_mm").value(c.chamfer_mm).key("f_score").value(c.f_score).key("measurable_area_mm2").value(c.measurable_area_mm2).key("seen_area_mm2").value(c.seen_area_mm2)
           .key("area_mm2").value(c.area_mm2).key("median_normal_deg").value(c.median_normal_deg)
           .key("normals_within_1deg").value(c.normals_within_1deg).end_object();
     };
@@ -131,11 +196,20 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
     if (mesh) {
       std::size_t unseen = 0;
       for (std::uint8_t u : mesh->unseen) unseen += u;
-      j.key("mesh").begin_object().key("vertices").value(static_cast<double>(mesh->mesh.positions.size())).key("faces").value(static_cast<double>(mesh->mesh.faces.size()))
+      j.key("mesh").begin_object().key("vertices").value(static_cast<double>(mesh->mesh.positions.size())).key("faces").value(static_cast<double>(mesh->mesh.faces.size())).key("area_mm2").value(mesh->mesh.surface_area())
           .key("closed").value(mesh->closed).key("unseen_vertices").value(static_cast<double>(unseen))
-          .key("unseen_mm").value(mesh->unseen_mm).key("depth").value(poisson.depth).end_object();
+          .key("unseen_mm").value(mesh->unseen_mm).key("depth").value(poisson.depth).key("base_points").value(static_cast<double>(mesh->base_points)).key("octree_scale").value(mesh->scale)
+          .key("seconds").value(mesh_seconds).end_object();
     }
     if (mesh_truth) comparison("mesh_truth", *mesh_truth);
+    if (atlas) {
+      std::size_t overlaps = 0;
+      atlas_texels(*atlas, &overlaps);
+      j.key("atlas").begin_object().key("width").value(static_cast<double>(atlas->width)).key("height").value(static_cast<double>(atlas->height)).key("pitch_mm").value(atlas->pitch_mm)
+          .key("charts").value(static_cast<double>(atlas->charts)).key("texels").value(static_cast<double>(atlas->texels)).key("utilisation").value(atlas->utilisation)
+          .key("l2_stretch").value(atlas->l2_stretch).key("max_stretch").value(atlas->max_stretch).key("overlapping_texels").value(static_cast<double>(overlaps))
+          .key("seconds").value(atlas_seconds).end_object();
+    }
     j.key("views_seconds").value(g.views_seconds).key("cloud_seconds").value(g.cloud_seconds).end_object();
     std::ofstream file(report->temporary(), std::ios::binary);
     file << j.str() << "\n";
@@ -147,15 +221,20 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
     for (const auto& v : g.views) decoded += v.decoded;
     std::printf("%zu views: %zu pixels decoded; %zu points in the object's frame (%zu outliers removed)\n", g.views.size(), decoded, g.points.size(), g.outliers);
     if (truth)
-      std::printf("against %s: accuracy mean %s mm (median %s, RMSE %s); completeness %s %% within %s mm of the %s mm² some camera saw; chamfer %s mm, F-score %s\n",
+      std::printf("against %s: accuracy mean %s mm (median %s, RMSE %s); completeness %s %% within %s mm of the %s mm² structured light can "
+                  "measure (%s %% of the %s mm² some camera saw); chamfer %s mm, F-score %s\n",
                   capture.truth.c_str(), format_fixed(truth->accuracy.mean, 4).c_str(), format_fixed(truth->accuracy.median, 4).c_str(),
                   format_fixed(truth->accuracy.rmse, 4).c_str(), format_fixed(100 * truth->completeness.within, 1).c_str(),
-                  format_fixed(truth->threshold_mm, 2).c_str(), format_fixed(truth->seen_area_mm2, 0).c_str(), format_fixed(truth->chamfer_mm, 4).c_str(),
+                  format_fixed(truth->threshold_mm, 2).c_str(), format_fixed(truth->measurable_area_mm2, 0).c_str(),
+                  format_fixed(100 * truth->completeness_seen.within, 1).c_str(), format_fixed(truth->seen_area_mm2, 0).c_str(), format_fixed(truth->chamfer_mm, 4).c_str(),
                   format_fixed(truth->f_score, 3).c_str());
     if (truth) std::printf("normals: median %s° from the truth's, %s %% within 1°\n", format_fixed(truth->median_normal_deg, 2).c_str(),
                            format_fixed(100 * truth->normals_within_1deg, 1).c_str());
     if (mesh) std::printf("mesh: %zu vertices, %zu faces (%s) in %s\n", mesh->mesh.positions.size(), mesh->mesh.faces.size(),
                           mesh->closed ? "closed: every edge in two faces" : "not closed", args.get("-o")->c_str());
+    if (atlas)
+      std::printf("atlas: %u charts in %u x %u texels of %s mm, %s %% used (%zu texels on the surface), L2 stretch %s\n", atlas->charts, atlas->width, atlas->height,
+                  format_number(atlas->pitch_mm).c_str(), format_fixed(100 * atlas->utilisation, 1).c_str(), atlas->texels, format_fixed(atlas->l2_stretch, 3).c_str());
     if (mesh_truth)
       std::printf("mesh against the truth: accuracy mean %s mm (median %s); completeness %s %% within %s mm (median %s mm); F-score %s; normals median %s°\n",
                   format_fixed(mesh_truth->accuracy.mean, 4).c_str(), format_fixed(mesh_truth->accuracy.median, 4).c_str(),
@@ -171,7 +250,7 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
 int run_geometry(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {output_option("-o", OutputKind::File), output_option("--points", OutputKind::File), output_option("--report", OutputKind::File), {"--pitch", true},
-                   {"--extent", true}, {"--no-calibrate", false}, {"--object", false}, {"--depth", true}, {"--triangles", true}, {"--smooth", true}, {"--quiet", false}},
+                   {"--extent", true}, {"--no-calibrate", false}, {"--object", false}, {"--depth", true}, {"--triangles", true}, {"--smooth", true}, {"--base", true}, {"--atlas", true}, {"--quiet", false}},
                   "spax geometry");
   if (args.help()) return std::cout << kGeometryHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax geometry: give one capture folder (spax geometry CAPTURE -o HEIGHT.exr)");
@@ -179,7 +258,7 @@ int run_geometry(const std::vector<std::string>& argv) {
   const std::filesystem::path manifest = manifest_path(in);
   const Capture nominal = read_capture_manifest(manifest);
   if (args.flag("--object") || nominal.truth.ends_with(".ply")) return run_object_geometry(args, manifest, nominal);
-  for (const char* option : {"--report", "--depth", "--triangles", "--smooth"})
+  for (const char* option : {"--report", "--depth", "--triangles", "--smooth", "--base", "--atlas"})
     if (args.get(option)) throw InputError(std::string(option) + " applies to a whole object's geometry (--object)");
   const std::filesystem::path out = args.required("-o");
   GeometryOptions o;

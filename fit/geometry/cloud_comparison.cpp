@@ -66,38 +66,65 @@ CloudComparison compare_points(const std::vector<Vec3>& cloud, const std::vector
     const DistanceStats a = stats_of(angle, 1.0);
     out.median_normal_deg = a.median, out.normals_within_1deg = a.within;
   }
-  // Completeness: area-weighted samples of the truth, those some camera sees.
+  // Completeness: area-weighted samples of the truth, over what structured light can measure.
   out.area_mm2 = truth.surface_area();
   std::vector<Vec3> points, sample_normals;
   surface_samples(truth, samples, 17, points, sample_normals);
-  // Camera centres in the object's frame at every turntable step.
-  std::vector<Vec3> eyes;
-  for (std::uint32_t step = 0; step < capture.turntable_deg.size(); ++step)
-    for (const CaptureCamera& cam : capture.cameras) eyes.push_back(step_frame(capture, step).point(cam.pose.translation));
   const double epsilon = 1e-4 * std::sqrt(out.area_mm2);
-  std::vector<std::uint8_t> seen_flag(points.size(), 0);
+  // Whether a viewer (a camera, or the projector as one) at a step has the point in its image,
+  // in front, unhidden by the truth; faces are two-sided to the scanner, as to the renderer, so
+  // the side is the viewer's, returned as +1 or −1 along the sample's normal (0: not seen).
+  auto sees = [&](const CaptureCamera& viewer, const StepFrame& frame, std::size_t i) -> int {
+    const auto pixel = project_to_camera(viewer, points[i], frame);
+    if (!pixel || pixel->x() < 0 || pixel->y() < 0 || pixel->x() > viewer.width || pixel->y() > viewer.height) return 0;
+    const Vec3 to = frame.point(viewer.pose.translation) - points[i];
+    const double d = to.norm();
+    const int side = sample_normals[i].dot(to) >= 0 ? 1 : -1;
+    return caster.occluded({points[i] + side * epsilon * sample_normals[i], to / d}, 0, d) ? 0 : side;
+  };
+  std::vector<CaptureCamera> projectors;  // each projector position as a viewer
+  if (capture.projector)
+    for (std::uint32_t k = 0; k <= capture.projector->positions.size(); ++k) {
+      CaptureCamera p;
+      p.width = capture.projector->width, p.height = capture.projector->height, p.focal_px = capture.projector->focal_px;
+      p.cx = capture.projector->cx, p.cy = capture.projector->cy, p.pose = projector_pose(capture, k);
+      projectors.push_back(p);
+    }
+  std::vector<std::uint8_t> seen_flag(points.size(), 0), lit_flag(points.size(), 0);
   parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
-      for (const Vec3& eye : eyes) {
-        const Vec3 to = eye - points[i];
-        const double d = to.norm();
-        // Faces are two-sided to the scanner, as to the renderer: the side facing the camera.
-        const Vec3 n = sample_normals[i].dot(to) >= 0 ? sample_normals[i] : Vec3(-sample_normals[i]);
-        if (!caster.occluded({points[i] + epsilon * n, to / d}, 0, d)) {
-          seen_flag[i] = 1;
-          break;
-        }
+      for (std::uint32_t step = 0; step < capture.turntable_deg.size() && !lit_flag[i]; ++step) {
+        const StepFrame frame = step_frame(capture, step);
+        int camera_sides = 0;  // bit 0: some camera sees the +normal side, bit 1: the − side
+        for (const CaptureCamera& cam : capture.cameras)
+          if (const int side = sees(cam, frame, i)) camera_sides |= side > 0 ? 1 : 2;
+        if (camera_sides) seen_flag[i] = 1;
+        for (const CaptureCamera& p : projectors)
+          if (const int side = camera_sides ? sees(p, frame, i) : 0; side && (camera_sides & (side > 0 ? 1 : 2))) {
+            lit_flag[i] = 1;
+            break;
+          }
       }
   });
-  std::vector<std::size_t> which;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (seen_flag[i]) which.push_back(i);
-  out.seen_area_mm2 = out.area_mm2 * static_cast<double>(which.size()) / static_cast<double>(std::max<std::size_t>(points.size(), 1));
-  std::vector<double> seen(which.size());
-  parallel_for(which.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) seen[k] = std::min(distance_to_reconstruction(points[which[k]]), cap);
+  std::vector<std::size_t> seen_samples, measurable_samples;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (seen_flag[i]) seen_samples.push_back(i);
+    if (lit_flag[i] || (seen_flag[i] && projectors.empty())) measurable_samples.push_back(i);
+  }
+  const double per_sample = out.area_mm2 / static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  out.seen_area_mm2 = per_sample * static_cast<double>(seen_samples.size());
+  out.measurable_area_mm2 = per_sample * static_cast<double>(measurable_samples.size());
+  std::vector<double> distance(points.size(), cap);
+  parallel_for(seen_samples.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) distance[seen_samples[k]] = std::min(distance_to_reconstruction(points[seen_samples[k]]), cap);
   });
-  out.completeness = stats_of(seen, threshold);
+  auto over = [&](const std::vector<std::size_t>& which) {
+    std::vector<double> d;
+    for (std::size_t i : which) d.push_back(distance[i]);
+    return stats_of(d, threshold);
+  };
+  out.completeness = over(measurable_samples);
+  out.completeness_seen = over(seen_samples);
   out.chamfer_mm = 0.5 * (out.accuracy.mean + out.completeness.mean);
   const double p = out.accuracy.within, r = out.completeness.within;
   out.f_score = p + r > 0 ? 2 * p * r / (p + r) : 0;

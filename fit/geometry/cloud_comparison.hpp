@@ -1,6 +1,6 @@
 // A reconstructed object's cloud against its true mesh (the virtual scanner's truth), with the
 // DTU benchmark's definitions (Aanæs et al. 2016): accuracy (each point's distance to the truth),
-// completeness (the distance from the truth's surface that some camera saw to the nearest point),
+// completeness (the distance from the truth's surface the scanner could measure to the nearest point),
 // their mean (the chamfer distance) and the F-score at a threshold.
 #pragma once
 #include <cmath>
@@ -22,19 +22,25 @@ struct DistanceStats {
 struct CloudComparison {
   double threshold_mm = 0.2;
   DistanceStats accuracy;      // reconstruction → truth
-  DistanceStats completeness;  // seen truth → reconstruction (distances capped at `cap_mm`)
+  DistanceStats completeness;  // measurable truth → reconstruction (distances capped at `cap_mm`)
+  DistanceStats completeness_seen;  // the same over all the truth some camera saw
   double chamfer_mm = 0;       // (accuracy.mean + completeness.mean) / 2
   double f_score = 0;          // 2 P R / (P + R), P = accuracy.within, R = completeness.within
-  double seen_area_mm2 = 0, area_mm2 = 0;  // the truth's surface some camera saw, and all of it
+  // The truth's surface that structured light can measure (some camera sees it on the side some
+  // projector position lights, at the same turntable step), what some camera saw, and all of it.
+  double measurable_area_mm2 = 0, seen_area_mm2 = 0, area_mm2 = 0;
   // With normals: the median angle between each point's and the truth's face at its closest
   // point (signed: a normal turned inward counts 180°), and the share within 1°.
   double median_normal_deg = NAN, normals_within_1deg = NAN;
 };
 
 // The truth is in the object's frame, as the cloud. Completeness samples the truth's surface at
-// `samples` points (area-weighted, seeded), keeps those some camera of the capture sees at some
-// turntable step (in front of it, facing it, not hidden by the truth itself), and measures each
-// one's distance to the nearest point of the cloud, capped at `cap_mm`.
+// `samples` points (area-weighted, seeded), keeps those structured light can measure — at some
+// turntable step some camera has the point in its image, in front, not hidden by the truth itself,
+// and some projector position lights the same side of it the same way (a point no projector lights
+// cannot be triangulated, however well it is seen: DTU's observability mask is likewise what the
+// reference scanner itself observed) — and measures each one's distance to the nearest point of
+// the cloud, capped at `cap_mm`. `completeness_seen` is the same over what some camera saw.
 CloudComparison compare_cloud(const std::vector<SurfacePoint>& cloud, const TriangleMesh& truth, const Capture& capture,
                               const std::vector<Eigen::Vector3f>* normals = nullptr, double threshold_mm = 0.2, std::size_t samples = 200000, double cap_mm = 5);
 // A reconstructed mesh the same way: accuracy over `samples` area-weighted points of its surface

@@ -83,7 +83,11 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
     throw InputError("geometry: " + std::to_string(decoded) + " pixels decoded, but no camera ray met its projector ray within " +
                      format_number(o.max_gap_mm) + " mm: are the camera and projector poses in the manifest right?");
   out.views_seconds = clock.lap();
-  out.points = remove_outliers(all);
+  // A whole object's views differ in how densely they sample the surface and where: outliers are
+  // judged within each view, fragments kept where two views agree (see remove_outliers).
+  OutlierOptions outliers;
+  if (!o.raster) outliers.per_view = true, outliers.agreeing_views = 2;
+  out.points = remove_outliers(all, outliers);
   out.outliers = all.size() - out.points.size();
   std::vector<SurfacePoint>().swap(all);  // 32 bytes a point: 256 MB at 1024² cameras
 

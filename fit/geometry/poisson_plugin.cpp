@@ -25,7 +25,7 @@ int spax_poisson_build(const SpaxPoissonInput* in, SpaxPoissonMesh* out, char* e
     cloud.normals_.resize(in->count);
     for (size_t i = 0; i < in->count; ++i)
       for (int k = 0; k < 3; ++k) cloud.points_[i][k] = in->points[3 * i + k], cloud.normals_[i][k] = in->normals[3 * i + k];
-    auto [mesh, densities] = open3d::geometry::TriangleMesh::CreateFromPointCloudPoisson(cloud, static_cast<size_t>(in->depth), 0.0f, 1.1f, false, in->threads);
+    auto [mesh, densities] = open3d::geometry::TriangleMesh::CreateFromPointCloudPoisson(cloud, static_cast<size_t>(in->depth), 0.0f, static_cast<float>(in->scale), false, in->threads);
     if (in->target_triangles > 0 && mesh->triangles_.size() > in->target_triangles) {
       // Decimation loses the per-vertex densities: carry them as vertex colours through it.
       mesh->vertex_colors_.resize(mesh->vertices_.size());

@@ -12,13 +12,14 @@
 extern "C" {
 #endif
 
-#define SPAX_POISSON_PLUGIN_VERSION 1
+#define SPAX_POISSON_PLUGIN_VERSION 2
 
 struct SpaxPoissonInput {
   const double* points;   /* count × 3, mm */
   const double* normals;  /* count × 3, unit, outward */
   size_t count;
   int depth;               /* the octree's depth */
+  double scale;            /* the octree's cube over the points' largest side (Open3D's default 1.1) */
   size_t target_triangles; /* quadric decimation to this many (0: none) */
   int threads;
 };

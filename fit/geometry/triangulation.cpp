@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 
 #include "render/device/capture_geometry.hpp"
@@ -130,20 +132,44 @@ std::vector<double> neighbour_scores(const std::vector<SurfacePoint>& points, st
   return score;
 }
 
-std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, std::size_t k, double sigmas, double link_mm, double min_fraction) {
-  if (points.size() <= k + 1) return points;
-  // A hash grid of cells about link_mm on a side.
-  const double cell = link_mm;
-  auto key = [&](const Eigen::Vector3d& p) { return key_of_cell(cell_of(p, cell)); };
-  const std::vector<double> score = neighbour_scores(points, k, cell);
+namespace {
+
+// Whether each score is within `sigmas` robust σ of their median.
+std::vector<char> within_median(const std::vector<double>& score, double sigmas) {
   std::vector<double> sorted = score;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
   const double median = sorted[sorted.size() / 2];
   for (double& v : sorted) v = std::abs(v - median);
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
   const double limit = median + sigmas * 1.4826 * std::max(sorted[sorted.size() / 2], 1e-9);
-  std::vector<char> keep(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) keep[i] = score[i] <= limit;
+  std::vector<char> keep(score.size());
+  for (std::size_t i = 0; i < score.size(); ++i) keep[i] = score[i] <= limit;
+  return keep;
+}
+
+}  // namespace
+
+std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, const OutlierOptions& o) {
+  const std::size_t k = o.k;
+  if (points.size() <= k + 1) return points;
+  // A hash grid of cells about link_mm on a side.
+  const double cell = o.link_mm;
+  auto key = [&](const Eigen::Vector3d& p) { return key_of_cell(cell_of(p, cell)); };
+  std::vector<char> keep;
+  if (o.per_view) {
+    keep.assign(points.size(), 1);
+    std::map<std::uint16_t, std::vector<std::size_t>> views;
+    for (std::size_t i = 0; i < points.size(); ++i) views[points[i].view].push_back(i);
+    for (const auto& [view, set] : views) {
+      if (set.size() <= k + 1) continue;
+      std::vector<SurfacePoint> own;
+      for (std::size_t i : set) own.push_back(points[i]);
+      const std::vector<char> kept = within_median(neighbour_scores(own, k, cell), o.sigmas);
+      for (std::size_t j = 0; j < set.size(); ++j) keep[set[j]] = kept[j];
+    }
+  } else {
+    keep = within_median(neighbour_scores(points, k, cell), o.sigmas);
+  }
 
   // Fragments: occupied cells joined to their 26 neighbours (union–find over cells).
   std::unordered_map<std::uint64_t, std::uint32_t> cell_index;
@@ -164,12 +190,21 @@ std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& point
           if (it != cell_index.end()) parent[find(a)] = find(it->second);
         }
   std::vector<std::size_t> size(cells.size(), 0);
+  const std::size_t agreeing_views = o.agreeing_views;
+  std::vector<std::set<std::uint16_t>> views(agreeing_views ? cells.size() : 0);
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (keep[i]) ++size[find(cell_index.at(key(points[i].position)))];
+    if (keep[i]) {
+      const std::uint32_t fragment = find(cell_index.at(key(points[i].position)));
+      ++size[fragment];
+      if (agreeing_views && views[fragment].size() < agreeing_views) views[fragment].insert(points[i].view);
+    }
   std::vector<SurfacePoint> out;
-  const double minimum = min_fraction * static_cast<double>(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (keep[i] && static_cast<double>(size[find(cell_index.at(key(points[i].position)))]) >= minimum) out.push_back(points[i]);
+  const double minimum = o.min_fraction * static_cast<double>(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!keep[i]) continue;
+    const std::uint32_t fragment = find(cell_index.at(key(points[i].position)));
+    if (static_cast<double>(size[fragment]) >= minimum || (agreeing_views && views[fragment].size() >= agreeing_views)) out.push_back(points[i]);
+  }
   return out;
 }
 

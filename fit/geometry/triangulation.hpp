@@ -28,9 +28,20 @@ std::vector<SurfacePoint> triangulate_view(const Capture& capture, const Capture
 std::vector<double> neighbour_scores(const std::vector<SurfacePoint>& points, std::size_t k, double cell_mm);
 
 // Statistical outlier removal: a point goes when its mean distance to its k nearest neighbours
-// exceeds the median of that over all points by `sigmas` robust σ; then fragments (connected
-// within `link_mm`) holding under `min_fraction` of the points go too. Returns what stays.
-std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, std::size_t k = 8, double sigmas = 4,
-                                          double link_mm = 3, double min_fraction = 0.01);
+// exceeds the median of that by `sigmas` robust σ (over all points, or with `per_view` over its
+// own view's points only: where several views overlap the pooled cloud is many times denser than
+// where one view saw, and a pooled median would take the one-view parts for outliers); then
+// fragments (connected within `link_mm`) holding under `min_fraction` of the points go too,
+// unless `agreeing_views` (> 0) views or more triangulated points of the fragment: surface that
+// independent views agree on is real however little of it there is (the floor of a vase, seen
+// only through its mouth).
+struct OutlierOptions {
+  std::size_t k = 8;
+  double sigmas = 4, link_mm = 3, min_fraction = 0.01;
+  bool per_view = false;
+  std::size_t agreeing_views = 0;
+};
+// Returns what stays.
+std::vector<SurfacePoint> remove_outliers(const std::vector<SurfacePoint>& points, const OutlierOptions& options = {});
 
 }  // namespace spax

@@ -107,16 +107,20 @@ MeshFile read_mesh(const std::filesystem::path& path, const MeshReadOptions& opt
 
 std::string mesh_ply_bytes(const TriangleMesh& mesh, const std::string& comment, const std::vector<float>* quality) {
   if (quality && quality->size() != mesh.positions.size()) throw std::invalid_argument("mesh_ply_bytes: a quality per vertex");
-  const std::size_t per_vertex = quality ? 28 : 24;
+  const bool uvs = !mesh.uvs.empty();
+  const std::size_t floats = 6 + (uvs ? 2 : 0) + (quality ? 1 : 0), per_vertex = 4 * floats;
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment " + comment + "\nelement vertex " + std::to_string(mesh.positions.size()) +
                     "\nproperty float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\n" +
-                    (quality ? "property float quality\n" : "") + "element face " + std::to_string(mesh.faces.size()) +
-                    "\nproperty list uchar uint vertex_indices\nproperty ushort region\nend_header\n";
+                    (uvs ? "property float s\nproperty float t\n" : "") + (quality ? "property float quality\n" : "") + "element face " +
+                    std::to_string(mesh.faces.size()) + "\nproperty list uchar uint vertex_indices\nproperty ushort region\nend_header\n";
   std::size_t at = out.size();
   out.resize(at + mesh.positions.size() * per_vertex + mesh.faces.size() * 15);
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
     const Eigen::Vector3f n = mesh.normals.empty() ? Eigen::Vector3f::UnitZ() : mesh.normals[v];
-    const float values[7] = {mesh.positions[v].x(), mesh.positions[v].y(), mesh.positions[v].z(), n.x(), n.y(), n.z(), quality ? (*quality)[v] : 0.f};
+    float values[9] = {mesh.positions[v].x(), mesh.positions[v].y(), mesh.positions[v].z(), n.x(), n.y(), n.z()};
+    std::size_t k = 6;
+    if (uvs) values[k++] = mesh.uvs[v].x(), values[k++] = mesh.uvs[v].y();
+    if (quality) values[k++] = (*quality)[v];
     std::memcpy(out.data() + at, values, per_vertex);  // x86 and ARM are little-endian
     at += per_vertex;
   }

@@ -33,8 +33,10 @@ struct MeshFile {
 // (absurd units: the message says how to give them).
 MeshFile read_mesh(const std::filesystem::path& path, const MeshReadOptions& options = {});
 
-// Binary little-endian PLY: vertices (x, y, z, nx, ny, nz in mm, and a float `quality` when
-// given: e.g. 1 where a reconstruction closed over what no camera saw) and faces (vertex_indices
+// Binary little-endian PLY: vertices (x, y, z, nx, ny, nz in mm; s, t when the mesh has UVs, as
+// spax holds them: a texel centre at column/(width − 1), row/(height − 1), row 0 the image's first;
+// and a float `quality` when given: e.g. 1 where a reconstruction closed over what no camera
+// saw) and faces (vertex_indices
 // and the face's region as a ushort "region"); what MeshLab, CloudCompare, Open3D and assimp read.
 std::string mesh_ply_bytes(const TriangleMesh& mesh, const std::string& comment, const std::vector<float>* vertex_quality = nullptr);
 

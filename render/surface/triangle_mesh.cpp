@@ -71,22 +71,6 @@ bool degenerate_face(const TriangleMesh& mesh, std::size_t f, double diagonal2) 
   return t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(mesh.face_area(f) > 1e-12 * diagonal2);
 }
 
-std::size_t remove_degenerate_faces(TriangleMesh& mesh) {
-  const TriangleMesh::Box box = mesh.bounds();
-  const double diagonal2 = (box.high - box.low).squaredNorm();
-  std::size_t kept = 0;
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    if (degenerate_face(mesh, f, diagonal2)) continue;
-    mesh.faces[kept] = mesh.faces[f];
-    if (!mesh.face_region.empty()) mesh.face_region[kept] = mesh.face_region[f];
-    ++kept;
-  }
-  const std::size_t dropped = mesh.faces.size() - kept;
-  mesh.faces.resize(kept);
-  if (!mesh.face_region.empty()) mesh.face_region.resize(kept);
-  return dropped;
-}
-
 bool closed_surface(const TriangleMesh& mesh) {
   std::unordered_map<std::uint64_t, std::uint32_t> edges;
   for (const auto& t : mesh.faces)

@@ -38,9 +38,6 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& source, std::siz
 // Whether face f is degenerate by validate_mesh's rule: repeated vertices, or an area at or below
 // 1e-12 of the squared diagonal of the mesh's bounding box.
 bool degenerate_face(const TriangleMesh& mesh, std::size_t f, double diagonal2);
-// Drops the degenerate faces (and their regions); the number dropped.
-std::size_t remove_degenerate_faces(TriangleMesh& mesh);
-
 // Whether every edge lies in exactly two faces: a closed surface, with no boundary and no edge
 // shared by three or more faces.
 bool closed_surface(const TriangleMesh& mesh);

@@ -118,10 +118,17 @@ expect_error 2 "does not fit the rig's volume, 120 mm across" -- "$SPAX" simulat
 # the true mesh (96² cameras, 1.8 mm a pixel at the object: the cloud's error is a fraction of that).
 "$SPAX" simulate --device builtin:dome --material builtin:vase --material-resolution 128 --resolution 96 --cameras 6 --exposures 1 \
   --projector 128x96 --projector-positions 3 --quiet -o "$T/dgeo" || fail "simulate for geometry"
-"$SPAX" geometry "$T/dgeo" -o "$T/dmesh.ply" --points "$T/dgeo.ply" --report "$T/dgeo.json" --quiet || fail "geometry of an object capture"
+"$SPAX" geometry "$T/dgeo" -o "$T/dmesh.ply" --points "$T/dgeo.ply" --report "$T/dgeo.json" --atlas "$T/datlas.png" --quiet || fail "geometry of an object capture"
 json_check "$T/dgeo.json" 'j["points"] > 5000 and len(j["views"]) == 18 and {v["projector_position"] for v in j["views"]} == {0, 1, 2}'
 json_check "$T/dgeo.json" 'j["truth"]["accuracy"]["mean_mm"] < 0.6 and j["truth"]["accuracy"]["median_mm"] < 0.45 and j["truth"]["completeness"]["median_mm"] < 1.5'
-json_check "$T/dgeo.json" 'j["truth"]["seen_area_mm2"] < j["truth"]["area_mm2"] and j["truth"]["median_normal_deg"] < 20'
+json_check "$T/dgeo.json" 'j["truth"]["measurable_area_mm2"] <= j["truth"]["seen_area_mm2"] < j["truth"]["area_mm2"] and j["truth"]["median_normal_deg"] < 20'
+# Watertight (the base closed on the plane the object stands on, flagged unseen), and an atlas:
+# no texel on two charts, the used texels covering the surface at the camera's pitch.
+json_check "$T/dgeo.json" 'j["mesh"]["closed"] and j["mesh"]["base_points"] > 0 and j["mesh"]["unseen_vertices"] > 0'
+json_check "$T/dgeo.json" 'j["atlas"]["overlapping_texels"] == 0 and j["atlas"]["l2_stretch"] < 1.15 and j["atlas"]["utilisation"] > 0.3 and 1.5 < j["atlas"]["pitch_mm"] < 2.5'
+json_check "$T/dgeo.json" 'abs(j["atlas"]["texels"] * j["atlas"]["pitch_mm"] ** 2 / j["mesh"]["area_mm2"] - 1) < 0.1'
+head -c 400 "$T/dmesh.ply" | grep -q "property float s" || fail "the mesh has no UVs"
+"$PY" -c "import sys, OpenImageIO as oiio; s = oiio.ImageInput.open(sys.argv[1]).spec(); assert s.width > 10 and s.nchannels == 3" "$T/datlas.png" || fail "no atlas image"
 head -c 200 "$T/dgeo.ply" | grep -q "property float nx" || fail "the cloud has no normals"
 # The Poisson mesh is closer to the truth than the cloud it comes from (a surface through many
 # points averages their noise), and assimp reads it.
@@ -130,7 +137,10 @@ json_check "$T/dgeo.json" 'j["mesh_truth"]["accuracy"]["mean_mm"] < j["truth"]["
 assimp info "$T/dmesh.ply" >"$T/info" 2>&1 || fail "assimp cannot read the Poisson mesh"
 expect_error 2 "a mesh budget of at least 100 triangles" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --triangles 0
 expect_error 2 "give -o MESH.ply or --points CLOUD.ply" -- "$SPAX" geometry "$T/dgeo"
-expect_error 2 "--pitch applies to a flat sample" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --pitch 1
+expect_error 2 "--extent applies to a flat sample" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --extent 40
+expect_error 2 "--pitch 0: an atlas texel of 0.01 to 10 mm" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --pitch 0
+expect_error 2 "--atlas: the atlas is the mesh's" -- "$SPAX" geometry "$T/dgeo" --points "$T/m0.ply" --atlas "$T/m0.png"
+[ -e "$T/m0.png" ] && fail "a refused geometry left an atlas"
 [ -e "$T/m0.ply" ] && fail "a refused geometry left an output"
 [ -e "$T/big" ] || [ -e "$T/flat" ] || [ -e "$T/x" ] && fail "a refused simulation left an output"
 finish
