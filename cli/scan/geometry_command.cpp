@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -129,6 +130,18 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   // The cloud's noise across the surface averaged away, then normals toward the camera that saw
   // each point, smoothed within 0.5 mm.
   GeometryResult g = reconstruct_geometry(capture, read, o);
+  // A projector position whose views gave (almost) no point — under 1 % of a position's mean, as
+  // a wrong pose's rays meet a camera's by chance — was not lit where any camera looked, or its
+  // pose in the manifest is not where it stood: either way the capture is not what it says.
+  std::map<std::uint32_t, std::pair<std::size_t, std::size_t>> by_position;  // decoded, points
+  for (const auto& v : g.views) by_position[v.projector_position].first += v.decoded, by_position[v.projector_position].second += v.points;
+  std::size_t all_points = 0;
+  for (const auto& [position, counts] : by_position) all_points += counts.second;
+  for (const auto& [position, counts] : by_position)
+    if (static_cast<double>(counts.second) < 0.01 * static_cast<double>(all_points) / static_cast<double>(by_position.size()))
+      throw InputError(manifest.string() + ": projector position " + std::to_string(position) + ": its rays met a camera's at " + std::to_string(counts.second) + " points (" +
+                       std::to_string(counts.first) + " pixels decoded" +
+                       (counts.first ? "; is its pose in the manifest where it stood?)" : "; did it light the object where a camera looked?)"));
   std::vector<Eigen::Vector3d> eyes;
   for (const auto& v : g.views) eyes.push_back(step_frame(capture, v.step).point(capture_item(capture.cameras, v.camera, "camera").pose.translation));
   if (projection_mm > 0) project_onto_local_planes(g.points, eyes, projection_mm);

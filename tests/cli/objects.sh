@@ -141,6 +141,15 @@ expect_error 2 "--extent applies to a flat sample" -- "$SPAX" geometry "$T/dgeo"
 expect_error 2 "--pitch 0: an atlas texel of 0.01 to 10 mm" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --pitch 0
 expect_error 2 "--atlas: the atlas is the mesh's" -- "$SPAX" geometry "$T/dgeo" --points "$T/m0.ply" --atlas "$T/m0.png"
 [ -e "$T/m0.png" ] && fail "a refused geometry left an atlas"
+# A projector position whose pose is not where it stood: no ray of it meets a camera's.
+cp -r "$T/dgeo" "$T/dmoved"
+"$PY" - "$T/dmoved/manifest.xml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+tree = ET.parse(sys.argv[1]); pose = tree.getroot().find("projector").findall("position")[1].find("pose")
+x, y, z = map(float, pose.get("t_mm").split()); pose.set("t_mm", f"{x} {y + 200} {z}"); tree.write(sys.argv[1])
+PY
+expect_error 2 "projector position 2: its rays met a camera's at [0-9]* points" -- "$SPAX" geometry "$T/dmoved" -o "$T/m0.ply" --report "$T/m0.json"
+[ -e "$T/m0.ply" ] || [ -e "$T/m0.json" ] && fail "a refused geometry left an output"
 [ -e "$T/m0.ply" ] && fail "a refused geometry left an output"
 [ -e "$T/big" ] || [ -e "$T/flat" ] || [ -e "$T/x" ] && fail "a refused simulation left an output"
 finish
