@@ -86,7 +86,11 @@ GeometryResult reconstruct_geometry(const Capture& capture, const FrameReader& r
   // A whole object's views differ in how densely they sample the surface and where: outliers are
   // judged within each view, fragments kept where two views agree (see remove_outliers).
   OutlierOptions outliers;
-  if (!o.raster) outliers.per_view = true, outliers.agreeing_views = 2;
+  if (!o.raster) {
+    outliers.per_view = true, outliers.agreeing_views = 2;
+    if (capture.holder_mm > 0) std::erase_if(all, [&](const SurfacePoint& p) { return p.position.z() < o.support_clearance_mm; });
+    if (all.size() < 3) throw InputError("geometry: every point lies on the support (below " + format_number(o.support_clearance_mm) + " mm): is an object in the capture?");
+  }
   out.points = remove_outliers(all, outliers);
   out.outliers = all.size() - out.points.size();
   std::vector<SurfacePoint>().swap(all);  // 32 bytes a point: 256 MB at 1024² cameras

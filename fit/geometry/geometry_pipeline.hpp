@@ -21,6 +21,11 @@ struct GeometryOptions {
   // false: a whole object's capture: the views' cloud only, no height raster (a heightfield
   // cannot hold an object).
   bool raster = true;
+  // A whole object on a holder (a turntable's top, holder_mm > 0) stands on z = 0, which the
+  // cameras see around it and the projector lights: points below this height are the support,
+  // not the object, and are dropped (the mesh closes its base on the plane instead). A dome's
+  // object stands in the dark (holder_mm 0): nothing is dropped.
+  double support_clearance_mm = 0.5;
 };
 
 struct GeometryResult {
