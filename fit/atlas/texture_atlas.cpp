@@ -143,7 +143,7 @@ TextureAtlas build_atlas(const TriangleMesh& mesh, const AtlasOptions& o) {
   const auto neighbours = face_neighbours(mesh);
   std::deque<std::vector<std::uint32_t>> pending(count);
   for (std::uint32_t f = 0; f < mesh.faces.size(); ++f) pending[segment[f]].push_back(f);
-  // Flattened charts; one the map folds is split and its halves flattened in turn.
+  // Flattened charts; one the map folds or stretches too far is split and its pieces flattened in turn.
   std::vector<std::vector<std::uint32_t>> chart_faces;
   std::vector<FlatChart> flat;
   while (!pending.empty()) {
@@ -173,7 +173,7 @@ TextureAtlas build_atlas(const TriangleMesh& mesh, const AtlasOptions& o) {
     chart_faces.push_back(std::move(faces));
     flat.push_back(std::move(chart));
   }
-  // Footprints at the pitch, as flattened and turned a quarter.
+  // Footprints at the pitch, in the four orientations the packing tries.
   const double reach = 0.5 + o.gutter_texels, g = reach + 1;
   auto texel_coordinates = [&](const FlatChart& c, int quarters) {
     const double w = c.size.x(), h = c.size.y();
