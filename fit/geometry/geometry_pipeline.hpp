@@ -25,7 +25,7 @@ struct GeometryOptions {
   // cameras see around it and the projector lights: points below this height are the support,
   // not the object, and are dropped (the mesh closes its base on the plane instead). A dome's
   // object stands in the dark (holder_mm 0): nothing is dropped.
-  double support_clearance_mm = 0.5;
+  double support_clearance_mm = 1.0;
 };
 
 struct GeometryResult {
