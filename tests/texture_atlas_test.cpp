@@ -157,6 +157,7 @@ void check_atlas(const TriangleMesh& mesh, const TextureAtlas& atlas, double max
   std::size_t overlaps = 1;
   const std::vector<AtlasTexel> texels = atlas_texels(atlas, &overlaps);
   CHECK(overlaps == 0);
+  CHECK(atlas.overlapping_texels == overlaps);
   // Every used texel's point is on its face, and each face's corners are the input's.
   std::size_t used = 0;
   for (const AtlasTexel& t : texels) {

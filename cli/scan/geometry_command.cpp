@@ -216,11 +216,9 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
     }
     if (mesh_truth) comparison("mesh_truth", *mesh_truth);
     if (atlas) {
-      std::size_t overlaps = 0;
-      atlas_texels(*atlas, &overlaps);
       j.key("atlas").begin_object().key("width").value(static_cast<double>(atlas->width)).key("height").value(static_cast<double>(atlas->height)).key("pitch_mm").value(atlas->pitch_mm)
           .key("charts").value(static_cast<double>(atlas->charts)).key("texels").value(static_cast<double>(atlas->texels)).key("utilisation").value(atlas->utilisation)
-          .key("l2_stretch").value(atlas->l2_stretch).key("max_stretch").value(atlas->max_stretch).key("overlapping_texels").value(static_cast<double>(overlaps))
+          .key("l2_stretch").value(atlas->l2_stretch).key("max_stretch").value(atlas->max_stretch).key("overlapping_texels").value(static_cast<double>(atlas->overlapping_texels))
           .key("seconds").value(atlas_seconds).end_object();
     }
     j.key("views_seconds").value(g.views_seconds).key("cloud_seconds").value(g.cloud_seconds).end_object();

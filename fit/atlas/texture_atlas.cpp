@@ -239,7 +239,7 @@ TextureAtlas build_atlas(const TriangleMesh& mesh, const AtlasOptions& o) {
     }
   }
   out.l2_stretch = weight > 0 ? std::sqrt(weighted / weight) : 1;
-  for (const AtlasTexel& t : atlas_texels(out)) out.texels += t.face != UINT32_MAX;
+  for (const AtlasTexel& t : atlas_texels(out, &out.overlapping_texels)) out.texels += t.face != UINT32_MAX;
   out.utilisation = static_cast<double>(out.texels) / (static_cast<double>(out.width) * out.height);
   return out;
 }

@@ -36,6 +36,7 @@ struct TextureAtlas {
   double max_stretch = 1;   // the largest L∞ stretch of a face (faces of no area in the plane left out)
   std::size_t texels = 0;   // texels whose centre lies on a face
   double utilisation = 0;   // texels / (width · height)
+  std::size_t overlapping_texels = 0;  // texels faces of two charts claim (atlas_texels; 0)
 };
 
 // InputError for a mesh with no faces, or an atlas past max_texels at this pitch.

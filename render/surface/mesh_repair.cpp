@@ -66,10 +66,16 @@ std::size_t collapse_degenerate_faces(TriangleMesh& mesh) {
     }
   }
   // Faces that repeat a vertex vanish; two faces on the same vertices are a fold: both go.
-  std::unordered_map<std::uint64_t, std::uint32_t> uses;  // sorted vertex triple → faces on it
+  // Keyed by the sorted triple itself (a hash of it could make two faces one).
+  struct TripleHash {
+    std::size_t operator()(const std::array<std::uint32_t, 3>& t) const {
+      return std::hash<std::uint64_t>()((std::uint64_t{t[0]} << 32 | t[1]) * 0x9E3779B97F4A7C15ull ^ t[2]);
+    }
+  };
+  std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, TripleHash> uses;  // sorted triple → faces on it
   auto key = [](std::array<std::uint32_t, 3> t) {
     std::sort(t.begin(), t.end());
-    return (std::uint64_t{t[0]} * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t{t[1]} << 21) ^ (std::uint64_t{t[2]} << 42) ^ t[2];
+    return t;
   };
   auto repeats = [](const std::array<std::uint32_t, 3>& t) { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; };
   for (auto& t : mesh.faces)
