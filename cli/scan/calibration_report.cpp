@@ -15,13 +15,14 @@ void pose_change_json(Json& j, const PoseChange& c) {
 void against_json(Json& j, const DeviceDifference& d) {
   j.begin_object();
   j.key("camera_position_mm_max").value(d.camera_position_mm_max()).key("camera_rotation_deg_max").value(d.camera_rotation_deg_max());
-  j.key("projector_position_mm").value(d.projector.position_mm).key("projector_rotation_deg").value(d.projector.rotation_deg);
+  j.key("projector_position_mm").value(d.projector_position_mm_max()).key("projector_rotation_deg").value(d.projector_rotation_deg_max());
   j.key("focal_rel_max").value(d.focal_rel_max());
   j.key("turntable_axis_tilt_deg").value(d.axis_tilt_deg).key("turntable_axis_offset_mm").value(d.axis_offset_mm).key("turntable_angle_deg_max").value(d.angle_max_deg);
   j.key("cameras").begin_array();
   for (const PoseChange& c : d.cameras) pose_change_json(j, c);
   j.end_array().key("projector").begin_array();
   pose_change_json(j, d.projector);
+  for (const PoseChange& c : d.projector_positions) pose_change_json(j, c);
   j.end_array().end_object();
 }
 
@@ -57,6 +58,36 @@ void calibration_report_json(Json& j, const DeviceCalibration& c, const Capture&
     against_json(j, device_difference(*truth, nominal));
   }
   j.end_object();
+}
+
+void adjustment_report_json(Json& j, const StructuredLightAdjustment& a, const Capture& nominal, const std::optional<Capture>& truth) {
+  j.begin_object();
+  j.key("points").value(static_cast<double>(a.points)).key("multi_camera_points").value(static_cast<double>(a.multi_camera_points));
+  j.key("observations").value(static_cast<double>(a.observations)).key("dropped").value(static_cast<double>(a.dropped));
+  j.key("reprojection_rms_px").begin_object().key("adjusted").value(a.rms_px).key("nominal").value(a.rms_nominal_px).end_object();
+  j.key("kept_nominal").value(a.kept_nominal).key("iterations").value(a.iterations);
+  j.key("seconds").begin_object().key("decoding").value(a.decode_s).key("adjustment").value(a.adjustment_s).end_object();
+  j.key("change_from_nominal");
+  against_json(j, a.change);
+  if (truth) {
+    j.key("against_truth");
+    against_json(j, device_difference(*truth, a.capture));
+    j.key("nominal_against_truth");
+    against_json(j, device_difference(*truth, nominal));
+  }
+  j.end_object();
+}
+
+void print_adjustment_summary(const StructuredLightAdjustment& a, const Capture& nominal, const std::optional<Capture>& truth) {
+  std::printf("device adjusted to its structured light: %zu points (%zu seen by two cameras or more), %zu camera observations (%zu dropped); RMS %.3f px (%.2f px with the nominal device)\n",
+              a.points, a.multi_camera_points, a.observations, a.dropped, a.rms_px, a.rms_nominal_px);
+  if (a.kept_nominal) std::printf("  the manifest's geometry explains the light as well: kept as it is\n");
+  if (truth) {
+    const DeviceDifference d = device_difference(*truth, a.capture), n = device_difference(*truth, nominal);
+    std::printf("  against the truth: cameras within %.3f mm and %.4f°, projector %.3f mm and %.4f°, focal lengths %.4f %% (the nominal device: %.3f mm, %.4f°, %.3f mm, %.4f°, %.4f %%)\n",
+                d.camera_position_mm_max(), d.camera_rotation_deg_max(), d.projector_position_mm_max(), d.projector_rotation_deg_max(), 100 * d.focal_rel_max(),
+                n.camera_position_mm_max(), n.camera_rotation_deg_max(), n.projector_position_mm_max(), n.projector_rotation_deg_max(), 100 * n.focal_rel_max());
+  }
 }
 
 void print_calibration_summary(const DeviceCalibration& c, const Capture& nominal, const std::optional<Capture>& truth) {

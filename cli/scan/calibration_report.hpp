@@ -1,4 +1,4 @@
-// What `spax calibrate` and `spax scan` report about a device's self-calibration: the JSON
+// What `spax calibrate`, `spax scan` and `spax geometry` report about a device's self-calibration: the JSON
 // (changes from the nominal device, reprojection RMS, and the errors against a simulated
 // capture's truth/manifest.xml when there is one) and a summary line.
 #pragma once
@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "fit/calibration/device_calibration.hpp"
+#include "fit/calibration/structured_light_adjustment.hpp"
 #include "formats/base/json.hpp"
 
 namespace spax::cli {
@@ -17,5 +18,8 @@ std::optional<Capture> read_true_device(const std::filesystem::path& manifest);
 // how far the nominal device was from it.
 void calibration_report_json(Json& j, const DeviceCalibration& calibration, const Capture& nominal, const std::optional<Capture>& truth);
 void print_calibration_summary(const DeviceCalibration& calibration, const Capture& nominal, const std::optional<Capture>& truth);
+// The same for a device adjusted to its structured light alone (a whole object without markers).
+void adjustment_report_json(Json& j, const StructuredLightAdjustment& adjustment, const Capture& nominal, const std::optional<Capture>& truth);
+void print_adjustment_summary(const StructuredLightAdjustment& adjustment, const Capture& nominal, const std::optional<Capture>& truth);
 
 }  // namespace spax::cli

@@ -12,7 +12,9 @@
 #include "cli/commands.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/progress.hpp"
+#include "cli/scan/calibration_report.hpp"
 #include "fit/calibration/device_calibration.hpp"
+#include "fit/calibration/structured_light_adjustment.hpp"
 #include "fit/atlas/texture_atlas.hpp"
 #include "fit/geometry/cloud_comparison.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
@@ -50,7 +52,7 @@ const char* kGeometryHelp =
     "CAPTURE is a folder or a manifest file; a capture with holder markers is self-calibrated first\n"
     "(as spax calibrate; --no-calibrate trusts the manifest's geometry).\n\n"
     "       spax geometry CAPTURE [-o MESH.ply] [--points CLOUD.ply] [--report GEO.json] [--atlas ATLAS.png] [--pitch MM]\n"
-    "                     [--depth N] [--triangles N] [--smooth MM] [--base on|off] [--object] [--quiet]\n\n"
+    "                     [--depth N] [--triangles N] [--smooth MM] [--base on|off] [--no-calibrate] [--object] [--quiet]\n\n"
     "A whole object's capture (--object, or a capture whose truth is a mesh: spax simulate of an\n"
     "OBJECT): every (camera, turntable step, projector position) is decoded and triangulated into one\n"
     "cloud in the object's frame, outliers judged within each view (fragments kept where two views\n"
@@ -64,7 +66,14 @@ const char* kGeometryHelp =
     "(default: the finest camera pixel's footprint on the object); --atlas writes its layout as a PNG.\n"
     "Against the capture's true mesh it reports accuracy (points to truth), completeness (the truth\n"
     "structured light can measure, to the nearest point), chamfer and F-score at 0.2 mm (the DTU\n"
-    "benchmark's definitions), and the atlas's L2 stretch and use; --report writes them as JSON.\n";
+    "benchmark's definitions), and the atlas's L2 stretch and use; --report writes them as JSON.\n"
+    "With no holder markers in view the device is first adjusted to its own structured light: one\n"
+    "bundle adjustment (Ceres) of points at a grid of projector pixels, each found to a fraction of a\n"
+    "pixel in every camera that saw it, and of every camera's and projector position's pose and\n"
+    "intrinsics, under priors of a 2 mm / 1° / 1 % tolerance; the manifest's geometry is kept when it\n"
+    "explains the light as well (within 1.5x of the adjusted error), and --no-calibrate trusts it.\n"
+    "Nothing of known size is in view, so the object's position and size relative to the device\n"
+    "(a similarity) rest on the nominal device; accuracy_aligned is the shape's error without it.\n";
 
 // The finest sampling any camera gives the object: its pixel's footprint at the cloud's centre
 // (the distance over the focal length in pixels), the atlas's texel unless --pitch says otherwise.
@@ -119,9 +128,25 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   }
   const std::filesystem::path frames = frames_folder(manifest, nominal);
   auto read = [&](std::size_t i) { return read_capture_frame(frames, nominal, i); };
+  // The device from its own frames: the holder's markers where there are any, else a bundle
+  // adjustment to the structured light alone (a dome has nothing of known size in view).
   std::optional<DeviceCalibration> device;
-  if (!nominal.markers.empty() && !args.flag("--no-calibrate")) device = calibrate_device(nominal, read);
-  const Capture& capture = device ? device->capture : nominal;
+  std::optional<StructuredLightAdjustment> adjusted;
+  const std::optional<Capture> true_device = read_true_device(manifest);
+  if (!args.flag("--no-calibrate")) {
+    if (!nominal.markers.empty()) device = calibrate_device(nominal, read);
+    else {
+      Progress adjusting("device adjustment", args.flag("--quiet"));
+      StructuredLightAdjustmentOptions a;
+      a.progress = [&](double f) { adjusting.update(f); };
+      try {
+        adjusted = adjust_to_structured_light(nominal, read, a);
+      } catch (const InputError& e) {
+        throw InputError(manifest.string() + ": " + e.what());
+      }
+    }
+  }
+  const Capture& capture = device ? device->capture : adjusted ? adjusted->capture : nominal;
   GeometryOptions o;
   o.raster = false;
   const double projection_mm = args.get("--smooth") ? parse_real(*args.get("--smooth"), "--smooth") : 1.0;
@@ -199,6 +224,8 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       };
       j.key(key).begin_object().key("threshold_mm").value(c.threshold_mm);
       stats("accuracy", c.accuracy);
+      stats("accuracy_aligned", c.accuracy_aligned);
+      j.key("aligned").begin_object().key("scale").value(c.aligned_scale).key("rotation_deg").value(c.aligned_rotation_deg).key("shift_mm").value(c.aligned_shift_mm).end_object();
       stats("completeness", c.completeness);
       stats("completeness_seen", c.completeness_seen);
       j.key("chamfer_mm").value(c.chamfer_mm).key("f_score").value(c.f_score).key("measurable_area_mm2").value(c.measurable_area_mm2).key("seen_area_mm2").value(c.seen_area_mm2)
@@ -221,6 +248,14 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
           .key("l2_stretch").value(atlas->l2_stretch).key("max_stretch").value(atlas->max_stretch).key("overlapping_texels").value(static_cast<double>(atlas->overlapping_texels))
           .key("seconds").value(atlas_seconds).end_object();
     }
+    if (device) {
+      j.key("device_calibration");
+      calibration_report_json(j, *device, nominal, true_device);
+    }
+    if (adjusted) {
+      j.key("device_adjustment");
+      adjustment_report_json(j, *adjusted, nominal, true_device);
+    }
     j.key("views_seconds").value(g.views_seconds).key("cloud_seconds").value(g.cloud_seconds).end_object();
     std::ofstream file(report->temporary(), std::ios::binary);
     file << j.str() << "\n";
@@ -230,6 +265,8 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   if (!args.flag("--quiet")) {
     std::size_t decoded = 0;
     for (const auto& v : g.views) decoded += v.decoded;
+    if (device) print_calibration_summary(*device, nominal, true_device);
+    if (adjusted) print_adjustment_summary(*adjusted, nominal, true_device);
     std::printf("%zu views: %zu pixels decoded; %zu points in the object's frame (%zu outliers removed)\n", g.views.size(), decoded, g.points.size(), g.outliers);
     if (truth)
       std::printf("against %s: accuracy mean %s mm (median %s, RMSE %s); completeness %s %% within %s mm of the %s mm² structured light can "
@@ -252,6 +289,11 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
                   format_fixed(100 * mesh_truth->completeness.within, 1).c_str(), format_fixed(mesh_truth->threshold_mm, 2).c_str(),
                   format_fixed(mesh_truth->completeness.median, 4).c_str(), format_fixed(mesh_truth->f_score, 3).c_str(),
                   format_fixed(mesh_truth->median_normal_deg, 2).c_str());
+    if (mesh_truth && adjusted)
+      std::printf("  the shape alone (the mesh moved onto the truth by the best similarity: scale %s, %s°, %s mm): accuracy mean %s mm (median %s)\n",
+                  format_fixed(mesh_truth->aligned_scale, 5).c_str(), format_fixed(mesh_truth->aligned_rotation_deg, 3).c_str(),
+                  format_fixed(mesh_truth->aligned_shift_mm, 3).c_str(), format_fixed(mesh_truth->accuracy_aligned.mean, 4).c_str(),
+                  format_fixed(mesh_truth->accuracy_aligned.median, 4).c_str());
   }
   return 0;
 }

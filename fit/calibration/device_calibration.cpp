@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "fit/calibration/adjustment_terms.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
 #include "fit/calibration/marker_detection.hpp"
 #include "render/device/capture_geometry.hpp"
@@ -23,30 +24,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// The parameter blocks of one camera (or the projector): intrinsics f, cx, cy, k1, k2; the
-// rotation device ← camera as an angle-axis vector; the centre in the device frame (mm).
-struct Optic {
-  double intrinsics[5];
-  double rotation[3];
-  double centre[3];
-};
-
-Optic optic_of(double f, double cx, double cy, double k1, double k2, const Pose& pose) {
-  Optic o{{f, cx, cy, k1, k2}, {}, {pose.translation.x(), pose.translation.y(), pose.translation.z()}};
-  const Eigen::AngleAxisd aa(pose.rotation);
-  const Eigen::Vector3d v = aa.angle() * aa.axis();
-  std::copy(v.data(), v.data() + 3, o.rotation);
-  return o;
-}
-
-Pose pose_of(const Optic& o) {
-  Pose p;
-  const Eigen::Vector3d v(o.rotation[0], o.rotation[1], o.rotation[2]);
-  p.rotation = v.norm() > 0 ? Eigen::AngleAxisd(v.norm(), v.normalized()).toRotationMatrix() : Eigen::Matrix3d::Identity();
-  p.translation = Eigen::Vector3d(o.centre[0], o.centre[1], o.centre[2]);
-  return p;
-}
-
 // Holder point → device frame at a step: x = R(a, θ)(X − p) + p, a = (tx, ty, 1)/|·|, p = (px, py, 0).
 template <typename T>
 void holder_to_device(const T* axis, const T* angle, const T* holder, T* device) {
@@ -57,21 +34,6 @@ void holder_to_device(const T* axis, const T* angle, const T* holder, T* device)
   device[0] += axis[2], device[1] += axis[3];
 }
 
-// Device point → pixel through the distorted pinhole of render/device/capture_geometry.
-template <typename T>
-bool project(const T* intrinsics, const T* rotation, const T* centre, const T* device, T* pixel) {
-  const T inverse[3] = {-rotation[0], -rotation[1], -rotation[2]};
-  const T d[3] = {device[0] - centre[0], device[1] - centre[1], device[2] - centre[2]};
-  T c[3];
-  ceres::AngleAxisRotatePoint(inverse, d, c);
-  if (c[2] <= T(0)) return false;
-  const T x = c[0] / c[2], y = c[1] / c[2], r2 = x * x + y * y;
-  const T factor = T(1) + intrinsics[3] * r2 + intrinsics[4] * r2 * r2;
-  pixel[0] = intrinsics[0] * x * factor + intrinsics[1];
-  pixel[1] = intrinsics[0] * y * factor + intrinsics[2];
-  return true;
-}
-
 struct MarkerCornerError {
   Eigen::Vector3d holder;
   Eigen::Vector2d pixel;
@@ -80,7 +42,7 @@ struct MarkerCornerError {
     const T x[3] = {T(holder.x()), T(holder.y()), T(holder.z())};
     T device[3], p[2];
     holder_to_device(axis, angle, x, device);
-    if (!project(intrinsics, rotation, centre, device, p)) return false;
+    if (!project_point(intrinsics, rotation, centre, device, p)) return false;
     residual[0] = p[0] - pixel.x(), residual[1] = p[1] - pixel.y();
     return true;
   }
@@ -118,33 +80,6 @@ struct EpipolarError {
   }
 };
 
-// (value − nominal) / σ per parameter: the factory's tolerance as a weak prior.
-struct IntrinsicsPrior {
-  std::vector<double> nominal, sigma;
-  template <typename T>
-  bool operator()(const T* value, T* residual) const {
-    for (std::size_t i = 0; i < nominal.size(); ++i) residual[i] = (value[i] - T(nominal[i])) / T(sigma[i]);
-    return true;
-  }
-};
-
-// The pose's distance from the nominal one: the centre's offset over σ_mm (3 residuals) and the
-// angle-axis vector of R·R₀ᵀ over σ_rad (3).
-struct PosePrior {
-  double nominal_rotation[3], nominal_centre[3], sigma_mm, sigma_rad;
-  template <typename T>
-  bool operator()(const T* rotation, const T* centre, T* residual) const {
-    T q[4], q0_inverse[4], d[4];
-    ceres::AngleAxisToQuaternion(rotation, q);
-    const T r0[3] = {T(-nominal_rotation[0]), T(-nominal_rotation[1]), T(-nominal_rotation[2])};
-    ceres::AngleAxisToQuaternion(r0, q0_inverse);
-    ceres::QuaternionProduct(q, q0_inverse, d);
-    ceres::QuaternionToAngleAxis(d, residual + 3);
-    for (int i = 0; i < 3; ++i) residual[i] = (centre[i] - T(nominal_centre[i])) / T(sigma_mm), residual[3 + i] /= T(sigma_rad);
-    return true;
-  }
-};
-
 double rotation_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return Eigen::AngleAxisd(a.transpose() * b).angle() / kDeg; }
 
 std::string view_name(const std::string& camera, std::uint32_t step) { return "camera " + camera + ", turntable step " + std::to_string(step); }
@@ -169,6 +104,17 @@ double DeviceDifference::focal_rel_max() const {
   return m;
 }
 
+double DeviceDifference::projector_position_mm_max() const {
+  double m = projector.position_mm;
+  for (const PoseChange& c : projector_positions) m = std::max(m, c.position_mm);
+  return m;
+}
+double DeviceDifference::projector_rotation_deg_max() const {
+  double m = projector.rotation_deg;
+  for (const PoseChange& c : projector_positions) m = std::max(m, c.rotation_deg);
+  return m;
+}
+
 DeviceDifference device_difference(const Capture& from, const Capture& to) {
   if (from.cameras.size() != to.cameras.size() || from.turntable_deg.size() != to.turntable_deg.size() || from.projector.has_value() != to.projector.has_value())
     throw InputError("device comparison: the two devices differ in cameras, turntable steps or projector");
@@ -183,6 +129,9 @@ DeviceDifference device_difference(const Capture& from, const Capture& to) {
   if (from.projector) {
     const CaptureProjector &a = *from.projector, &b = *to.projector;
     d.projector = change("projector", a.pose, b.pose, a.focal_px, b.focal_px, a.cx, b.cx, a.cy, b.cy);
+    if (a.positions.size() != b.positions.size()) throw InputError("device comparison: the two projectors stand at different numbers of positions");
+    for (std::size_t k = 0; k < a.positions.size(); ++k)
+      d.projector_positions.push_back(change("projector position " + std::to_string(k + 1), a.positions[k], b.positions[k], a.focal_px, b.focal_px, a.cx, b.cx, a.cy, b.cy));
   }
   d.axis_tilt_deg = std::acos(std::clamp(from.turntable_axis.direction.normalized().dot(to.turntable_axis.direction.normalized()), -1.0, 1.0)) / kDeg;
   // The axes' offset where they cross the holder plane.
@@ -334,33 +283,15 @@ DeviceCalibration calibrate_device(const Capture& nominal, const FrameReader& re
   // plane, so each camera keeps a near-degenerate family (focal length against distance, principal
   // point against lateral position) that the data cannot pin; without priors the noise walks the
   // solution along it, up to 6 mm from an exact nominal device.
-  const DeviceTolerance& tol = o.tolerance;
-  auto add_priors = [&](Optic& optic, const Pose& pose, const std::vector<double>& nominal_values, double width, double distortion_sigma) {
-    const std::vector<double> sigma = {tol.intrinsics * nominal_values[0], tol.intrinsics * width, tol.intrinsics * width, distortion_sigma, distortion_sigma};
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IntrinsicsPrior, 5, 5>(new IntrinsicsPrior{nominal_values, sigma}), nullptr, optic.intrinsics);
-    const Optic at = optic_of(0, 0, 0, 0, 0, pose);
-    auto* prior = new PosePrior{{at.rotation[0], at.rotation[1], at.rotation[2]}, {at.centre[0], at.centre[1], at.centre[2]}, tol.position_mm, tol.rotation_deg * kDeg};
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PosePrior, 6, 3, 3>(prior), nullptr, optic.rotation, optic.centre);
-  };
   for (const CaptureCamera& cam : nominal.cameras)
-    add_priors(optics.at(cam.id), cam.pose, {cam.focal_px, cam.cx, cam.cy, cam.k1, cam.k2}, cam.width, o.distortion_prior);
+    add_tolerance_priors(problem, optics.at(cam.id), cam.pose, {cam.focal_px, cam.cx, cam.cy, cam.k1, cam.k2}, cam.width, o.tolerance, o.distortion_prior);
   if (nominal.projector) {
     const CaptureProjector& p = *nominal.projector;
-    add_priors(projector, p.pose, {p.focal_px, p.cx, p.cy, 0, 0}, p.width, 1);
+    add_tolerance_priors(problem, projector, p.pose, {p.focal_px, p.cx, p.cy, 0, 0}, p.width, o.tolerance, 1);
   }
 
-  auto rms = [&](const std::vector<ceres::ResidualBlockId>& blocks, std::size_t width) {
-    if (blocks.empty()) return 0.0;
-    ceres::Problem::EvaluateOptions eo;
-    eo.residual_blocks = blocks;
-    eo.apply_loss_function = false;
-    std::vector<double> r;
-    problem.Evaluate(eo, nullptr, &r, nullptr, nullptr);
-    double sum = 0;
-    for (double x : r) sum += x * x;
-    return std::sqrt(sum / static_cast<double>(blocks.size() * width));
-  };
-  out.marker_rms_nominal_px = rms(marker_blocks, 2);
+
+  out.marker_rms_nominal_px = residual_rms(problem, marker_blocks);
   out.detection_s = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
 
@@ -374,11 +305,7 @@ DeviceCalibration calibrate_device(const Capture& nominal, const FrameReader& re
   out.iterations = static_cast<int>(summary.iterations.size());
   // Gray-code pairs more than 3 projector pixels off their line are decoding errors: drop, solve again.
   if (!sl_blocks.empty()) {
-    ceres::Problem::EvaluateOptions eo;
-    eo.residual_blocks = sl_blocks;
-    eo.apply_loss_function = false;
-    std::vector<double> r;
-    problem.Evaluate(eo, nullptr, &r, nullptr, nullptr);
+    const std::vector<double> r = plain_residuals(problem, sl_blocks);
     std::vector<ceres::ResidualBlockId> kept;
     for (std::size_t i = 0; i < sl_blocks.size(); ++i) {
       if (std::abs(r[i]) > 3) problem.RemoveResidualBlock(sl_blocks[i]);
@@ -395,14 +322,10 @@ DeviceCalibration calibrate_device(const Capture& nominal, const FrameReader& re
   report(1.0);
   if (summary.termination_type == ceres::FAILURE || !std::isfinite(summary.final_cost))
     throw InputError("calibrate: the bundle adjustment failed (" + summary.message + ")");
-  out.marker_rms_px = rms(marker_blocks, 2);
-  out.structured_light_rms_px = rms(sl_blocks, 1);
+  out.marker_rms_px = residual_rms(problem, marker_blocks);
+  out.structured_light_rms_px = residual_rms(problem, sl_blocks);
   {  // per view
-    ceres::Problem::EvaluateOptions eo;
-    eo.residual_blocks = marker_blocks;
-    eo.apply_loss_function = false;
-    std::vector<double> r;
-    problem.Evaluate(eo, nullptr, &r, nullptr, nullptr);
+    const std::vector<double> r = plain_residuals(problem, marker_blocks);
     std::vector<double> sum(seen.size(), 0.0);
     std::vector<std::size_t> count(seen.size(), 0);
     for (std::size_t i = 0; i < marker_blocks.size(); ++i) sum[marker_view[i]] += r[2 * i] * r[2 * i] + r[2 * i + 1] * r[2 * i + 1], ++count[marker_view[i]];

@@ -38,10 +38,13 @@ struct PoseChange {
 struct DeviceDifference {
   std::vector<PoseChange> cameras;
   PoseChange projector;
+  std::vector<PoseChange> projector_positions;  // where else the projector stood (positions 1, 2, …)
   double axis_tilt_deg = 0, axis_offset_mm = 0, angle_max_deg = 0;
   double camera_position_mm_max() const;
   double camera_rotation_deg_max() const;
   double focal_rel_max() const;  // cameras and projector
+  double projector_position_mm_max() const;    // over all its positions
+  double projector_rotation_deg_max() const;
 };
 // InputError when the devices do not have the same cameras, steps and projector.
 DeviceDifference device_difference(const Capture& from, const Capture& to);

@@ -5,6 +5,8 @@
 #include <functional>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "fit/geometry/point_grid.hpp"
 #include "render/device/capture_geometry.hpp"
 #include "render/surface/mesh_ray_caster.hpp"
@@ -28,6 +30,37 @@ DistanceStats stats_of(std::vector<double> d, double threshold) {
   std::nth_element(d.begin(), mid, d.end());
   s.median = *mid;
   return s;
+}
+
+// ICP with scale: each point paired with its closest point of the truth, then the similarity
+// that maps the points onto their pairs best (Umeyama 1991), repeated. On a subset of at most
+// 20 000 points; pairs further than 1 mm (points on nothing of the truth) are left out.
+struct Similarity {
+  double scale = 1;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Vec3 shift = Vec3::Zero();
+  Vec3 operator()(const Vec3& p) const { return scale * (rotation * p) + shift; }
+};
+Similarity fit_similarity(const std::vector<Vec3>& cloud, const MeshRayCaster& truth) {
+  const std::size_t step = std::max<std::size_t>(1, cloud.size() / 20000);
+  Similarity total;
+  std::vector<Vec3> from, to;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    from.clear(), to.clear();
+    for (std::size_t i = 0; i < cloud.size(); i += step)
+      if (const auto c = truth.closest_point(total(cloud[i]), 1.0)) from.push_back(total(cloud[i])), to.push_back(c->point);
+    if (from.size() < 10) break;
+    Eigen::Matrix3Xd f(3, from.size()), t(3, to.size());
+    for (std::size_t i = 0; i < from.size(); ++i) f.col(static_cast<Eigen::Index>(i)) = from[i], t.col(static_cast<Eigen::Index>(i)) = to[i];
+    const Eigen::Matrix4d m = Eigen::umeyama(f, t, true);
+    Similarity step_fit;
+    step_fit.scale = m.block<3, 1>(0, 0).norm();
+    step_fit.rotation = m.block<3, 3>(0, 0) / step_fit.scale;
+    step_fit.shift = m.block<3, 1>(0, 3);
+    total = {step_fit.scale * total.scale, step_fit.rotation * total.rotation, step_fit.scale * step_fit.rotation * total.shift + step_fit.shift};
+    if (std::abs(step_fit.scale - 1) < 1e-9 && step_fit.shift.norm() < 1e-7) break;
+  }
+  return total;
 }
 
 }  // namespace
@@ -62,6 +95,21 @@ CloudComparison compare_points(const std::vector<Vec3>& cloud, const std::vector
     }
   });
   out.accuracy = stats_of(accuracy, threshold);
+  {
+    const Similarity fit = fit_similarity(cloud, caster);
+    std::vector<double> aligned(cloud.size());
+    parallel_for(cloud.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto c = caster.closest_point(fit(cloud[i]), 1e3);
+        aligned[i] = c ? c->distance : 1e3;
+      }
+    });
+    out.accuracy_aligned = stats_of(aligned, threshold);
+    out.aligned_scale = fit.scale, out.aligned_rotation_deg = Eigen::AngleAxisd(fit.rotation).angle() * 180 / M_PI;
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : cloud) centre += p / static_cast<double>(cloud.size());
+    out.aligned_shift_mm = (fit(centre) - centre).norm();  // how far the cloud's centre moves
+  }
   if (normals) {
     const DistanceStats a = stats_of(angle, 1.0);
     out.median_normal_deg = a.median, out.normals_within_1deg = a.within;

@@ -22,6 +22,11 @@ struct DistanceStats {
 struct CloudComparison {
   double threshold_mm = 0.2;
   DistanceStats accuracy;      // reconstruction → truth
+  // Accuracy after the similarity (scale, rotation, shift) that fits the reconstruction to the
+  // truth best (ICP with Umeyama's closed form): the shape's own error, without the gauge that a
+  // device calibrated from its own structured light cannot know (nothing of known size in view).
+  DistanceStats accuracy_aligned;
+  double aligned_scale = 1, aligned_rotation_deg = 0, aligned_shift_mm = 0;  // that similarity
   DistanceStats completeness;  // measurable truth → reconstruction (distances capped at `cap_mm`)
   DistanceStats completeness_seen;  // the same over all the truth some camera saw
   double chamfer_mm = 0;       // (accuracy.mean + completeness.mean) / 2

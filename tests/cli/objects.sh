@@ -135,6 +135,34 @@ head -c 200 "$T/dgeo.ply" | grep -q "property float nx" || fail "the cloud has n
 json_check "$T/dgeo.json" 'j["mesh"]["faces"] > 10000 and j["mesh_truth"]["accuracy"]["mean_mm"] < 0.3 and j["mesh_truth"]["completeness"]["median_mm"] < 0.4'
 json_check "$T/dgeo.json" 'j["mesh_truth"]["accuracy"]["mean_mm"] < j["truth"]["accuracy"]["mean_mm"] and j["mesh_truth"]["median_normal_deg"] < 20'
 assimp info "$T/dmesh.ply" >"$T/info" 2>&1 || fail "assimp cannot read the Poisson mesh"
+# An exact device: the adjustment to the structured light finds nothing better, so the manifest's
+# geometry is kept (adjusting would only drift along what the data cannot see).
+json_check "$T/dgeo.json" 'j["device_adjustment"]["kept_nominal"] and j["device_adjustment"]["reprojection_rms_px"]["nominal"] < 0.2'
+# A device built to the demo's tolerances (2 mm, 1°, 1 %) with nothing of known size in view: the
+# manifest's geometry misses by so much that a projector position's rays meet no camera's, and the
+# adjustment to its own structured light recovers it (against the truth: closer than the nominal
+# device in rotation, the shape to a fraction of a camera pixel once the gauge is taken out).
+"$SPAX" simulate --device builtin:dome --material builtin:vase --material-resolution 128 --resolution 96 --cameras 6 --exposures 1 \
+  --projector 128x96 --projector-positions 3 --device-tolerance 2,1 --quiet -o "$T/dtol" || fail "simulate a device built to tolerances"
+expect_error 2 "projector position [0-9]: its rays met a camera's at [0-9]* points" -- "$SPAX" geometry "$T/dtol" --no-calibrate -o "$T/m0.ply"
+"$SPAX" geometry "$T/dtol" -o "$T/tmesh.ply" --report "$T/dtol.json" --quiet || fail "geometry of a device built to tolerances"
+json_check "$T/dtol.json" 'not j["device_adjustment"]["kept_nominal"] and j["device_adjustment"]["reprojection_rms_px"]["adjusted"] < 0.1 < 1 < j["device_adjustment"]["reprojection_rms_px"]["nominal"]'
+json_check "$T/dtol.json" 'j["device_adjustment"]["against_truth"]["camera_rotation_deg_max"] < 0.5 * j["device_adjustment"]["nominal_against_truth"]["camera_rotation_deg_max"]'
+json_check "$T/dtol.json" 'j["device_adjustment"]["multi_camera_points"] > 1000 and j["mesh"]["closed"] and j["mesh_truth"]["accuracy_aligned"]["mean_mm"] < 0.25'
+json_check "$T/dtol.json" 'j["mesh_truth"]["accuracy_aligned"]["mean_mm"] <= j["mesh_truth"]["accuracy"]["mean_mm"] and abs(j["mesh_truth"]["aligned"]["scale"] - 1) < 0.01'
+# Views that do not overlap: cameras 0-2 lit only from position 0, 3-5 only from 1 and 2.
+cp -r "$T/dgeo" "$T/dapart"
+"$PY" - "$T/dapart/manifest.xml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+tree = ET.parse(sys.argv[1]); root = tree.getroot()
+for f in list(root.iter("frame")):
+    if int(f.get("pattern", "-1")) < 0: continue
+    first = f.get("camera") in ("cam0", "cam1", "cam2"); position = int(f.get("projector_position", "0"))
+    if first != (position == 0): root.find("frames").remove(f) if root.find("frames") is not None else root.remove(f)
+tree.write(sys.argv[1])
+PY
+expect_error 2 "the views do not overlap: 2 groups of cameras and projector positions" -- "$SPAX" geometry "$T/dapart" -o "$T/m0.ply"
+[ -e "$T/m0.ply" ] && fail "a refused geometry left an output"
 expect_error 2 "a mesh budget of at least 100 triangles" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --triangles 0
 expect_error 2 "give -o MESH.ply or --points CLOUD.ply" -- "$SPAX" geometry "$T/dgeo"
 expect_error 2 "--extent applies to a flat sample" -- "$SPAX" geometry "$T/dgeo" -o "$T/m0.ply" --extent 40
@@ -148,7 +176,9 @@ import sys, xml.etree.ElementTree as ET
 tree = ET.parse(sys.argv[1]); pose = tree.getroot().find("projector").findall("position")[1].find("pose")
 x, y, z = map(float, pose.get("t_mm").split()); pose.set("t_mm", f"{x} {y + 200} {z}"); tree.write(sys.argv[1])
 PY
-expect_error 2 "projector position 2: its rays met a camera's at [0-9]* points" -- "$SPAX" geometry "$T/dmoved" -o "$T/m0.ply" --report "$T/m0.json"
+expect_error 2 "projector position 2: its structured light puts it [0-9.]+ mm and" -- "$SPAX" geometry "$T/dmoved" -o "$T/m0.ply" --report "$T/m0.json"
+[ -e "$T/m0.ply" ] || [ -e "$T/m0.json" ] && fail "a refused geometry left an output"
+expect_error 2 "projector position 2: its rays met a camera's at [0-9]* points" -- "$SPAX" geometry "$T/dmoved" --no-calibrate -o "$T/m0.ply" --report "$T/m0.json"
 [ -e "$T/m0.ply" ] || [ -e "$T/m0.json" ] && fail "a refused geometry left an output"
 [ -e "$T/m0.ply" ] && fail "a refused geometry left an output"
 [ -e "$T/big" ] || [ -e "$T/flat" ] || [ -e "$T/x" ] && fail "a refused simulation left an output"
