@@ -16,6 +16,7 @@ int fit(int argc, char** argv);
 int btf(int argc, char** argv);
 int scan(int argc, char** argv);
 int calibrate(int argc, char** argv);
+int atlas(int argc, char** argv);
 
 // Seconds of wall time since construction.
 class Stopwatch {

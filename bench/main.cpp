@@ -28,6 +28,8 @@ const Entry kBenches[] = {
     {"calibrate", "camera calibration from holder-marker corners (256², 8 steps): Ceres against OpenCV's calibrateCamera, same corners, same model",
      spax::bench::calibrate},
     {"rays", "Embree rays per second on builtin:vase and a 1024² render of it with shadows", spax::bench::rays},
+    {"atlas", "texture atlas of a mesh file at 1.1, 0.55 and 0.3 mm texels: charts, utilisation, L2 stretch, seconds (Blender's ABF++ the outside reference)",
+     spax::bench::atlas},
     {"relight", "spectral relighting of builtin:tile at 1024², against RGB mode and brute force", spax::bench::relight},
 };
 }  // namespace
