@@ -90,6 +90,40 @@ void print_adjustment_summary(const StructuredLightAdjustment& a, const Capture&
   }
 }
 
+namespace {
+
+// The device with the aligned turntable, to compare with the nominal and the truth.
+Capture with_turntable(const Capture& capture, const TurntableAlignment& t) {
+  Capture c = capture;
+  c.turntable_axis = t.axis, c.turntable_deg = t.angles_deg;
+  return c;
+}
+
+}  // namespace
+
+void turntable_report_json(Json& j, const TurntableAlignment& t, const Capture& nominal, const std::optional<Capture>& truth) {
+  j.begin_object().key("kept_nominal").value(t.kept_nominal).key("pairs").value(static_cast<double>(t.pairs));
+  j.key("misfit_rms_mm").begin_object().key("aligned").value(t.rms_mm).key("nominal").value(t.rms_nominal_mm).end_object();
+  j.key("support_shift_mm").value(t.shift.norm()).key("support_points").value(static_cast<double>(t.support_points));
+  j.key("seconds").value(t.seconds);
+  if (truth) {
+    const DeviceDifference a = device_difference(*truth, with_turntable(*truth, t)), n = device_difference(*truth, with_turntable(*truth, TurntableAlignment{nominal.turntable_axis, nominal.turntable_deg}));
+    j.key("against_truth").begin_object().key("axis_tilt_deg").value(a.axis_tilt_deg).key("axis_offset_mm").value(a.axis_offset_mm).key("angle_deg_max").value(a.angle_max_deg).end_object();
+    j.key("nominal_against_truth").begin_object().key("axis_tilt_deg").value(n.axis_tilt_deg).key("axis_offset_mm").value(n.axis_offset_mm).key("angle_deg_max").value(n.angle_max_deg).end_object();
+  }
+  j.end_object();
+}
+
+void print_turntable_summary(const TurntableAlignment& t, const Capture& nominal, const std::optional<Capture>& truth) {
+  std::printf("turntable aligned to the steps' clouds: misfit %.4f mm RMS over %zu pairs (%.4f mm with the nominal turntable)%s\n", t.rms_mm, t.pairs,
+              t.rms_nominal_mm, t.kept_nominal ? "; the nominal kept" : "");
+  if (truth) {
+    const DeviceDifference a = device_difference(*truth, with_turntable(*truth, t)), n = device_difference(*truth, with_turntable(*truth, TurntableAlignment{nominal.turntable_axis, nominal.turntable_deg}));
+    std::printf("  against the truth: axis tilt %.4f°, offset %.4f mm, angles within %.4f° (the nominal: %.4f°, %.4f mm, %.4f°)\n", a.axis_tilt_deg, a.axis_offset_mm,
+                a.angle_max_deg, n.axis_tilt_deg, n.axis_offset_mm, n.angle_max_deg);
+  }
+}
+
 void print_calibration_summary(const DeviceCalibration& c, const Capture& nominal, const std::optional<Capture>& truth) {
   std::printf("calibration: %zu marker corners in %zu views, %zu Gray-code pairs (%zu dropped); RMS %.3f px on the markers (%.2f px with the nominal device), %.3f projector px on the structured light\n",
               c.marker_corners, c.views.size(), c.correspondences, c.correspondences_dropped, c.marker_rms_px, c.marker_rms_nominal_px, c.structured_light_rms_px);

@@ -7,6 +7,7 @@
 
 #include "fit/calibration/device_calibration.hpp"
 #include "fit/calibration/structured_light_adjustment.hpp"
+#include "fit/calibration/turntable_alignment.hpp"
 #include "formats/base/json.hpp"
 
 namespace spax::cli {
@@ -21,5 +22,8 @@ void print_calibration_summary(const DeviceCalibration& calibration, const Captu
 // The same for a device adjusted to its structured light alone (a whole object without markers).
 void adjustment_report_json(Json& j, const StructuredLightAdjustment& adjustment, const Capture& nominal, const std::optional<Capture>& truth);
 void print_adjustment_summary(const StructuredLightAdjustment& adjustment, const Capture& nominal, const std::optional<Capture>& truth);
+// And a turntable aligned to the object's steps.
+void turntable_report_json(Json& j, const TurntableAlignment& alignment, const Capture& nominal, const std::optional<Capture>& truth);
+void print_turntable_summary(const TurntableAlignment& alignment, const Capture& nominal, const std::optional<Capture>& truth);
 
 }  // namespace spax::cli

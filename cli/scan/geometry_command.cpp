@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -15,6 +16,7 @@
 #include "cli/scan/calibration_report.hpp"
 #include "fit/calibration/device_calibration.hpp"
 #include "fit/calibration/structured_light_adjustment.hpp"
+#include "fit/calibration/turntable_alignment.hpp"
 #include "fit/atlas/texture_atlas.hpp"
 #include "fit/geometry/cloud_comparison.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
@@ -72,7 +74,9 @@ const char* kGeometryHelp =
     "pixel in every camera that saw it, and of every camera's and projector position's pose and\n"
     "intrinsics, under priors of a 2 mm / 1° / 1 % tolerance; the manifest's geometry is kept when it\n"
     "explains the light as well (within 1.5x of the adjusted error), and --no-calibrate trusts it.\n"
-    "Nothing of known size is in view, so the object's position and size relative to the device\n"
+    "On a turntable the axis and angles are then aligned to the steps' clouds (point-to-plane ICP)\n"
+    "and the holder plane put on the turntable's top in the cloud. Nothing of known size is in\n"
+    "view, so the object's position and size relative to the device\n"
     "(a similarity) rest on the nominal device; accuracy_aligned is the shape's error without it.\n";
 
 // The finest sampling any camera gives the object: its pixel's footprint at the cloud's centre
@@ -146,7 +150,7 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       }
     }
   }
-  const Capture& capture = device ? device->capture : adjusted ? adjusted->capture : nominal;
+  Capture capture = device ? device->capture : adjusted ? adjusted->capture : nominal;
   GeometryOptions o;
   o.raster = false;
   const double projection_mm = args.get("--smooth") ? parse_real(*args.get("--smooth"), "--smooth") : 1.0;
@@ -154,6 +158,13 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   Progress progress("structured light", args.flag("--quiet"));
   // The cloud's noise across the surface averaged away, then normals toward the camera that saw
   // each point, smoothed within 0.5 mm.
+  // A turntable without markers in view is aligned to the object's steps below, and its support
+  // found after that: until then every point is kept (with the nominal turntable the support can
+  // stand millimetres off z = 0).
+  const bool align = !args.flag("--no-calibrate") && nominal.markers.empty() &&
+                     std::set<double>(nominal.turntable_deg.begin(), nominal.turntable_deg.end()).size() > 1;
+  const double support_clearance = o.support_clearance_mm;
+  if (align) o.support_clearance_mm = -INFINITY;
   GeometryResult g = reconstruct_geometry(capture, read, o);
   // A projector position whose views gave (almost) no point — under 1 % of a position's mean, as
   // a wrong pose's rays meet a camera's by chance — was not lit where any camera looked, or its
@@ -167,6 +178,22 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       throw InputError(manifest.string() + ": projector position " + std::to_string(position) + ": its rays met a camera's at " + std::to_string(counts.second) + " points (" +
                        std::to_string(counts.first) + " pixels decoded" +
                        (counts.first ? "; is its pose in the manifest where it stood?)" : "; did it light the object where a camera looked?)"));
+  // A turntable without markers in view: its axis and angles from the steps' clouds (ICP).
+  std::optional<TurntableAlignment> turntable;
+  if (align) {
+    std::vector<std::uint32_t> step_of_view;
+    std::vector<Eigen::Vector3d> eye_of_view;
+    for (const auto& v : g.views) step_of_view.push_back(v.step), eye_of_view.push_back(capture_item(capture.cameras, v.camera, "camera").pose.translation);
+    TurntableAlignmentOptions t;
+    if (capture.holder_mm > 0) t.support_clearance_mm = support_clearance;
+    turntable = align_turntable(capture, g.points, step_of_view, eye_of_view, t);
+    capture.turntable_axis = turntable->axis, capture.turntable_deg = turntable->angles_deg;
+    for (CaptureCamera& c : capture.cameras) c.pose.translation += turntable->shift;
+    if (capture.projector) {
+      capture.projector->pose.translation += turntable->shift;
+      for (Pose& p : capture.projector->positions) p.translation += turntable->shift;
+    }
+  }
   std::vector<Eigen::Vector3d> eyes;
   for (const auto& v : g.views) eyes.push_back(step_frame(capture, v.step).point(capture_item(capture.cameras, v.camera, "camera").pose.translation));
   if (projection_mm > 0) project_onto_local_planes(g.points, eyes, projection_mm);
@@ -256,6 +283,10 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       j.key("device_adjustment");
       adjustment_report_json(j, *adjusted, nominal, true_device);
     }
+    if (turntable) {
+      j.key("turntable_alignment");
+      turntable_report_json(j, *turntable, nominal, true_device);
+    }
     j.key("views_seconds").value(g.views_seconds).key("cloud_seconds").value(g.cloud_seconds).end_object();
     std::ofstream file(report->temporary(), std::ios::binary);
     file << j.str() << "\n";
@@ -267,6 +298,7 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
     for (const auto& v : g.views) decoded += v.decoded;
     if (device) print_calibration_summary(*device, nominal, true_device);
     if (adjusted) print_adjustment_summary(*adjusted, nominal, true_device);
+    if (turntable) print_turntable_summary(*turntable, nominal, true_device);
     std::printf("%zu views: %zu pixels decoded; %zu points in the object's frame (%zu outliers removed)\n", g.views.size(), decoded, g.points.size(), g.outliers);
     if (truth)
       std::printf("against %s: accuracy mean %s mm (median %s, RMSE %s); completeness %s %% within %s mm of the %s mm² structured light can "

@@ -39,6 +39,18 @@ bool project_point(const T* intrinsics, const T* rotation, const T* centre, cons
   return true;
 }
 
+// Holder point → device frame at a step: x = R(a, θ)(X − p) + p, a = (tx, ty, 1)/|·|, p = (px, py, 0)
+// (axis = {tx, ty, px, py}: the turntable axis' tilt and where it crosses the holder plane). With
+// −θ, device → holder.
+template <typename T>
+void holder_to_device(const T* axis, const T* angle, const T* holder, T* device) {
+  const T norm = ceres::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + T(1));
+  const T aa[3] = {axis[0] / norm * angle[0], axis[1] / norm * angle[0], angle[0] / norm};
+  const T x[3] = {holder[0] - axis[2], holder[1] - axis[3], holder[2]};
+  ceres::AngleAxisRotatePoint(aa, x, device);
+  device[0] += axis[2], device[1] += axis[3];
+}
+
 // (value − nominal) / σ per parameter: the factory's tolerance as a weak prior.
 struct IntrinsicsPrior {
   std::vector<double> nominal, sigma;

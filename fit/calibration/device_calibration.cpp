@@ -24,16 +24,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Holder point → device frame at a step: x = R(a, θ)(X − p) + p, a = (tx, ty, 1)/|·|, p = (px, py, 0).
-template <typename T>
-void holder_to_device(const T* axis, const T* angle, const T* holder, T* device) {
-  const T norm = ceres::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + T(1));
-  const T aa[3] = {axis[0] / norm * angle[0], axis[1] / norm * angle[0], angle[0] / norm};
-  const T x[3] = {holder[0] - axis[2], holder[1] - axis[3], holder[2]};
-  ceres::AngleAxisRotatePoint(aa, x, device);
-  device[0] += axis[2], device[1] += axis[3];
-}
-
 struct MarkerCornerError {
   Eigen::Vector3d holder;
   Eigen::Vector2d pixel;

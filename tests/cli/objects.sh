@@ -150,6 +150,15 @@ json_check "$T/dtol.json" 'not j["device_adjustment"]["kept_nominal"] and j["dev
 json_check "$T/dtol.json" 'j["device_adjustment"]["against_truth"]["camera_rotation_deg_max"] < 0.5 * j["device_adjustment"]["nominal_against_truth"]["camera_rotation_deg_max"]'
 json_check "$T/dtol.json" 'j["device_adjustment"]["multi_camera_points"] > 1000 and j["mesh"]["closed"] and j["mesh_truth"]["accuracy_aligned"]["mean_mm"] < 0.25'
 json_check "$T/dtol.json" 'j["mesh_truth"]["accuracy_aligned"]["mean_mm"] <= j["mesh_truth"]["accuracy"]["mean_mm"] and abs(j["mesh_truth"]["aligned"]["scale"] - 1) < 0.01'
+# A Rotlite built to tolerances, no markers in view: the stereo head adjusted to its own light,
+# then the turntable's axis and angles to the steps' clouds (ICP) and the holder plane put on
+# the turntable's top; the steps then fit each other far better and the shape (aligned) is close.
+"$SPAX" simulate --device builtin:rotlite --material builtin:vase --material-resolution 96 --resolution 80 --turntable-steps 4 --arm-leds 2 \
+  --arm-angles 2 --exposures 1 --device-tolerance 2,1 --quiet -o "$T/rtol" || fail "simulate a Rotlite built to tolerances"
+expect_error 2 "no camera ray met its projector ray within 1 mm" -- "$SPAX" geometry "$T/rtol" --no-calibrate -o "$T/m0.ply"
+"$SPAX" geometry "$T/rtol" -o "$T/rmesh.ply" --report "$T/rtol.json" --quiet || fail "geometry of a Rotlite built to tolerances"
+json_check "$T/rtol.json" 'not j["turntable_alignment"]["kept_nominal"] and j["turntable_alignment"]["misfit_rms_mm"]["aligned"] < 0.6 * j["turntable_alignment"]["misfit_rms_mm"]["nominal"]'
+json_check "$T/rtol.json" 'j["turntable_alignment"]["support_points"] > 1000 and j["mesh_truth"]["accuracy_aligned"]["mean_mm"] < 0.3'
 # Views that do not overlap: cameras 0-2 lit only from position 0, 3-5 only from 1 and 2.
 cp -r "$T/dgeo" "$T/dapart"
 "$PY" - "$T/dapart/manifest.xml" <<'PY'
