@@ -33,7 +33,7 @@ namespace {
 
 const char* kMergeHelp =
     "usage: spax hdr merge IMG... [--exposure-times T...] [--response linear|debevec]\n"
-    "                      [--response-out CURVE.csv] [--colour-matrix M.csv [--colour xyz|srgb]] -o OUT.exr\n\n"
+    "                      [--response-out CURVE.csv] [--colour-matrix M.csv [--colour xyz|srgb]] [--quiet] -o OUT.exr\n\n"
     "Merges exposure brackets, in any order of exposure, into one linear HDR image: channel Y, or\n"
     "R, G, B. Photographs: PNG (8/16-bit), and through OpenImageIO JPEG, TIFF, camera raw and DNG\n"
     "and the other integer formats it reads. Without --exposure-times each image's EXIF exposure\n"
@@ -47,7 +47,7 @@ const char* kMergeHelp =
     "header, then one row per pixel value, value,g (grey) or value,g_r,g_g,g_b, g the natural log\n"
     "of the exposure in OUT.exr's units that gives that value. --colour-matrix M.csv (spax color\n"
     "calibrate's) makes OUT.exr calibrated CIE 1931 XYZ (--colour xyz, the default) or linear sRGB\n"
-    "(--colour srgb, adapted from the matrix's white to D65 by Bradford).\n";
+    "(--colour srgb, adapted from the matrix's white to D65 by Bradford). --quiet prints nothing.\n";
 
 // The per-channel planes of an interleaved image.
 // The merged camera values through a colour matrix: CIE 1931 XYZ (Y = 100 for the chart's
@@ -71,7 +71,7 @@ std::string apply_colour_matrix(ChannelImage& image, const ColourMatrix& m, bool
 }
 
 int run_merge(const std::vector<std::string>& argv) {
-  const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, {"--colour-matrix", true}, {"--colour", true}, output_option("--response-out", OutputKind::File), output_option("-o", OutputKind::File)}, "spax hdr merge");
+  const Args args(argv, 3, {{"--exposure-times", true, 1000}, {"--response", true}, {"--colour-matrix", true}, {"--colour", true}, output_option("--response-out", OutputKind::File), output_option("-o", OutputKind::File), {"--quiet", false}}, "spax hdr merge");
   if (args.help()) return std::cout << kMergeHelp, 0;
   const std::filesystem::path out = args.required("-o");
   const std::vector<std::string>& given = args.positional();
@@ -120,6 +120,7 @@ int run_merge(const std::vector<std::string>& argv) {
   }
   merged.attributes = {{"spax:values", values}, {"spax:response", method}, {"spax:exposure_times", time_source}};
   write_channel_exr(out, merged);
+  if (args.flag("--quiet")) return 0;
   if (time_source != "--exposure-times") {
     std::cout << "exposure times from " << time_source << ":";
     for (std::size_t i = 0; i < files.size(); ++i) std::cout << " " << std::filesystem::path(files[i]).filename().string() << " " << format_number(times[i]);

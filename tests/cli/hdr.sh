@@ -34,6 +34,10 @@ e = np.abs(np.expm1(err)); print("curve error median", np.median(e), "max", e.ma
 PY
 # The linear response runs too and writes Y for grey... here RGB.
 "$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response linear -o "$T/lin.exr" >/dev/null || fail "linear merge"
+# --quiet, which every long-running command takes: nothing on stdout, the same image.
+"$SPAX" hdr merge "$T"/e0.png "$T"/e1.png --exposure-times 1 2 --response linear --quiet -o "$T/lin-quiet.exr" >"$T/quiet.out" || fail "merge --quiet"
+[ -s "$T/quiet.out" ] && fail "merge --quiet printed"
+cmp -s "$T/lin.exr" "$T/lin-quiet.exr" || fail "merge --quiet wrote another image"
 
 # Any order: the brackets given longest first merge to the same bytes; the same file twice is refused.
 "$SPAX" hdr merge "$T"/e{4,3,2,1,0}.png --exposure-times 4 1 0.25 0.0625 0.015625 --response debevec -o "$T/reversed.exr" >/dev/null || fail "reversed order"
