@@ -40,11 +40,14 @@ struct Observation {
   Eigen::Vector2d pixel;  // centres at +0.5
 };
 
-// Where, in one decoded view, the camera saw each grid point of the projector: the affine map
-// from a 3×3 neighbourhood's pixel offsets to its codewords (least squares on the fixed design,
-// so closed form), inverted inside the centre pixel's footprint.
-std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> grid_in_view(const DecodedView& d, std::uint32_t width, std::uint32_t height, std::uint32_t stride,
-                                                                    std::uint32_t grid_columns, std::uint32_t grid_rows, double max_fit) {
+double seconds_since(std::chrono::steady_clock::time_point t) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count(); }
+
+}  // namespace
+
+// The affine map from a 3×3 neighbourhood's pixel offsets to its codewords (least squares on the
+// fixed design, so closed form), inverted inside the centre pixel's footprint.
+std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> projector_grid_in_view(const DecodedView& d, std::uint32_t width, std::uint32_t height, std::uint32_t stride,
+                                                                              std::uint32_t grid_columns, std::uint32_t grid_rows, double max_fit) {
   std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> out;
   std::set<std::uint32_t> found;
   for (std::uint32_t y = 1; y + 1 < height; ++y)
@@ -98,10 +101,6 @@ struct QuietCeres {
   QuietCeres& operator=(const QuietCeres&) = delete;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point t) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count(); }
-
-}  // namespace
-
 StructuredLightAdjustment adjust_to_structured_light(const Capture& nominal, const FrameReader& read, const StructuredLightAdjustmentOptions& o) {
   if (!nominal.projector) throw InputError("device adjustment: the capture has no projector, so there is no structured light to calibrate from");
   const DeviceTolerance& tol = o.tolerance;
@@ -129,7 +128,7 @@ StructuredLightAdjustment adjust_to_structured_light(const Capture& nominal, con
   for (const auto& [camera, step, position] : views) {
     const CaptureCamera& cam = capture_item(nominal.cameras, camera, "camera");
     const DecodedView d = decode_view(nominal, read, camera, step, o.decode, position);
-    for (const auto& [g, pixel] : grid_in_view(d, cam.width, cam.height, stride, grid_columns, grid_rows, o.max_fit_px))
+    for (const auto& [g, pixel] : projector_grid_in_view(d, cam.width, cam.height, stride, grid_columns, grid_rows, o.max_fit_px))
       seen[{step, position, g}].push_back({camera_index.at(camera), pixel});
     report(0.6 * static_cast<double>(++done) / static_cast<double>(views.size()));
   }

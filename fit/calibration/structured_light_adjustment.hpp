@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "fit/calibration/device_calibration.hpp"
 #include "fit/geometry/gray_code_decode.hpp"
 
@@ -51,6 +53,13 @@ struct StructuredLightAdjustment {
   int iterations = 0;
   double decode_s = 0, adjustment_s = 0;
 };
+
+// Where one decoded view saw the projector's grid points (q = ((c + ½)·stride, (r + ½)·stride) for
+// c < grid_columns, r < grid_rows): per grid point found (index r · grid_columns + c), the camera
+// position in pixels (centres at +0.5). `max_fit` is the neighbourhood's largest RMS misfit to
+// one affine map, in projector pixels.
+std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> projector_grid_in_view(const DecodedView& view, std::uint32_t width, std::uint32_t height, std::uint32_t stride,
+                                                                              std::uint32_t grid_columns, std::uint32_t grid_rows, double max_fit);
 
 // InputError when the capture has no projector or no pattern frames, when the cameras and
 // projector positions fall into groups that share no surface (views that do not overlap), or when

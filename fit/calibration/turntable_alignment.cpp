@@ -29,6 +29,7 @@ void device_to_holder(const T* axis, const T* angle, const T* device, T* holder)
 // frame at their own steps, compared in the holder frame.
 struct StepPairError {
   Eigen::Vector3d a, b, n;
+  double sigma = 1;  // the pairs' noise (mm): residuals in its units, so the priors weigh as they should
   template <typename T>
   bool operator()(const T* axis, const T* angle_a, const T* angle_b, T* residual) const {
     const T xa[3] = {T(a.x()), T(a.y()), T(a.z())}, xb[3] = {T(b.x()), T(b.y()), T(b.z())};
@@ -37,7 +38,7 @@ struct StepPairError {
     device_to_holder(axis, angle_a, xa, ha);
     device_to_holder(axis, angle_b, xb, hb);
     device_to_holder(axis, angle_b, xn, hn);  // the plane's normal turned with it (the map is rigid)
-    residual[0] = (hn[0] - hb[0]) * (ha[0] - hb[0]) + (hn[1] - hb[1]) * (ha[1] - hb[1]) + (hn[2] - hb[2]) * (ha[2] - hb[2]);
+    residual[0] = ((hn[0] - hb[0]) * (ha[0] - hb[0]) + (hn[1] - hb[1]) * (ha[1] - hb[1]) + (hn[2] - hb[2]) * (ha[2] - hb[2])) / T(sigma);
     return true;
   }
 };
@@ -162,10 +163,19 @@ TurntableAlignment align_turntable(const Capture& capture, std::vector<SurfacePo
     const double radius = o.start_mm * std::pow(o.end_mm / o.start_mm, t);
     const std::vector<Pair> pairs = find_pairs(holder_points(), radius);
     if (pairs.size() < 10) break;
+    // The pairs' noise from their own spread (σ = 1.2533 · mean |r| for a normal distribution),
+    // no finer than a micrometre.
+    double spread = 0;
+    for (const Pair& p : pairs) {
+      double r;
+      StepPairError{device[p.a], device[p.b], normal[p.b]}(axis, &angles[step[p.a]], &angles[step[p.b]], &r);
+      spread += std::abs(r);
+    }
+    const double sigma = std::max(1e-3, 1.2533 * spread / static_cast<double>(pairs.size()));
     ceres::Problem problem;
     for (const Pair& p : pairs)
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StepPairError, 1, 4, 1, 1>(new StepPairError{device[p.a], device[p.b], normal[p.b]}),
-                               new ceres::HuberLoss(0.1), axis, &angles[step[p.a]], &angles[step[p.b]]);
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StepPairError, 1, 4, 1, 1>(new StepPairError{device[p.a], device[p.b], normal[p.b], sigma}),
+                               new ceres::HuberLoss(2.0), axis, &angles[step[p.a]], &angles[step[p.b]]);
     auto* prior = new TurntablePrior{{nominal_axis[0], nominal_axis[1], nominal_axis[2], nominal_axis[3]}, std::tan(tol.rotation_deg * kDeg), tol.position_mm};
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TurntablePrior, 4, 4>(prior), nullptr, axis);
     for (std::uint32_t s : steps) {
