@@ -59,16 +59,24 @@ TEST_CASE("the projector's grid is found to a fraction of a pixel where a view d
   for (const auto& [g, pixel] : projector_grid_in_view(d, width, height, stride, columns, rows, 1.0)) CHECK(std::abs(pixel.x() - 32) > 1);
 }
 
-TEST_CASE("the support's height is the median of the densest layer near the holder plane") {
+TEST_CASE("the support is the plane through the densest layer near the holder plane") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<SurfacePoint> points;
-  // A turntable's top at z = 0.4, its points spread evenly over a projector stripe's depth (±0.8),
-  // and an object's wall rising above it.
-  for (int i = 0; i < 20000; ++i) points.push_back({Eigen::Vector3d(50 * u(rng), 50 * u(rng), 0.4 + 0.8 * u(rng)), 0, 0});
+  // A turntable's top 0.4 mm up and tilted by 0.3° about y, its points spread evenly over a
+  // projector stripe's depth (±0.8 mm), and an object's wall rising above it.
+  const double slope = std::tan(0.3 * M_PI / 180);
+  for (int i = 0; i < 20000; ++i) {
+    const double x = 60 * u(rng), y = 60 * u(rng);
+    points.push_back({Eigen::Vector3d(x, y, 0.4 + slope * x + 0.8 * u(rng)), 0, 0});
+  }
   for (int i = 0; i < 20000; ++i) points.push_back({Eigen::Vector3d(20, 0, 0.4 + 40 * (u(rng) + 1)), 0, 0});
-  CHECK(support_height_mm(points) == Approx(0.4).margin(0.03));
-  CHECK(support_height_mm({}) == 0);
+  const SupportPlane top = find_support_plane(points);
+  CHECK(top.height == Approx(0.4).margin(0.03));
+  CHECK(top.slope_x == Approx(slope).margin(0.0005));
+  CHECK(top.slope_y == Approx(0).margin(0.0005));
+  CHECK(top.points > 15000);
+  CHECK(find_support_plane({}).points == 0);
 }
 
 TEST_CASE("a turntable's axis and angles come back from the steps' clouds of a shape without symmetry") {

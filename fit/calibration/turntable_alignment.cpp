@@ -70,11 +70,13 @@ void drop_support(std::vector<SurfacePoint>& points, const TurntableAlignmentOpt
   if (!(o.support_clearance_mm > 0)) return;
   // Moving the device frame along the axis moves the holder frame with it and leaves the
   // turntable's motion as it is (R(a, θ) t = t for t along a).
-  const double height = support_height_mm(points);
-  out.shift = -height / out.axis.direction.z() * out.axis.direction;
-  for (SurfacePoint& p : points) p.position += out.shift;
+  const SupportPlane top = find_support_plane(points);
+  if (top.points == 0) return;
+  out.shift = -top.height / out.axis.direction.z() * out.axis.direction;
   const std::size_t before = points.size();
-  std::erase_if(points, [&](const SurfacePoint& p) { return p.position.z() < o.support_clearance_mm; });
+  // Below the clearance over the top as fitted (what is left of its tilt included): the support.
+  std::erase_if(points, [&](const SurfacePoint& p) { return top.above(p.position) < o.support_clearance_mm; });
+  for (SurfacePoint& p : points) p.position += out.shift;
   out.support_points = before - points.size();
 }
 

@@ -1,14 +1,14 @@
 #include "fit/geometry/support_plane.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
 namespace spax {
 
-double support_height_mm(const std::vector<SurfacePoint>& points, double search_mm, double window_mm, std::size_t min_points) {
-  // Counts in tenths of the window, then the window holding the most; the median there (a
-  // coarse projector spreads a plane's points evenly over a stripe's depth, so no single level
-  // stands out).
+SupportPlane find_support_plane(const std::vector<SurfacePoint>& points, double search_mm, double window_mm, std::size_t min_points) {
+  // Counts in tenths of the window, then the window holding the most.
   const double bin = window_mm / 10;
   const std::size_t bins = static_cast<std::size_t>(std::ceil(2 * search_mm / bin));
   std::vector<std::size_t> count(bins, 0);
@@ -22,14 +22,26 @@ double support_height_mm(const std::vector<SurfacePoint>& points, double search_
     for (std::size_t k = b; k < b + 10; ++k) n += count[k];
     if (n > best_count) best = b, best_count = n;
   }
-  if (best_count < min_points) return 0;
-  const double low = static_cast<double>(best) * bin - search_mm, high = low + window_mm;
-  std::vector<double> z;
-  for (const SurfacePoint& p : points)
-    if (p.position.z() >= low && p.position.z() < high) z.push_back(p.position.z());
-  const auto mid = z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2);
-  std::nth_element(z.begin(), mid, z.end());
-  return *mid;
+  SupportPlane plane;
+  if (best_count < min_points) return plane;
+  plane.height = static_cast<double>(best) * bin - search_mm + window_mm / 2;
+  double reach = window_mm / 2;
+  for (int round = 0; round < 3; ++round) {
+    // z = a x + b y + c over the points within `reach` of the plane so far.
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d r = Eigen::Vector3d::Zero();
+    std::size_t n = 0;
+    for (const SurfacePoint& p : points)
+      if (std::abs(plane.above(p.position)) <= reach) {
+        const Eigen::Vector3d row(p.position.x(), p.position.y(), 1);
+        m += row * row.transpose(), r += row * p.position.z(), ++n;
+      }
+    if (n < min_points) break;
+    const Eigen::Vector3d s = m.ldlt().solve(r);
+    if (!s.allFinite()) break;
+    plane.slope_x = s.x(), plane.slope_y = s.y(), plane.height = s.z(), plane.points = n;
+  }
+  return plane;
 }
 
 }  // namespace spax
