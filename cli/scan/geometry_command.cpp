@@ -156,8 +156,6 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   const double projection_mm = args.get("--smooth") ? parse_real(*args.get("--smooth"), "--smooth") : 1.0;
   if (!(projection_mm >= 0 && projection_mm <= 10)) throw InputError("--smooth " + *args.get("--smooth") + ": give 0 (none) to 10 mm");
   Progress progress("structured light", args.flag("--quiet"));
-  // The cloud's noise across the surface averaged away, then normals toward the camera that saw
-  // each point, smoothed within 0.5 mm.
   // A turntable without markers in view is aligned to the object's steps below, and its support
   // found after that: until then every point is kept (with the nominal turntable the support can
   // stand millimetres off z = 0).
@@ -193,7 +191,11 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
       capture.projector->pose.translation += turntable->shift;
       for (Pose& p : capture.projector->positions) p.translation += turntable->shift;
     }
+    if (g.points.size() < 3)
+      throw InputError(manifest.string() + ": every point lies on the turntable's top (within " + format_number(support_clearance) + " mm of it): is an object in the capture?");
   }
+  // The cloud's noise across the surface averaged away, then normals toward the camera that saw
+  // each point, smoothed within 0.5 mm.
   std::vector<Eigen::Vector3d> eyes;
   for (const auto& v : g.views) eyes.push_back(step_frame(capture, v.step).point(capture_item(capture.cameras, v.camera, "camera").pose.translation));
   if (projection_mm > 0) project_onto_local_planes(g.points, eyes, projection_mm);

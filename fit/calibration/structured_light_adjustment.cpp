@@ -242,7 +242,6 @@ StructuredLightAdjustment adjust_to_structured_light(const Capture& nominal, con
     if (problem.HasParameterBlock(projector[k].rotation)) add_tolerance_priors(problem, projector[k], projector_pose(nominal, k), {}, pr.width, tol, 1);
   if (problem.HasParameterBlock(lens)) add_intrinsics_prior(problem, lens, {pr.focal_px, pr.cx, pr.cy, 0, 0}, pr.width, tol, 1);
 
-
   const QuietCeres quiet;
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
@@ -284,6 +283,19 @@ StructuredLightAdjustment adjust_to_structured_light(const Capture& nominal, con
   out.observations = camera_blocks.size();
   out.points = points.size();
   for (const Point& p : points) out.multi_camera_points += p.cameras.size() >= 2;
+  // The manifest's geometry kept when it already explains the light as well (within
+  // `keep_nominal_ratio` of the adjusted error): the adjustment would then only fit the
+  // observations' noise and bias along what the data cannot see (the gauge, focal length against
+  // the object's size), which moved an exact dome's vase 0.15 mm.
+  if (out.rms_nominal_px <= o.keep_nominal_ratio * out.rms_px) {
+    out.kept_nominal = true;
+    out.capture = nominal;
+    out.change = device_difference(nominal, nominal);
+    out.adjustment_s = seconds_since(t1);
+    report(1.0);
+    return out;
+  }
+
   // An optic whose observations stay far off after the adjustment: the device is not this model
   // (a pose in the manifest further from the truth than the priors let the adjustment go).
   {
@@ -323,17 +335,6 @@ StructuredLightAdjustment adjust_to_structured_light(const Capture& nominal, con
       throw InputError("device adjustment: " + worst + ": its structured light puts it " + format_number(worst_mm) + " mm and " + format_number(worst_deg) +
                        "° from the manifest's pose (at most " + format_number(o.max_change_mm) + " mm and " + format_number(o.max_change_deg) +
                        "° can be recovered): is its pose in the manifest where it stood?");
-  }
-
-  // The manifest's geometry kept when it already explains the light as well (within
-  // `keep_nominal_ratio` of the adjusted error): the adjustment would then only fit the
-  // observations' noise and bias along what the data cannot see (the gauge, focal length against
-  // the object's size), which moved an exact dome's vase 0.15 mm.
-  if (out.rms_nominal_px <= o.keep_nominal_ratio * out.rms_px) {
-    out.kept_nominal = true;
-    out.capture = nominal;
-    out.change = device_difference(nominal, nominal);
-    return out;
   }
 
   // 4. The gauge: the similarity the data cannot see, fixed where the nominal device puts it —
