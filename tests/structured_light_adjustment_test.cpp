@@ -109,7 +109,7 @@ TEST_CASE("a turntable's axis and angles come back from the steps' clouds of a s
   }
   const TurntableAlignment t = align_turntable(nominal, points, step_of_view, eyes);
   REQUIRE_FALSE(t.kept_nominal);
-  CHECK(t.rms_mm < 0.1 * t.rms_nominal_mm);
+  CHECK(t.misfit_mm < 0.1 * t.misfit_nominal_mm);
   Capture aligned = nominal;
   aligned.turntable_axis = t.axis, aligned.turntable_deg = t.angles_deg;
   CHECK(std::acos(aligned.turntable_axis.direction.dot(truth.turntable_axis.direction)) * 180 / M_PI < 0.05);

@@ -156,8 +156,8 @@ TurntableAlignment align_turntable(const Capture& capture, std::vector<SurfacePo
     count = pairs.size();
     return pairs.empty() ? 0.0 : sum / static_cast<double>(pairs.size());
   };
-  std::size_t nominal_pairs = 0;  // (only the aligned turntable's count is reported)
-  out.rms_nominal_mm = misfit(nominal_pairs);
+  std::size_t nominal_pairs = 0;
+  out.misfit_nominal_mm = misfit(nominal_pairs);
 
   const DeviceTolerance& tol = o.tolerance;
   for (int round = 0; round < o.rounds; ++round) {
@@ -194,10 +194,10 @@ TurntableAlignment align_turntable(const Capture& capture, std::vector<SurfacePo
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
   }
-  out.rms_mm = misfit(out.pairs);
+  out.misfit_mm = misfit(out.pairs);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Kept unless the steps fit each other clearly better.
-  if (out.rms_nominal_mm > o.keep_nominal_ratio * out.rms_mm) {
+  if (out.misfit_nominal_mm > o.keep_nominal_ratio * out.misfit_mm) {
     out.kept_nominal = false;
     out.axis.direction = Eigen::Vector3d(axis[0], axis[1], 1).normalized();
     out.axis.point = Eigen::Vector3d(axis[2], axis[3], 0);

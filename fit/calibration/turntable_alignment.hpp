@@ -35,9 +35,9 @@ struct TurntableAlignment {
   TurntableAxis axis;
   std::vector<double> angles_deg;
   bool kept_nominal = true;
-  std::size_t pairs = 0;       // point pairs between steps within start_mm, with the turntable as aligned
-  double rms_mm = 0;           // their mean point-to-plane distance (the steps' misfit)
-  double rms_nominal_mm = 0;   // the same with the nominal turntable (its own pairs)
+  std::size_t pairs = 0;          // point pairs between steps within start_mm, with the turntable as aligned
+  double misfit_mm = 0;           // their mean point-to-plane distance (the steps' misfit)
+  double misfit_nominal_mm = 0;   // the same with the nominal turntable (its own pairs)
   // How far the device frame moved (mm, device frame, along the axis) to put the holder plane on
   // the support: add it to every optic's centre. Zero when kept or without a support.
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();

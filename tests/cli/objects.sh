@@ -157,7 +157,7 @@ json_check "$T/dtol.json" 'j["mesh_truth"]["accuracy_aligned"]["mean_mm"] <= j["
   --arm-angles 2 --exposures 1 --device-tolerance 2,1 --quiet -o "$T/rtol" || fail "simulate a Rotlite built to tolerances"
 expect_error 2 "no camera ray met its projector ray within 1 mm" -- "$SPAX" geometry "$T/rtol" --no-calibrate -o "$T/m0.ply"
 "$SPAX" geometry "$T/rtol" -o "$T/rmesh.ply" --report "$T/rtol.json" --quiet || fail "geometry of a Rotlite built to tolerances"
-json_check "$T/rtol.json" 'not j["turntable_alignment"]["kept_nominal"] and j["turntable_alignment"]["misfit_rms_mm"]["aligned"] < 0.6 * j["turntable_alignment"]["misfit_rms_mm"]["nominal"]'
+json_check "$T/rtol.json" 'not j["turntable_alignment"]["kept_nominal"] and j["turntable_alignment"]["misfit_mm"]["aligned"] < 0.6 * j["turntable_alignment"]["misfit_mm"]["nominal"]'
 json_check "$T/rtol.json" 'j["turntable_alignment"]["support_points"] > 1000 and j["mesh_truth"]["accuracy_aligned"]["mean_mm"] < 0.3'
 # Views that do not overlap: cameras 0-2 lit only from position 0, 3-5 only from 1 and 2.
 cp -r "$T/dgeo" "$T/dapart"
