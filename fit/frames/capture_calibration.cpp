@@ -135,13 +135,14 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     out.dark_levels.push_back({key.first, key.second, value.first / static_cast<double>(value.second), model, value.second});
   }
 
-  // Brackets: frames of one camera, step, light, filter and pattern, in order of first appearance.
-  std::map<std::tuple<std::string, std::uint32_t, std::string, std::string, int>, std::size_t> group_of;
+  // Brackets: frames of one camera, step, light, filter, pattern and projector position, in order
+  // of first appearance.
+  std::map<std::tuple<std::string, std::uint32_t, std::string, std::string, int, std::uint32_t>, std::size_t> group_of;
   std::vector<std::vector<std::size_t>> groups;
   for (std::size_t i = 0; i < c.frames.size(); ++i) {
     const CaptureFrame& f = c.frames[i];
     if (f.dark) continue;
-    const auto key = std::make_tuple(f.camera, f.step, f.light, f.filter, f.pattern);
+    const auto key = std::make_tuple(f.camera, f.step, f.light, f.filter, f.pattern, f.projector_position);
     auto [it, fresh] = group_of.try_emplace(key, groups.size());
     if (fresh) groups.emplace_back();
     groups[it->second].push_back(i);
@@ -281,6 +282,18 @@ CaptureCalibration calibrate_capture(const Capture& c, const FrameReader& read, 
     };
     band_total[gi] = band.total;
     cf.scale = fit_scale(c.standards.size());
+    if (!(cf.scale > 0) && cam.white_e_per_s > 0) {  // no standard in view: the device's own radiometric calibration
+      const CaptureLight* reference = nullptr;
+      for (const CaptureLight& l : c.lights)
+        if (!reference && l.kind == "white") reference = &l;
+      if (!reference) throw InputError("capture: camera " + cam.id + " has white_e_per_s, which is relative to a white light, but the capture has none");
+      cf.scale = cam.white_e_per_s * band.total / band_of(*reference, nullptr, cam).total * light.intensity;
+      cf.scale_from = "manifest";
+      cf.calibrated = true;
+      spill(cf);
+      if (progress) progress(static_cast<double>(gi + 1) / static_cast<double>(groups.size()));
+      continue;
+    }
     if (!(cf.scale > 0)) {
       unscaled.push_back({gi, "capture: " + names.front() + " (camera " + cam.id + ", light " + light.id + (filter ? ", filter " + filter->id : "") +
                                   "): no reflectance standard in view, and no other camera saw one under this light, so the frame cannot be calibrated"});

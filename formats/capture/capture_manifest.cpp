@@ -164,7 +164,7 @@ std::string capture_manifest_xml(const Capture& c) {
     x += "  <camera id=\"" + xml_escape(k.id) + "\" width=\"" + std::to_string(k.width) + "\" height=\"" + std::to_string(k.height) +
          "\" focal_px=\"" + shortest_number(k.focal_px) + "\" cx=\"" + shortest_number(k.cx) + "\" cy=\"" + shortest_number(k.cy) +
          "\" k1=\"" + shortest_number(k.k1) + "\" k2=\"" + shortest_number(k.k2) + "\" pixel_um=\"" + shortest_number(k.pixel_um) + "\" vignetting=\"" +
-         shortest_number(k.vignetting) + "\">\n";
+         shortest_number(k.vignetting) + "\"" + (k.white_e_per_s > 0 ? " white_e_per_s=\"" + shortest_number(k.white_e_per_s) + "\"" : "") + ">\n";
     x += "    " + pose_xml(k.pose) + "\n";
     const SensorModel& s = k.sensor;
     const std::string noise =
@@ -236,6 +236,7 @@ Capture parse_capture_manifest(const std::string& text, const std::string& sourc
     k.k2 = check.real(*n, "k2", who, -10, 10);
     k.pixel_um = check.real(*n, "pixel_um", who, 0, 1000, true);
     if (n->attribute("vignetting")) k.vignetting = check.real(*n, "vignetting", who, 0, 1);
+    if (n->attribute("white_e_per_s")) k.white_e_per_s = check.real(*n, "white_e_per_s", who, 0, 1e15, true);
     k.pose = check.pose(*n, who);
     if (const XmlNode* s = n->child("sensor")) {
       // Gain and read noise go together; both absent means "estimate them from the frames".

@@ -29,6 +29,12 @@ struct CaptureCamera {
   Pose pose;  // camera frame: x right, y down, z forward (OpenCV convention)
   SensorModel sensor;
   SampledSpectrum qe;  // quantum efficiency, 0..1
+  // A radiometric calibration made beforehand (a dome calibrated with a white standard once, as
+  // it has none in view while it measures): the photo-electrons per second a white diffuser
+  // facing the capture's first white light at 400 mm gives this camera. Frames with no standard
+  // in view are scaled by it (times their band over that light's, and the light's intensity);
+  // 0: none (standards in view scale every frame).
+  double white_e_per_s = 0;
 };
 
 struct CaptureLight {

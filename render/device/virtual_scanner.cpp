@@ -17,7 +17,6 @@ namespace spax {
 namespace {
 
 constexpr double kLedRadius = 400;         // mm: intensity 1 gives the reference irradiance here
-constexpr double kReferenceExposure = 0.004;  // s
 constexpr int kMarkerSubpixels = 8;  // marker pixels average 8 × 8 rays over their area
 
 }  // namespace

@@ -22,6 +22,12 @@ struct SimulationOptions {
   std::function<void(double)> progress;  // fraction of frames done
 };
 
+// The photo-electrons per second a white diffuser facing the capture's first white light (at
+// intensity 1) at 400 mm collects: what a device's own radiometric calibration records
+// (CaptureCamera::white_e_per_s) when no standard is in view.
+inline constexpr double kReferenceExposure = 0.004;  // s: the exposure white_electrons are for
+inline double white_rate(const SimulationOptions& options) { return options.white_electrons / kReferenceExposure; }
+
 // The expected photo-electrons of one frame, per pixel (no noise), row-major. `offset`: where
 // the turntable axis meets z = 0 in the surface's frame (a heightfield's centre; an object's
 // origin, on which it stands).
