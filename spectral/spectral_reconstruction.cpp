@@ -23,7 +23,16 @@ SpectralReconstruction::SpectralReconstruction(const WavelengthGrid& grid, const
   }
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(k - 2, k);
   for (Eigen::Index i = 0; i + 2 < k; ++i) d(i, i) = 1, d(i, i + 1) = -2, d(i, i + 2) = 1;
-  const Eigen::MatrixXd data = sensitivity_.transpose() * sensitivity_, prior = d.transpose() * d;
+  const Eigen::MatrixXd data = sensitivity_.transpose() * sensitivity_;
+  Eigen::MatrixXd prior = d.transpose() * d;
+  if (sensitivity_.rows() < 2) {
+    // One band leaves a ramp the curvature prior does not see and the band does not measure (the
+    // system is singular): the first differences pick the flattest, a constant spectrum.
+    Eigen::MatrixXd d1 = Eigen::MatrixXd::Zero(k - 1, k);
+    for (Eigen::Index i = 0; i + 1 < k; ++i) d1(i, i) = -1, d1(i, i + 1) = 1;
+    const Eigen::MatrixXd slope = d1.transpose() * d1;
+    prior += prior.trace() / slope.trace() * slope;
+  }
   hessian_ = data + smoothness * data.trace() / prior.trace() * prior;
   factor_.compute(hessian_);
   operator_ = factor_.solve(sensitivity_.transpose());

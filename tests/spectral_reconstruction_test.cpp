@@ -138,3 +138,14 @@ TEST_CASE("spectral reconstruction: a PCA prior pulls toward its subspace; measu
   }
   WARN("F4, TCS left out one at a time: mean ΔE00 " << plain / tcs.size() << " with smoothness, " << with_prior / tcs.size() << " with a PCA prior");
 }
+
+TEST_CASE("one band (a monochrome camera under white light) reconstructs the flat spectrum of its value") {
+  const WavelengthGrid grid = WavelengthGrid::range(380, 780, 10);
+  const Eigen::MatrixXd bands = tac7_bands(grid).colwise().sum();  // every filter at once: one broad band
+  const SpectralReconstruction r(grid, bands);
+  for (double v : {0.05, 0.37, 0.9}) {
+    const Eigen::VectorXd s = r.reconstruct(Eigen::VectorXd::Constant(1, v));
+    CHECK(s.minCoeff() == Approx(v).margin(1e-6));
+    CHECK(s.maxCoeff() == Approx(v).margin(1e-6));
+  }
+}
