@@ -148,7 +148,8 @@ Object make_vase(const BuiltinObjectOptions& options) {
       std::vector<Vec3f> row, tangent;
       for (std::size_t k = 0; k < around; ++k) {
         const double phi = 2 * M_PI * static_cast<double>(k) / static_cast<double>(around);
-        const Vec3 offset = 3.5 * (std::cos(phi) * radial + std::sin(phi) * Vec3::UnitY());
+        // Turning this way round the tube winds its faces counter-clockwise seen from outside.
+        const Vec3 offset = 3.5 * (std::cos(phi) * radial - std::sin(phi) * Vec3::UnitY());
         row.push_back((centre + offset).cast<float>());
         tangent.push_back(direction.cast<float>());
       }
