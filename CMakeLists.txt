@@ -37,7 +37,7 @@ endif()
 
 # spax/version.hpp: the version macros, generated into the build tree and installed.
 set(SPAX_FORMAT_VERSION_MAJOR 1)
-set(SPAX_FORMAT_VERSION_MINOR 0)
+set(SPAX_FORMAT_VERSION_MINOR 1)
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/include/spax/version.hpp @ONLY)
 
 add_compile_options(-Wall -Wextra)

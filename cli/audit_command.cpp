@@ -68,7 +68,8 @@ int run_audit(const std::vector<std::string>& argv, const std::string& shown_as)
   if (args.positional().size() != 1) throw InputError("spax audit: give one MATERIAL or OBJECT (see --help)");
   const std::string out = args.required("-o");
   const std::string& source = args.positional()[0];
-  const bool object = is_object_argument(source);
+  const LoadedSurface loaded = load_surface(source, args);
+  const bool object = loaded.object.has_value();
 
   AuditJob job = parse_audit_job(args, object);
   Progress progress("auditing", args.flag("--quiet"));
@@ -76,12 +77,10 @@ int run_audit(const std::vector<std::string>& argv, const std::string& shown_as)
   const std::string shown = shown_as.empty() ? source : shown_as;
   AuditReport report;
   if (object) {
-    const Object loaded = load_object(source, args);
     report = {shown, job.options.rgb_space->name, job.rgb_method, false, job.options.light_theta * 180 / M_PI, job.options.camera.theta * 180 / M_PI,
-              audit_object(loaded, job.illuminants, job.options)};
+              audit_object(*loaded.object, job.illuminants, job.options)};
   } else {
-    reject_object_options(source, args);
-    report = audit_report(load_material(source, args), shown, source == "builtin:chart", job);
+    report = audit_report(*loaded.material, shown, source == "builtin:chart", job);
   }
   write_audit_report(out, report);
   if (!args.flag("--quiet"))

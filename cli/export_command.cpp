@@ -57,6 +57,7 @@ int run_export(const std::vector<std::string>& argv) {
   options.illuminant = args.get_or("--illuminant", "D65");
   illuminant_by_name(options.illuminant);  // an unknown name fails here, before the material is read
   Material material = load_material(args.positional()[0], args);
+  require_flat(material, args.positional()[0], "spax export");
   if (args.flag("--approximate")) material = nearest_svbrdf(material);
   const ExportReport r = exporter->second(out, material, options);
   if (!args.flag("--quiet")) {

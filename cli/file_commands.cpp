@@ -77,6 +77,7 @@ int run_convert(const std::vector<std::string>& argv) {
   check_output(out, out.ends_with(".spax") || out.ends_with(".btf") ? OutputKind::File : OutputKind::NewFolder);
   const SpaxWriteOptions options = write_options(args);
   const Material material = load_material(args.positional()[0], args);
+  if (!out.ends_with(".spax")) require_flat(material, args.positional()[0], out.ends_with(".btf") ? "spax convert to a Bonn BTF" : "spax convert to EXR maps");
   if (out.ends_with(".spax")) write_spax(out, material, options);
   else if (out.ends_with(".btf")) write_bonn_dfmf(out, bonn_from_material(material, out), options.half);
   else export_exr_maps(out, material, options.half);
@@ -115,7 +116,9 @@ int run_info(const std::vector<std::string>& argv) {
     }
     j.end_object();
   }
-  j.end_array().key("maps").begin_array();
+  j.end_array();
+  if (const XmlNode* mesh = material.child("mesh")) j.key("mesh").begin_object().key("vertices").value(attr(mesh, "vertices")).key("faces").value(attr(mesh, "faces")).end_object();
+  j.key("maps").begin_array();
   std::string text = path + ": .spax " + std::to_string(reader.major()) + "." + std::to_string(reader.minor()) + ", " +
                      std::to_string(reader.file_size()) + " bytes, material " + attr(&material, "name") + " (" +
                      attr(&material, "width_mm") + " x " + attr(&material, "height_mm") + " mm), grid " + attr(grid, "start_nm") +
@@ -131,6 +134,8 @@ int run_info(const std::vector<std::string>& argv) {
     }
     text += "\n";
   }
+  if (const XmlNode* mesh = material.child("mesh"))
+    text += "  object: a mesh of " + attr(mesh, "vertices") + " vertices and " + attr(mesh, "faces") + " faces, its texels over UVs\n";
   text += "  maps:\n";
   for (const MapInfo& m : reader.maps()) {
     std::uint64_t stored = 0, raw = 0;

@@ -41,4 +41,9 @@ Material load_material(const std::string& argument, const Args& args) {
   return builtin_material(argument.substr(8), options);
 }
 
+void require_flat(const Material& material, const std::string& argument, const std::string& what) {
+  if (material.mesh)
+    throw InputError(argument + ": a scanned object (its texels lie on a mesh): " + what + " takes flat materials so far; spax render and spax audit draw objects");
+}
+
 }  // namespace spax::cli

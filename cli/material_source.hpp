@@ -13,5 +13,8 @@ std::vector<OptionSpec> material_options();
 // What a command's --help says of MATERIAL and those options (after its own text).
 extern const char kMaterialSourceHelp[];
 Material load_material(const std::string& argument, const Args& args);
+// InputError naming `argument` when the material is a scanned object (Material::mesh), for the
+// commands that take flat materials only so far (`what`: the command and its output).
+void require_flat(const Material& material, const std::string& argument, const std::string& what);
 
 }  // namespace spax::cli

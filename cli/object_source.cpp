@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cli/material_source.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/spectrum_source.hpp"
 #include "formats/geometry/mesh_file.hpp"
@@ -121,6 +122,18 @@ Object load_object(const std::string& argument, const Args& args, const std::str
     object.appearance = next;
   }
   return object;
+}
+
+LoadedSurface load_surface(const std::string& argument, const Args& args) {
+  LoadedSurface s;
+  if (is_object_argument(argument)) {
+    s.object = load_object(argument, args);
+    return s;
+  }
+  reject_object_options(argument, args);
+  s.material = load_material(argument, args);
+  if (s.material->mesh) s.object = object_of(*s.material);
+  return s;
 }
 
 }  // namespace spax::cli

@@ -148,15 +148,12 @@ int run_render(const std::vector<std::string>& argv) {
   if (ext != ".png" && ext != ".exr") throw InputError("spax render: -o " + out + ": the output must end in .png or .exr");
 
   const std::string& source = args.positional()[0];
-  const bool object = is_object_argument(source);
+  const LoadedSurface loaded = load_surface(source, args);
+  const bool object = loaded.object.has_value();
   RenderJob job = parse_render_job(args, ext == ".png" ? 4 : 1, object);
-  std::optional<Object> loaded_object;
-  std::optional<Material> material;
-  if (object) loaded_object = load_object(source, args);
-  else reject_object_options(source, args), material = load_material(source, args);
   Progress progress("rendering", args.flag("--quiet"));
   job.options.progress = [&](double f) { progress.update(f); };
-  const RenderResult result = object ? render(*loaded_object, job.camera, job.lights, job.options) : render(*material, job.camera, job.lights, job.options);
+  const RenderResult result = object ? render(*loaded.object, job.camera, job.lights, job.options) : render(*loaded.material, job.camera, job.lights, job.options);
   if (ext == ".exr") {
     write_channel_exr(out, render_channels(result, job.options.samples_per_pixel > 1));
   } else {

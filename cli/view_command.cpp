@@ -59,6 +59,7 @@ int run_view(const std::vector<std::string>& argv) {
   if (args.flag("--approximate"))
     throw InputError("--approximate: spax view shows a dichromatic material exactly; the Ward approximation is for the exports (spax export --approximate)");
   const Material material = load_material(args.positional()[0], args);
+  require_flat(material, args.positional()[0], "spax view");
   const ViewerSummary s = write_viewer(out, material, options);
   if (args.flag("--quiet")) return 0;
   std::cout << out << "/index.html: " << material.name << " under " << options.illuminants.size() << " illuminants; " << s.page_bytes

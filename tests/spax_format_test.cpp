@@ -275,3 +275,57 @@ TEST_CASE(".spax round trip of a dichromatic (Blinn-Phong) material with auxilia
   CHECK(c[0] == Approx(1 / M_PI));
   CHECK(c[1] == Approx(std::pow(f.to_local((i + o).normalized()).z(), 17.0)).epsilon(1e-5));
 }
+
+namespace {
+// A 40 × 40 vertex grid over the tile (1600 vertices, 3042 faces: the mesh maps take several
+// rows of 1024), UVs on the texels, normals up, tangents along x.
+std::shared_ptr<TriangleMesh> grid_mesh(double extent_mm) {
+  auto m = std::make_shared<TriangleMesh>();
+  const int n = 40;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const float u = static_cast<float>(x) / (n - 1), v = static_cast<float>(y) / (n - 1);
+      m->positions.emplace_back(u * static_cast<float>(extent_mm), v * static_cast<float>(extent_mm), 0.3f * std::sin(7.0f * u) * v);
+      m->normals.emplace_back(0, 0, 1), m->tangents.emplace_back(1, 0, 0), m->uvs.emplace_back(u, v);
+    }
+  for (int y = 0; y + 1 < n; ++y)
+    for (int x = 0; x + 1 < n; ++x) {
+      const auto i = static_cast<std::uint32_t>(y * n + x);
+      m->faces.push_back({i, i + 1, i + n + 1}), m->faces.push_back({i, i + n + 1, i + n});
+    }
+  return m;
+}
+}  // namespace
+
+TEST_CASE(".spax 1.1 round trip of a scanned object: the mesh bit for bit, its texels over UVs; bad meshes refused by name") {
+  test::TempDir dir;
+  Material object = builtin_material("tile", {16, 3, nullptr});
+  auto mesh = grid_mesh(object.heightfield.extent_x());
+  object.mesh = mesh;
+  SpaxWriteOptions small_tiles;
+  small_tiles.tile = 16;
+  write_spax(dir / "o.spax", object, small_tiles);
+  const Material back = read_spax(dir / "o.spax");
+  REQUIRE(back.mesh);
+  CHECK(back.mesh->positions == mesh->positions);
+  CHECK(back.mesh->normals == mesh->normals);
+  CHECK(back.mesh->tangents == mesh->tangents);
+  CHECK(back.mesh->uvs == mesh->uvs);
+  CHECK(back.mesh->faces == mesh->faces);
+  test::check_same_svbrdf(svbrdf(object), svbrdf(back));
+  CHECK(manifest_of(bytes_of(dir / "o.spax")).find("<mesh vertices=\"1600\" faces=\"3042\"") != std::string::npos);
+  // A flat material has no mesh and stays one.
+  write_spax(dir / "flat.spax", builtin_material("tile", {16, 3, nullptr}));
+  CHECK_FALSE(read_spax(dir / "flat.spax").mesh);
+
+  auto broken = std::make_shared<TriangleMesh>(*mesh);
+  broken->uvs[77] = {1.5f, 0.2f};
+  object.mesh = broken;
+  write_spax(dir / "uv.spax", object);
+  CHECK_THAT(read_error(dir / "uv.spax"), Contains("uv.spax: mesh vertex 77: its UV lies outside"));
+  broken = std::make_shared<TriangleMesh>(*mesh);
+  broken->faces[2000][1] = 1600;
+  object.mesh = broken;
+  write_spax(dir / "index.spax", object);
+  CHECK_THAT(read_error(dir / "index.spax"), Contains("index.spax: mesh") && Contains("2000"));
+}

@@ -227,6 +227,7 @@ int run_simulate(const std::vector<std::string>& argv) {
       material = builtin_material(material_name.substr(8), b);
     } else {
       material = read_spax(material_name);
+      if (material->mesh) throw InputError(material_name + ": a scanned object (its texels lie on a mesh): spax simulate takes flat materials and OBJECT meshes so far");
     }
   }
   const std::unique_ptr<AppearanceSurface> surface =
@@ -236,6 +237,10 @@ int run_simulate(const std::vector<std::string>& argv) {
   SimulationOptions options;
   options.noise = noise;
   if (auto s = args.get("--seed")) options.seed = parse_count(*s, "--seed");
+  // A device without reflectance standards in view (a dome, Rotlite) was calibrated beforehand
+  // with a white standard: its manifest says what that measured.
+  if (capture.standards.empty())
+    for (CaptureCamera& c : capture.cameras) c.white_e_per_s = white_rate(options);
   // The frames come from the device as it is; manifest.xml describes it as drawn.
   const Capture nominal = capture;
   if (auto t = args.get("--device-tolerance")) capture = perturbed_device(nominal, parse_device_tolerance(*t), options.seed);

@@ -1,13 +1,11 @@
 // `spax geometry CAPTURE -o height.exr [--points points.ply] [--pitch MM] [--extent MM]`:
 // structured light to a height raster in millimetres, with confidence and normals.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <set>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
@@ -18,9 +16,9 @@
 #include "fit/calibration/structured_light_adjustment.hpp"
 #include "fit/calibration/turntable_alignment.hpp"
 #include "fit/atlas/texture_atlas.hpp"
+#include "fit/scan/object_geometry.hpp"
 #include "fit/geometry/cloud_comparison.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
-#include "fit/geometry/point_normals.hpp"
 #include "fit/geometry/poisson_mesh.hpp"
 #include "formats/base/install_layout.hpp"
 #include "render/device/capture_geometry.hpp"
@@ -79,20 +77,6 @@ const char* kGeometryHelp =
     "view, so the object's position and size relative to the device\n"
     "(a similarity) rest on the nominal device; accuracy_aligned is the shape's error without it.\n";
 
-// The finest sampling any camera gives the object: its pixel's footprint at the cloud's centre
-// (the distance over the focal length in pixels), the atlas's texel unless --pitch says otherwise.
-double camera_sampling_mm(const Capture& capture, const GeometryResult& g) {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const SurfacePoint& p : g.points) centre += p.position;
-  centre /= static_cast<double>(std::max<std::size_t>(g.points.size(), 1));
-  double finest = INFINITY;
-  for (const auto& v : g.views) {
-    const CaptureCamera& camera = capture_item(capture.cameras, v.camera, "camera");
-    finest = std::min(finest, (step_frame(capture, v.step).point(camera.pose.translation) - centre).norm() / camera.focal_px);
-  }
-  return std::clamp(finest, 0.01, 10.0);
-}
-
 // The atlas's layout as an image: each chart's texels in a colour of its own (darker where the
 // mesh was closed over, not measured), the gutters and the unused space dark grey.
 void write_atlas_image(const std::string& path, const TextureAtlas& atlas, const std::vector<float>& unseen) {
@@ -132,87 +116,34 @@ int run_object_geometry(const Args& args, const std::filesystem::path& manifest,
   }
   const std::filesystem::path frames = frames_folder(manifest, nominal);
   auto read = [&](std::size_t i) { return read_capture_frame(frames, nominal, i); };
-  // The device from its own frames: the holder's markers where there are any, else a bundle
-  // adjustment to the structured light alone (a dome has nothing of known size in view).
-  std::optional<DeviceCalibration> device;
-  std::optional<StructuredLightAdjustment> adjusted;
+  ObjectGeometryOptions options;
+  options.calibrate_device = !args.flag("--no-calibrate");
+  options.poisson = poisson;
+  options.mesh = args.get("-o").has_value();
+  if (pitch) options.atlas.pitch_mm = *pitch;
+  options.smooth_mm = args.get("--smooth") ? parse_real(*args.get("--smooth"), "--smooth") : 1.0;
+  if (!(options.smooth_mm >= 0 && options.smooth_mm <= 10)) throw InputError("--smooth " + *args.get("--smooth") + ": give 0 (none) to 10 mm");
+  Progress progress("geometry", args.flag("--quiet"));
+  options.progress = [&](const std::string& stage, double f) {
+    progress.set_label(stage);
+    progress.update(f);
+  };
   const std::optional<Capture> true_device = read_true_device(manifest);
-  if (!args.flag("--no-calibrate")) {
-    if (!nominal.markers.empty()) device = calibrate_device(nominal, read);
-    else {
-      Progress adjusting("device adjustment", args.flag("--quiet"));
-      StructuredLightAdjustmentOptions a;
-      a.progress = [&](double f) { adjusting.update(f); };
-      try {
-        adjusted = adjust_to_structured_light(nominal, read, a);
-      } catch (const InputError& e) {
-        throw InputError(manifest.string() + ": " + e.what());
-      }
-    }
+  ObjectGeometry object;
+  try {
+    object = reconstruct_object(nominal, read, options);
+  } catch (const InputError& e) {
+    throw InputError(manifest.string() + ": " + e.what());
   }
-  Capture capture = device ? device->capture : adjusted ? adjusted->capture : nominal;
-  GeometryOptions o;
-  o.raster = false;
-  const double projection_mm = args.get("--smooth") ? parse_real(*args.get("--smooth"), "--smooth") : 1.0;
-  if (!(projection_mm >= 0 && projection_mm <= 10)) throw InputError("--smooth " + *args.get("--smooth") + ": give 0 (none) to 10 mm");
-  Progress progress("structured light", args.flag("--quiet"));
-  // A turntable without markers in view is aligned to the object's steps below, and its support
-  // found after that: until then every point is kept (with the nominal turntable the support can
-  // stand millimetres off z = 0).
-  const bool align = !args.flag("--no-calibrate") && nominal.markers.empty() &&
-                     std::set<double>(nominal.turntable_deg.begin(), nominal.turntable_deg.end()).size() > 1;
-  const double support_clearance = o.support_clearance_mm;
-  if (align) o.support_clearance_mm = -INFINITY;
-  GeometryResult g = reconstruct_geometry(capture, read, o);
-  // A projector position whose views gave (almost) no point — under 1 % of a position's mean, as
-  // a wrong pose's rays meet a camera's by chance — was not lit where any camera looked, or its
-  // pose in the manifest is not where it stood: either way the capture is not what it says.
-  std::map<std::uint32_t, std::pair<std::size_t, std::size_t>> by_position;  // decoded, points
-  for (const auto& v : g.views) by_position[v.projector_position].first += v.decoded, by_position[v.projector_position].second += v.points;
-  std::size_t all_points = 0;
-  for (const auto& [position, counts] : by_position) all_points += counts.second;
-  for (const auto& [position, counts] : by_position)
-    if (static_cast<double>(counts.second) < 0.01 * static_cast<double>(all_points) / static_cast<double>(by_position.size()))
-      throw InputError(manifest.string() + ": projector position " + std::to_string(position) + ": its rays met a camera's at " + std::to_string(counts.second) + " points (" +
-                       std::to_string(counts.first) + " pixels decoded" +
-                       (counts.first ? "; is its pose in the manifest where it stood?)" : "; did it light the object where a camera looked?)"));
-  // A turntable without markers in view: its axis and angles from the steps' clouds (ICP).
-  std::optional<TurntableAlignment> turntable;
-  if (align) {
-    std::vector<std::uint32_t> step_of_view;
-    std::vector<Eigen::Vector3d> eye_of_view;
-    for (const auto& v : g.views) step_of_view.push_back(v.step), eye_of_view.push_back(capture_item(capture.cameras, v.camera, "camera").pose.translation);
-    TurntableAlignmentOptions t;
-    if (capture.holder_mm > 0) t.support_clearance_mm = support_clearance;
-    turntable = align_turntable(capture, g.points, step_of_view, eye_of_view, t);
-    capture.turntable_axis = turntable->axis, capture.turntable_deg = turntable->angles_deg;
-    for (CaptureCamera& c : capture.cameras) c.pose.translation += turntable->shift;
-    if (capture.projector) {
-      capture.projector->pose.translation += turntable->shift;
-      for (Pose& p : capture.projector->positions) p.translation += turntable->shift;
-    }
-    if (g.points.size() < 3)
-      throw InputError(manifest.string() + ": every point lies on the turntable's top (within " + format_number(support_clearance) + " mm of it): is an object in the capture?");
-  }
-  // The cloud's noise across the surface averaged away, then normals toward the camera that saw
-  // each point, smoothed within 0.5 mm.
-  std::vector<Eigen::Vector3d> eyes;
-  for (const auto& v : g.views) eyes.push_back(step_frame(capture, v.step).point(capture_item(capture.cameras, v.camera, "camera").pose.translation));
-  if (projection_mm > 0) project_onto_local_planes(g.points, eyes, projection_mm);
-  const std::vector<Eigen::Vector3f> normals = cloud_normals(g.points, eyes);
-  std::optional<PoissonMesh> mesh;
-  std::optional<TextureAtlas> atlas;
-  double mesh_seconds = 0, atlas_seconds = 0;
-  if (args.get("-o")) {
-    using Clock = std::chrono::steady_clock;
-    const auto start = Clock::now();
-    mesh = poisson_mesh(g.points, normals, poisson);
-    const auto meshed = Clock::now();
-    AtlasOptions a;
-    a.pitch_mm = pitch ? *pitch : camera_sampling_mm(capture, g);
-    atlas = build_atlas(mesh->mesh, a);
-    mesh_seconds = std::chrono::duration<double>(meshed - start).count(), atlas_seconds = std::chrono::duration<double>(Clock::now() - meshed).count();
-  }
+  const Capture& capture = object.capture;
+  const GeometryResult& g = object.cloud;
+  const std::vector<Eigen::Vector3f>& normals = object.normals;
+  const std::optional<DeviceCalibration>& device = object.device;
+  const std::optional<StructuredLightAdjustment>& adjusted = object.adjusted;
+  const std::optional<TurntableAlignment>& turntable = object.turntable;
+  const std::optional<PoissonMesh>& mesh = object.mesh;
+  const std::optional<TextureAtlas>& atlas = object.atlas;
+  const double mesh_seconds = object.mesh_seconds, atlas_seconds = object.atlas_seconds;
   std::optional<CloudComparison> truth, mesh_truth;
   const std::filesystem::path truth_file = manifest.parent_path() / capture.truth;
   if (!capture.truth.empty() && capture.truth.ends_with(".ply") && std::filesystem::exists(truth_file)) {

@@ -16,6 +16,7 @@
 #include "cli/ranks.hpp"
 #include "cli/scan/scan_report.hpp"
 #include "formats/base/atomic_file.hpp"
+#include "formats/base/install_layout.hpp"
 #include "formats/capture/capture_manifest.hpp"
 #include "formats/capture/frame_tiff.hpp"
 #include "formats/base/sha256.hpp"
@@ -30,7 +31,7 @@ const char* kScanHelp =
     "usage: spax scan CAPTURE -o MATERIAL.spax [--model ward-gm|ward-duer|ward|blinn-phong|btf] [--fresnel none|schlick]\n"
     "                 [--lobes auto|per-band] [--btf-components K] [--btf-sampling dome1|RINGS]\n"
     "                 [--threads N] [--clusters K] [--pitch MM] [--tile-texels N] [--fill-outliers] [--report FIT.json] [--quiet]\n"
-    "                 [--shard I/N | --assemble] [--keep-frames] [--no-calibrate]\n\n"
+    "                 [--shard I/N | --assemble] [--keep-frames] [--no-calibrate] [--object]\n\n"
     "CAPTURE is a capture folder or a manifest file (e.g. spax calibrate's). A capture whose manifest names\n"
     "holder markers is self-calibrated first, as spax calibrate does, and scanned with the device it\n"
     "finds (--no-calibrate trusts the manifest's geometry); the report says what changed.\n"
@@ -60,6 +61,14 @@ const char* kScanHelp =
     "memory follows the tile, not the capture (--keep-frames holds them in memory instead: no scratch\n"
     "file, for a capture that fits); each finished tile is saved in MATERIAL.spax.fit-tiles/,\n"
     "and a scan that was interrupted restarts from them (same capture and options), then removes the folder.\n"
+    "A whole object's capture (--object, or a capture whose truth is a mesh: spax simulate of an OBJECT)\n"
+    "is measured as spax geometry measures it (the device adjusted to its own light, one cloud, a\n"
+    "watertight Poisson mesh, a texture atlas with texels of --pitch MM, default the finest camera\n"
+    "pixel's footprint), then every lit frame is projected onto the atlas's texels, a camera or light\n"
+    "counting only where rays from the texel (and from points two texels around it) reach it past the\n"
+    "mesh (Embree), and the Ward fit runs on them in each texel's frame (the mesh's normal; the tangent\n"
+    "around the vertical axis). MATERIAL.spax then holds the mesh too (format 1.1); spax render draws it.\n"
+    "Objects take the Ward models, without --shard, --assemble or mpirun so far.\n"
     "Job arrays (docs/cluster.md): --shard I/N fits only the tiles t with t mod N = I into that folder\n"
     "and writes no .spax; --assemble, when every shard has run (same capture, options and -o), joins\n"
     "them into MATERIAL.spax, the same bytes as one scan, or names the tiles still missing.\n";
@@ -209,6 +218,7 @@ void apply_threads(const Args& args) {
 ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, bool quiet) {
   const std::filesystem::path manifest = manifest_path(in);
   const Capture capture = read_capture_manifest(manifest);
+  options.object = options.object || capture.truth.ends_with(".ply");
   const std::filesystem::path frames = frames_folder(manifest, capture);
   auto read = [&](std::size_t i) { return read_capture_frame(frames, capture, i); };
   Progress progress("scan", quiet);
@@ -216,14 +226,22 @@ ScanResult scan_folder(const std::filesystem::path& in, ScanOptions options, boo
     progress.set_label("scan: " + stage);
     progress.update(f);
   };
-  return scan_capture(capture, read, options);
+  if (!options.object) return scan_capture(capture, read, options);
+  if (options.checkpoint.assigned)
+    throw InputError(manifest.string() + ": a whole object is scanned in one run so far: give neither --shard nor --assemble, and run it without mpirun");
+  options.object_geometry.poisson.plugin = spax_plugin_folder() / "libspax_poisson.so";
+  try {
+    return scan_capture(capture, read, options);
+  } catch (const InputError& e) {
+    throw InputError(manifest.string() + ": " + e.what());
+  }
 }
 
 int run_scan(const std::vector<std::string>& argv) {
   const Args args(argv, 2,
                   {output_option("-o", OutputKind::File), {"--model", true}, {"--fresnel", true}, {"--lobes", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--threads", true}, {"--clusters", true}, {"--pitch", true},
                    output_option("--report", OutputKind::File), {"--tile-texels", true}, {"--fill-outliers", false}, {"--quiet", false},
-                   {"--shard", true}, {"--assemble", false}, {"--keep-frames", false}, {"--no-calibrate", false}},
+                   {"--shard", true}, {"--assemble", false}, {"--keep-frames", false}, {"--no-calibrate", false}, {"--object", false}},
                   "spax scan");
   if (args.help()) return std::cout << kScanHelp, 0;
   if (args.positional().size() != 1) throw InputError("spax scan: give one capture folder (spax scan CAPTURE -o MATERIAL.spax)");
@@ -235,8 +253,9 @@ int run_scan(const std::vector<std::string>& argv) {
   options.fill_outliers = args.flag("--fill-outliers");
   options.calibrate_device = !args.flag("--no-calibrate");
   if (options.fill_outliers && (options.btf || options.dichromatic)) throw InputError("--fill-outliers applies to the Ward models");
-  if (auto v = args.get("--pitch")) options.geometry.pitch_mm = parse_real(*v, "--pitch");
+  if (auto v = args.get("--pitch")) options.geometry.pitch_mm = options.object_geometry.atlas.pitch_mm = parse_real(*v, "--pitch");
   if (!(options.geometry.pitch_mm > 0)) throw InputError("--pitch: must be positive");
+  options.object = args.flag("--object");
   apply_threads(args);
 
   if (auto v = args.get("--tile-texels")) options.tile_texels = parse_count(*v, "--tile-texels");

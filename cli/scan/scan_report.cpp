@@ -33,6 +33,28 @@ const char* lobe_name(LobeColour lobe) {
   return lobe == LobeColour::none ? "none" : lobe == LobeColour::neutral ? "neutral" : "coloured";
 }
 
+// A whole object's shape and atlas, and how far the device moved to explain its light.
+void object_report_json(Json& j, const ScanResult& scan, const FitCounts& c) {
+  const ObjectGeometry& o = *scan.object;
+  j.key("object").begin_object();
+  j.key("mesh").begin_object().key("vertices").value(static_cast<double>(o.mesh->mesh.positions.size())).key("faces").value(static_cast<double>(o.mesh->mesh.faces.size()));
+  j.key("area_mm2").value(o.mesh->mesh.surface_area()).key("closed").value(o.mesh->closed).key("seconds").value(o.mesh_seconds).end_object();
+  const TextureAtlas& a = *o.atlas;
+  j.key("atlas").begin_object().key("width").value(static_cast<double>(a.width)).key("height").value(static_cast<double>(a.height)).key("pitch_mm").value(a.pitch_mm);
+  j.key("charts").value(static_cast<double>(a.charts)).key("utilisation").value(a.utilisation).key("l2_stretch").value(a.l2_stretch);
+  j.key("seconds").value(o.atlas_seconds).end_object();
+  // Texels off the surface (gutters, unused space) have no samples and count as unseen.
+  const std::size_t off_surface = a.width * std::size_t{a.height} - scan.surface_texels;
+  j.key("surface_texels").value(static_cast<double>(scan.surface_texels)).key("unseen_surface_texels").value(static_cast<double>(c.unseen - std::min(c.unseen, off_surface)));
+  if (o.adjusted)
+    j.key("device_adjustment").begin_object().key("rms_px").value(o.adjusted->rms_px).key("rms_nominal_px").value(o.adjusted->rms_nominal_px)
+        .key("kept_nominal").value(o.adjusted->kept_nominal).key("points").value(static_cast<double>(o.adjusted->points)).end_object();
+  if (o.turntable)
+    j.key("turntable_alignment").begin_object().key("misfit_mm").value(o.turntable->misfit_mm).key("misfit_nominal_mm").value(o.turntable->misfit_nominal_mm)
+        .key("kept_nominal").value(o.turntable->kept_nominal).end_object();
+  j.end_object();
+}
+
 }  // namespace
 
 Json scan_report_json(const ScanResult& scan) {
@@ -85,6 +107,7 @@ Json scan_report_json(const ScanResult& scan) {
     j.key("fill_training_error").value(scan.btf.fill_training_error).key("texel_direction_pairs").value(static_cast<double>(scan.btf.texel_directions));
     j.key("resample_seconds").value(scan.btf.resample_seconds).end_object();
   }
+  if (scan.object) object_report_json(j, scan, c);
   std::size_t points = scan.geometry.point_count;
   j.key("geometry").begin_object().key("points").value(static_cast<double>(points)).key("outliers").value(static_cast<double>(scan.geometry.outliers)).end_object();
   j.key("seconds").begin_object();
@@ -105,6 +128,15 @@ void print_scan_summary(const ScanResult& scan, const std::filesystem::path& out
   for (const auto& [stage, s] : scan.seconds) total += s;
   std::printf("%s: %zux%zu texels at %s mm, %zu bands, %zu samples from %zu lit frames\n", out.string().c_str(), r.width, r.height,
               format_fixed(r.pitch_mm, 3).c_str(), scan.bands.size(), scan.samples, scan.frames);
+  if (scan.object) {
+    const ObjectGeometry& o = *scan.object;
+    if (o.adjusted)
+      std::printf("device adjusted to its structured light: %.3f px RMS (%.3f px as the manifest says)%s\n", o.adjusted->rms_px, o.adjusted->rms_nominal_px,
+                  o.adjusted->kept_nominal ? "; the manifest's device kept" : "");
+    std::printf("object: %zu points; mesh %zu faces (%s), %s mm²; atlas %u x %u texels of %s mm, %u charts, %zu texels on the surface\n", o.cloud.points.size(),
+                o.mesh->mesh.faces.size(), o.mesh->closed ? "closed" : "not closed", format_fixed(o.mesh->mesh.surface_area(), 0).c_str(), o.atlas->width,
+                o.atlas->height, format_number(o.atlas->pitch_mm).c_str(), o.atlas->charts, scan.surface_texels);
+  }
   if (scan.device) {
     const DeviceCalibration& d = *scan.device;
     std::printf("device calibrated from %zu marker corners and %zu Gray-code pairs (RMS %.3f px; %.2f px with the manifest's geometry): cameras moved up to %.2f mm and %.3f°, the projector %.2f mm and %.3f°\n",

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <map>
 
+#include "fit/samples/pixel_sample.hpp"
 #include "render/device/capture_geometry.hpp"
 #include "render/surface/heightfield.hpp"
 #include "spectral/error.hpp"
@@ -48,6 +49,40 @@ struct Toward {
 };
 
 }  // namespace
+
+LitFrames lit_frames(const Capture& c, const CaptureCalibration& cal, const std::function<bool(const CalibratedFrame&)>& use, std::vector<SampleBand>& bands) {
+  std::map<std::pair<std::string, std::string>, std::uint16_t> band_of;
+  for (std::size_t b = 0; b < bands.size(); ++b) band_of.emplace(std::make_pair(bands[b].light_kind, bands[b].filter), static_cast<std::uint16_t>(b));
+  std::map<std::tuple<char, std::string, std::uint32_t>, std::size_t> source_of;  // ('c' or 'l', id, step)
+  LitFrames out;
+  auto source = [&](char kind, const std::string& id, std::uint32_t step, const Eigen::Vector3d& point) {
+    auto [it, fresh] = source_of.try_emplace({kind, id, step}, out.sources.size());
+    if (fresh) out.sources.push_back(point);
+    return it->second;
+  };
+  for (const CalibratedFrame& f : cal.frames) {
+    if (!f.calibrated || (use && !use(f))) continue;
+    const CaptureLight& light = capture_item(c.lights, f.light, "light");
+    const CaptureCamera& camera = capture_item(c.cameras, f.camera, "camera");
+    const auto key = std::make_pair(light.kind, f.filter);
+    if (!band_of.count(key)) {
+      band_of.emplace(key, static_cast<std::uint16_t>(bands.size()));
+      bands.push_back({light.kind, f.filter, f.filter.empty() ? 0.0 : capture_item(c.filters, f.filter, "filter").centre_nm});
+    }
+    const StepFrame step = step_frame(c, f.step);
+    out.frames.push_back({&f, &camera, band_of.at(key), source('c', f.camera, f.step, step.point(camera.pose.translation)),
+                          source('l', f.light, f.step, step.point(light.position)), step});
+  }
+  if (out.frames.empty()) throw InputError("sample store: the calibration holds no lit frame");
+  return out;
+}
+
+void gather_samples(SampleStore& store, std::vector<std::vector<Sample>>& per_texel) {
+  store.offsets.assign(per_texel.size() + 1, 0);
+  for (std::size_t t = 0; t < per_texel.size(); ++t) store.offsets[t + 1] = store.offsets[t] + per_texel[t].size();
+  store.samples.reserve(store.offsets.back());
+  for (auto& v : per_texel) store.samples.insert(store.samples.end(), v.begin(), v.end()), std::vector<Sample>().swap(v);  // freed as copied
+}
 
 std::uint16_t white_band(const std::vector<SampleBand>& bands) {
   for (std::size_t b = 0; b < bands.size(); ++b)
@@ -105,32 +140,9 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
 
   SampleStore store;
   store.width = r.width, store.height = row_end - row_begin;
-  std::map<std::pair<std::string, std::string>, std::uint16_t> band_of;
-  std::map<std::pair<std::string, std::uint32_t>, Toward> cameras, lights;
-  // What each lit frame needs in the per-texel loop, looked up once here.
-  struct LitFrame {
-    const CalibratedFrame* frame;
-    const CaptureCamera* camera;
-    StepFrame step;
-    const Toward *view, *lit;
-    std::uint16_t band;
-  };
-  std::vector<LitFrame> frames;
-  for (const CalibratedFrame& f : cal.frames) {
-    if (!f.calibrated || (use && !use(f))) continue;
-    const CaptureLight& light = capture_item(c.lights, f.light, "light");
-    const auto key = std::make_pair(light.kind, f.filter);
-    if (!band_of.count(key)) {
-      band_of.emplace(key, static_cast<std::uint16_t>(store.bands.size()));
-      store.bands.push_back({light.kind, f.filter, f.filter.empty() ? 0.0 : capture_item(c.filters, f.filter, "filter").centre_nm});
-    }
-    const CaptureCamera& camera = capture_item(c.cameras, f.camera, "camera");
-    const StepFrame step = step_frame(c, f.step);
-    if (!cameras.count({f.camera, f.step})) cameras.emplace(std::make_pair(f.camera, f.step), compute_toward(step.point(camera.pose.translation)));
-    if (!lights.count({f.light, f.step})) lights.emplace(std::make_pair(f.light, f.step), compute_toward(step.point(light.position)));
-    frames.push_back({&f, &camera, step, &cameras.at({f.camera, f.step}), &lights.at({f.light, f.step}), band_of.at(key)});
-  }
-  if (frames.empty()) throw InputError("sample store: the calibration holds no lit frame");
+  const LitFrames lit_frames_of = lit_frames(c, cal, use, store.bands);
+  std::vector<Toward> toward;  // per source: the blocking toward it, computed once
+  for (const Eigen::Vector3d& source : lit_frames_of.sources) toward.push_back(compute_toward(source));
 
   // Per texel, every frame that sees it lit: sampled bilinearly where all four pixels are clean.
   // Frame by frame (a spilled frame is read back once per tile), each texel's samples in frame order.
@@ -138,12 +150,12 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   for (std::size_t t = 0; t < texels; ++t) points[t] = point_of(t);
   // Room for a sample from every frame: no regrowth, whose doubling would be the tile's peak.
   std::vector<std::vector<Sample>> per_texel(texels);
-  for (auto& v : per_texel) v.reserve(frames.size());
+  for (auto& v : per_texel) v.reserve(lit_frames_of.frames.size());
   FramePixelBuffer buffer;
-  for (const LitFrame& lf : frames) {
+  for (const LitFrame& lf : lit_frames_of.frames) {
     const CalibratedFrame& f = *lf.frame;
     const FramePixels px = frame_pixels(f, buffer);
-    const Toward &view = *lf.view, &lit = *lf.lit;
+    const Toward &view = toward[lf.view], &lit = toward[lf.light];
     parallel_for(texels, [&](std::size_t b, std::size_t e) {
       for (std::size_t t = b; t < e; ++t) {
         if (!view.clear[t] || !lit.clear[t]) continue;
@@ -154,30 +166,16 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
         const double edge_y = (static_cast<double>(std::min(cy, r.height - 1 - cy)) + 0.5) * r.pitch_mm;
         const Eigen::Vector3d normal(normals[3 * (cy * r.width + cx)], normals[3 * (cy * r.width + cx) + 1], normals[3 * (cy * r.width + cx) + 2]);
         if (!support_on_raster(view.direction[t], normal, view.distance[t] / lf.camera->focal_px, edge_x, edge_y)) continue;
-        const double x = pixel->x() - 0.5, y = pixel->y() - 0.5;
-        const long x0 = static_cast<long>(std::floor(x)), y0 = static_cast<long>(std::floor(y));
-        if (x0 < 0 || y0 < 0 || x0 + 1 >= static_cast<long>(f.width) || y0 + 1 >= static_cast<long>(f.height)) continue;
-        const double fx = x - static_cast<double>(x0), fy = y - static_cast<double>(y0);
-        double value = 0, variance = 0;
-        bool clean = true;
-        for (int j = 0; j < 2 && clean; ++j)
-          for (int i = 0; i < 2 && clean; ++i) {
-            const std::size_t q = static_cast<std::size_t>(y0 + j) * f.width + static_cast<std::size_t>(x0 + i);
-            const double w = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
-            clean = px.flags[q] == 0 || px.flags[q] == 4;  // 4: some exposures dropped, the rest merged
-            value += w * px.value[q], variance += w * w * px.variance[q];
-          }
-        if (!clean || !(variance > 0) || !std::isfinite(variance)) continue;
+        const std::optional<PixelValue> sample = bilinear_pixel(px, f.width, f.height, *pixel);
+        if (!sample) continue;
+        const double value = sample->value, variance = sample->variance;
         const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
         per_texel[t].push_back({lit.direction[t], view.direction[t], static_cast<float>(value * falloff),
                                 static_cast<float>(1.0 / (variance * falloff * falloff)), lf.band});
       }
     });
   }
-  store.offsets.resize(texels + 1, 0);
-  for (std::size_t t = 0; t < texels; ++t) store.offsets[t + 1] = store.offsets[t] + per_texel[t].size();
-  store.samples.reserve(store.offsets.back());
-  for (auto& v : per_texel) store.samples.insert(store.samples.end(), v.begin(), v.end()), std::vector<Sample>().swap(v);  // freed as copied
+  gather_samples(store, per_texel);
   return store;
 }
 

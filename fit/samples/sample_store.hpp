@@ -11,6 +11,7 @@
 
 #include "fit/frames/capture_calibration.hpp"
 #include "fit/geometry/height_from_points.hpp"
+#include "render/device/capture_geometry.hpp"
 
 namespace spax {
 
@@ -31,6 +32,25 @@ struct Sample {
   std::uint16_t band;
 };
 
+// A calibrated lit frame with what a store needs of it, looked up once.
+struct LitFrame {
+  const CalibratedFrame* frame;
+  const CaptureCamera* camera;
+  std::uint16_t band;        // index into the store's bands
+  std::size_t view, light;   // indices into LitFrames::sources: its camera's and its light's centre
+  StepFrame step;
+};
+struct LitFrames {
+  std::vector<LitFrame> frames;
+  // The distinct device points the frames are seen and lit from, in the sample's frame at each
+  // one's turntable step: (camera, step) and (light, step) once each, so visibility toward them
+  // is computed once.
+  std::vector<Eigen::Vector3d> sources;
+};
+// The calibrated lit frames `use` selects (all when empty), in order; a band (light kind, filter)
+// not in `bands` yet is appended to it. InputError when there is none.
+LitFrames lit_frames(const Capture& capture, const CaptureCalibration& calibration, const std::function<bool(const CalibratedFrame&)>& use,
+                     std::vector<SampleBand>& bands);
 // The first band lit by white light (photometric stereo and lobe shapes use it), else band 0.
 std::uint16_t white_band(const std::vector<SampleBand>& bands);
 
@@ -47,6 +67,9 @@ public:
     return {samples.data() + offsets[texel], samples.data() + offsets[texel + 1]};
   }
 };
+
+// Each texel's samples moved into the store's one array (freed as they are copied).
+void gather_samples(SampleStore& store, std::vector<std::vector<Sample>>& per_texel);
 
 // Projects every calibrated lit frame of `calibration` onto `raster`. A sample is kept when the
 // texel faces the camera and the light (by the raster's own normal, with a margin), the camera's

@@ -12,6 +12,7 @@
 #include "fit/frames/capture_calibration.hpp"
 #include "fit/calibration/device_calibration.hpp"
 #include "fit/geometry/geometry_pipeline.hpp"
+#include "fit/scan/object_geometry.hpp"
 #include "fit/share/rank_share.hpp"
 #include "fit/samples/sample_store.hpp"
 #include "fit/svbrdf/svbrdf_fit.hpp"
@@ -46,12 +47,21 @@ struct ScanOptions {
   // Frames for which this is true stay out of the fit; their samples are kept aside (ScanResult::held_out).
   std::function<bool(const CalibratedFrame&)> hold_out;
   std::function<void(const std::string& stage, double fraction)> progress;
+  // A whole object's capture: its shape by fit/scan/object_geometry (these options, with
+  // `calibrate_device`, `geometry` and `share` from above), its appearance fitted on the texels
+  // of the mesh's atlas (fit/samples/object_sample_store); the Ward models only.
+  bool object = false;
+  ObjectGeometryOptions object_geometry;
 };
 
 struct ScanResult {
   Material material;
   std::optional<DeviceCalibration> device;  // when the scan calibrated the device first
+  // For a flat sample the height raster; for an object the cloud, with `raster` a flat one of
+  // the atlas's size and pitch (the material's texels).
   GeometryResult geometry;
+  std::optional<ObjectGeometry> object;  // a whole object's shape (ScanOptions::object)
+  std::size_t surface_texels = 0;        // texels on the surface (an object's atlas has gutters and unused space)
   SvbrdfFitResult fit;  // for the dichromatic and BTF backends, only the flags (the rest zero)
   BtfScanResult btf;    // the BTF backend's measurements
   std::shared_ptr<const SampleStore> store;  // with ScanOptions::keep_store
@@ -67,5 +77,15 @@ struct ScanResult {
 };
 
 ScanResult scan_capture(const Capture& capture, const FrameReader& read, const ScanOptions& options);
+
+// The capture's lit frames calibrated for a scan (pattern pixels dropped: the geometry decoded
+// them; spilled to ScanOptions::scratch_folder when set), the spill's size and the stage's time in `result`.
+CaptureCalibration calibrate_for_scan(const Capture& capture, const FrameReader& read, const ScanOptions& options, ScanResult& result);
+
+// Tiles of whole rows of a width × height texel grid, built on demand by `build` and counted into
+// `result` (samples, the largest tile) the first time each is built; the last one is kept, so a
+// one-tile fit builds it once. `result` must outlive the tiles.
+TiledSamples cached_tiles(std::size_t width, std::size_t height, std::size_t rows_per_tile,
+                          std::function<SampleStore(std::size_t row_begin, std::size_t row_end)> build, ScanResult& result);
 
 }  // namespace spax

@@ -61,6 +61,7 @@ std::size_t dtype_size(Dtype d) {
     case Dtype::F16: return 2;
     case Dtype::U8: return 1;
     case Dtype::U16: return 2;
+    case Dtype::U32: return 4;
   }
   return 1;
 }
@@ -71,12 +72,13 @@ std::string dtype_name(Dtype d) {
     case Dtype::F16: return "f16";
     case Dtype::U8: return "u8";
     case Dtype::U16: return "u16";
+    case Dtype::U32: return "u32";
   }
   return "?";
 }
 
 bool dtype_by_name(std::string_view name, Dtype& d) {
-  for (Dtype c : {Dtype::F32, Dtype::F16, Dtype::U8, Dtype::U16})
+  for (Dtype c : {Dtype::F32, Dtype::F16, Dtype::U8, Dtype::U16, Dtype::U32})
     if (name == dtype_name(c)) return d = c, true;
   return false;
 }

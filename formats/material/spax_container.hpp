@@ -19,7 +19,7 @@ namespace spax {
 
 inline constexpr std::uint16_t kSpaxMajor = SPAX_FORMAT_VERSION_MAJOR, kSpaxMinor = SPAX_FORMAT_VERSION_MINOR;
 
-enum class Dtype : std::uint8_t { F32, F16, U8, U16 };
+enum class Dtype : std::uint8_t { F32, F16, U8, U16, U32 };  // u32: format 1.1 (mesh faces)
 std::size_t dtype_size(Dtype dtype);
 std::string dtype_name(Dtype dtype);
 bool dtype_by_name(std::string_view name, Dtype& dtype);

@@ -17,6 +17,8 @@
 namespace spax {
 namespace {
 
+constexpr std::uint32_t kMeshRowLength = 1024;  // an object's mesh arrays: columns per map row
+
 // Texel-major float channels → tile bytes of the chosen dtype.
 std::vector<std::uint8_t> float_tile(const float* data, std::size_t width, std::size_t channels, const MapInfo& m,
                                      std::uint32_t tx, std::uint32_t ty) {
@@ -127,6 +129,44 @@ std::shared_ptr<const Representation> read_btf_representation(const SpaxReader& 
   }
 }
 
+// An object's mesh (<mesh>, format 1.1), checked as any mesh is (validate_mesh) and its UVs
+// inside the texture.
+TriangleMesh read_mesh(const SpaxReader& reader, const XmlNode& node, std::uint32_t w, std::uint32_t h, const std::string& source) {
+  auto count = [&](const char* key) {
+    const std::string& text = required_attribute(source, node, key);
+    std::size_t v = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size() || v == 0 || v > (std::size_t{1} << 31))
+      throw manifest_error(source, node, std::string("attribute '") + key + "' = '" + text + "' is not a count of 1 to 2^31");
+    return v;
+  };
+  const std::size_t n = count("vertices"), f = count("faces");
+  if (const std::string* texels = node.attribute("texels"); texels && *texels != "uv") throw manifest_error(source, node, "texels must be uv");
+  const auto rows = [](std::size_t c) { return static_cast<std::uint32_t>((c + kMeshRowLength - 1) / kMeshRowLength); };
+  auto vertices = [&](const char* key, std::uint32_t channels) {
+    return read_array(reader, required_attribute(source, node, key), kMeshRowLength, rows(n), channels, source);
+  };
+  TriangleMesh mesh;
+  const BigBuffer<float> p = vertices("positions", 3), nm = vertices("normals", 3), t = vertices("tangents", 3), uv = vertices("uvs", 2);
+  mesh.positions.resize(n), mesh.normals.resize(n), mesh.tangents.resize(n), mesh.uvs.resize(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    mesh.positions[v] = {p[3 * v], p[3 * v + 1], p[3 * v + 2]};
+    mesh.normals[v] = {nm[3 * v], nm[3 * v + 1], nm[3 * v + 2]};
+    mesh.tangents[v] = {t[3 * v], t[3 * v + 1], t[3 * v + 2]};
+    mesh.uvs[v] = {uv[2 * v], uv[2 * v + 1]};
+    if (!(mesh.uvs[v].minCoeff() >= 0 && mesh.uvs[v].maxCoeff() <= 1))
+      throw InputError(source + ": mesh vertex " + std::to_string(v) + ": its UV lies outside the " + std::to_string(w) + " x " + std::to_string(h) + " texture");
+  }
+  const MapInfo& faces = reader.map(required_attribute(source, node, "indices"));
+  if (faces.width != kMeshRowLength || faces.height != rows(f) || faces.channels != 3 || faces.dtype != Dtype::U32)
+    throw InputError(source + ": map '" + faces.name + "' must be u32, 3 channels, " + std::to_string(kMeshRowLength) + " x " + std::to_string(rows(f)));
+  const std::vector<std::uint8_t> bytes = reader.read_map(faces);
+  mesh.faces.resize(f);
+  for (std::size_t i = 0; i < f; ++i) std::memcpy(mesh.faces[i].data(), &bytes[12 * i], 12);
+  validate_mesh(mesh, source + ": mesh");
+  return mesh;
+}
+
 }  // namespace
 
 std::string spax_version_string() { return "spax " SPAX_VERSION_STRING; }
@@ -204,6 +244,36 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
     add_floats(a.name, a.values.data(), 1, Dtype::F32, a.meaning);
   }
 
+  // A whole object's mesh (format 1.1): vertex arrays and faces as maps of kMeshRowLength
+  // columns, the last row padded with zeros, the counts in <mesh>.
+  const TriangleMesh* mesh = material.mesh.get();
+  if (mesh) {
+    const std::size_t n = mesh->positions.size(), f = mesh->faces.size();
+    if (mesh->normals.size() != n || mesh->tangents.size() != n || mesh->uvs.size() != n)
+      throw std::invalid_argument("write_spax: an object's mesh needs a normal, a tangent and a UV per vertex");
+    auto rows = [](std::size_t count) { return static_cast<std::uint32_t>((count + kMeshRowLength - 1) / kMeshRowLength); };
+    auto vertex_map = [&](const std::string& name, const float* data, std::uint32_t channels, const std::string& meaning) {
+      std::vector<float> padded(std::size_t(rows(n)) * kMeshRowLength * channels, 0.0f);
+      std::copy(data, data + n * channels, padded.begin());
+      add_array(name, padded.data(), kMeshRowLength, rows(n), channels, Dtype::F32, meaning);
+    };
+    vertex_map("mesh_positions", mesh->positions.front().data(), 3, "vertex positions x, y, z, mm");
+    vertex_map("mesh_normals", mesh->normals.front().data(), 3, "vertex normals (unit)");
+    vertex_map("mesh_tangents", mesh->tangents.front().data(), 3, "vertex tangents (unit, perpendicular to the normal): the anisotropy reference, phi = 0");
+    vertex_map("mesh_uvs", mesh->uvs.front().data(), 2, "vertex UVs: texel (x, y) at (x / (width - 1), y / (height - 1))");
+    MapInfo m{"mesh_faces", "triangle vertex indices, counter-clockwise seen from outside", Dtype::U32, kMeshRowLength, rows(f), 3, options.tile, {}};
+    writer.add_map(m, [&](std::uint32_t tx, std::uint32_t ty) {
+      std::vector<std::uint8_t> out(m.tile_bytes(tx, ty), 0);
+      std::size_t k = 0;
+      for (std::size_t y = 0; y < m.tile_height(ty); ++y)
+        for (std::size_t x = 0; x < m.tile_width(tx); ++x, k += 12) {
+          const std::size_t face = (ty * std::size_t(m.tile) + y) * kMeshRowLength + tx * std::size_t(m.tile) + x;
+          if (face < f) std::memcpy(&out[k], mesh->faces[face].data(), 12);
+        }
+      return out;
+    });
+  }
+
   bool anisotropic = false;
   for (std::size_t t = 0; svbrdf && t < std::size_t(w) * h && !anisotropic; ++t) anisotropic = svbrdf->alpha_x[t] != svbrdf->alpha_y[t];
   const WavelengthGrid& g = material.primary().grid();
@@ -214,6 +284,9 @@ void write_spax(const std::filesystem::path& path, const Material& material, con
   x += "    <units length=\"mm\" wavelength=\"nm\" reflectance=\"factor\" angle=\"rad\"/>\n";
   x += "    <grid start_nm=\"" + detail::shortest_number(g.start) + "\" step_nm=\"" + detail::shortest_number(g.step) + "\" count=\"" + std::to_string(g.count) + "\"/>\n";
   x += "    <heightfield map=\"height\" pitch_mm=\"" + detail::shortest_number(hf.pitch()) + "\"/>\n";
+  if (mesh)
+    x += "    <mesh vertices=\"" + std::to_string(mesh->positions.size()) + "\" faces=\"" + std::to_string(mesh->faces.size()) +
+         "\" positions=\"mesh_positions\" normals=\"mesh_normals\" tangents=\"mesh_tangents\" uvs=\"mesh_uvs\" indices=\"mesh_faces\" texels=\"uv\"/>\n";
   if (svbrdf) {
     x += "    <representation type=\"svbrdf\">\n      <diffuse model=\"lambert\" color=\"kd\"/>\n";
     x += "      <specular model=\"ward\" variant=\"" + ward_variant_name(svbrdf->variant()) + "\" fresnel=\"" +
@@ -375,6 +448,7 @@ Material read_spax(const std::filesystem::path& path) {
                          std::to_string(m.regions[t]) + ", but only " + std::to_string(m.region_names.size()) + " are listed");
     }
   }
+  if (const XmlNode* mesh = material_node.child("mesh")) m.mesh = std::make_shared<const TriangleMesh>(read_mesh(reader, *mesh, w, h, source));
   if (const XmlNode* auxiliary = material_node.child("auxiliary"))
     for (const XmlNode* e : auxiliary->children_named("entry")) {
       const MapInfo& info = reader.map(required(*e, "map"));

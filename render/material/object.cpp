@@ -22,4 +22,14 @@ void validate_object(const Object& object) {
   }
 }
 
+Object object_of(const Material& material) {
+  if (!material.mesh) throw InputError("material '" + material.name + "' is a flat sample, not an object (it has no mesh)");
+  Object o;
+  o.name = material.name, o.mesh = material.mesh, o.appearance = material.representations.front();
+  o.texels = Object::Texels::Uv;
+  o.texel_regions = material.regions, o.region_names = material.region_names, o.metadata = material.metadata;
+  validate_object(o);
+  return o;
+}
+
 }  // namespace spax

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/material/material.hpp"
 #include "render/material/representation.hpp"
 #include "render/surface/triangle_mesh.hpp"
 
@@ -28,5 +29,9 @@ struct Object {
 // appearance whose width is not the region count or whose height is not 1, a Uv appearance on a
 // mesh without UVs, an invalid mesh (validate_mesh).
 void validate_object(const Object& object);
+
+// A scanned object's material (Material::mesh set) as an Object: its primary representation over
+// the mesh's UVs, its texel regions and metadata. InputError for a material without a mesh.
+Object object_of(const Material& material);
 
 }  // namespace spax

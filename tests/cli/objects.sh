@@ -191,4 +191,43 @@ expect_error 2 "projector position 2: its rays met a camera's at [0-9]* points" 
 [ -e "$T/m0.ply" ] || [ -e "$T/m0.json" ] && fail "a refused geometry left an output"
 [ -e "$T/m0.ply" ] && fail "a refused geometry left an output"
 [ -e "$T/big" ] || [ -e "$T/flat" ] || [ -e "$T/x" ] && fail "a refused simulation left an output"
+# A whole object scanned: its shape as spax geometry measures it, its appearance fitted on the
+# atlas's texels from samples whose visibility the mesh decides, stored with the mesh (.spax 1.1).
+"$SPAX" simulate --device builtin:dome --material builtin:vase --material-resolution 128 --resolution 96 --cameras 10 --exposures 2 --filters 3 \
+  --projector 128x96 --projector-positions 3 --quiet -o "$T/dscan" || fail "simulate an object to scan"
+grep -q 'white_e_per_s="2e+06"' "$T/dscan/manifest.xml" || fail "the dome's manifest has no radiometric calibration (white_e_per_s)"
+"$SPAX" scan "$T/dscan" -o "$T/vase.spax" --report "$T/vscan.json" --quiet || fail "scan of an object"
+json_check "$T/vscan.json" 'j["object"]["mesh"]["closed"] and j["object"]["surface_texels"] > 1000 and len(j["bands"]) == 4 and j["bands"][0] == "white"'
+# At 96² the foot's underside, the inside and the texels next to the handle stay unseen (0.44 of
+# the surface here; 0.26 at the dome's default 160²).
+json_check "$T/vscan.json" 'j["object"]["unseen_surface_texels"] < 0.5 * j["object"]["surface_texels"] and j["fit"]["fitted"] > 0.4 * j["object"]["surface_texels"]'
+json_check "$T/vscan.json" 'j["fit"]["median_rel_residual"] < 0.25 and j["width"] == j["object"]["atlas"]["width"]'
+"$SPAX" info "$T/vase.spax" --json >"$T/vinfo.json" || fail "spax info of an object"
+json_check "$T/vinfo.json" 'j["version"] == "1.1" and int(j["mesh"]["faces"]) > 10000'
+# The scan renders where the truth does (each framed by its own box) and about as bright (Y of
+# the pixels both cover, median ratio), and the spec's own reader finds a mesh that fits its maps.
+"$SPAX" render "$T/vase.spax" --illuminant D65 --size 128x128 --spp 1 -o "$T/vscan.exr" --quiet || fail "render a scanned object"
+"$SPAX" render builtin:vase --resolution 128 --illuminant D65 --size 128x128 --spp 1 -o "$T/vtruth.exr" --quiet || fail "render the true vase"
+"$PY" - "$T/vscan.exr" "$T/vtruth.exr" "$T/vase.spax" "$(dirname "$0")/../format_spec" <<'PY' || fail "the scanned vase"
+import sys, numpy as np, OpenImageIO as oiio
+scan, truth = (oiio.ImageBuf(p).get_pixels(oiio.FLOAT)[..., 1] for p in sys.argv[1:3])
+a, b = scan > 0, truth > 0
+iou = (a & b).sum() / (a | b).sum(); assert iou > 0.75, iou
+both = a & b
+ratio = np.median(scan[both] / truth[both]); assert abs(ratio - 1) < 0.35, ratio
+sys.path.insert(0, sys.argv[4])
+from spec_reader import read_spax
+root, maps = read_spax(sys.argv[3])
+mesh = root.find("material").find("mesh")
+n, f = int(mesh.get("vertices")), int(mesh.get("faces"))
+faces = maps[mesh.get("indices")].reshape(-1, 3)[:f]; uv = maps[mesh.get("uvs")].reshape(-1, 2)[:n]
+normals = maps[mesh.get("normals")].reshape(-1, 3)[:n]; tangents = maps[mesh.get("tangents")].reshape(-1, 3)[:n]
+assert faces.max() < n and uv.min() >= 0 and uv.max() <= 1, (faces.max(), n)
+assert np.abs(np.linalg.norm(normals, axis=1) - 1).max() < 1e-4 and np.abs((normals * tangents).sum(1)).max() < 1e-4
+assert maps["kd"].shape[:2] == maps["height"].shape[:2] and not maps["height"].any()
+PY
+expect_error 2 "vase.spax: a scanned object .its texels lie on a mesh.: spax export takes flat materials so far" -- "$SPAX" export "$T/vase.spax" --to gltf -o "$T/x.gltf"
+expect_error 2 "a scanned object .its texels lie on a mesh.: spax view takes flat materials" -- "$SPAX" view "$T/vase.spax" -o "$T/x"
+expect_error 2 "a whole object is fitted with the Ward models only so far" -- "$SPAX" scan "$T/dscan" --model blinn-phong -o "$T/x.spax"
+[ -e "$T/x.gltf" ] || [ -e "$T/x.spax" ] || [ -e "$T/x" ] && fail "a refused command left an output"
 finish

@@ -11,7 +11,7 @@ import numpy as np
 import zstandard
 
 MAGIC = b"\x89SPAX\r\n\x1a"
-DTYPES = {"f32": "<f4", "f16": "<f2", "u8": "u1", "u16": "<u2"}
+DTYPES = {"f32": "<f4", "f16": "<f2", "u8": "u1", "u16": "<u2", "u32": "<u4"}
 
 
 def _chunk(data, table_offset, index):

@@ -1,0 +1,115 @@
+#include "fit/samples/object_sample_store.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "fit/samples/pixel_sample.hpp"
+#include "spectral/error.hpp"
+#include "spectral/parallel.hpp"
+
+namespace spax {
+
+AtlasSurface atlas_surface(const TextureAtlas& atlas) {
+  const TriangleMesh& mesh = atlas.mesh;
+  if (mesh.normals.size() != mesh.positions.size() || mesh.tangents.size() != mesh.positions.size())
+    throw std::invalid_argument("atlas_surface: the atlas mesh needs normals and tangents");
+  AtlasSurface s;
+  s.width = atlas.width, s.height = atlas.height, s.pitch_mm = atlas.pitch_mm;
+  const std::vector<AtlasTexel> texels = atlas_texels(atlas);
+  s.point.assign(texels.size(), Eigen::Vector3d::Zero());
+  s.frame.assign(texels.size(), LocalFrame::from_normal(Vec3::UnitZ()));
+  s.on_surface.assign(texels.size(), 0);
+  for (std::size_t i = 0; i < texels.size(); ++i) {
+    const AtlasTexel& t = texels[i];
+    if (t.face == UINT32_MAX) continue;
+    const auto& face = mesh.faces[t.face];
+    s.point[i] = interpolate(mesh.positions, face, t.b1, t.b2).cast<double>();
+    const Vec3 normal = interpolate(mesh.normals, face, t.b1, t.b2).cast<double>();
+    if (!(normal.norm() > 1e-9)) continue;
+    s.frame[i] = LocalFrame::from_normal(normal.normalized(), interpolate(mesh.tangents, face, t.b1, t.b2).cast<double>());
+    s.on_surface[i] = 1;
+  }
+  return s;
+}
+
+AtlasSurface atlas_surface(const TriangleMesh& mesh, std::size_t width, std::size_t height, double pitch_mm) {
+  TextureAtlas atlas;
+  atlas.mesh = mesh, atlas.width = static_cast<std::uint32_t>(width), atlas.height = static_cast<std::uint32_t>(height), atlas.pitch_mm = pitch_mm;
+  atlas.face_chart.assign(mesh.faces.size(), 0);  // one chart: no overlaps to count
+  return atlas_surface(atlas);
+}
+
+SampleStore build_object_sample_store(const Capture& c, const CaptureCalibration& cal, const MeshRayCaster& mesh, const AtlasSurface& s,
+                                      const std::function<bool(const CalibratedFrame&)>& use, std::size_t row_begin, std::size_t row_end,
+                                      const ObjectSampleOptions& o) {
+  row_end = std::min(row_end, s.height);
+  if (row_begin >= row_end) throw std::invalid_argument("build_object_sample_store: an empty row range");
+  const std::size_t first = row_begin * s.width, texels = (row_end - row_begin) * s.width;
+  const double tolerance = o.depth_tolerance_mm > 0 ? o.depth_tolerance_mm : 0.5 * s.pitch_mm;
+  const double margin = o.margin_mm > 0 ? o.margin_mm : 1.5 * s.pitch_mm;
+  // Per texel of the tile, toward one device point: clear or not, the direction in the texel's
+  // frame, the distance.
+  struct Toward {
+    std::vector<char> clear;
+    std::vector<Eigen::Vector3f> local;
+    std::vector<float> distance;
+  };
+  auto compute_toward = [&](const Eigen::Vector3d& source) {
+    Toward to{std::vector<char>(texels, 0), std::vector<Eigen::Vector3f>(texels), std::vector<float>(texels)};
+    parallel_for(texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) {
+        const std::size_t i = first + t;
+        if (!s.on_surface[i]) continue;
+        const LocalFrame& f = s.frame[i];
+        const Eigen::Vector3d d = source - s.point[i];
+        const double distance = d.norm();
+        const Eigen::Vector3d w = d / distance;
+        to.local[t] = f.to_local(w).cast<float>(), to.distance[t] = static_cast<float>(distance);
+        if (w.dot(f.normal) < o.facing) continue;
+        const Eigen::Vector3d lift = tolerance * f.normal;
+        const Eigen::Vector3d around[5] = {Eigen::Vector3d::Zero(), margin * f.tangent, -margin * f.tangent, margin * f.bitangent, -margin * f.bitangent};
+        bool clear = true;
+        for (int k = 0; k < 5 && clear; ++k) {
+          const Eigen::Vector3d origin = s.point[i] + lift + around[k];
+          const Eigen::Vector3d to_source = source - origin;
+          const double reach = to_source.norm();
+          clear = !mesh.occluded({origin, to_source / reach}, 0.0, reach);
+        }
+        to.clear[t] = clear;
+      }
+    });
+    return to;
+  };
+
+  SampleStore store;
+  store.width = s.width, store.height = row_end - row_begin;
+  const LitFrames frames = lit_frames(c, cal, use, store.bands);
+  std::vector<Toward> toward;  // per source: clear or not, computed once
+  for (const Eigen::Vector3d& source : frames.sources) toward.push_back(compute_toward(source));
+  std::vector<std::vector<Sample>> per_texel(texels);
+  for (auto& v : per_texel) v.reserve(frames.frames.size() / 4);  // a texel of an object faces about a quarter of the views and lights
+  FramePixelBuffer buffer;
+  for (const LitFrame& lf : frames.frames) {
+    const CalibratedFrame& f = *lf.frame;
+    const FramePixels px = frame_pixels(f, buffer);
+    const Toward &view = toward[lf.view], &lit = toward[lf.light];
+    parallel_for(texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) {
+        if (!view.clear[t] || !lit.clear[t]) continue;
+        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, s.point[first + t], lf.step);
+        if (!pixel) continue;
+        const std::optional<PixelValue> sample = bilinear_pixel(px, f.width, f.height, *pixel);
+        if (!sample) continue;
+        const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
+        per_texel[t].push_back({lit.local[t], view.local[t], static_cast<float>(sample->value * falloff),
+                                static_cast<float>(1.0 / (sample->variance * falloff * falloff)), lf.band});
+      }
+    });
+  }
+  gather_samples(store, per_texel);
+  return store;
+}
+
+}  // namespace spax

@@ -1,0 +1,35 @@
+// A scanned object against the object it was simulated from, texel by texel: each fitted atlas
+// texel's surface point found on the true mesh (its closest point), and there the true region's
+// appearance compared with the texel's: the shading normal, the lobe's roughness, the anisotropy
+// axis (where the truth is anisotropic: the vase's brushed rim) and the diffuse colour.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "render/material/material.hpp"
+#include "render/material/object.hpp"
+
+namespace spax {
+
+struct ObjectRecovery {
+  struct Part {
+    std::string name;          // a region of the truth, or "all"
+    std::size_t texels = 0;    // fitted texels whose point lies within `reach_mm` of it
+    double normal_deg_median = 0;
+    double alpha_rel_median = 0;  // |α_fit / α_true − 1| of both axes, where the truth has a lobe (mean ks > 0.05)
+    double phi_deg_median = 0;    // the anisotropy axis, where the truth's αy / αx > 1.5 (0 where none)
+    double kd_de00_median = 0, kd_de00_mean = 0;  // CIEDE2000 of kd under D65 (CIE 1931)
+    std::size_t specular_texels = 0, anisotropic_texels = 0;
+  };
+  Part all;
+  std::vector<Part> regions;
+  double reach_mm = 0;
+  std::size_t far_texels = 0;  // fitted texels farther than reach_mm from the truth (left out)
+};
+
+// `scan`: a scanned object (Material::mesh, a Lambert + Ward representation and its fit_flag
+// map); `truth`: a per-region Lambert + Ward object (builtin:vase, a mesh with region models).
+// Texels within `reach_mm` of the true surface count (≤ 0: two texels). InputError otherwise.
+ObjectRecovery compare_object(const Material& scan, const Object& truth, double reach_mm = 0);
+
+}  // namespace spax
