@@ -2,15 +2,19 @@
 // no sample sees through the mesh (checked by brute-force ray-triangle tests, not Embree), texels
 // behind the handle take nothing from the cameras the handle hides them from but are sampled by
 // the others, directions are the true ones in each texel's frame, and the tangent field
-// (tangents_around_axis) runs around the vase and agrees across the atlas's seams.
+// (tangents_around_axis) runs around the vase and agrees across the atlas's seams; the comparison
+// of a scanned object with its truth scores an exact scan zero and a known error as made.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
 #include "fit/atlas/texture_atlas.hpp"
 #include "fit/samples/object_sample_store.hpp"
+#include "fit/scan/object_comparison.hpp"
+#include "render/material/svbrdf_ward.hpp"
 #include "render/device/dome.hpp"
 #include "render/material/builtin_objects.hpp"
 #include "render/surface/tangent_field.hpp"
@@ -205,4 +209,51 @@ TEST_CASE("tangent field: around the vase's axis like the built-in one, and cont
   INFO(pairs << " texel pairs across seams; " << jumps << " whose tangents turn more than the circumference does (+3 degrees); " << off_field << " of " << on.size() << " texels off the field");
   CHECK(pairs > 50);
   CHECK(jumps <= pairs / 100);
+}
+
+TEST_CASE("object comparison: a scan that is the truth on its own atlas scores zero; a tilt and a turn are measured as made") {
+  BuiltinObjectOptions bo;
+  bo.resolution = 64;
+  const Object truth = builtin_object("vase", bo);
+  AtlasOptions ao;
+  ao.pitch_mm = 1.5;
+  const TextureAtlas atlas = build_atlas(*truth.mesh, ao);
+  const std::vector<AtlasTexel> texels = atlas_texels(atlas);
+  const auto& rep = dynamic_cast<const SvbrdfWard&>(*truth.appearance);
+  const std::size_t n = texels.size(), bands = rep.grid().count;
+  auto scan_with = [&](double tilt_deg, double turn_deg) {
+    SvbrdfWard::Maps maps;
+    maps.kd.resize(n * bands), maps.ks.resize(n * bands), maps.alpha_x.resize(n), maps.alpha_y.resize(n), maps.phi.resize(n), maps.f0.resize(n), maps.normal.resize(n);
+    Material m;
+    AuxiliaryMap flags{"fit_flag", "", std::vector<float>(n, 2.0f)};
+    const double tilt = tilt_deg * M_PI / 180;
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::size_t region = texels[t].face == UINT32_MAX ? 0 : atlas.mesh.face_region[texels[t].face];
+      for (std::size_t k = 0; k < bands; ++k) maps.kd[t * bands + k] = rep.basis(region, 0, 0)[k], maps.ks[t * bands + k] = rep.basis(region, 0, 1)[k];
+      maps.alpha_x[t] = rep.alpha_x[region], maps.alpha_y[t] = rep.alpha_y[region], maps.f0[t] = rep.f0[region];
+      maps.phi[t] = static_cast<float>(rep.phi[region] + turn_deg * M_PI / 180);
+      maps.normal[t] = Eigen::Vector3f(0, static_cast<float>(std::sin(tilt)), static_cast<float>(std::cos(tilt)));
+      if (texels[t].face != UINT32_MAX) flags.values[t] = 0;
+    }
+    m.name = "ideal scan";
+    m.heightfield = Heightfield(atlas.width, atlas.height, atlas.pitch_mm, std::vector<float>(n, 0.0f));
+    m.representations.push_back(std::make_shared<SvbrdfWard>(atlas.width, atlas.height, rep.grid(), rep.variant(), rep.fresnel(), std::move(maps)));
+    m.auxiliary.push_back(std::move(flags));
+    m.mesh = std::make_shared<TriangleMesh>(atlas.mesh);
+    return m;
+  };
+  const ObjectRecovery same = compare_object(scan_with(0, 0), truth);
+  CHECK(same.far_texels == 0);
+  CHECK(same.all.texels > 5000);
+  CHECK(same.all.normal_deg_median < 0.05);
+  CHECK(same.all.kd_de00_mean < 1e-3);
+  CHECK(same.all.alpha_rel_median < 1e-6);
+  const auto rim = std::find_if(same.regions.begin(), same.regions.end(), [](const ObjectRecovery::Part& p) { return p.name == "rim"; });
+  REQUIRE(rim != same.regions.end());
+  CHECK(rim->anisotropic_texels == rim->texels);
+  CHECK(rim->phi_deg_median < 0.1);
+  const ObjectRecovery off = compare_object(scan_with(3, 10), truth);
+  CHECK(off.all.normal_deg_median == Approx(3).margin(0.05));
+  const auto rim_off = std::find_if(off.regions.begin(), off.regions.end(), [](const ObjectRecovery::Part& p) { return p.name == "rim"; });
+  CHECK(rim_off->phi_deg_median == Approx(10).margin(0.5));
 }
