@@ -57,7 +57,9 @@ int run_export(const std::vector<std::string>& argv) {
   options.illuminant = args.get_or("--illuminant", "D65");
   illuminant_by_name(options.illuminant);  // an unknown name fails here, before the material is read
   Material material = load_material(args.positional()[0], args);
-  require_flat(material, args.positional()[0], "spax export");
+  // glTF carries each vertex's tangent; the others take the frame of normal maps and lobe axes from
+  // the mesh's u direction, which an atlas's charts turn every which way.
+  if (target != "gltf") require_flat(material, args.positional()[0], "spax export --to " + target + " (its normal maps and lobe axes would follow the atlas's u; glTF carries the tangents)");
   if (args.flag("--approximate")) material = nearest_svbrdf(material);
   const ExportReport r = exporter->second(out, material, options);
   if (!args.flag("--quiet")) {

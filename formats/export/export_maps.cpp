@@ -106,8 +106,14 @@ void write_normal_map_exr(const std::filesystem::path& path, const ExportMaps& m
   write_colour_exr(path, maps, [&](std::size_t t) { return Eigen::Vector3f(0.5f * maps.normal[t].array() + 0.5f); });
 }
 
+GridMesh export_mesh(const Material& material, bool v_down) {
+  if (material.mesh) return object_grid_mesh(*material.mesh, material.heightfield.width(), material.heightfield.height(), v_down);
+  return grid_mesh(material.heightfield, v_down);
+}
+
 void write_mesh_ply(const std::filesystem::path& folder, const Material& material) {
-  write_file_atomically(folder / "mesh.ply", grid_mesh_ply(grid_mesh(material.heightfield, false), "spax " SPAX_VERSION_STRING " heightfield of " + material.name + ", metres, z up"));
+  write_file_atomically(folder / "mesh.ply", grid_mesh_ply(export_mesh(material, false), "spax " SPAX_VERSION_STRING " " + std::string(material.mesh ? "object" : "heightfield") +
+                                                                                             " of " + material.name + ", metres, z up"));
 }
 
 std::pair<double, double> axis_aligned_alpha(double ax, double ay, double phi) {

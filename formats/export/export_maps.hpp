@@ -2,6 +2,7 @@
 // SVBRDF, per texel: kd and ks as linear sRGB under one illuminant, each Ward lobe's GGX fit
 // (render/brdf/ward_ggx_fit.hpp) and the lobe's axes; with the fit's error over the texels.
 #pragma once
+#include "formats/geometry/grid_mesh.hpp"
 #include <filesystem>
 #include <functional>
 #include <utility>
@@ -71,7 +72,10 @@ void write_texture_exr(const std::filesystem::path& path, const ExportMaps& maps
 void write_colour_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::function<Eigen::Vector3f(std::size_t texel)>& colour);
 void write_scalar_exr(const std::filesystem::path& path, const ExportMaps& maps, const std::function<float(std::size_t texel)>& value);
 void write_normal_map_exr(const std::filesystem::path& path, const ExportMaps& maps);
-// The heightfield as mesh.ply (render/grid_mesh.hpp, UV v up the tile) in `folder`.
+// The material's surface as an export's mesh (formats/geometry/grid_mesh.hpp): the heightfield's
+// grid, or a scanned object's mesh.
+GridMesh export_mesh(const Material& material, bool v_down);
+// That mesh as mesh.ply (UV v up the image) in `folder`.
 void write_mesh_ply(const std::filesystem::path& folder, const Material& material);
 
 // For targets whose lobe axes follow the mesh's u and v: the widths of a lobe with αx along φ

@@ -5,7 +5,6 @@
 
 #include "formats/base/atomic_file.hpp"
 #include "formats/export/export_maps.hpp"
-#include "formats/geometry/grid_mesh.hpp"
 #include "formats/images/image_output.hpp"
 #include "formats/base/json.hpp"
 #include "spax/version.hpp"
@@ -34,7 +33,6 @@ struct Textures {
 
 ExportReport export_gltf(const std::filesystem::path& dir, const Material& material, const ExportOptions& options) {
   const SvbrdfWard* s = &exportable_svbrdf(material, dir, "glTF");
-  const Heightfield& hf = material.heightfield;
   const std::size_t w = s->width(), h = s->height(), n = w * h;
   AtomicFolder folder(dir);  // refuses an existing DIR before any work; nothing appears there unless all is written
   const RgbSpace& srgb = RgbSpace::by_name("srgb");
@@ -66,15 +64,16 @@ ExportReport export_gltf(const std::filesystem::path& dir, const Material& mater
     tex.anisotropy[3 * p + 2] = byte(strength);
   }
 
-  // The displaced grid, turned from spax's frame (z up) to glTF's (Y up): a rotation, so the
-  // tangents' handedness carries over.
-  GridMesh mesh = grid_mesh(hf, true);
+  // The displaced grid (or the object's mesh), turned from spax's frame (z up) to glTF's (Y up):
+  // a rotation, so the tangents' handedness carries over.
+  GridMesh mesh = export_mesh(material, true);
+  const std::size_t nv = mesh.vertices;
   auto turn = [](float* v) {
     const float y = v[1];
     v[1] = v[2], v[2] = -y;
   };
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
-  for (std::size_t t = 0; t < n; ++t) {
+  for (std::size_t t = 0; t < nv; ++t) {
     turn(&mesh.positions[3 * t]), turn(&mesh.normals[3 * t]), turn(&mesh.tangents[4 * t]);
     const Eigen::Vector3f q(mesh.positions[3 * t], mesh.positions[3 * t + 1], mesh.positions[3 * t + 2]);
     lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
@@ -82,11 +81,11 @@ ExportReport export_gltf(const std::filesystem::path& dir, const Material& mater
   const std::vector<std::uint32_t>& indices = mesh.indices;
   const char* images[5] = {"base_colour.png", "metallic_roughness.png", "normal.png", "specular.png", "anisotropy.png"};
   std::string bin;
-  const std::size_t offsets[5] = {0, 12 * n, 24 * n, 40 * n, 48 * n};
+  const std::size_t offsets[5] = {0, 12 * nv, 24 * nv, 40 * nv, 48 * nv};
   append(bin, mesh.positions), append(bin, mesh.normals), append(bin, mesh.tangents), append(bin, mesh.uvs), append(bin, indices);
 
   ExportReport report = lobe_report(maps);
-  report.vertices = n, report.triangles = indices.size() / 3;
+  report.vertices = nv, report.triangles = indices.size() / 3;
   report.files = {"material.gltf", "material.bin", images[0], images[1], images[2], images[3], images[4]};
 
   Json j;
@@ -107,7 +106,7 @@ ExportReport export_gltf(const std::filesystem::path& dir, const Material& mater
   j.key("scene").value(0);
   j.key("scenes").begin_array().begin_object().key("nodes").begin_array().value(0).end_array().end_object().end_array();
   j.key("nodes").begin_array().begin_object().key("name").value(material.name).key("mesh").value(0).end_object().end_array();
-  j.key("meshes").begin_array().begin_object().key("name").value("heightfield").key("primitives").begin_array().begin_object();
+  j.key("meshes").begin_array().begin_object().key("name").value(material.mesh ? "object" : "heightfield").key("primitives").begin_array().begin_object();
   j.key("attributes").begin_object().key("POSITION").value(0).key("NORMAL").value(1).key("TANGENT").value(2).key("TEXCOORD_0").value(3).end_object();
   j.key("indices").value(4).key("material").value(0).key("mode").value(4);
   j.end_object().end_array().end_object().end_array();
@@ -123,7 +122,7 @@ ExportReport export_gltf(const std::filesystem::path& dir, const Material& mater
   const char* types[5] = {"VEC3", "VEC3", "VEC4", "VEC2", "SCALAR"};
   for (int v = 0; v < 5; ++v) {
     j.begin_object().key("bufferView").value(v).key("componentType").value(v < 4 ? kFloat : kUnsignedInt);
-    j.key("count").value(static_cast<double>(v < 4 ? n : indices.size())).key("type").value(types[v]);
+    j.key("count").value(static_cast<double>(v < 4 ? nv : indices.size())).key("type").value(types[v]);
     if (v == 0) {
       const double mn[3] = {lo.x(), lo.y(), lo.z()}, mx[3] = {hi.x(), hi.y(), hi.z()};
       j.key("min").numbers(mn, 3).key("max").numbers(mx, 3);

@@ -31,6 +31,27 @@ GridMesh grid_mesh(const Heightfield& hf, bool v_down) {
   return m;
 }
 
+GridMesh object_grid_mesh(const TriangleMesh& mesh, std::size_t width, std::size_t height, bool v_down) {
+  const std::size_t n = mesh.positions.size();
+  GridMesh m;
+  m.vertices = n;
+  m.positions.resize(3 * n), m.normals.resize(3 * n), m.tangents.resize(4 * n), m.uvs.resize(2 * n);
+  constexpr double kMetresPerMm = 1e-3;
+  for (std::size_t v = 0; v < n; ++v) {
+    const LocalFrame frame = LocalFrame::from_normal(mesh.normals[v].cast<double>().normalized(), mesh.tangents[v].cast<double>());
+    for (int c = 0; c < 3; ++c)
+      m.positions[3 * v + c] = static_cast<float>(mesh.positions[v][c] * kMetresPerMm), m.normals[3 * v + c] = static_cast<float>(frame.normal[c]),
+      m.tangents[4 * v + c] = static_cast<float>(frame.tangent[c]);
+    m.tangents[4 * v + 3] = 1;
+    const double x = mesh.uvs[v].x() * static_cast<double>(width - 1), y = mesh.uvs[v].y() * static_cast<double>(height - 1);
+    const double up = (y + 0.5) / static_cast<double>(height);
+    m.uvs[2 * v] = static_cast<float>((x + 0.5) / static_cast<double>(width)), m.uvs[2 * v + 1] = static_cast<float>(v_down ? 1 - up : up);
+  }
+  m.indices.reserve(3 * mesh.faces.size());
+  for (const auto& f : mesh.faces) m.indices.insert(m.indices.end(), f.begin(), f.end());
+  return m;
+}
+
 std::string grid_mesh_ply(const GridMesh& m, const std::string& comment) {
   const std::size_t faces = m.indices.size() / 3;
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment " + comment + "\nelement vertex " + std::to_string(m.vertices) +

@@ -1,4 +1,4 @@
-// The heightfield as a triangle mesh for exports: a vertex per sample, centred on the tile, in
+// The heightfield (or a scanned object's mesh) as a triangle mesh for exports: a vertex per sample, centred on the tile, in
 // metres, in spax's frame (z up), with the smooth normals, spax's reference tangents (the frame
 // its normal maps and anisotropy angles are in) and UVs at the texel centres; and as binary PLY.
 #pragma once
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/surface/heightfield.hpp"
+#include "render/surface/triangle_mesh.hpp"
 
 namespace spax {
 
@@ -19,6 +20,10 @@ struct GridMesh {
 
 // UV v runs up the tile (OBJ, PLY, Mitsuba, pbrt), or down it with v_down (glTF's top-left origin).
 GridMesh grid_mesh(const Heightfield& heightfield, bool v_down);
+// A scanned object's mesh (mm, with normals, tangents and spax's UVs over a width × height
+// texture) the same way: metres, its frame (the tangent projected ⊥ the normal, handedness +1),
+// UVs moved to the exported images' texel centres (spax puts texel x at u = x / (width − 1)).
+GridMesh object_grid_mesh(const TriangleMesh& mesh, std::size_t width, std::size_t height, bool v_down);
 
 // Binary little-endian PLY: float x y z nx ny nz u v per vertex, triangles as uchar/uint lists.
 std::string grid_mesh_ply(const GridMesh& mesh, const std::string& comment);

@@ -226,8 +226,34 @@ assert faces.max() < n and uv.min() >= 0 and uv.max() <= 1, (faces.max(), n)
 assert np.abs(np.linalg.norm(normals, axis=1) - 1).max() < 1e-4 and np.abs((normals * tangents).sum(1)).max() < 1e-4
 assert maps["kd"].shape[:2] == maps["height"].shape[:2] and not maps["height"].any()
 PY
-expect_error 2 "vase.spax: a scanned object .its texels lie on a mesh.: spax export takes flat materials so far" -- "$SPAX" export "$T/vase.spax" --to gltf -o "$T/x.gltf"
+# Exported with its mesh to glTF (the Khronos validator finds nothing; positions are the .spax
+# mesh's in metres, Y up; UVs its texels' centres in the images, v down; the same faces).
+"$SPAX" export "$T/vase.spax" --to gltf -o "$T/vgltf" --quiet || fail "export a scanned object to glTF"
+node "$(dirname "$0")/../tools/validate_gltf.mjs" "$T/vgltf/material.gltf" >"$T/val" 2>&1 || fail "gltf-validator: $(cat "$T/val")"
+grep -q ": 0 errors, 0 warnings" "$T/val" || fail "gltf-validator on the object: $(cat "$T/val")"
+"$PY" - "$T/vgltf" "$T/vase.spax" "$(dirname "$0")/../format_spec" <<'PY' || fail "the object's glTF mesh"
+import sys, json, numpy as np
+sys.path.insert(0, sys.argv[3])
+from spec_reader import read_spax
+g = json.load(open(sys.argv[1] + "/material.gltf")); b = open(sys.argv[1] + "/material.bin", "rb").read()
+def accessor(i, width):
+    a = g["accessors"][i]; v = g["bufferViews"][a["bufferView"]]
+    dtype = np.float32 if a["componentType"] == 5126 else np.uint32
+    return np.frombuffer(b, dtype, a["count"] * width, v["byteOffset"]).reshape(a["count"], width)
+attr = g["meshes"][0]["primitives"][0]["attributes"]
+pos, uv, idx = accessor(attr["POSITION"], 3), accessor(attr["TEXCOORD_0"], 2), accessor(g["meshes"][0]["primitives"][0]["indices"], 1)
+root, maps = read_spax(sys.argv[2]); mesh = root.find("material").find("mesh")
+n, f = int(mesh.get("vertices")), int(mesh.get("faces"))
+p = maps["mesh_positions"].reshape(-1, 3)[:n].astype(float); t = maps["mesh_uvs"].reshape(-1, 2)[:n].astype(float)
+h, w = maps["kd"].shape[:2]
+assert len(pos) == n and len(idx) == 3 * f, (len(pos), n)
+assert np.abs(pos - np.stack([p[:, 0], p[:, 2], -p[:, 1]], 1) / 1000).max() < 1e-7
+assert np.abs(uv[:, 0] - (t[:, 0] * (w - 1) + 0.5) / w).max() < 1e-6 and np.abs(uv[:, 1] - (1 - (t[:, 1] * (h - 1) + 0.5) / h)).max() < 1e-6
+assert (idx.reshape(-1, 3) == maps["mesh_faces"].reshape(-1, 3)[:f]).all()
+PY
+expect_error 2 "vase.spax: a scanned object .its texels lie on a mesh.: spax export --to mtlx" -- "$SPAX" export "$T/vase.spax" --to mtlx -o "$T/x.mtlx"
+expect_error 2 "spax export --to pbrt .its normal maps and lobe axes would follow the atlas's u" -- "$SPAX" export "$T/vase.spax" --to pbrt -o "$T/x.pbrt"
 expect_error 2 "a scanned object .its texels lie on a mesh.: spax view takes flat materials" -- "$SPAX" view "$T/vase.spax" -o "$T/x"
 expect_error 2 "a whole object is fitted with the Ward models only so far" -- "$SPAX" scan "$T/dscan" --model blinn-phong -o "$T/x.spax"
-[ -e "$T/x.gltf" ] || [ -e "$T/x.spax" ] || [ -e "$T/x" ] && fail "a refused command left an output"
+[ -e "$T/x.mtlx" ] || [ -e "$T/x.pbrt" ] || [ -e "$T/x.spax" ] || [ -e "$T/x" ] && fail "a refused command left an output"
 finish
