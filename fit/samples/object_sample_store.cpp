@@ -56,7 +56,13 @@ SampleStore build_object_sample_store(const Capture& c, const CaptureCalibration
     std::vector<Eigen::Vector3f> local;
     std::vector<float> distance;
   };
-  auto compute_toward = [&](const Eigen::Vector3d& source) {
+  // A light reaches the texel when rays toward it from the texel, lifted by the depth tolerance,
+  // and from four points `margin` around it meet no face. A camera sees it when its rays toward
+  // those points (the four stretched by 1 / cos θo along the view's azimuth, as its pixels'
+  // footprint is) first meet the mesh within the depth tolerance and half their offset of them:
+  // so nothing stands in front and the footprint stays on this part of the surface, not past a
+  // silhouette (a grazing view of the lower body mixed in the background and the foot).
+  auto compute_toward = [&](const Eigen::Vector3d& source, bool camera) {
     Toward to{std::vector<char>(texels, 0), std::vector<Eigen::Vector3f>(texels), std::vector<float>(texels)};
     parallel_for(texels, [&](std::size_t b, std::size_t e) {
       for (std::size_t t = b; t < e; ++t) {
@@ -67,15 +73,30 @@ SampleStore build_object_sample_store(const Capture& c, const CaptureCalibration
         const double distance = d.norm();
         const Eigen::Vector3d w = d / distance;
         to.local[t] = f.to_local(w).cast<float>(), to.distance[t] = static_cast<float>(distance);
-        if (w.dot(f.normal) < o.facing) continue;
-        const Eigen::Vector3d lift = tolerance * f.normal;
-        const Eigen::Vector3d around[5] = {Eigen::Vector3d::Zero(), margin * f.tangent, -margin * f.tangent, margin * f.bitangent, -margin * f.bitangent};
+        const double cos_theta = w.dot(f.normal);
+        if (cos_theta < o.facing) continue;
+        Eigen::Vector3d along = f.tangent, across = f.bitangent;
+        double stretch = 1;
+        if (camera) {
+          const Eigen::Vector3d azimuth = w - cos_theta * f.normal;
+          if (azimuth.norm() > 1e-6) along = azimuth.normalized(), across = f.normal.cross(along);
+          stretch = 1 / cos_theta;
+        }
+        const Eigen::Vector3d around[5] = {Eigen::Vector3d::Zero(), margin * stretch * along, -margin * stretch * along, margin * across, -margin * across};
         bool clear = true;
         for (int k = 0; k < 5 && clear; ++k) {
-          const Eigen::Vector3d origin = s.point[i] + lift + around[k];
-          const Eigen::Vector3d to_source = source - origin;
-          const double reach = to_source.norm();
-          clear = !mesh.occluded({origin, to_source / reach}, 0.0, reach);
+          const Eigen::Vector3d point = s.point[i] + around[k];
+          if (camera) {
+            const Eigen::Vector3d ray = point - source;
+            const double reach = ray.norm();
+            const std::optional<MeshHit> hit = mesh.intersect({source, ray / reach}, 0.0, reach + 10 * tolerance + around[k].norm());
+            clear = hit && (hit->position - point).norm() < tolerance + 0.5 * around[k].norm();
+          } else {
+            const Eigen::Vector3d origin = point + tolerance * f.normal;
+            const Eigen::Vector3d to_source = source - origin;
+            const double reach = to_source.norm();
+            clear = !mesh.occluded({origin, to_source / reach}, 0.0, reach);
+          }
         }
         to.clear[t] = clear;
       }
@@ -87,7 +108,7 @@ SampleStore build_object_sample_store(const Capture& c, const CaptureCalibration
   store.width = s.width, store.height = row_end - row_begin;
   const LitFrames frames = lit_frames(c, cal, use, store.bands);
   std::vector<Toward> toward;  // per source: clear or not, computed once
-  for (const Eigen::Vector3d& source : frames.sources) toward.push_back(compute_toward(source));
+  for (std::size_t k = 0; k < frames.sources.size(); ++k) toward.push_back(compute_toward(frames.sources[k], frames.camera_source[k]));
   std::vector<std::vector<Sample>> per_texel(texels);
   for (auto& v : per_texel) v.reserve(frames.frames.size() / 4);  // a texel of an object faces about a quarter of the views and lights
   FramePixelBuffer buffer;

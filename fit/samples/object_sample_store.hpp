@@ -31,14 +31,16 @@ AtlasSurface atlas_surface(const TextureAtlas& atlas);
 AtlasSurface atlas_surface(const TriangleMesh& mesh, std::size_t width, std::size_t height, double pitch_mm);
 
 struct ObjectSampleOptions {
-  // The reconstructed surface is off the true one by its noise: rays toward a camera or light
-  // start this far above the texel (along its normal), so the surface's own bumps do not block
-  // it; ≤ 0: half a texel.
+  // The reconstructed surface is off the true one by its noise: rays toward a light start this far
+  // above the texel (along its normal), so the surface's own bumps do not block it, and a camera's
+  // ray must meet the mesh this close to the texel; ≤ 0: half a texel.
   double depth_tolerance_mm = 0;
-  // A sample mixes what the camera's pixels see around the point: it is kept only when the rays
-  // from four points this far from it in its tangent plane are clear too (an occlusion or shadow
-  // edge within the reach of its pixels leaves it out); ≤ 0: 1.5 texels (the 2 × 2 pixels a sample
-  // reads reach 1.5 pixels, and the atlas's texel defaults to a camera pixel's footprint).
+  // A sample mixes what the camera's pixels see around the point: it is kept only when four points
+  // this far from it in its tangent plane (for a camera, stretched by 1 / cos θo along the view's
+  // azimuth) are lit, and seen on this part of the surface, too (an occlusion, shadow or
+  // silhouette edge within the reach of its pixels leaves it out); ≤ 0: 1.5 texels (the 2 × 2
+  // pixels a sample reads reach 1.5 pixels, and the atlas's texel defaults to a camera pixel's
+  // footprint).
   double margin_mm = 0;
   double facing = 0.1;  // the steepest cos θ to the texel's normal kept, for the camera and the light
 };

@@ -57,7 +57,7 @@ LitFrames lit_frames(const Capture& c, const CaptureCalibration& cal, const std:
   LitFrames out;
   auto source = [&](char kind, const std::string& id, std::uint32_t step, const Eigen::Vector3d& point) {
     auto [it, fresh] = source_of.try_emplace({kind, id, step}, out.sources.size());
-    if (fresh) out.sources.push_back(point);
+    if (fresh) out.sources.push_back(point), out.camera_source.push_back(kind == 'c');
     return it->second;
   };
   for (const CalibratedFrame& f : cal.frames) {

@@ -46,6 +46,7 @@ struct LitFrames {
   // one's turntable step: (camera, step) and (light, step) once each, so visibility toward them
   // is computed once.
   std::vector<Eigen::Vector3d> sources;
+  std::vector<char> camera_source;  // per source: a camera's centre (1) or a light's position (0)
 };
 // The calibrated lit frames `use` selects (all when empty), in order; a band (light kind, filter)
 // not in `bands` yet is appended to it. InputError when there is none.

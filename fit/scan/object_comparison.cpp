@@ -52,6 +52,9 @@ ObjectRecovery compare_object(const Material& scan, const Object& truth, double 
   for (const AuxiliaryMap& a : scan.auxiliary)
     if (a.name == "fit_flag") flags = &a;
   if (!flags) throw InputError("object comparison: the scan has no fit_flag map");
+  const AuxiliaryMap* lobes = nullptr;  // fit_lobe: 0 none, 1 neutral, 2 coloured (absent: every texel has one)
+  for (const AuxiliaryMap& a : scan.auxiliary)
+    if (a.name == "fit_lobe") lobes = &a;
   const std::size_t w = scan.heightfield.width(), h = scan.heightfield.height();
   const AtlasSurface surface = atlas_surface(*scan.mesh, w, h, scan.heightfield.pitch());
   const TriangleMesh& true_mesh = *truth.mesh;
@@ -62,12 +65,12 @@ ObjectRecovery compare_object(const Material& scan, const Object& truth, double 
   const auto d65_fit = TristimulusWeights::for_reflectance(Observer::cie1931(), illuminant_by_name("D65"), fit->grid());
   struct Errors {
     std::vector<double> normal, alpha, phi, kd;
-    std::size_t specular = 0, anisotropic = 0;
+    std::size_t specular = 0, anisotropic = 0, missing = 0;
   };
   std::map<std::size_t, Errors> by_region;
   Errors all;
   for (std::size_t t = 0; t < w * h; ++t) {
-    if (!surface.on_surface[t] || flags->values[t] != kTexelFitted) continue;
+    if (!surface.on_surface[t] || flags->values[t] != static_cast<float>(kTexelFitted)) continue;
     const auto closest = caster.closest_point(surface.point[t], out.reach_mm);
     if (!closest) {
       ++out.far_texels;
@@ -98,6 +101,10 @@ ObjectRecovery compare_object(const Material& scan, const Object& truth, double 
       e->normal.push_back(normal_deg), e->kd.push_back(kd_de);
       if (ks_mean > 0.05) {
         ++e->specular;
+        if (lobes && lobes->values[t] == 0) {
+          ++e->missing;
+          continue;
+        }
         e->alpha.push_back(std::abs(fit_lobe.ax / true_lobe.ax - 1)), e->alpha.push_back(std::abs(fit_lobe.ay / true_lobe.ay - 1));
         if (true_lobe.ay > 1.5 * true_lobe.ax) {
           // Axes compared in the truth's tangent plane, modulo π.
@@ -112,6 +119,7 @@ ObjectRecovery compare_object(const Material& scan, const Object& truth, double 
     p.name = name, p.texels = e.normal.size(), p.specular_texels = e.specular, p.anisotropic_texels = e.anisotropic;
     p.normal_deg_median = median(e.normal, 0.0), p.alpha_rel_median = median(e.alpha, 0.0), p.phi_deg_median = median(e.phi, 0.0);
     p.kd_de00_median = median(e.kd, 0.0);
+    p.lobe_missing_fraction = e.specular ? static_cast<double>(e.missing) / static_cast<double>(e.specular) : 0.0;
     for (double d : e.kd) p.kd_de00_mean += d / static_cast<double>(e.kd.size());
     return p;
   };

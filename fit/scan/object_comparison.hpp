@@ -16,7 +16,10 @@ struct ObjectRecovery {
     std::string name;          // a region of the truth, or "all"
     std::size_t texels = 0;    // fitted texels whose point lies within `reach_mm` of it
     double normal_deg_median = 0;
-    double alpha_rel_median = 0;  // |α_fit / α_true − 1| of both axes, where the truth has a lobe (mean ks > 0.05)
+    // |α_fit / α_true − 1| of both axes, where the truth has a lobe (mean ks > 0.05) and so does
+    // the scan (fit_lobe not 0: a texel whose samples hold no highlight keeps no lobe, and its α
+    // says nothing); the share of the truth's lobed texels the scan gave none.
+    double alpha_rel_median = 0, lobe_missing_fraction = 0;
     double phi_deg_median = 0;    // the anisotropy axis, where the truth's αy / αx > 1.5 (0 where none)
     double kd_de00_median = 0, kd_de00_mean = 0;  // CIEDE2000 of kd under D65 (CIE 1931)
     std::size_t specular_texels = 0, anisotropic_texels = 0;

@@ -18,6 +18,7 @@
 namespace spax {
 
 struct ObjectGeometryOptions {
+  ObjectGeometryOptions() { atlas.pitch_mm = 0; }
   // With markers in view, `spax calibrate`'s adjustment; without, the adjustment to the
   // structured light and (on a turntable of several steps) the turntable's alignment. false
   // trusts the manifest.
@@ -26,7 +27,7 @@ struct ObjectGeometryOptions {
   double smooth_mm = 1.0;    // each point onto its neighbours' plane within this (0: none)
   bool mesh = true;          // false: stop at the cloud and its normals
   PoissonOptions poisson;
-  AtlasOptions atlas{.pitch_mm = 0};  // pitch_mm ≤ 0: the finest camera pixel's footprint (camera_sampling_mm)
+  AtlasOptions atlas;        // pitch_mm ≤ 0 (the default here): the finest camera pixel's footprint (camera_sampling_mm)
   std::function<void(const std::string& stage, double fraction)> progress;
   RankShare share;
 };

@@ -198,10 +198,11 @@ expect_error 2 "projector position 2: its rays met a camera's at [0-9]* points" 
 grep -q 'white_e_per_s="2e+06"' "$T/dscan/manifest.xml" || fail "the dome's manifest has no radiometric calibration (white_e_per_s)"
 "$SPAX" scan "$T/dscan" -o "$T/vase.spax" --report "$T/vscan.json" --quiet || fail "scan of an object"
 json_check "$T/vscan.json" 'j["object"]["mesh"]["closed"] and j["object"]["surface_texels"] > 1000 and len(j["bands"]) == 4 and j["bands"][0] == "white"'
-# At 96² the foot's underside, the inside and the texels next to the handle stay unseen (0.44 of
-# the surface here; 0.26 at the dome's default 160²).
-json_check "$T/vscan.json" 'j["object"]["unseen_surface_texels"] < 0.5 * j["object"]["surface_texels"] and j["fit"]["fitted"] > 0.4 * j["object"]["surface_texels"]'
-json_check "$T/vscan.json" 'j["fit"]["median_rel_residual"] < 0.25 and j["width"] == j["object"]["atlas"]["width"]'
+# Ten cameras at 96² leave much unseen: the foot's underside, the inside, the texels next to the
+# handle and those only grazing views reach (0.59 of the surface here; 0.30 with the dome's
+# default 15 cameras at 160²).
+json_check "$T/vscan.json" 'j["object"]["unseen_surface_texels"] < 0.7 * j["object"]["surface_texels"] and j["fit"]["fitted"] > 0.3 * j["object"]["surface_texels"]'
+json_check "$T/vscan.json" 'j["fit"]["median_rel_residual"] < 0.15 and j["width"] == j["object"]["atlas"]["width"]'
 "$SPAX" info "$T/vase.spax" --json >"$T/vinfo.json" || fail "spax info of an object"
 json_check "$T/vinfo.json" 'j["version"] == "1.1" and int(j["mesh"]["faces"]) > 10000'
 # The scan renders where the truth does (each framed by its own box) and about as bright (Y of
