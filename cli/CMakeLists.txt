@@ -1,7 +1,7 @@
 # The commands, as a static library: bin/spax is main.cpp over it, and the Python module (python/)
 # calls the same option parsing and command code, so both take the same options and give the
 # same messages.
-add_library(spax_cli STATIC photos/bracket_merge.cpp photos/light_images.cpp photos/lights_command.cpp scan/scan_command.cpp scan/scan_report.cpp scan/calibrate_command.cpp scan/calibration_report.cpp scan/fit_checkpoint.cpp demo/demo_command.cpp demo/demo_appearance.cpp demo/demo_btf.cpp demo_page.cpp photos/fit_images_command.cpp measured/fit_brdf_command.cpp measured/fit_brdf_page.cpp export_command.cpp view_command.cpp ranks.cpp args.cpp number_arguments.cpp spectrum_source.cpp material_source.cpp object_source.cpp
+add_library(spax_cli STATIC photos/bracket_merge.cpp photos/light_images.cpp photos/lights_command.cpp scan/scan_command.cpp scan/scan_report.cpp scan/calibrate_command.cpp scan/calibration_report.cpp scan/fit_checkpoint.cpp demo/demo_command.cpp demo/demo_appearance.cpp demo/demo_btf.cpp demo/demo_object.cpp demo/demo_goals.cpp demo_page.cpp photos/fit_images_command.cpp measured/fit_brdf_command.cpp measured/fit_brdf_page.cpp export_command.cpp view_command.cpp ranks.cpp args.cpp number_arguments.cpp spectrum_source.cpp material_source.cpp object_source.cpp
   display_output.cpp audit_report.cpp color_command.cpp render_command.cpp audit_command.cpp file_commands.cpp capture/patterns_command.cpp capture/capture_commands.cpp capture/simulate_command.cpp photos/hdr_command.cpp color_calibrate_command.cpp scan/geometry_command.cpp)
 target_link_libraries(spax_cli PUBLIC spax_formats spax_fit spax_render spax_spectral PRIVATE ${CMAKE_DL_LIBS})
 

@@ -20,18 +20,6 @@ constexpr double kViewTheta = 20, kLightTheta = 35, kLightPhi = 60;  // degrees,
 constexpr std::size_t kSize = 384;
 constexpr unsigned kSamplesPerPixel = 4;  // texels filtered bilinearly (the default)
 
-// L*a*b* (D65) of what a display shows: the scene white adapted to D65 (Bradford) at Y = 1,
-// linear sRGB clipped to [0, 1] as the display clips it. NaN for the background.
-std::vector<Eigen::Vector3d> display_lab(const RenderResult& r) {
-  const RgbSpace& srgb = RgbSpace::by_name("srgb");
-  const Eigen::Vector3d d65 = xy_to_xyz({0.3127, 0.3290});
-  const Eigen::Matrix3d to_rgb = srgb.from_xyz * display_white_balance(r);
-  std::vector<Eigen::Vector3d> lab(r.xyz.size(), Eigen::Vector3d::Constant(NAN));
-  for (std::size_t p = 0; p < r.xyz.size(); ++p)
-    if (r.texel[p] >= 0) lab[p] = xyz_to_lab(srgb.to_xyz * (to_rgb * r.xyz[p].cast<double>()).cwiseMax(0.0).cwiseMin(1.0), d65);
-  return lab;
-}
-
 // Pixels whose texel (in `r`, a render of `m`) has every texel within 2 in its own region.
 std::vector<bool> inside_regions(const RenderResult& r, const Material& m) {
   const std::size_t w = m.heightfield.width(), h = m.heightfield.height();
@@ -47,8 +35,25 @@ std::vector<bool> inside_regions(const RenderResult& r, const Material& m) {
   return inside;
 }
 
-AppearanceStats compare(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, std::vector<float>* map, std::vector<bool>* valid,
-                        const std::vector<bool>* only = nullptr) {
+void stats_json(Json& j, const AppearanceStats& s) {
+  j.key("de00_mean").value(s.delta_e.mean).key("de00_median").value(s.delta_e.median).key("de00_p95").value(s.delta_e.p95);
+  j.key("de00_over_5_fraction").value(s.over_5_fraction).key("pixels").value(static_cast<double>(s.delta_e.pixels));
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> display_lab(const RenderResult& r) {
+  const RgbSpace& srgb = RgbSpace::by_name("srgb");
+  const Eigen::Vector3d d65 = xy_to_xyz({0.3127, 0.3290});
+  const Eigen::Matrix3d to_rgb = srgb.from_xyz * display_white_balance(r);
+  std::vector<Eigen::Vector3d> lab(r.xyz.size(), Eigen::Vector3d::Constant(NAN));
+  for (std::size_t p = 0; p < r.xyz.size(); ++p)
+    if (r.texel[p] >= 0) lab[p] = xyz_to_lab(srgb.to_xyz * (to_rgb * r.xyz[p].cast<double>()).cwiseMax(0.0).cwiseMin(1.0), d65);
+  return lab;
+}
+
+AppearanceStats compare_lab(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, std::vector<float>* map, std::vector<bool>* valid,
+                            const std::vector<bool>* only) {
   std::vector<float> de;
   std::size_t over = 0;
   for (std::size_t p = 0; p < a.size(); ++p) {
@@ -62,13 +67,6 @@ AppearanceStats compare(const std::vector<Eigen::Vector3d>& a, const std::vector
   s.delta_e = delta_e_stats(std::move(de));
   return s;
 }
-
-void stats_json(Json& j, const AppearanceStats& s) {
-  j.key("de00_mean").value(s.delta_e.mean).key("de00_median").value(s.delta_e.median).key("de00_p95").value(s.delta_e.p95);
-  j.key("de00_over_5_fraction").value(s.over_5_fraction).key("pixels").value(static_cast<double>(s.delta_e.pixels));
-}
-
-}  // namespace
 
 std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path& dir, const Material& scan, const HeightRaster& raster, const Material& truth) {
   TexelRaster at_scan{raster.width, raster.height, raster.pitch_mm, raster.origin_x_mm, raster.origin_y_mm};
@@ -105,14 +103,14 @@ std::vector<AppearanceComparison> compare_appearance(const std::filesystem::path
     AppearanceComparison c;
     c.illuminant = name;
     const std::vector<Eigen::Vector3d> lab_resampled = display_lab(r_resampled);
-    c.resampled = compare(lab_scan, lab_resampled, &map, &valid);
+    c.resampled = compare_lab(lab_scan, lab_resampled, &map, &valid);
     const std::vector<bool> inside = inside_regions(r_resampled, resampled);
-    c.inside_regions = compare(lab_scan, lab_resampled, nullptr, nullptr, &inside);
+    c.inside_regions = compare_lab(lab_scan, lab_resampled, nullptr, nullptr, &inside);
     c.inside_regions_share = static_cast<double>(c.inside_regions.delta_e.pixels) / static_cast<double>(std::max<std::size_t>(c.resampled.delta_e.pixels, 1));
     const std::vector<Eigen::Vector3d> lab_sampled = display_lab(render(sampled, scan_camera, {light}, options));
-    c.floor = compare(lab_sampled, lab_resampled, nullptr, nullptr);
-    c.floor_inside_regions = compare(lab_sampled, lab_resampled, nullptr, nullptr, &inside);
-    c.full_resolution = compare(lab_scan, display_lab(r_truth), nullptr, nullptr);
+    c.floor = compare_lab(lab_sampled, lab_resampled, nullptr, nullptr);
+    c.floor_inside_regions = compare_lab(lab_sampled, lab_resampled, nullptr, nullptr, &inside);
+    c.full_resolution = compare_lab(lab_scan, display_lab(r_truth), nullptr, nullptr);
     const FalseColourImage image = false_colour_map(kSize, kSize, map, valid, 10.0, 2.0, "dE00");
     write_png(dir / ("appearance_de00_" + std::string(name) + ".png"), image.width, image.height, image.rgb);
     out.push_back(std::move(c));

@@ -10,6 +10,7 @@
 #include "fit/geometry/height_from_points.hpp"
 #include "formats/base/json.hpp"
 #include "render/scene/audit.hpp"
+#include "render/scene/renderer.hpp"
 #include "render/material/material.hpp"
 
 namespace spax::cli {
@@ -31,6 +32,14 @@ struct AppearanceComparison {
   // already differ by, overall and inside regions.
   AppearanceStats floor, floor_inside_regions;
 };
+
+// L*a*b* (D65) of what a display shows of a render: the scene white adapted to D65 (Bradford) at
+// Y = 1, linear sRGB clipped to [0, 1] as the display clips it. NaN for the background.
+std::vector<Eigen::Vector3d> display_lab(const RenderResult& render);
+// CIEDE2000 between two such images over the pixels both show (and `only` allows), written into
+// `map` and `valid` when given.
+AppearanceStats compare_lab(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b, std::vector<float>* map, std::vector<bool>* valid,
+                            const std::vector<bool>* only = nullptr);
 
 // Renders DIR/appearance_{truth,truth_resampled,scan}_<illuminant>.png and the ΔE00 maps
 // DIR/appearance_de00_<illuminant>.png (scan against the resampled truth) under D65 and A

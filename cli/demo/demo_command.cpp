@@ -12,7 +12,9 @@
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
 #include "cli/demo/demo_appearance.hpp"
+#include "cli/demo/demo_goals.hpp"
 #include "cli/demo/demo_btf.hpp"
+#include "cli/demo/demo_object.hpp"
 #include "cli/demo_page.hpp"
 #include "cli/number_arguments.hpp"
 #include "cli/scan/scan_report.hpp"
@@ -29,7 +31,7 @@ namespace {
 
 const char* kDemoHelp =
     "usage: spax demo [-o DIR] [--size small|medium] [--model ward-gm|ward-duer|ward|btf] [--lobes auto|per-band] [--btf-components K]\n"
-    "                 [--btf-sampling dome1|RINGS] [--device-tolerance MM,DEG[,FRACTION]|exact] [--threads N] [--quiet]\n\n"
+    "                 [--btf-sampling dome1|RINGS] [--device-tolerance MM,DEG[,FRACTION]|exact] [--object] [--threads N] [--quiet]\n\n"
     "--lobes is spax scan's (the lobe's colour by evidence, or per band everywhere).\n"
     "The main job on built-in data: builtin:tile (a glazed relief tile with a brushed-metal band)\n"
     "captured by the virtual builtin:tac7 with sensor noise (small: 272² cameras, 2 turntable steps,\n"
@@ -46,18 +48,19 @@ const char* kDemoHelp =
     "manifest's geometry and no markers.\n\n"
     "--model btf scans it with the BTF backend instead (--btf-components, --btf-sampling as spax scan) and\n"
     "reports the held-out error with and without hole filling, with all samples and 30 % removed, per\n"
-    "region and against the sampling floor, and the error against component count (about 9 minutes).\n";
-
-struct Goal {
-  const char* key;
-  const char* what;
-  double value, limit;  // limit ≤ 0: no goal
-};
+    "region and against the sampling floor, and the error against component count (about 9 minutes).\n\n"
+    "--object runs a whole object instead: builtin:vase in the virtual builtin:dome (15 cameras whose flashes are\n"
+    "the lights, 6 filters, the projector at 7 positions; small: 160² cameras, medium: 256²), built to\n"
+    "--device-tolerance (no markers in view: the scan adjusts the device to its own structured light), with about\n"
+    "one (camera, light) pair in seven held out; scanned (the mesh, its atlas, the Ward fit on its texels),\n"
+    "audited, and compared with the true vase texel by texel (median normal error, alpha where a lobe was kept,\n"
+    "the rim's anisotropy axis, kd ΔE00), the held-out samples' error beside their own noise, the mesh's\n"
+    "accuracy, and renders of scan and truth from a view no camera had with their ΔE00 map.\n";
 
 }  // namespace
 
 int run_demo(const std::vector<std::string>& argv) {
-  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--lobes", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--device-tolerance", true}, {"--threads", true}, {"--quiet", false}}, "spax demo");
+  const Args args(argv, 2, {output_option("-o", OutputKind::NewFolder), {"--size", true}, {"--model", true}, {"--lobes", true}, {"--btf-components", true}, {"--btf-sampling", true}, {"--device-tolerance", true}, {"--threads", true}, {"--object", false}, {"--quiet", false}}, "spax demo");
   if (args.help()) return std::cout << kDemoHelp, 0;
   const std::filesystem::path out = args.get_or("-o", "spax-demo");
   if (!args.get("-o")) check_output(out, OutputKind::NewFolder);  // Args checked a given -o
@@ -70,6 +73,14 @@ int run_demo(const std::vector<std::string>& argv) {
   const bool quiet = args.flag("--quiet");
   AtomicFolder folder(out);  // nothing appears at DIR unless every step succeeds
   const std::filesystem::path work = folder.path();
+
+  if (args.flag("--object")) {
+    if (options.btf) throw InputError("--object: the object demo fits the Ward model (not --model btf yet)");
+    run_object_demo({work, size, args.get_or("--device-tolerance", "2,1"), quiet}, options);
+    folder.commit();
+    if (!quiet) std::printf("%s: report.json, index.html, material.spax, audit/, capture/\n", out.string().c_str());
+    return 0;
+  }
 
   // 1. The virtual capture, through the same command a user runs.
   auto t = std::chrono::steady_clock::now();
@@ -117,7 +128,7 @@ int run_demo(const std::vector<std::string>& argv) {
   double worst_ks_de = 0;  // over the regions whose truth has a lobe
   for (const SpecularColourRecovery::Region& region : specular.regions)
     if (region.truth_has_lobe && std::isfinite(region.ks_dE00_mean)) worst_ks_de = std::max(worst_ks_de, region.ks_dE00_mean);
-  const std::vector<Goal> goals = {
+  const std::vector<DemoGoal> goals = {
       {"normal_deg_median", "median normal error, deg", rec.normal_deg_median, 1.0},
       {"alpha_rel_median", "median relative error of alpha_x, alpha_y", rec.alpha_rel_median, 0.05},
       {"phi_deg_median", "median anisotropy-axis error, deg (alpha_y/alpha_x > 1.5)", rec.phi_deg_median, 3.0},
@@ -134,7 +145,7 @@ int run_demo(const std::vector<std::string>& argv) {
 
   Json j;
   j.begin_object().key("size").value(size).key("recovery").begin_object();
-  for (const Goal& g : goals) j.key(g.key).value(g.value);
+  for (const DemoGoal& g : goals) j.key(g.key).value(g.value);
   j.key("texels").value(static_cast<double>(rec.texels)).key("specular_texels").value(static_cast<double>(rec.specular_texels));
   j.key("anisotropic_texels").value(static_cast<double>(rec.anisotropic_texels)).key("held_out_samples").value(static_cast<double>(rec.held_out_samples));
   j.key("smooth_deg").value(comparison.smooth_deg);
@@ -158,11 +169,7 @@ int run_demo(const std::vector<std::string>& argv) {
         .key("lobe_fraction").value(region.lobe_fraction).key("ks_cv_median").value(region.ks_cv_median).key("ks_dE00_mean").value(region.ks_dE00_mean).end_object();
   j.end_array().end_object();
   appearance_json(j, appearance);
-  j.key("audit").raw(detail::read_text_file(work / "audit" / "audit.json"));
-  j.key("timing_s").begin_object().key("simulate").value(simulate_s).key("scan").value(scan_s).key("audit").value(audit_s).end_object();
-  j.key("scan").raw(scan_report_json(scan).str());
-  j.end_object();
-  write_file_atomically(work / "report.json", j.str() + "\n");
+  finish_demo_report(j, work, simulate_s, scan_s, audit_s, scan);
 
   std::ostringstream html;
   html << demo_page_head("spax demo", ".ok{color:#070}.miss{color:#a00}");
@@ -171,9 +178,7 @@ int run_demo(const std::vector<std::string>& argv) {
        << " texels; " << held_out.size() << " white LEDs held out of the fit.</p>\n<p>Recovery over the " << rec.texels << " texels where the tile is smooth at the texel's scale (its normal turns by less than "
        << comparison.smooth_deg << "° across a texel; " << comparison.all.texels << " texels compared in all, see report.json's recovery_all_texels):</p>\n"
        << "<table><tr><th>recovery</th><th>value</th><th>goal</th></tr>\n";
-  for (const Goal& g : goals)
-    html << "<tr><td>" << g.what << "</td><td>" << format_fixed(g.value, 4) << "</td><td"
-         << (g.limit > 0 ? (g.value < g.limit ? " class=\"ok\">&lt; " : " class=\"miss\">&lt; ") + format_number(g.limit) : std::string(">")) << "</td></tr>\n";
+  html << goals_html(goals);
   html << "</table>\n<p>Timing: simulate " << format_fixed(simulate_s, 1) << " s, scan " << format_fixed(scan_s, 1) << " s, audit "
        << format_fixed(audit_s, 1) << " s.</p>\n<p>The scanned material's audit (spectral against RGB relighting): <a href=\"audit/index.html\">audit/index.html</a>. "
        << "The material: material.spax (spax info material.spax); the capture: capture/.</p>\n";
@@ -196,9 +201,7 @@ int run_demo(const std::vector<std::string>& argv) {
   std::printf("spax demo (%s): simulate %.1f s, scan %.1f s, audit %.1f s\n", size.c_str(), simulate_s, scan_s, audit_s);
   std::printf("over the %zu texels where the tile is smooth at 1 mm (normal turns < %g° across a texel; %zu compared in all):\n", rec.texels,
               comparison.smooth_deg, all.texels);
-  for (const Goal& g : goals)
-    std::printf("  %-58s %10s %s\n", g.what, format_fixed(g.value, 4).c_str(),
-                g.limit > 0 ? ((g.value < g.limit ? "ok, < " : "MISSED, goal < ") + format_number(g.limit)).c_str() : "");
+  print_goals(goals, 58);
   for (const AppearanceComparison& a : appearance)
     std::printf("  renders under %s against the truth at the scan's pitch, ΔE00 mean, p95, share > 5: %.2f, %.2f, %.1f %% (a perfect scan at this pitch: %.2f, %.2f, %.1f %%);\n"
                 "    inside regions %.2f, %.2f, %.1f %% (perfect: %.2f, %.2f, %.1f %%); against the full-resolution truth %.2f, %.2f, %.1f %%\n",

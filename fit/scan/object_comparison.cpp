@@ -128,4 +128,30 @@ ObjectRecovery compare_object(const Material& scan, const Object& truth, double 
   return out;
 }
 
+HeldOutError held_out_error(const ScanResult& scan, const WardFitSettings& model) {
+  HeldOutError out;
+  const SampleStore& held = scan.held_out;
+  const SvbrdfFitResult& fit = scan.fit;
+  if (held.texels() != fit.width * fit.height) return out;
+  std::map<std::pair<std::string, std::string>, std::size_t> band_of;
+  for (std::size_t b = 0; b < scan.bands.size(); ++b) band_of[{scan.bands[b].light_kind, scan.bands[b].filter}] = b;
+  double diff2 = 0, measured2 = 0, variance = 0;
+  std::vector<double> relative, noise;
+  for (std::size_t t = 0; t < held.texels(); ++t) {
+    if (fit.flag[t] != kTexelFitted) continue;
+    for (const Sample& s : held.of(t)) {
+      const auto it = band_of.find({held.bands[s.band].light_kind, held.bands[s.band].filter});
+      if (it == band_of.end()) continue;
+      const std::size_t b = it->second;
+      const double predicted = ward_model_value(fit.shape[t], fit.kd[t * fit.bands + b], fit.ks[t * fit.bands + b], model, s.wi.cast<double>(), s.wo.cast<double>());
+      diff2 += (predicted - s.value) * (predicted - s.value), measured2 += double(s.value) * s.value, variance += 1.0 / s.weight;
+      relative.push_back(std::abs(predicted - s.value) / (s.value + 0.01)), noise.push_back(std::sqrt(1.0 / s.weight) / (s.value + 0.01));
+      ++out.samples;
+    }
+  }
+  if (measured2 > 0) out.rel_rmse = std::sqrt(diff2 / measured2), out.noise_rel_rmse = std::sqrt(variance / measured2);
+  out.rel_median = median(relative, 0.0), out.noise_rel_median = median(noise, 0.0);
+  return out;
+}
+
 }  // namespace spax

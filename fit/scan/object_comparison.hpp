@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fit/scan/scan_pipeline.hpp"
 #include "render/material/material.hpp"
 #include "render/material/object.hpp"
 
@@ -29,6 +30,18 @@ struct ObjectRecovery {
   double reach_mm = 0;
   std::size_t far_texels = 0;  // fitted texels farther than reach_mm from the truth (left out)
 };
+
+// The Ward fit's prediction of the samples held out of it (ScanResult::held_out: frames the fit
+// never saw), over fitted texels, as a relative RMSE ‖prediction − measured‖ / ‖measured‖, beside
+// the measurements' own noise on the same scale √(Σ variance) / ‖measured‖: a fit that predicts
+// unseen light as well as the camera measures it has a ratio near 1.
+struct HeldOutError {
+  std::size_t samples = 0;
+  double rel_rmse = 0, noise_rel_rmse = 0;
+  double rel_median = 0;  // median |prediction − measured| / (measured + 0.01)
+  double noise_rel_median = 0;  // median σ / (measured + 0.01)
+};
+HeldOutError held_out_error(const ScanResult& scan, const WardFitSettings& model);
 
 // `scan`: a scanned object (Material::mesh, a Lambert + Ward representation and its fit_flag
 // map); `truth`: a per-region Lambert + Ward object (builtin:vase, a mesh with region models).
