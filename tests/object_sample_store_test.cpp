@@ -3,7 +3,8 @@
 // behind the handle take nothing from the cameras the handle hides them from but are sampled by
 // the others, directions are the true ones in each texel's frame, and the tangent field
 // (tangents_around_axis) runs around the vase and agrees across the atlas's seams; the comparison
-// of a scanned object with its truth scores an exact scan zero and a known error as made.
+// of a scanned object with its truth scores an exact scan zero and a known error as made; and a
+// dome with no standard in view, scaled by its cameras' own calibration, reads a white sphere's albedo.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -17,6 +18,8 @@
 #include "render/material/svbrdf_ward.hpp"
 #include "render/device/dome.hpp"
 #include "render/material/builtin_objects.hpp"
+#include "render/material/region_models.hpp"
+#include "render/device/virtual_scanner.hpp"
 #include "render/surface/tangent_field.hpp"
 
 using namespace spax;
@@ -257,4 +260,39 @@ TEST_CASE("object comparison: a scan that is the truth on its own atlas scores z
   CHECK(off.all.normal_deg_median == Approx(3).margin(0.05));
   const auto rim_off = std::find_if(off.regions.begin(), off.regions.end(), [](const ObjectRecovery::Part& p) { return p.name == "rim"; });
   CHECK(rim_off->phi_deg_median == Approx(10).margin(0.5));
+}
+
+TEST_CASE("a dome with no standard in view, scaled by its cameras' own radiometric calibration: a matte white sphere's samples read its albedo") {
+  DomeOptions d;
+  d.resolution = 96, d.cameras = 6, d.exposures = 2, d.projector = false;
+  Capture c = dome_capture_plan(d);
+  REQUIRE(c.standards.empty());
+  SimulationOptions sim;
+  sim.noise = false;
+  for (CaptureCamera& cam : c.cameras) cam.white_e_per_s = white_rate(sim);
+  BuiltinObjectOptions bo;
+  bo.resolution = 96;
+  Object sphere = builtin_object("sphere", bo);
+  sphere.appearance = per_region_appearance({&region_model("matte-white")});  // ρ = 0.8, no lobe
+  const std::vector<std::vector<std::uint16_t>> frames = simulate_frames(sphere, c, sim);
+  const CaptureCalibration cal = calibrate_capture(c, [&](std::size_t i) { return frames[i]; });
+  std::size_t by_manifest = 0, lit = 0;
+  for (const CalibratedFrame& f : cal.frames) lit += f.calibrated, by_manifest += f.calibrated && f.scale_from == "manifest";
+  CHECK(lit > 0);
+  CHECK(by_manifest == lit);
+  AtlasOptions ao;
+  ao.pitch_mm = 1.0;
+  const TextureAtlas atlas = build_atlas(*sphere.mesh, ao);
+  const MeshRayCaster caster(*sphere.mesh);
+  const SampleStore store = build_object_sample_store(c, cal, caster, atlas_surface(atlas));
+  // value = π f cos θi with the fall-off undone: ρ cos θi for a Lambertian surface.
+  std::vector<double> ratio;
+  for (const Sample& s : store.samples)
+    if (s.wi.z() > 0.3) ratio.push_back(s.value / (0.8 * s.wi.z()));
+  REQUIRE(ratio.size() > 1000);
+  std::sort(ratio.begin(), ratio.end());
+  INFO(ratio.size() << " samples; value / (rho cos) quantiles 5 %: " << ratio[ratio.size() / 20] << ", 50 %: " << ratio[ratio.size() / 2] << ", 95 %: " << ratio[ratio.size() * 19 / 20]);
+  CHECK(ratio[ratio.size() / 2] == Approx(1).margin(0.01));
+  CHECK(ratio[ratio.size() / 20] > 0.96);  // 0.974 when written: the 2 × 2 pixels mix curvature
+  CHECK(ratio[ratio.size() * 19 / 20] < 1.02);
 }
