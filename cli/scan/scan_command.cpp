@@ -67,8 +67,8 @@ const char* kScanHelp =
     "pixel's footprint), then every lit frame is projected onto the atlas's texels, a camera or light\n"
     "counting only where rays from the texel (and from points two texels around it) reach it past the\n"
     "mesh (Embree), and the Ward fit runs on them in each texel's frame (the mesh's normal; the tangent\n"
-    "around the vertical axis). MATERIAL.spax then holds the mesh too (format 1.1); spax render draws it.\n"
-    "Objects take the Ward models, without --shard, --assemble or mpirun so far.\n"
+    "around the vertical axis); --model blinn-phong and btf take the same samples. MATERIAL.spax then holds\n"
+    "the mesh too (format 1.1); spax render draws it. Objects are scanned without --shard, --assemble or mpirun so far.\n"
     "Job arrays (docs/cluster.md): --shard I/N fits only the tiles t with t mod N = I into that folder\n"
     "and writes no .spax; --assemble, when every shard has run (same capture, options and -o), joins\n"
     "them into MATERIAL.spax, the same bytes as one scan, or names the tiles still missing.\n";

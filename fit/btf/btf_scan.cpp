@@ -6,6 +6,7 @@
 #include <numeric>
 #include <random>
 
+#include "fit/svbrdf/texel_maps.hpp"
 #include "spectral/bytes.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
@@ -119,9 +120,16 @@ BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, con
   return result;
 }
 
-Material btf_material(DfmfBtf btf, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WavelengthGrid& grid) {
+Material btf_material(DfmfBtf btf, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WavelengthGrid& grid,
+                      const std::vector<std::uint8_t>* seen) {
   if (btf.width != raster.width || btf.height != raster.height || static_cast<std::size_t>(sensitivities.rows()) != btf.channels.size())
     throw std::invalid_argument("btf_material: the BTF does not match the raster or the bands");
+  if (seen) {  // unseen texels: the nearest seen texel's factors (an atlas's gutters read no black)
+    const std::vector<std::int64_t> source = nearest_source(raster.width, raster.height, *seen);
+    for (DfmfChannel& c : btf.channels)
+      for (std::size_t t = 0; t < source.size(); ++t)
+        if (!(*seen)[t] && source[t] >= 0) c.SxV.row(static_cast<Eigen::Index>(t)) = c.SxV.row(source[t]).eval();
+  }
   const SpectralReconstruction reconstruction(grid, sensitivities);
   btf.ppmm = static_cast<float>(1 / raster.pitch_mm);
   Material m;

@@ -42,7 +42,10 @@ BtfScanResult scan_btf(const SampleStore& store, const Heightfield& surface, con
                        const std::function<void(double)>& progress = {});
 
 // The BTF as a Material on the raster's heightfield. `sensitivities`: one row per band on `grid`.
-Material btf_material(DfmfBtf btf, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WavelengthGrid& grid);
+// `seen`, when given: per texel whether it had samples; the others take the factors of the
+// nearest texel that did (breadth-first over the raster).
+Material btf_material(DfmfBtf btf, const HeightRaster& raster, const Eigen::MatrixXd& sensitivities, const WavelengthGrid& grid,
+                      const std::vector<std::uint8_t>* seen = nullptr);
 
 // The store with `fraction` of each texel's samples removed at random (deterministic per seed):
 // holes like those occlusion leaves, for testing hole filling.

@@ -17,7 +17,6 @@ HeightRaster atlas_raster(std::size_t width, std::size_t height, double pitch_mm
 }
 
 ScanResult scan_object(const Capture& nominal, const FrameReader& read, const ScanOptions& o) {
-  if (o.dichromatic || o.btf) throw InputError("a whole object is fitted with the Ward models only so far (not --model blinn-phong or btf)");
   auto report = [&](const std::string& stage, double f) {
     if (o.progress) o.progress(stage, f);
   };
@@ -44,7 +43,7 @@ ScanResult scan_object(const Capture& nominal, const FrameReader& read, const Sc
   auto fitted = [&](const CalibratedFrame& f) { return !o.hold_out || !o.hold_out(f); };
   if (o.hold_out) r.held_out = build_object_sample_store(capture, calibration, caster, surface, o.hold_out);
   for (const CalibratedFrame& f : calibration.frames) r.frames += f.calibrated && f.pattern < 0 && fitted(f);
-  const std::size_t rows = std::clamp<std::size_t>(o.tile_texels / std::max<std::size_t>(atlas.width, 1), 1, atlas.height);
+  const std::size_t rows = o.dichromatic || o.btf ? atlas.height : std::clamp<std::size_t>(o.tile_texels / std::max<std::size_t>(atlas.width, 1), 1, atlas.height);
   TiledSamples tiled = cached_tiles(atlas.width, atlas.height, rows, [&](std::size_t begin, std::size_t end) {
     return build_object_sample_store(capture, calibration, caster, surface, fitted, begin, end);
   }, r);
@@ -53,15 +52,9 @@ ScanResult scan_object(const Capture& nominal, const FrameReader& read, const Sc
   tiled.bands = r.bands;
   r.seconds["samples"] = clock.lap();
 
-  r.fit = fit_svbrdf(tiled, o.fit, [&](std::size_t done, std::size_t total) { report("fit", static_cast<double>(done) / static_cast<double>(total)); },
-                     o.checkpoint, o.share);
-  r.seconds["fit"] = clock.lap();
-  tiled.build = {};
-  if (!r.fit.tiles_left.empty()) return r;
   // Texels on no face (gutters, unused space) have no samples: the nearest fitted texel's values,
   // so bilinear filtering at a chart's edge reads its own chart's appearance, not black.
-  r.material = svbrdf_material(r.fit, r.geometry.raster, band_sensitivities(capture, r.bands, o.grid), o.fit.ward, o.grid, o.fill_outliers);
-  r.material.metadata["model"] = ward_variant_name(o.fit.ward.variant) + (o.fit.ward.fresnel ? " + schlick" : "");
+  if (!fit_samples(r, tiled, r.geometry.raster, capture, o, clock)) return r;
   r.material.mesh = std::make_shared<const TriangleMesh>(atlas.mesh);
   r.material.name = "scan of an object on " + capture.device;
   r.material.metadata["source"] = "spax scan";

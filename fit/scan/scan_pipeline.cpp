@@ -50,6 +50,51 @@ CaptureCalibration calibrate_for_scan(const Capture& capture, const FrameReader&
   return calibration;
 }
 
+bool fit_samples(ScanResult& r, TiledSamples& tiled, const HeightRaster& raster, const Capture& capture, const ScanOptions& o, StageClock& clock) {
+  auto report = [&](const std::string& stage, double f) {
+    if (o.progress) o.progress(stage, f);
+  };
+  if (o.btf) {
+    report("btf", 0);
+    std::shared_ptr<const SampleStore> store = tiled.build(0, raster.height);
+    const std::size_t texels = raster.width * raster.height;
+    r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store->bands.size();
+    r.fit.flag.resize(texels);
+    for (std::size_t t = 0; t < texels; ++t) r.fit.flag[t] = store->offsets[t + 1] > store->offsets[t] ? kTexelFitted : kTexelUnseen;
+    r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
+    const Heightfield surface(raster.width, raster.height, raster.pitch_mm, raster.height_mm);
+    if (o.keep_store) r.store = store;
+    tiled.build = {};  // the cached tile too
+    BtfScanOptions btf_options = o.btf_options;
+    btf_options.dfmf.share = o.share;
+    r.btf = scan_btf(*store, surface, btf_options, [&](double f) { report("btf", f); });
+    store.reset();
+    r.seconds["btf"] = clock.lap();
+    std::vector<std::uint8_t> seen(texels);
+    for (std::size_t t = 0; t < texels; ++t) seen[t] = r.fit.flag[t] == kTexelFitted;
+    r.material = btf_material(r.btf.compression.btf, raster, band_sensitivities(capture, r.bands, o.grid), o.grid, &seen);
+    r.material.metadata["model"] = "btf-dfmf";
+  } else if (o.dichromatic) {
+    report("fit", 0);
+    const SampleStore& store = *tiled.build(0, raster.height);
+    r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store.bands.size();
+    r.material = dichromatic_material(store, raster, band_sensitivities(capture, r.bands, o.grid), o.grid, r.fit.flag);
+    const std::size_t texels = raster.width * raster.height;
+    r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
+    r.seconds["fit"] = clock.lap();
+    r.material.metadata["model"] = "dichromatic blinn-phong";
+  } else {
+    r.fit = fit_svbrdf(tiled, o.fit, [&](std::size_t done, std::size_t total) { report("fit", static_cast<double>(done) / static_cast<double>(total)); },
+                       o.checkpoint, o.share);
+    r.seconds["fit"] = clock.lap();
+    tiled.build = {};
+    if (!r.fit.tiles_left.empty()) return false;
+    r.material = svbrdf_material(r.fit, raster, band_sensitivities(capture, r.bands, o.grid), o.fit.ward, o.grid, o.fill_outliers);
+    r.material.metadata["model"] = ward_variant_name(o.fit.ward.variant) + (o.fit.ward.fresnel ? " + schlick" : "");
+  }
+  return true;
+}
+
 ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const ScanOptions& o) {
   if (o.object) return scan_object(nominal, read, o);
   auto report = [&](const std::string& stage, double f) {
@@ -86,42 +131,7 @@ ScanResult scan_capture(const Capture& nominal, const FrameReader& read, const S
   tiled.bands = r.bands;
   r.seconds["samples"] = clock.lap();
 
-  if (o.btf) {
-    report("btf", 0);
-    std::shared_ptr<const SampleStore> store = tiled.build(0, raster.height);
-    const std::size_t texels = raster.width * raster.height;
-    r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store->bands.size();
-    r.fit.flag.resize(texels);
-    for (std::size_t t = 0; t < texels; ++t) r.fit.flag[t] = store->offsets[t + 1] > store->offsets[t] ? kTexelFitted : kTexelUnseen;
-    r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
-    const Heightfield surface(raster.width, raster.height, raster.pitch_mm, raster.height_mm);
-    if (o.keep_store) r.store = store;
-    tiled.build = {};  // the cached tile too
-    BtfScanOptions btf_options = o.btf_options;
-    btf_options.dfmf.share = o.share;
-    r.btf = scan_btf(*store, surface, btf_options, [&](double f) { report("btf", f); });
-    store.reset();
-    r.seconds["btf"] = clock.lap();
-    r.material = btf_material(r.btf.compression.btf, raster, band_sensitivities(capture, r.bands, o.grid), o.grid);
-    r.material.metadata["model"] = "btf-dfmf";
-  } else if (o.dichromatic) {
-    report("fit", 0);
-    const SampleStore& store = *tiled.build(0, raster.height);
-    r.fit.width = raster.width, r.fit.height = raster.height, r.fit.bands = store.bands.size();
-    r.material = dichromatic_material(store, raster, band_sensitivities(capture, r.bands, o.grid), o.grid, r.fit.flag);
-    const std::size_t texels = raster.width * raster.height;
-    r.fit.rel_rms.assign(texels, 0.0f), r.fit.iterations.assign(texels, 0), r.fit.cluster.assign(texels, -1);
-    r.seconds["fit"] = clock.lap();
-    r.material.metadata["model"] = "dichromatic blinn-phong";
-  } else {
-    r.fit = fit_svbrdf(tiled, o.fit, [&](std::size_t done, std::size_t total) { report("fit", static_cast<double>(done) / static_cast<double>(total)); },
-                       o.checkpoint, o.share);
-    r.seconds["fit"] = clock.lap();
-    tiled.build = {};
-    if (!r.fit.tiles_left.empty()) return r;  // a shard: the other tiles are other runs' (ScanResult::complete)
-    r.material = svbrdf_material(r.fit, raster, band_sensitivities(capture, r.bands, o.grid), o.fit.ward, o.grid, o.fill_outliers);
-    r.material.metadata["model"] = ward_variant_name(o.fit.ward.variant) + (o.fit.ward.fresnel ? " + schlick" : "");
-  }
+  if (!fit_samples(r, tiled, raster, capture, o, clock)) return r;  // a shard: the other tiles are other runs' (ScanResult::complete)
   r.material.name = "scan of " + capture.device;
   r.material.metadata["source"] = "spax scan";
   r.seconds["material"] = clock.lap();

@@ -14,6 +14,7 @@
 #include "fit/geometry/geometry_pipeline.hpp"
 #include "fit/scan/object_geometry.hpp"
 #include "fit/share/rank_share.hpp"
+#include "spectral/stage_clock.hpp"
 #include "fit/samples/sample_store.hpp"
 #include "fit/svbrdf/svbrdf_fit.hpp"
 #include "render/material/material.hpp"
@@ -81,6 +82,12 @@ ScanResult scan_capture(const Capture& capture, const FrameReader& read, const S
 // The capture's lit frames calibrated for a scan (pattern pixels dropped: the geometry decoded
 // them; spilled to ScanOptions::scratch_folder when set), the spill's size and the stage's time in `result`.
 CaptureCalibration calibrate_for_scan(const Capture& capture, const FrameReader& read, const ScanOptions& options, ScanResult& result);
+
+// The chosen backend (BTF, dichromatic or the Ward fit) on the tiles of a raster's texels (a
+// flat sample's heights, or an object's flat atlas raster), into result.fit, result.btf and
+// result.material with its model's name; false when the fit left tiles to other runs (a shard).
+// BTF and dichromatic take the whole store as one tile.
+bool fit_samples(ScanResult& result, TiledSamples& tiled, const HeightRaster& raster, const Capture& capture, const ScanOptions& options, StageClock& clock);
 
 // Tiles of whole rows of a width × height texel grid, built on demand by `build` and counted into
 // `result` (samples, the largest tile) the first time each is built; the last one is kept, so a

@@ -255,6 +255,21 @@ PY
 expect_error 2 "vase.spax: a scanned object .its texels lie on a mesh.: spax export --to mtlx" -- "$SPAX" export "$T/vase.spax" --to mtlx -o "$T/x.mtlx"
 expect_error 2 "spax export --to pbrt .its normal maps and lobe axes would follow the atlas's u" -- "$SPAX" export "$T/vase.spax" --to pbrt -o "$T/x.pbrt"
 expect_error 2 "a scanned object .its texels lie on a mesh.: spax view takes flat materials" -- "$SPAX" view "$T/vase.spax" -o "$T/x"
-expect_error 2 "a whole object is fitted with the Ward models only so far" -- "$SPAX" scan "$T/dscan" --model blinn-phong -o "$T/x.spax"
+# The other two backends on the same atlas: the dichromatic model and a small BTF (their unseen
+# texels, the gutters among them, take the nearest seen texel's values: no dark seams).
+"$SPAX" scan "$T/dscan" --model blinn-phong -o "$T/vbp.spax" --quiet || fail "dichromatic scan of an object"
+"$SPAX" scan "$T/dscan" --model btf --btf-sampling "0:1,30:6,60:8" --btf-components 5 -o "$T/vbtf.spax" --quiet || fail "BTF scan of an object"
+for m in vbp vbtf; do
+  "$SPAX" render "$T/$m.spax" --illuminant D65 --size 128x128 --spp 1 -o "$T/$m.exr" --quiet || fail "render the $m object"
+done
+"$PY" - "$T/vscan.exr" "$T/vbp.exr" "$T/vbtf.exr" <<'PY' || fail "the backends' objects render differently"
+import sys, numpy as np, OpenImageIO as oiio
+ward, bp, btf = (oiio.ImageBuf(p).get_pixels(oiio.FLOAT)[..., 1] for p in sys.argv[1:])
+on = ward > 0
+for name, y in (("dichromatic", bp), ("btf", btf)):
+    assert ((y > 0) == on).mean() > 0.95, name  # the same mesh, the same framing (0.987 and 0.970 when written)
+    dark = (y[on] < 0.02 * np.median(ward[on])).mean(); assert dark < 0.05, (name, dark)  # no black seams (0.024 and 0.025)
+    assert abs(np.median(y[on] / np.maximum(ward[on], 1e-6)) - 1) < 0.2, name
+PY
 [ -e "$T/x.mtlx" ] || [ -e "$T/x.pbrt" ] || [ -e "$T/x.spax" ] || [ -e "$T/x" ] && fail "a refused command left an output"
 finish
