@@ -23,7 +23,6 @@
 #include "formats/capture/capture_manifest.hpp"
 #include "formats/base/json.hpp"
 #include "formats/material/spax_material.hpp"
-#include "formats/base/text_lines.hpp"
 #include "spectral/error.hpp"
 
 namespace spax::cli {

@@ -16,7 +16,6 @@
 #include "fit/scan/object_comparison.hpp"
 #include "formats/base/atomic_file.hpp"
 #include "formats/base/json.hpp"
-#include "formats/base/text_lines.hpp"
 #include "formats/capture/capture_manifest.hpp"
 #include "formats/images/image_output.hpp"
 #include "formats/material/spax_material.hpp"

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
-#include "fit/samples/pixel_sample.hpp"
 #include "spectral/error.hpp"
 #include "spectral/parallel.hpp"
 
@@ -109,27 +107,16 @@ SampleStore build_object_sample_store(const Capture& c, const CaptureCalibration
   const LitFrames frames = lit_frames(c, cal, use, store.bands);
   std::vector<Toward> toward;  // per source: clear or not, computed once
   for (std::size_t k = 0; k < frames.sources.size(); ++k) toward.push_back(compute_toward(frames.sources[k], frames.camera_source[k]));
-  std::vector<std::vector<Sample>> per_texel(texels);
-  for (auto& v : per_texel) v.reserve(frames.frames.size() / 4);  // a texel of an object faces about a quarter of the views and lights
-  FramePixelBuffer buffer;
-  for (const LitFrame& lf : frames.frames) {
-    const CalibratedFrame& f = *lf.frame;
-    const FramePixels px = frame_pixels(f, buffer);
+  // A texel of an object faces about a quarter of the views and lights: room for that many.
+  sample_lit_frames(frames, texels, frames.frames.size() / 4, [&](const LitFrame& lf, const FramePixels& px, std::size_t t) -> std::optional<Sample> {
     const Toward &view = toward[lf.view], &lit = toward[lf.light];
-    parallel_for(texels, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t) {
-        if (!view.clear[t] || !lit.clear[t]) continue;
-        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, s.point[first + t], lf.step);
-        if (!pixel) continue;
-        const std::optional<PixelValue> sample = bilinear_pixel(px, f.width, f.height, *pixel);
-        if (!sample) continue;
-        const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
-        per_texel[t].push_back({lit.local[t], view.local[t], static_cast<float>(sample->value * falloff),
-                                static_cast<float>(1.0 / (sample->variance * falloff * falloff)), lf.band});
-      }
-    });
-  }
-  gather_samples(store, per_texel);
+    if (!view.clear[t] || !lit.clear[t]) return std::nullopt;
+    const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, s.point[first + t], lf.step);
+    if (!pixel) return std::nullopt;
+    const std::optional<PixelValue> sample = bilinear_pixel(px, lf.frame->width, lf.frame->height, *pixel);
+    if (!sample) return std::nullopt;
+    return lit_sample(lit.local[t], view.local[t], *sample, lit.distance[t], lf.band);
+  }, store);
   return store;
 }
 

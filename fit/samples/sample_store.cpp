@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <map>
 
-#include "fit/samples/pixel_sample.hpp"
 #include "render/device/capture_geometry.hpp"
 #include "render/surface/heightfield.hpp"
 #include "spectral/error.hpp"
@@ -145,37 +144,22 @@ SampleStore build_sample_store(const Capture& c, const CaptureCalibration& cal, 
   for (const Eigen::Vector3d& source : lit_frames_of.sources) toward.push_back(compute_toward(source));
 
   // Per texel, every frame that sees it lit: sampled bilinearly where all four pixels are clean.
-  // Frame by frame (a spilled frame is read back once per tile), each texel's samples in frame order.
   std::vector<Eigen::Vector3d> points(texels);
   for (std::size_t t = 0; t < texels; ++t) points[t] = point_of(t);
-  // Room for a sample from every frame: no regrowth, whose doubling would be the tile's peak.
-  std::vector<std::vector<Sample>> per_texel(texels);
-  for (auto& v : per_texel) v.reserve(lit_frames_of.frames.size());
-  FramePixelBuffer buffer;
-  for (const LitFrame& lf : lit_frames_of.frames) {
-    const CalibratedFrame& f = *lf.frame;
-    const FramePixels px = frame_pixels(f, buffer);
+  sample_lit_frames(lit_frames_of, texels, lit_frames_of.frames.size(), [&](const LitFrame& lf, const FramePixels& px, std::size_t t) -> std::optional<Sample> {
     const Toward &view = toward[lf.view], &lit = toward[lf.light];
-    parallel_for(texels, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t) {
-        if (!view.clear[t] || !lit.clear[t]) continue;
-        const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, points[t], lf.step);
-        if (!pixel) continue;
-        const std::size_t cx = t % r.width, cy = row_begin + t / r.width;
-        const double edge_x = (static_cast<double>(std::min(cx, r.width - 1 - cx)) + 0.5) * r.pitch_mm;
-        const double edge_y = (static_cast<double>(std::min(cy, r.height - 1 - cy)) + 0.5) * r.pitch_mm;
-        const Eigen::Vector3d normal(normals[3 * (cy * r.width + cx)], normals[3 * (cy * r.width + cx) + 1], normals[3 * (cy * r.width + cx) + 2]);
-        if (!support_on_raster(view.direction[t], normal, view.distance[t] / lf.camera->focal_px, edge_x, edge_y)) continue;
-        const std::optional<PixelValue> sample = bilinear_pixel(px, f.width, f.height, *pixel);
-        if (!sample) continue;
-        const double value = sample->value, variance = sample->variance;
-        const double falloff = std::pow(lit.distance[t] / kReferenceDistanceMm, 2);  // undo (400 / d)²
-        per_texel[t].push_back({lit.direction[t], view.direction[t], static_cast<float>(value * falloff),
-                                static_cast<float>(1.0 / (variance * falloff * falloff)), lf.band});
-      }
-    });
-  }
-  gather_samples(store, per_texel);
+    if (!view.clear[t] || !lit.clear[t]) return std::nullopt;
+    const std::optional<Eigen::Vector2d> pixel = project_to_camera(*lf.camera, points[t], lf.step);
+    if (!pixel) return std::nullopt;
+    const std::size_t cx = t % r.width, cy = row_begin + t / r.width;
+    const double edge_x = (static_cast<double>(std::min(cx, r.width - 1 - cx)) + 0.5) * r.pitch_mm;
+    const double edge_y = (static_cast<double>(std::min(cy, r.height - 1 - cy)) + 0.5) * r.pitch_mm;
+    const Eigen::Vector3d normal(normals[3 * (cy * r.width + cx)], normals[3 * (cy * r.width + cx) + 1], normals[3 * (cy * r.width + cx) + 2]);
+    if (!support_on_raster(view.direction[t], normal, view.distance[t] / lf.camera->focal_px, edge_x, edge_y)) return std::nullopt;
+    const std::optional<PixelValue> sample = bilinear_pixel(px, lf.frame->width, lf.frame->height, *pixel);
+    if (!sample) return std::nullopt;
+    return lit_sample(lit.direction[t], view.direction[t], *sample, lit.distance[t], lf.band);
+  }, store);
   return store;
 }
 

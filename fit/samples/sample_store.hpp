@@ -3,7 +3,9 @@
 // by the heightfield, so that per-texel fits read their samples contiguously.
 #pragma once
 #include <cstdint>
+#include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +13,9 @@
 
 #include "fit/frames/capture_calibration.hpp"
 #include "fit/geometry/height_from_points.hpp"
+#include "fit/samples/pixel_sample.hpp"
 #include "render/device/capture_geometry.hpp"
+#include "spectral/parallel.hpp"
 
 namespace spax {
 
@@ -71,6 +75,32 @@ public:
 
 // Each texel's samples moved into the store's one array (freed as they are copied).
 void gather_samples(SampleStore& store, std::vector<std::vector<Sample>>& per_texel);
+
+// A sample of a frame's value at a projected point, the light's (400 mm / d)² fall-off undone
+// (the calibrated unit is for a light at kReferenceDistanceMm), weight 1 / variance.
+inline Sample lit_sample(const Eigen::Vector3f& wi, const Eigen::Vector3f& wo, const PixelValue& pixel, double light_distance_mm, std::uint16_t band) {
+  const double falloff = std::pow(light_distance_mm / kReferenceDistanceMm, 2);
+  return {wi, wo, static_cast<float>(pixel.value * falloff), static_cast<float>(1.0 / (pixel.variance * falloff * falloff)), band};
+}
+
+// Every lit frame's samples of `texels` texels into `store`, frame by frame (a spilled frame is
+// read back once per tile), each texel's in frame order: `sample_of(frame, pixels, t)` is texel
+// t's sample of that frame, or nothing. `reserve`: room per texel, so no vector regrows (its
+// doubling would be the tile's peak).
+template <typename SampleOf>
+void sample_lit_frames(const LitFrames& frames, std::size_t texels, std::size_t reserve, SampleOf&& sample_of, SampleStore& store) {
+  std::vector<std::vector<Sample>> per_texel(texels);
+  for (auto& v : per_texel) v.reserve(reserve);
+  FramePixelBuffer buffer;
+  for (const LitFrame& lf : frames.frames) {
+    const FramePixels px = frame_pixels(*lf.frame, buffer);
+    parallel_for(texels, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t)
+        if (const std::optional<Sample> s = sample_of(lf, px, t)) per_texel[t].push_back(*s);
+    });
+  }
+  gather_samples(store, per_texel);
+}
 
 // Projects every calibrated lit frame of `calibration` onto `raster`. A sample is kept when the
 // texel faces the camera and the light (by the raster's own normal, with a margin), the camera's

@@ -112,8 +112,7 @@ GridMesh export_mesh(const Material& material, bool v_down) {
 }
 
 void write_mesh_ply(const std::filesystem::path& folder, const Material& material) {
-  write_file_atomically(folder / "mesh.ply", grid_mesh_ply(export_mesh(material, false), "spax " SPAX_VERSION_STRING " " + std::string(material.mesh ? "object" : "heightfield") +
-                                                                                             " of " + material.name + ", metres, z up"));
+  write_file_atomically(folder / "mesh.ply", grid_mesh_ply(grid_mesh(material.heightfield, false), "spax " SPAX_VERSION_STRING " heightfield of " + material.name + ", metres, z up"));
 }
 
 std::pair<double, double> axis_aligned_alpha(double ax, double ay, double phi) {

@@ -75,7 +75,7 @@ void write_normal_map_exr(const std::filesystem::path& path, const ExportMaps& m
 // The material's surface as an export's mesh (formats/geometry/grid_mesh.hpp): the heightfield's
 // grid, or a scanned object's mesh.
 GridMesh export_mesh(const Material& material, bool v_down);
-// That mesh as mesh.ply (UV v up the image) in `folder`.
+// The heightfield's grid as mesh.ply (UV v up the tile) in `folder` (the PLY targets refuse objects).
 void write_mesh_ply(const std::filesystem::path& folder, const Material& material);
 
 // For targets whose lobe axes follow the mesh's u and v: the widths of a lobe with αx along φ
